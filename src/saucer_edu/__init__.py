@@ -1,0 +1,43 @@
+"""saucer_edu: an interactive teaching app for the theory of flying/swimming saucers.
+
+The physics lives in :mod:`saucer_edu.core` and is re-exported here::
+
+    import saucer_edu as se
+    robot = se.Robot.from_ellipse(mass_ratio=0.5, aspect=2.0)
+    gait = se.Zigzag(psi=0.3, phi_hat=1.84, b={1: 0.5})
+    gait.mean_velocity(robot, omega=1.0)
+"""
+
+from .core import (
+    Controls,
+    ExactGait,
+    Gait,
+    Robot,
+    SmoothStart,
+    Trajectory,
+    Tumbling,
+    Zigzag,
+    examples,
+    exact_trajectory,
+    inverse_sigma,
+    simulate,
+    zigzag_mean_velocity,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "Controls",
+    "ExactGait",
+    "Gait",
+    "Robot",
+    "SmoothStart",
+    "Trajectory",
+    "Tumbling",
+    "Zigzag",
+    "examples",
+    "exact_trajectory",
+    "inverse_sigma",
+    "simulate",
+    "zigzag_mean_velocity",
+]

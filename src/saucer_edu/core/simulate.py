@@ -1,0 +1,326 @@
+r"""The forward problem: integrate the equations of motion for given controls.
+
+Given :math:`\xi(\tau), \eta(\tau), \sigma(\tau)` this integrates
+
+.. math::
+    \dot\varphi = \Omega(t)\ \text{(eq. ``dotphi``)},\qquad
+    \dot{\mathbf X} = \mathbb{A}(\varphi)\,(u, v)^T\ \text{(eqs. ``uv0``, ``uv``)}
+
+numerically from :math:`\mathbf X(0) = 0`, :math:`\varphi(0) = \varphi_0`. It never uses a
+gait's closed-form body angle or mean velocity; exact gaits only supply the spin
+:math:`\sigma(\tau)` of the inverse method, as a control input.
+
+Two integrators are offered:
+
+``"chebyshev"`` (default)
+    The right-hand side of ``dotphi`` does not depend on the state and that of ``uv``
+    depends on :math:`\varphi` only, so the system is integrated stage by stage: first
+    :math:`\varphi`, then :math:`\mathbf X`, each by spectral (Clenshaw--Curtis) cumulative
+    quadrature on Chebyshev panels, refined until the Chebyshev tails fall below ``rtol``.
+``"ivp"``
+    :func:`scipy.integrate.solve_ivp` (DOP853) on the coupled state
+    :math:`(\varphi, X, Y, \text{spin})`: slower, independent, used as a cross-check.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+import numpy as np
+from numpy.polynomial import chebyshev as C
+from numpy.typing import NDArray
+from scipy.integrate import solve_ivp
+
+from . import _validate as v
+from . import kinematics as kin
+from .gaits import Gait
+from .robot import Robot
+
+Array = NDArray[np.float64]
+
+
+@dataclass(frozen=True, eq=False)
+class Trajectory:
+    r"""Sampled motion of the robot.
+
+    Attributes
+    ----------
+    t : ndarray
+        Time [s] (dimensionless when :math:`\omega = 1` and the robot is dimensionless).
+    tau : ndarray
+        Phase :math:`\tau = \omega t` [rad].
+    X, Y : ndarray
+        Centroid position in lab axes [m]; ``X[0] = Y[0] = 0``.
+    phi : ndarray
+        Body angle [rad].
+    xi, eta : ndarray
+        Actuator position in body axes [m].
+    sigma : ndarray
+        Actuator spin relative to the body [rad/s].
+    spin : ndarray
+        Actuator rotation angle relative to the body, :math:`\int_0^t\sigma\,dt` [rad].
+    X0, Y0 : ndarray
+        Inertial displacement (eq. ``XYdot1``) [m].
+    U_star, V_star : ndarray
+        Active velocity (eq. ``XYdot2``) [m/s].
+    U, V : ndarray
+        Centroid velocity [m/s].
+    Omega : ndarray
+        Body angular velocity :math:`\dot\varphi` [rad/s].
+    xi_t, eta_t : ndarray
+        :math:`\dot\xi, \dot\eta` [m/s].
+    omega : float
+        Frequency [rad/s].
+    robot : Robot
+    """
+
+    t: Array
+    tau: Array
+    X: Array
+    Y: Array
+    phi: Array
+    xi: Array
+    eta: Array
+    sigma: Array
+    spin: Array
+    X0: Array
+    Y0: Array
+    U_star: Array
+    V_star: Array
+    U: Array
+    V: Array
+    Omega: Array
+    xi_t: Array
+    eta_t: Array
+    omega: float
+    robot: Robot
+    info: dict = field(default_factory=dict)
+
+    @property
+    def duration(self) -> float:
+        """Length of the sampled interval [s]."""
+        return float(self.t[-1] - self.t[0])
+
+    def mean_velocity(self) -> Array:
+        r"""Mean centroid velocity :math:`(\mathbf X(t_{end}) - \mathbf X(0))/t_{end}` [m/s].
+
+        Over whole periods this is the mean active velocity :math:`\overline{\mathbf V}_*`,
+        since :math:`\mathbf X_0` is periodic.
+        """
+        return np.array([self.X[-1] - self.X[0], self.Y[-1] - self.Y[0]]) / self.duration
+
+    def energy_ratio(self) -> float:
+        r""":math:`\langle|\widetilde{\mathbf V}_*|^2\rangle/|\overline{\mathbf V}_*|^2` from samples.
+
+        Time averages by the trapezoidal rule (spectrally accurate over whole periods of
+        uniformly sampled periodic motion).
+        """
+        T = self.duration
+        mu = np.trapezoid(self.U_star, self.t) / T, np.trapezoid(self.V_star, self.t) / T
+        ms = np.trapezoid(self.U_star**2 + self.V_star**2, self.t) / T
+        mean2 = mu[0] ** 2 + mu[1] ** 2
+        return math.inf if mean2 == 0.0 else max(ms - mean2, 0.0) / mean2
+
+    def momentum(self) -> tuple[Array, Array]:
+        """Total momentum rebuilt from the stored velocities (eq. ``momentum``) [kg/s]."""
+        return kin.total_momentum(
+            self.robot, self.phi, self.U, self.V, self.xi, self.eta, self.xi_t, self.eta_t,
+            self.Omega,
+        )
+
+    def angular_momentum(self) -> Array:
+        """Total angular momentum rebuilt from the stored state (eq. ``L1``) [kg m/s]."""
+        return kin.total_angular_momentum(
+            self.robot, self.X, self.Y, self.phi, self.U, self.V, self.xi, self.eta,
+            self.xi_t, self.eta_t, self.Omega, self.sigma,
+        )
+
+
+# ---------------------------------------------------------------------------------------
+# Chebyshev panel quadrature
+# ---------------------------------------------------------------------------------------
+@lru_cache(maxsize=8)
+def _cheb(p: int) -> tuple[Array, Array, Array, Array]:
+    """Chebyshev-Lobatto nodes on [-1, 1] (ascending), value->coefficient matrix,
+    cumulative-integral matrix (values -> integral from -1 at the nodes), barycentric weights."""
+    x = -np.cos(np.pi * np.arange(p + 1) / p)
+    V = C.chebvander(x, p)
+    Vinv = np.linalg.inv(V)
+    Iv = np.empty((p + 1, p + 1))
+    for k in range(p + 1):
+        e = np.zeros(p + 1)
+        e[k] = 1.0
+        Iv[:, k] = C.chebval(x, C.chebint(e, lbnd=-1.0))
+    Q = Iv @ Vinv
+    w = (-1.0) ** np.arange(p + 1)
+    w[0] *= 0.5
+    w[-1] *= 0.5
+    return x, Vinv, Q, w
+
+
+def _tail(F: Array, Vinv: Array) -> float:
+    """Relative size of the last Chebyshev coefficients of each panel's values ``F``."""
+    c = F @ Vinv.T
+    scale = max(float(np.max(np.abs(c))), 1e-300)
+    return float(np.max(np.abs(c[..., -4:]))) / scale
+
+
+def _cumint(F: Array, Q: Array, h: float, start: float = 0.0) -> Array:
+    """Cumulative integral of panel values ``F`` (panels, nodes) from the left end."""
+    G = (F @ Q.T) * (h / 2.0)
+    offsets = np.concatenate([[0.0], np.cumsum(G[:, -1])[:-1]])
+    return G + offsets[:, None] + start
+
+
+def _interp(F: Array, x: Array, w: Array, panel: Array, s: Array) -> Array:
+    """Barycentric interpolation of panel values ``F`` at local coords ``s`` in ``panel``."""
+    d = s[:, None] - x[None, :]
+    exact = np.isclose(d, 0.0, atol=1e-14, rtol=0.0)
+    d[exact] = 1.0
+    k = w[None, :] / d
+    vals = F[panel]
+    out = np.sum(k * vals, axis=1) / np.sum(k, axis=1)
+    hit = exact.any(axis=1)
+    if hit.any():
+        out[hit] = vals[hit][exact[hit]]
+    return out
+
+
+def _sample_times(periods: float, omega: float, samples: int) -> Array:
+    return np.linspace(0.0, periods * 2.0 * np.pi / omega, samples)
+
+
+def _controls(gait: Gait, robot: Robot, tau: Array, omega: float) -> tuple[Array, ...]:
+    xi, eta = gait.xi(tau), gait.eta(tau)
+    xi_t, eta_t = omega * gait.xi_tau(tau), omega * gait.eta_tau(tau)
+    sigma = gait.sigma(robot, tau, omega)
+    return xi, eta, xi_t, eta_t, sigma
+
+
+def _simulate_chebyshev(
+    robot: Robot, gait: Gait, omega: float, t_end: float, t_out: Array, rtol: float,
+    degree: int = 32, max_panels: int = 8192,
+) -> dict[str, Array]:
+    x, Vinv, Q, w = _cheb(degree)
+    T = 2.0 * np.pi / omega
+    n = max(2, int(math.ceil(4 * t_end / T)))
+    while True:
+        h = t_end / n
+        tn = (np.arange(n)[:, None] + (x[None, :] + 1.0) / 2.0) * h
+        xi, eta, xi_t, eta_t, sigma = _controls(gait, robot, omega * tn, omega)
+        Om = kin.body_rate(robot, xi, eta, xi_t, eta_t, sigma)
+        phi = _cumint(Om, Q, h, gait.phi0)
+        U, V = kin.lab_velocity(robot, phi, xi, eta, xi_t, eta_t, Om)
+        tail = max(_tail(Om, Vinv), _tail(U, Vinv), _tail(V, Vinv), _tail(sigma, Vinv))
+        if tail <= rtol or 2 * n > max_panels:
+            break
+        n *= 2
+    X = _cumint(U, Q, h)
+    Y = _cumint(V, Q, h)
+    spin = _cumint(sigma, Q, h)
+    panel = np.minimum((t_out / h).astype(int), n - 1)
+    s = 2.0 * (t_out - panel * h) / h - 1.0
+    out = {name: _interp(F, x, w, panel, s) for name, F in (
+        ("X", X), ("Y", Y), ("phi", phi), ("spin", spin))}
+    out["info"] = {"method": "chebyshev", "panels": n, "degree": degree, "tail": tail,
+                   "evaluations": n * (degree + 1)}
+    return out
+
+
+def _simulate_ivp(
+    robot: Robot, gait: Gait, omega: float, t_end: float, t_out: Array, rtol: float
+) -> dict[str, Array]:
+    def rhs(t: float, y: Array) -> Array:
+        tau = np.array(omega * t)
+        xi, eta, xi_t, eta_t, sigma = _controls(gait, robot, tau, omega)
+        Om = kin.body_rate(robot, xi, eta, xi_t, eta_t, sigma)
+        U, V = kin.lab_velocity(robot, y[0], xi, eta, xi_t, eta_t, Om)
+        return np.array([Om, U, V, sigma], dtype=float)
+
+    scale = 1.0 + max(float(np.max(np.abs(gait.xi(omega * t_out)))),
+                      float(np.max(np.abs(gait.eta(omega * t_out)))))
+    sol = solve_ivp(rhs, (0.0, t_end), [gait.phi0, 0.0, 0.0, 0.0], method="DOP853",
+                    t_eval=t_out, rtol=rtol, atol=rtol * 1e-2 * scale)
+    if not sol.success:  # pragma: no cover - DOP853 on smooth controls does not fail
+        raise RuntimeError(f"integration failed: {sol.message}")
+    return {"phi": sol.y[0], "X": sol.y[1], "Y": sol.y[2], "spin": sol.y[3],
+            "info": {"method": "ivp", "evaluations": sol.nfev}}
+
+
+def simulate(
+    robot: Robot,
+    gait: Gait,
+    omega: float = 1.0,
+    periods: float = 1,
+    samples: int | None = None,
+    *,
+    method: str = "chebyshev",
+    rtol: float = 1e-12,
+) -> Trajectory:
+    r"""Integrate the equations of motion for the controls of ``gait``.
+
+    Parameters
+    ----------
+    robot : Robot
+    gait : Gait
+        Supplies :math:`\xi(\tau), \eta(\tau)`, their derivatives, :math:`\sigma(\tau)`
+        and the starting angle :math:`\varphi(0)`.
+    omega : float
+        Frequency :math:`\omega` [rad/s], > 0.
+    periods : float
+        Duration in periods :math:`2\pi/\omega`, > 0.
+    samples : int, optional
+        Number of output samples, uniform in time, both ends included
+        (default ``200 * periods + 1``).
+    method : {"chebyshev", "ivp"}
+        Integrator (see module docstring).
+    rtol : float
+        Relative accuracy target, in (0, 1e-3].
+
+    Returns
+    -------
+    Trajectory
+        With :math:`\mathbf X(0) = 0` and :math:`\varphi(0)` = ``gait.phi0``.
+
+    Raises
+    ------
+    ValueError
+        For a non-positive or non-finite ``omega``/``periods``, too few samples, an
+        unknown method or a bad ``rtol``.
+    """
+    if not isinstance(robot, Robot):
+        raise ValueError(f"robot must be a saucer_edu.Robot, got {robot!r}")
+    if not isinstance(gait, Gait):
+        raise ValueError(f"gait must be a saucer_edu gait (Zigzag, Tumbling, ...), got {gait!r}")
+    w = v.positive("omega", omega)
+    P = v.positive("periods", periods)
+    if P > 10_000:
+        raise ValueError(f"periods must be at most 10000, got {periods!r}")
+    n = int(200 * P) + 1 if samples is None else v.positive_int("samples", samples)
+    if n < 2 or n > 2_000_000:
+        raise ValueError(f"samples must be between 2 and 2000000, got {samples!r}")
+    tol = v.positive("rtol", rtol)
+    if tol > 1e-3:
+        raise ValueError(f"rtol must be at most 1e-3, got {rtol!r}")
+    t_end = P * 2.0 * np.pi / w
+    t = _sample_times(P, w, n)
+    if method == "chebyshev":
+        res = _simulate_chebyshev(robot, gait, w, t_end, t, max(tol, 1e-15))
+    elif method == "ivp":
+        res = _simulate_ivp(robot, gait, w, t_end, t, max(tol, 1e-13))
+    else:
+        raise ValueError(f"method must be 'chebyshev' or 'ivp', got {method!r}")
+    tau = w * t
+    xi, eta, xi_t, eta_t, sigma = _controls(gait, robot, tau, w)
+    phi = res["phi"]
+    Om = kin.body_rate(robot, xi, eta, xi_t, eta_t, sigma)
+    U, V = kin.lab_velocity(robot, phi, xi, eta, xi_t, eta_t, Om)
+    X0, Y0 = kin.inertial_displacement(robot, phi, xi, eta)
+    Us, Vs = kin.active_velocity(robot, phi, xi_t, eta_t)
+    return Trajectory(
+        t=t, tau=tau, X=res["X"], Y=res["Y"], phi=phi, xi=xi, eta=eta, sigma=sigma,
+        spin=res["spin"], X0=X0, Y0=Y0, U_star=Us, V_star=Vs, U=U, V=V, Omega=Om,
+        xi_t=xi_t, eta_t=eta_t, omega=w, robot=robot, info=res["info"],
+    )
