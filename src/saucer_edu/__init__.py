@@ -17,9 +17,10 @@ from .core import (
     Trajectory,
     Tumbling,
     Zigzag,
-    examples,
     exact_trajectory,
+    examples,
     inverse_sigma,
+    kinematics,
     simulate,
     zigzag_mean_velocity,
 )
@@ -38,6 +39,7 @@ __all__ = [
     "examples",
     "exact_trajectory",
     "inverse_sigma",
+    "kinematics",
     "simulate",
     "zigzag_mean_velocity",
 ]

@@ -16,7 +16,9 @@ import numpy as np
 
 def finite(name: str, value: object) -> float:
     """Return ``value`` as a finite float or raise ``ValueError`` naming ``name``."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real | np.floating | np.integer):
+    if isinstance(value, bool | np.bool_):
+        raise ValueError(f"{name} must be a real number, got {value!r}")
+    if not isinstance(value, numbers.Real | np.floating | np.integer):
         try:
             value = float(value)  # type: ignore[arg-type]
         except (TypeError, ValueError):

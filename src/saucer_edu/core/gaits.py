@@ -494,7 +494,10 @@ class Tumbling(ExactGait):
         return 0.0
 
     def nu(self, robot: Robot, tau: ArrayLike) -> Array:
-        r""":math:`\nu = \delta_1\eta^2 + \delta_2\xi^2 = \nu_0 + \nu_1\cos 2\tau + \nu_2\sin 2\tau` [kg m]."""
+        r"""Inertia term of eq. ``V-tumbl`` [kg m].
+
+        :math:`\nu = \delta_1\eta^2 + \delta_2\xi^2 = \nu_0 + \nu_1\cos 2\tau + \nu_2\sin 2\tau`.
+        """
         t = _tau(tau)
         dp = robot.delta2 + robot.delta1
         dm = robot.delta2 - robot.delta1

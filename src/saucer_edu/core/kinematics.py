@@ -190,7 +190,10 @@ def _actuator_rel_velocity(
     phi: ArrayLike, xi: ArrayLike, eta: ArrayLike, xi_t: ArrayLike, eta_t: ArrayLike,
     phi_t: ArrayLike,
 ) -> tuple[Array, Array]:
-    r""":math:`\dot{\mathbf x} = \mathbb{A}\dot{\boldsymbol\xi} + \dot\varphi\mathbb{A}'\boldsymbol\xi` (eq. ``matrix3``)."""
+    r"""Actuator velocity relative to the centroid, lab axes (eq. ``matrix3``) [m/s].
+
+    :math:`\dot{\mathbf x} = \mathbb{A}\dot{\boldsymbol\xi} + \dot\varphi\mathbb{A}'\boldsymbol\xi`.
+    """
     phi_t = np.asarray(phi_t)
     xi, eta = np.asarray(xi), np.asarray(eta)
     return rotate(phi, np.asarray(xi_t) - phi_t * eta, np.asarray(eta_t) + phi_t * xi)

@@ -160,10 +160,12 @@ def _cheb(p: int) -> tuple[Array, Array, Array, Array]:
     return x, Vinv, Q, w
 
 
-def _tail(F: Array, Vinv: Array) -> float:
-    """Relative size of the last Chebyshev coefficients of each panel's values ``F``."""
+def _tail(F: Array, Vinv: Array, ref: float = 0.0) -> float:
+    """Size of the last Chebyshev coefficients of each panel's values ``F``, relative to
+    the largest coefficient or to ``ref`` (the size of the terms that make up ``F``, so that
+    a function that cancels to round-off does not demand endless refinement)."""
     c = F @ Vinv.T
-    scale = max(float(np.max(np.abs(c))), 1e-300)
+    scale = max(float(np.max(np.abs(c))), ref, 1e-300)
     return float(np.max(np.abs(c[..., -4:]))) / scale
 
 
@@ -213,7 +215,12 @@ def _simulate_chebyshev(
         Om = kin.body_rate(robot, xi, eta, xi_t, eta_t, sigma)
         phi = _cumint(Om, Q, h, gait.phi0)
         U, V = kin.lab_velocity(robot, phi, xi, eta, xi_t, eta_t, Om)
-        tail = max(_tail(Om, Vinv), _tail(U, Vinv), _tail(V, Vinv), _tail(sigma, Vinv))
+        d1, d2 = robot.delta1, robot.delta2
+        om_ref = float(np.max((np.abs(d1 * xi_t * eta) + np.abs(d2 * xi * eta_t)
+                               + robot.j * np.abs(sigma)) / robot.J))
+        uv_ref = float(np.max(np.abs(xi_t) + np.abs(eta_t) + np.abs(Om) * (np.abs(xi) + np.abs(eta))))
+        tail = max(_tail(Om, Vinv, 1e-3 * om_ref), _tail(U, Vinv, 1e-3 * uv_ref),
+                   _tail(V, Vinv, 1e-3 * uv_ref), _tail(sigma, Vinv))
         if tail <= rtol or 2 * n > max_panels:
             break
         n *= 2
