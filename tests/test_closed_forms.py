@@ -110,3 +110,17 @@ def test_exact_trajectory_many_periods_drift(robot, gait):
     assert ex.X[0] == 0.0 and ex.Y[0] == 0.0
     np.testing.assert_allclose(ex.mean_velocity(), gait.mean_velocity(robot, 2.0),
                                atol=1e-12 * scale_of(robot, gait))
+
+
+def test_dense_meshgrid_equals_open_grid():
+    """The dense-grid path (one Bessel call per distinct phi_hat) gives the same numbers."""
+    r = se.Robot.from_lambdas(0.3, 0.1)
+    ph1 = np.linspace(0, 4, 40)[None, :]
+    psi1 = np.linspace(-np.pi, np.pi, 40)[:, None]
+    ph, psi = (x.copy() for x in np.broadcast_arrays(ph1, psi1))
+    a, b = {2: 0.3}, {1: 1.0, 3: 0.2}
+    dense = se.zigzag_mean_velocity(r.Lambda, 1.0, psi, ph, a, b)
+    open_ = se.zigzag_mean_velocity(r.Lambda, 1.0, psi1, ph1, a, b)
+    np.testing.assert_array_equal(dense, open_)
+    g = se.Zigzag(psi=float(psi[7, 13]), phi_hat=float(ph[7, 13]), a=a, b=b)
+    np.testing.assert_allclose(dense[:, 7, 13], g.mean_velocity(r), atol=1e-16)

@@ -173,16 +173,27 @@ class ExactGait(Gait):
 # Zigzag (eqs. tilde, UV, dotphi1, solution-form, V-final, energy)
 # ---------------------------------------------------------------------------------------
 def _W(phi_hat: ArrayLike, a: Mapping[int, float], b: Mapping[int, float]) -> tuple[Array, Array]:
-    r""":math:`W_1 = \sum a_{2n}J_{2n}(\hat\varphi)`, :math:`W_2 = \sum b_{2n-1}J_{2n-1}(\hat\varphi)`."""
+    r""":math:`W_1 = \sum a_{2n}J_{2n}(\hat\varphi)`, :math:`W_2 = \sum b_{2n-1}J_{2n-1}(\hat\varphi)`.
+
+    All Bessel orders are evaluated in one vectorised call, once per distinct amplitude
+    (a dense meshgrid repeats each :math:`\hat\varphi` along the :math:`\psi` axis).
+    """
     ph = np.asarray(phi_hat, dtype=float)
-    W1 = np.zeros_like(ph)
-    W2 = np.zeros_like(ph)
-    for n, c in a.items():
-        if n % 2 == 0:
-            W1 = W1 + c * special.jv(n, ph)
-    for n, c in b.items():
-        if n % 2 == 1:
-            W2 = W2 + c * (special.j1(ph) if n == 1 else special.jv(n, ph))
+    if ph.size > 512:
+        uniq, inverse = np.unique(ph, return_inverse=True)
+        if uniq.size < ph.size // 4:
+            W1u, W2u = _W(uniq, a, b)
+            return W1u[inverse].reshape(ph.shape), W2u[inverse].reshape(ph.shape)
+    even = [(n, c) for n, c in a.items() if n % 2 == 0]
+    odd = [(n, c) for n, c in b.items() if n % 2 == 1]
+    orders = np.array([n for n, _ in even] + [n for n, _ in odd], dtype=float)
+    if orders.size == 0:
+        return np.zeros_like(ph), np.zeros_like(ph)
+    Jn = special.jv(orders.reshape((-1,) + (1,) * ph.ndim), ph[None, ...])
+    c1 = np.array([c for _, c in even]).reshape((-1,) + (1,) * ph.ndim)
+    c2 = np.array([c for _, c in odd]).reshape((-1,) + (1,) * ph.ndim)
+    W1 = np.sum(c1 * Jn[: len(even)], axis=0) if even else np.zeros_like(ph)
+    W2 = np.sum(c2 * Jn[len(even):], axis=0) if odd else np.zeros_like(ph)
     return W1, W2
 
 
@@ -218,11 +229,14 @@ def zigzag_mean_velocity(
     """
     a = v.fourier("a", a)
     b = v.fourier("b", b)
-    psi_a, ph = np.broadcast_arrays(np.asarray(psi, float), np.asarray(phi_hat, float))
+    psi = np.asarray(psi, dtype=float)
+    ph = np.asarray(phi_hat, dtype=float)
+    # Bessel sums on phi_hat as given, trigonometry on psi as given, then broadcast: an
+    # open grid (psi[:, None], phi_hat[None, :]) costs O(n) special functions, not O(n^2).
     W1, W2 = _W(ph, a, b)
-    c, s = np.cos(psi_a), np.sin(psi_a)
+    c, s = np.cos(psi), np.sin(psi)
     k = omega * Lambda
-    return np.stack([k * (W1 * c + W2 * s), k * (-W1 * s + W2 * c)])
+    return np.stack(np.broadcast_arrays(k * (W1 * c + W2 * s), k * (-W1 * s + W2 * c)))
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# saucer_edu developer entry point.
+#   bash run.sh app    set up (first time) and serve the Voila app on localhost
+#   bash run.sh test   set up (first time) and run the whole test suite
+#   bash run.sh setup  only create .venv and install the package with its extras
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PYTHON=${PYTHON:-python3}
+VENV=${VENV:-.venv}
+PORT=${PORT:-8866}
+
+setup() {
+  if [ ! -x "$VENV/bin/python" ]; then
+    echo "Creating virtual environment in $VENV ..."
+    "$PYTHON" -m venv "$VENV"
+  fi
+  "$VENV/bin/python" -m pip install --quiet --upgrade pip
+  "$VENV/bin/python" -m pip install --quiet -e ".[app,test]"
+}
+
+need_chromium() {
+  if [ -x /usr/bin/chromium ]; then return 0; fi
+  echo "Installing Chromium for the browser tests (Debian package 'chromium') ..."
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq chromium >/dev/null
+}
+
+app() {
+  setup
+  local nb=apps/saucer.ipynb
+  if [ -f "$nb" ]; then
+    echo "Serving the saucer app at http://127.0.0.1:$PORT/  (Ctrl-C stops it)"
+    exec "$VENV/bin/voila" "$nb" --no-browser --port="$PORT" --Voila.ip=127.0.0.1 \
+      --config=voila.json "$@"
+  else
+    echo "Starting JupyterLab on notebooks/ at http://127.0.0.1:$PORT/lab"
+    exec "$VENV/bin/jupyter" lab notebooks/ --no-browser --port="$PORT" --ip=127.0.0.1 "$@"
+  fi
+}
+
+tests() {
+  setup
+  need_chromium
+  "$VENV/bin/ruff" check src tests benchmarks
+  "$VENV/bin/python" -m pytest "$@"
+}
+
+case "${1:-}" in
+  app) shift; app "$@" ;;
+  test) shift; tests "$@" ;;
+  setup) setup ;;
+  *) echo "usage: bash run.sh {app|test|setup}" >&2; exit 2 ;;
+esac
