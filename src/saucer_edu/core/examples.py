@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -256,6 +257,11 @@ def default_robot() -> Robot:
 
 def presets() -> dict[str, Preset]:
     """The paper's Examples 1-6 as one-click states, keyed by a URL-safe name."""
+    return dict(_presets())
+
+
+@lru_cache(maxsize=1)
+def _presets() -> dict[str, Preset]:
     r = default_robot()
     opt = simplest_optimum().phi_hat
     est = example6()

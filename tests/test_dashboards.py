@@ -1,0 +1,169 @@
+"""Widget tests: set control values in code, compare every readout with saucer_edu.core."""
+
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+import pytest
+
+import saucer_edu as se
+from saucer_edu import state as st
+from saucer_edu.dashboards import Dashboard
+from saucer_edu.view import unpack_frames
+
+
+def readout(d: Dashboard, cls: str) -> str:
+    m = re.search(rf'class="{cls}">([^<]*)<', d.readouts.value)
+    assert m, f"no readout {cls}"
+    return m.group(1)
+
+
+def numbers(text: str) -> list[float]:
+    return [float(x) for x in re.findall(r"[-+]?\d*\.?\d+(?:e[-+]?\d+)?", text)]
+
+
+@pytest.fixture
+def dash() -> Dashboard:
+    return Dashboard(plots=False)
+
+
+def check_against_core(d: Dashboard) -> None:
+    s = d.state
+    robot, _ = s.build_robot()
+    gait = s.build_gait()
+    v = gait.mean_velocity(robot, s.omega)
+    assert float(readout(d, "saucer-mean-speed")) == pytest.approx(np.hypot(*v), rel=1e-5)
+    np.testing.assert_allclose(numbers(readout(d, "saucer-mean-velocity")), v, rtol=1e-5,
+                               atol=1e-12)
+    er = gait.energy_ratio(robot)
+    shown = readout(d, "saucer-energy-ratio")
+    if math.isfinite(er):
+        assert float(shown) == pytest.approx(er, rel=1e-4)
+    assert float(readout(d, "saucer-Lambda")) == pytest.approx(robot.Lambda, rel=1e-5)
+    assert float(readout(d, "saucer-agreement")) < 1e-8
+    # the view received the trajectory of this state
+    data = unpack_frames(d.view.frames, d.view.fields, d.view.n_samples)
+    ref = se.exact_trajectory(robot, gait, s.omega, periods=4, samples=2000)
+    np.testing.assert_allclose(data["X"], ref.X, atol=1e-12)
+    np.testing.assert_allclose(data["phi"], ref.phi, atol=1e-12)
+    assert d.view.mean_velocity == pytest.approx(list(v), abs=1e-15)
+
+
+def test_defaults(dash):
+    check_against_core(dash)
+    assert dash.message.value == ""
+
+
+@pytest.mark.parametrize("name,value", [("phi_hat", 1.2), ("psi", -0.7), ("lambda1", 0.4),
+                                        ("lambda2", 0.05), ("omega", 3.0), ("b1", 0.4),
+                                        ("a2", 0.8), ("b3", -0.5)])
+def test_slider_changes_readouts(dash, name, value):
+    dash.controls[name].slider.value = value
+    assert getattr(dash.state, name[0])[int(name[1]) - 1] == value if len(name) == 2 else \
+        getattr(dash.state, name) == value
+    check_against_core(dash)
+
+
+def test_text_entry(dash):
+    dash.controls["phi_hat"].text.value = "0.75"
+    assert dash.state.phi_hat == 0.75
+    assert dash.controls["phi_hat"].slider.value == 0.75
+    check_against_core(dash)
+
+
+@pytest.mark.parametrize("text,needle", [("abc", "not a number"), ("nan", "finite"),
+                                         ("1e400", "finite"), ("99", "between"),
+                                         ("x" * 10_000, "too long")])
+def test_bad_text_shows_message_and_keeps_state(dash, text, needle):
+    before = dash.state
+    dash.controls["phi_hat"].text.value = text
+    assert needle in dash.message.value
+    assert dash.state == before
+    assert dash.controls["phi_hat"].text.value == f"{before.phi_hat:.6g}"
+    dash.controls["phi_hat"].slider.value = 1.0  # keeps working
+    assert dash.message.value == "" and dash.state.phi_hat == 1.0
+    check_against_core(dash)
+
+
+def test_forged_out_of_range_slider_value_is_rejected(dash):
+    """The widget protocol lets a client set any value; the kernel checks it."""
+    before = dash.state
+    dash.controls["lambda1"].slider.set_state({"value": 5.0})
+    assert dash.state.lambda1 == before.lambda1
+    assert "between" in dash.message.value
+    assert dash.controls["lambda1"].slider.value == pytest.approx(before.lambda1)
+    for bad in (float("nan"), None, "abc", [1, 2]):
+        dash.controls["phi_hat"].slider.set_state({"value": bad})
+        assert dash.state.phi_hat == before.phi_hat
+    dash.controls["phi_hat"].slider.value = 1.5  # still works
+    assert dash.state.phi_hat == 1.5 and dash.message.value == ""
+
+
+def test_all_zero_fourier_coefficients_message(dash):
+    dash.controls["b1"].slider.value = 0.0
+    assert "do" in dash.message.value and "not move" in dash.message.value
+    dash.controls["b2"].slider.value = 0.5
+    assert dash.message.value == ""
+    check_against_core(dash)
+
+
+@pytest.mark.parametrize("name", st.preset_names())
+def test_each_preset(dash, name):
+    dash.apply_preset(name)
+    assert dash.state.preset == name
+    check_against_core(dash)
+    p = se.examples.presets()[name]
+    np.testing.assert_allclose(dash.summary.mean_velocity, p.gait.mean_velocity(p.robot, p.omega),
+                               rtol=1e-9, atol=1e-15)
+    assert p.title.split(":")[0] in dash.caption.value
+
+
+@pytest.mark.parametrize("gait", ["tumbling", "smooth"])
+def test_gait_switch(dash, gait):
+    dash.gait_mode.value = gait
+    assert dash.state.gait == gait
+    check_against_core(dash)
+
+
+@pytest.mark.parametrize("mode", ["ellipse", "physical"])
+def test_robot_modes(dash, mode):
+    dash.robot_mode.value = mode
+    check_against_core(dash)
+
+
+def test_query_string_roundtrip():
+    q = "gait=zigzag&lambda1=0.3&lambda2=0.1&psi=0.3&phi_hat=1.84&b1=1"
+    d = Dashboard(query=q, plots=False)
+    assert (d.state.lambda1, d.state.lambda2, d.state.psi, d.state.phi_hat) == (0.3, 0.1, 0.3, 1.84)
+    check_against_core(d)
+    d2 = Dashboard(query=d.state.to_query(), plots=False)
+    assert d2.state == d.state
+    d3 = Dashboard(query="preset=ex3-smooth", plots=False)
+    assert d3.state.gait == "smooth"
+
+
+def test_bad_query_shows_message():
+    d = Dashboard(query="phi_hat=banana", plots=False)
+    assert "Link not applied" in d.message.value
+    check_against_core(d)
+
+
+def test_exports(dash):
+    assert dash.export("csv") == "saucer_trajectory.csv"
+    assert "data:text/csv;base64," in dash.exports.value
+    assert dash.export("png") == "saucer_path.png"
+    assert dash.export("gif") == "saucer_period.gif"
+    assert "data:image/gif;base64,R0lG" in dash.exports.value  # GIF magic
+
+
+def test_plots_render():
+    d = Dashboard()
+    assert d.plot_image.value[:4] == b"\x89PNG"
+
+
+def test_projector_mode(dash):
+    dash.projector.value = True
+    assert "saucer-projector" in dash._dom_classes and dash.view.projector
+    check_against_core(dash)
