@@ -33,8 +33,10 @@ app() {
   local nb=apps/saucer.ipynb
   if [ -f "$nb" ]; then
     echo "Serving the saucer app at http://127.0.0.1:$PORT/  (Ctrl-C stops it)"
-    exec "$VENV/bin/voila" "$nb" --no-browser --port="$PORT" --Voila.ip=127.0.0.1 \
-      --config=voila.json "$@"
+    # voila.json in this folder holds the project's settings (preheated kernels, no
+    # tracebacks or sources in the browser, no template/theme override from the URL)
+    export JUPYTER_PATH="$PWD/share/jupyter${JUPYTER_PATH:+:$JUPYTER_PATH}"  # the app's template
+    exec "$VENV/bin/voila" "$nb" --no-browser --port="$PORT" --Voila.ip=127.0.0.1 "$@"
   else
     echo "Starting JupyterLab on notebooks/ at http://127.0.0.1:$PORT/lab"
     exec "$VENV/bin/jupyter" lab notebooks/ --no-browser --port="$PORT" --ip=127.0.0.1 "$@"

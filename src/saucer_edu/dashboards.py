@@ -20,7 +20,8 @@ import ipywidgets as W
 import numpy as np
 import traitlets
 
-from . import plots, state as st
+from . import plots
+from . import state as st
 from .view import SaucerView
 
 __all__ = ["Dashboard", "query_string"]
@@ -63,18 +64,17 @@ _CSS = """
 def query_string() -> str:
     """The page's URL query string when running under Voila ("" elsewhere).
 
-    Works with preheated kernels too (``voila.utils.get_query_string`` waits for the page
-    request that the kernel is handed to).
+    With preheated kernels (the app's settings) this waits until the kernel is handed to a
+    page request, as Voila's ``get_query_string`` does.
     """
-    q = os.environ.get("QUERY_STRING", "")
-    if q:
-        return q
-    try:  # pragma: no cover - only inside a Voila kernel pool
+    try:
         from voila.utils import get_query_string
-
+    except ImportError:  # pragma: no cover - voila is an app dependency
+        return os.environ.get("QUERY_STRING", "")
+    try:
         return get_query_string() or ""
-    except Exception:
-        return ""
+    except Exception:  # noqa: BLE001 - never let the link break the app
+        return os.environ.get("QUERY_STRING", "")
 
 
 class GuardedFloatSlider(W.FloatSlider):
@@ -164,6 +164,10 @@ class ParamControl(W.HBox):
     def _slid(self, change) -> None:
         if self._mute:
             return
+        if abs(float(change["new"]) - self._value) < 0.5 * (self.slider.step or 0.0):
+            # the browser snapped a value set from code (a preset, a link) to the slider's
+            # step grid: not a student's move, keep the exact value
+            return
         try:
             x = st.AppState().replace(**{self.name: change["new"]})  # validates the value
         except ValueError as e:  # e.g. a forged out-of-range value from a client
@@ -218,18 +222,16 @@ class Dashboard(W.VBox):
         startup_error = ""
         try:
             s = st.preset_state(preset) if preset else st.AppState()
-            if query:
-                s = st.AppState.from_query(query) if "preset=" in query else \
-                    s.replace(**dict(_parse(query)))
             if params:
                 s = s.replace(**params)
             self._state = s
         except ValueError as e:
-            startup_error = f"Link not applied: {e}"
+            startup_error = str(e)
         self._load_state(self._state)
         self.update()
         if startup_error:
             self._error(startup_error)
+        self.apply_query(query)
 
     # ------------------------------------------------------------------ widgets
     def _build_widgets(self) -> None:
@@ -306,9 +308,11 @@ class Dashboard(W.VBox):
 
         self.robot_box = W.VBox()
         self.gait_box = W.VBox()
-        self.fourier_box = W.GridBox(
-            [self.controls[n] for n in FOURIER],
-            layout=W.Layout(grid_template_columns="repeat(2, 330px)"))
+        self.fourier_box = W.Tab(
+            [W.VBox([self.controls[f"a{n}"] for n in range(1, st.HARMONICS + 1)]),
+             W.VBox([self.controls[f"b{n}"] for n in range(1, st.HARMONICS + 1)])],
+            titles=("aₙ  (cos nτ)", "bₙ  (sin nτ)"))
+        self.fourier_box.add_class("saucer-fourier")
         left = W.VBox([
             W.HTML("<b>Robot</b>"), self.robot_mode, self.robot_box, self.controls["omega"],
             W.HTML("<b>Gait</b>"), self.gait_mode, self.gait_box,
@@ -394,6 +398,21 @@ class Dashboard(W.VBox):
             s = st.preset_state(name)
         except ValueError as e:
             self._error(str(e))
+            return
+        self._state = s
+        self._load_state(s)
+        self.update()
+
+    def apply_query(self, query: str) -> None:
+        """Apply a URL query string (``preset=...`` and/or parameters); bad links show a
+        message and leave the app as it is."""
+        if not query:
+            return
+        try:
+            s = st.AppState.from_query(query) if "preset=" in query else \
+                self._state.replace(**dict(_parse(query)))
+        except ValueError as e:
+            self._error(f"Link not applied: {e}")
             return
         self._state = s
         self._load_state(s)

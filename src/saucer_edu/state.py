@@ -194,7 +194,7 @@ class AppState:
             if not _same(val, getattr(d, name)):
                 items.append((name, _fmt(val)))
         for c in "ab":
-            for n, (x, x0) in enumerate(zip(getattr(self, c), getattr(d, c)), start=1):
+            for n, (x, x0) in enumerate(zip(getattr(self, c), getattr(d, c), strict=True), start=1):
                 if not _same(x, x0):
                     items.append((f"{c}{n}", _fmt(x)))
         return urlencode(items)
