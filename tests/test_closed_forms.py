@@ -124,3 +124,16 @@ def test_dense_meshgrid_equals_open_grid():
     np.testing.assert_array_equal(dense, open_)
     g = se.Zigzag(psi=float(psi[7, 13]), phi_hat=float(ph[7, 13]), a=a, b=b)
     np.testing.assert_allclose(dense[:, 7, 13], g.mean_velocity(r), atol=1e-16)
+
+
+def test_exact_trajectory_aligned_and_general_paths_agree(robot, gait):
+    """2001 samples over 4 periods sit on a period-aligned grid (inverse-FFT path); 2000 do
+    not (direct trigonometric sums). Both equal the simulation."""
+    a = se.exact_trajectory(robot, gait, 1.3, periods=4, samples=2001)
+    b = se.exact_trajectory(robot, gait, 1.3, periods=4, samples=2000)
+    s = se.simulate(robot, gait, 1.3, periods=4, samples=2001)
+    L = scale_of(robot, gait)
+    np.testing.assert_allclose(a.X, s.X, atol=1e-11 * L)
+    np.testing.assert_allclose(a.Y, s.Y, atol=1e-11 * L)
+    np.testing.assert_allclose(a.spin, s.spin, atol=1e-10 * max(1.0, np.max(np.abs(s.spin))))
+    np.testing.assert_allclose([a.X[-1], a.Y[-1]], [b.X[-1], b.Y[-1]], atol=1e-12 * L)

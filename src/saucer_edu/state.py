@@ -298,7 +298,7 @@ class Summary:
         return "m/s" if self.state.units == "SI" else ""
 
 
-def evaluate(state: AppState, periods: int = 4, samples: int = 2000) -> Summary:
+def evaluate(state: AppState, periods: int = 4, samples: int = 2001) -> Summary:
     """Compute what the dashboard shows for ``state`` (``ValueError`` for bad input)."""
     robot, note = state.build_robot()
     gait = state.build_gait()

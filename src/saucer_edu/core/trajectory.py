@@ -65,11 +65,35 @@ def periodic_integral(
     ks = np.arange(1, kmax)
     coef = 2.0 * c[:, 1:kmax] / (1j * ks)  # for Re[coef * (e^{ik tau} - 1)]
     t = np.ravel(tau)
-    z = np.exp(1j * t)
-    powers = np.cumprod(np.broadcast_to(z, (ks.size, t.size)), axis=0)
-    osc = (coef @ (powers - 1.0)).real
+    per = _uniform_per_period(t)
+    if per is not None and per > 2 * kmax:
+        # samples on a uniform grid aligned with the period: one inverse FFT per period
+        # gives the trigonometric sum exactly, then tile (far cheaper than direct sums)
+        spec = np.zeros((F.shape[0], per // 2 + 1), dtype=complex)
+        spec[:, 1:kmax] = coef * (per / 2.0)
+        one = np.fft.irfft(spec, n=per, axis=-1)  # sum_k Re[coef_k e^{ik tau_j}]
+        reps = -(-t.size // per)
+        osc = np.tile(one, reps)[:, : t.size] - np.sum(coef.real, axis=1)[:, None]
+    else:
+        z = np.exp(1j * t)
+        powers = np.cumprod(np.broadcast_to(z, (ks.size, t.size)), axis=0)
+        osc = (coef @ (powers - 1.0)).real
     out = mean[:, None] * t[None, :] + osc
     return out.reshape((F.shape[0],) + np.shape(tau)), mean, {"grid": n, "tail": tail}
+
+
+def _uniform_per_period(t: Array) -> int | None:
+    """Samples per period if ``t`` is ``2 pi j / per`` for j = 0, 1, ... (else None)."""
+    if t.size < 3 or t[0] != 0.0:
+        return None
+    h = t[1] - t[0]
+    per = 2.0 * np.pi / h
+    p = int(round(per))
+    if p < 4 or abs(per - p) > 1e-9 * p:
+        return None
+    if np.max(np.abs(t - h * np.arange(t.size))) > 1e-12 * max(1.0, t[-1]):
+        return None
+    return p
 
 
 def exact_trajectory(

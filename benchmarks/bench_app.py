@@ -1,0 +1,190 @@
+"""Speed of the Voila app in headless Chromium, against a plain interact notebook.
+
+Run:  .venv/bin/python benchmarks/bench_app.py
+
+Measures, in one run on this machine:
+  * slider to pixels: key press on the phi_hat slider until the picture changes
+    (app: the view's canvas redraw; baseline: the new matplotlib PNG is painted);
+  * a burst of 30 rapid slider steps: time from the last key to the final redraw, and
+    whether the final state matches the final value;
+  * animation frame rate and kernel messages sent by the page during playback;
+  * navigation to first pixels of the dashboard (preheated kernels).
+Figures go to docs/performance.md; nothing is asserted.
+"""
+
+from __future__ import annotations
+
+import statistics
+import sys
+import time
+from pathlib import Path
+
+from playwright.sync_api import sync_playwright
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "src"))
+
+from saucer_edu.serve import voila_server  # noqa: E402
+
+ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
+        "--disable-component-update", "--no-first-run"]
+
+# In-page probe: time from a keydown on the slider to the next change of the target.
+PROBE = """
+([targetSel, attr]) => {
+  window.__lat = [];
+  window.__keyT = null;
+  document.addEventListener('keydown', () => { window.__keyT = performance.now(); }, true);
+  const target = document.querySelector(targetSel);
+  const obs = new MutationObserver(() => {
+    if (window.__keyT !== null) {
+      const t0 = window.__keyT;
+      window.__keyT = null;
+      if (attr) {
+        // the view sets this attribute right after drawing the canvas (in its own
+        // animation frame): the new pixels are on screen at this composite
+        window.__lat.push(performance.now() - t0);
+      } else {
+        // a DOM change (new <img>, new text) is painted at the next animation frame
+        requestAnimationFrame(() => window.__lat.push(performance.now() - t0));
+      }
+    }
+  });
+  obs.observe(target, attr ? {attributes: true, attributeFilter: [attr]}
+                           : {attributes: true, childList: true, subtree: true});
+}
+"""
+
+
+def pct(xs, p):
+    xs = sorted(xs)
+    k = max(0, min(len(xs) - 1, round(p / 100 * (len(xs) - 1))))
+    return xs[k]
+
+
+def slider_latency(page, slider_sel: str, target_sel: str, attr: str | None, n: int = 25):
+    page.evaluate(PROBE, [target_sel, attr])
+    handle = page.locator(f"{slider_sel} .noUi-handle, {slider_sel} .slider-handle").first
+    handle.focus()
+    lat = []
+    for i in range(n):
+        page.evaluate("window.__lat = []")
+        page.keyboard.press("ArrowRight" if i % 2 == 0 else "ArrowLeft")
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < 5:
+            got = page.evaluate("window.__lat")
+            if got:
+                lat.append(got[0])
+                break
+            page.wait_for_timeout(5)
+        page.wait_for_timeout(150)
+    return lat
+
+
+def launch(p):
+    return p.chromium.launch(executable_path="/usr/bin/chromium", args=ARGS)
+
+
+def bench_app(p) -> dict:
+    out = {}
+    with voila_server("apps/saucer.ipynb", "--pool_size=2") as url:
+        time.sleep(8)  # let the kernel pool fill
+        browser = launch(p)
+        page = browser.new_page(viewport={"width": 1400, "height": 1000})
+        page.goto(url)
+        page.wait_for_selector(".saucer-view[data-draws]", timeout=90_000)
+        page.wait_for_timeout(1500)
+        lat = slider_latency(page, ".saucer-phi_hat", ".saucer-view", "data-draws")
+        out["app_latency"] = lat
+        # burst of 30 steps
+        handle = page.locator(".saucer-phi_hat .noUi-handle, .saucer-phi_hat .slider-handle").first
+        handle.focus()
+        before = page.input_value(".saucer-phi_hat-text input")
+        page.evaluate("""() => { window.__draws = []; const v = document.querySelector('.saucer-view');
+            new MutationObserver(() => window.__draws.push(performance.now()))
+              .observe(v, {attributes: true, attributeFilter: ['data-draws']}); }""")
+        for _ in range(30):
+            page.keyboard.press("ArrowRight")
+        t_last = page.evaluate("performance.now()")
+        page.wait_for_timeout(1500)
+        draws = page.evaluate("window.__draws")
+        after = page.input_value(".saucer-phi_hat-text input")
+        out["burst_settle_ms"] = (max(draws) - t_last) if draws else float("nan")
+        out["burst_values"] = (before, after)
+        out["burst_speed"] = page.inner_text(".saucer-mean-speed")
+        # animation
+        ws_frames = []
+        page.on("websocket", lambda ws: ws.on("framesent", lambda f: ws_frames.append(f)))
+        page.click(".saucer-play")
+        page.wait_for_timeout(500)
+        d0 = int(page.get_attribute(".saucer-view", "data-draws"))
+        n_before = len(ws_frames)
+        t0 = time.monotonic()
+        page.wait_for_timeout(3000)
+        d1 = int(page.get_attribute(".saucer-view", "data-draws"))
+        out["fps"] = (d1 - d0) / (time.monotonic() - t0)
+        out["kernel_msgs_during_play"] = len(ws_frames) - n_before
+        page.click(".saucer-play")
+        browser.close()
+        # navigation to first pixels (new browser each time, pool refills in between)
+        nav = []
+        for _ in range(5):
+            time.sleep(6)
+            b = launch(p)
+            pg = b.new_page(viewport={"width": 1400, "height": 1000})
+            t0 = time.monotonic()
+            pg.goto(url)
+            pg.wait_for_selector(".saucer-view[data-draws]", timeout=90_000)
+            nav.append(time.monotonic() - t0)
+            b.close()
+        out["nav_s"] = nav
+    return out
+
+
+def bench_baseline(p) -> dict:
+    with voila_server("benchmarks/baseline_interact.ipynb", "--template=lab",
+                      "--preheat_kernel=False") as url:
+        browser = launch(p)
+        page = browser.new_page(viewport={"width": 1400, "height": 1000})
+        page.goto(url)
+        page.wait_for_selector(".jp-OutputArea-output img", timeout=90_000)
+        page.wait_for_timeout(1500)
+        lat = slider_latency(page, ".saucer-phi_hat", ".widget-output", None)
+        browser.close()
+        # default Voila navigation (no preheat) for reference
+        nav = []
+        for _ in range(3):
+            b = launch(p)
+            pg = b.new_page()
+            t0 = time.monotonic()
+            pg.goto(url)
+            pg.wait_for_selector(".jp-OutputArea-output img", timeout=90_000)
+            nav.append(time.monotonic() - t0)
+            b.close()
+    return {"baseline_latency": lat, "baseline_nav_s": nav}
+
+
+def main() -> None:
+    with sync_playwright() as p:
+        app = bench_app(p)
+        base = bench_baseline(p)
+    a, b = app["app_latency"], base["baseline_latency"]
+    print(f"slider -> pixels, app:      median {statistics.median(a):.1f} ms, "
+          f"p90 {pct(a, 90):.1f} ms (n={len(a)}; targets 25 / 40 ms)")
+    print(f"slider -> pixels, baseline: median {statistics.median(b):.1f} ms, "
+          f"p90 {pct(b, 90):.1f} ms (interact + %matplotlib inline)")
+    print(f"ratio app/baseline (median): {statistics.median(a) / statistics.median(b):.2f} "
+          f"(target <= 0.3)")
+    print(f"burst of 30 steps: last redraw {app['burst_settle_ms']:.0f} ms after the last key "
+          f"(target <= 100 ms); phi_hat {app['burst_values'][0]} -> {app['burst_values'][1]}, "
+          f"speed shown {app['burst_speed']}")
+    print(f"animation: {app['fps']:.1f} frames/s, {app['kernel_msgs_during_play']} messages "
+          f"from the page to the kernel during 3 s of playback (targets >= 55, 0)")
+    n = app["nav_s"]
+    print(f"navigation to first pixels: median {statistics.median(n):.2f} s "
+          f"(all {', '.join(f'{x:.2f}' for x in n)}; target <= 1.5 s); default Voila "
+          f"baseline notebook: median {statistics.median(base['baseline_nav_s']):.2f} s")
+
+
+if __name__ == "__main__":
+    main()
