@@ -77,6 +77,26 @@ def query_string() -> str:
         return os.environ.get("QUERY_STRING", "")
 
 
+_SHARED: dict[str, W.Widget] = {}
+
+
+def _shared(key: str) -> W.Widget:
+    """Layouts and styles shared by all controls: one browser model each instead of one
+    per widget (a dashboard has ~30 controls; fewer models render sooner)."""
+    if key not in _SHARED:
+        make = {
+            "slider": lambda: W.Layout(width="170px"),
+            "text": lambda: W.Layout(width="80px"),
+            "label": lambda: W.Layout(width="70px"),
+            "slider_style": lambda: W.SliderStyle(),
+            "text_style": lambda: W.widgets.widget_string.TextStyle(),
+            "label_style": lambda: W.widgets.widget_string.LabelStyle(),
+            "row": lambda: W.Layout(),
+        }[key]
+        _SHARED[key] = make()
+    return _SHARED[key]
+
+
 class GuardedFloatSlider(W.FloatSlider):
     """A FloatSlider that refuses (instead of clamping) values outside its range.
 
@@ -132,14 +152,15 @@ class ParamControl(W.HBox):
         self.slider = GuardedFloatSlider(value=min(max(value, slo), shi), min=slo, max=shi,
                                          step=STEPS.get(name, 0.01), readout=False,
                                          continuous_update=True,
-                                         layout=W.Layout(width="170px"),
+                                         layout=_shared("slider"), style=_shared("slider_style"),
                                          on_reject=on_error, label=st.LABELS.get(name, name))
         self.slider.add_class(f"saucer-{name}")
         self.text = W.Text(value=f"{value:.6g}", continuous_update=False,
-                           layout=W.Layout(width="80px"))
+                           layout=_shared("text"), style=_shared("text_style"))
         self.text.add_class(f"saucer-{name}-text")
-        label = W.Label(st.LABELS.get(name, name), layout=W.Layout(width="70px"))
-        super().__init__([label, self.slider, self.text])
+        label = W.Label(st.LABELS.get(name, name), layout=_shared("label"),
+                        style=_shared("label_style"))
+        super().__init__([label, self.slider, self.text], layout=_shared("row"))
         self._value = float(value)
         self._mute = False
         self._on_change, self._on_error = on_change, on_error
@@ -235,16 +256,10 @@ class Dashboard(W.VBox):
 
     # ------------------------------------------------------------------ widgets
     def _build_widgets(self) -> None:
-        ch, err = self._changed, self._error
         s = self._state
-        self.controls: dict[str, ParamControl] = {}
-        for name in (*ROBOT_PARAMS["lambdas"], *ROBOT_PARAMS["ellipse"], *ROBOT_PARAMS["physical"],
-                     "omega", "psi", "phi_hat", "xi0", "eta0", "zeta_hat", *FOURIER):
-            if name[0] in "ab" and len(name) == 2:
-                val = getattr(s, name[0])[int(name[1]) - 1]
-            else:
-                val = getattr(s, name)
-            self.controls[name] = ParamControl(name, val, ch, err)
+        self.controls = _LazyControls(self)
+        for name in (*ROBOT_PARAMS[s.robot], "omega", *GAIT_PARAMS[s.gait]):
+            self.controls[name]  # noqa: B018 - create what is on screen at start
         self.robot_mode = W.ToggleButtons(
             options=[("λ₁, λ₂", "lambdas"), ("ellipse (SI)", "ellipse"), ("masses", "physical")],
             value=s.robot, style={"button_width": "95px"})
@@ -308,11 +323,7 @@ class Dashboard(W.VBox):
 
         self.robot_box = W.VBox()
         self.gait_box = W.VBox()
-        self.fourier_box = W.Tab(
-            [W.VBox([self.controls[f"a{n}"] for n in range(1, st.HARMONICS + 1)]),
-             W.VBox([self.controls[f"b{n}"] for n in range(1, st.HARMONICS + 1)])],
-            titles=("aₙ  (cos nτ)", "bₙ  (sin nτ)"))
-        self.fourier_box.add_class("saucer-fourier")
+        self._fourier_box: W.Tab | None = None
         left = W.VBox([
             W.HTML("<b>Robot</b>"), self.robot_mode, self.robot_box, self.controls["omega"],
             W.HTML("<b>Gait</b>"), self.gait_mode, self.gait_box,
@@ -341,6 +352,17 @@ class Dashboard(W.VBox):
         self.add_class("saucer-app")
         self._relayout()
 
+    @property
+    def fourier_box(self) -> W.Tab:
+        """Tabs with the Fourier coefficients a_n, b_n (built when first shown)."""
+        if self._fourier_box is None:
+            self._fourier_box = W.Tab(
+                [W.VBox([self.controls[f"a{n}"] for n in range(1, st.HARMONICS + 1)]),
+                 W.VBox([self.controls[f"b{n}"] for n in range(1, st.HARMONICS + 1)])],
+                titles=("aₙ  (cos nτ)", "bₙ  (sin nτ)"))
+            self._fourier_box.add_class("saucer-fourier")
+        return self._fourier_box
+
     def _relayout(self) -> None:
         self.robot_box.children = [self.controls[n] for n in ROBOT_PARAMS[self.robot_mode.value]]
         g = self.gait_mode.value
@@ -365,7 +387,7 @@ class Dashboard(W.VBox):
 
     def read_widgets(self) -> st.AppState:
         """Collect the widget values into a validated state (``ValueError`` if bad)."""
-        vals: dict[str, object] = {n: c.value for n, c in self.controls.items()}
+        vals: dict[str, object] = {n: c.value for n, c in self.controls.items()}  # built ones
         vals.update(gait=self.gait_mode.value, robot=self.robot_mode.value, k=self.k.value,
                     units=self.units.value, projector=self.projector.value)
         return self._state.replace(**vals)
@@ -374,10 +396,7 @@ class Dashboard(W.VBox):
         self._mute = True
         try:
             for name, c in self.controls.items():
-                if name[0] in "ab" and len(name) == 2:
-                    c.set(getattr(s, name[0])[int(name[1]) - 1])
-                else:
-                    c.set(getattr(s, name))
+                c.set(_value_in(s, name))
             self.robot_mode.value = s.robot
             self.gait_mode.value = s.gait
             self.k.value = s.k
@@ -588,6 +607,29 @@ class Dashboard(W.VBox):
                               f'href="data:{mime};base64,{b64}">Download {fname}</a> '
                               f"({len(data) / 1024:.0f} KB)")
         return fname
+
+
+def _value_in(s: st.AppState, name: str) -> float:
+    """Value of parameter ``name`` (``a3``, ``b1`` included) in state ``s``."""
+    if name[0] in "ab" and len(name) == 2:
+        return getattr(s, name[0])[int(name[1]) - 1]
+    return getattr(s, name)
+
+
+class _LazyControls(dict):
+    """``{name: ParamControl}``, building a control the first time it is needed."""
+
+    def __init__(self, dash: Dashboard) -> None:
+        super().__init__()
+        self._dash = dash
+
+    def __missing__(self, name: str) -> ParamControl:
+        if name not in st.BOUNDS:
+            raise KeyError(name)
+        d = self._dash
+        c = ParamControl(name, _value_in(d.state, name), d._changed, d._error)
+        self[name] = c
+        return c
 
 
 def dataclasses_replace_preset(new: st.AppState, old: st.AppState) -> st.AppState:
