@@ -153,7 +153,9 @@ def test_bad_query_shows_message():
 def test_exports(dash):
     assert dash.export("csv") == "saucer_trajectory.csv"
     assert "data:text/csv;base64," in dash.exports.value
+    dash._last_export = -1e9
     assert dash.export("png") == "saucer_path.png"
+    dash._last_export = -1e9
     assert dash.export("gif") == "saucer_period.gif"
     assert "data:image/gif;base64,R0lG" in dash.exports.value  # GIF magic
 
@@ -167,3 +169,27 @@ def test_projector_mode(dash):
     dash.projector.value = True
     assert "saucer-projector" in dash._dom_classes and dash.view.projector
     check_against_core(dash)
+
+
+@pytest.mark.parametrize("widget,msg", [("gait_mode", {"index": 99}), ("robot_mode", {"index": -5}),
+                                        ("units", {"index": "SI"}), ("k", {"index": 1.5}),
+                                        ("projector", {"value": [1]})])
+def test_forged_choices_are_refused(dash, widget, msg):
+    before = dash.state
+    w = getattr(dash, widget)
+    w.set_state(msg)
+    assert "not allowed" in dash.message.value
+    assert dash.state == before
+    dash.controls["phi_hat"].slider.value = 1.3  # keeps working
+    assert dash.state.phi_hat == 1.3
+
+
+def test_huge_text_is_refused(dash):
+    dash.controls["psi"].text.set_state({"value": "9" * 1_000_000})
+    assert "too long" in dash.message.value
+    check_against_core(dash)
+
+
+def test_export_flood_is_rate_limited(dash):
+    assert dash.export("csv")
+    assert dash.export("gif") == ""  # within a second of the last export

@@ -14,6 +14,7 @@ import html
 import io
 import math
 import os
+import time
 from collections.abc import Callable
 
 import ipywidgets as W
@@ -97,6 +98,39 @@ def _shared(key: str) -> W.Widget:
     return _SHARED[key]
 
 
+class _Guarded:
+    """Mixin: a state message from the browser with a wrongly typed or invalid value is
+    refused with a plain message instead of an exception in the kernel's comm handler."""
+
+    _on_reject: Callable[[str], None] | None = None
+    _label: str = ""
+
+    def set_state(self, sync_data) -> None:
+        try:
+            super().set_state(sync_data)  # type: ignore[misc]
+        except (traitlets.TraitError, TypeError, ValueError):
+            if self._on_reject is not None:
+                self._on_reject(f"{self._label or 'a control'}: the browser sent a value "
+                                "that is not allowed")
+            keys = [k for k in sync_data if self.has_trait(k)]  # type: ignore[attr-defined]
+            if keys:
+                self.send_state(keys)  # type: ignore[attr-defined]
+
+
+def guarded(cls, on_reject: Callable[[str], None], label: str, **kwargs):
+    """An instance of a guarded subclass of widget class ``cls``."""
+    sub = _GUARDED.get(cls)
+    if sub is None:
+        sub = type(f"Guarded{cls.__name__}", (_Guarded, cls), {})
+        _GUARDED[cls] = sub
+    w = sub(**kwargs)
+    w._on_reject, w._label = on_reject, label
+    return w
+
+
+_GUARDED: dict[type, type] = {}
+
+
 class GuardedFloatSlider(W.FloatSlider):
     """A FloatSlider that refuses (instead of clamping) values outside its range.
 
@@ -155,8 +189,9 @@ class ParamControl(W.HBox):
                                          layout=_shared("slider"), style=_shared("slider_style"),
                                          on_reject=on_error, label=st.LABELS.get(name, name))
         self.slider.add_class(f"saucer-{name}")
-        self.text = W.Text(value=f"{value:.6g}", continuous_update=False,
-                           layout=_shared("text"), style=_shared("text_style"))
+        self.text = guarded(W.Text, on_error, st.LABELS.get(name, name), value=f"{value:.6g}",
+                            continuous_update=False, layout=_shared("text"),
+                            style=_shared("text_style"))
         self.text.add_class(f"saucer-{name}-text")
         label = W.Label(st.LABELS.get(name, name), layout=_shared("label"),
                         style=_shared("label_style"))
@@ -238,6 +273,7 @@ class Dashboard(W.VBox):
         self._scheduled = False
         self._plot_handle: asyncio.TimerHandle | None = None
         self._show_plots = plots
+        self._last_export = -1e9
         self._mute = False
         self._build_widgets()
         startup_error = ""
@@ -257,24 +293,29 @@ class Dashboard(W.VBox):
     # ------------------------------------------------------------------ widgets
     def _build_widgets(self) -> None:
         s = self._state
+        err = self._error
         self.controls = _LazyControls(self)
         for name in (*ROBOT_PARAMS[s.robot], "omega", *GAIT_PARAMS[s.gait]):
             self.controls[name]  # noqa: B018 - create what is on screen at start
-        self.robot_mode = W.ToggleButtons(
+        self.robot_mode = guarded(
+            W.ToggleButtons, err, "robot",
             options=[("λ₁, λ₂", "lambdas"), ("ellipse (SI)", "ellipse"), ("masses", "physical")],
             value=s.robot, style={"button_width": "95px"})
         self.robot_mode.add_class("saucer-robot")
-        self.gait_mode = W.ToggleButtons(
+        self.gait_mode = guarded(
+            W.ToggleButtons, err, "gait",
             options=[("zigzag", "zigzag"), ("tumbling", "tumbling"), ("smooth start", "smooth")],
             value=s.gait, style={"button_width": "95px"})
         self.gait_mode.add_class("saucer-gait")
-        self.k = W.Dropdown(options=list(st.K_CHOICES), value=s.k, description="k",
-                            layout=W.Layout(width="150px"))
+        self.k = guarded(W.Dropdown, err, "k", options=list(st.K_CHOICES), value=s.k,
+                         description="k", layout=W.Layout(width="150px"))
         self.k.add_class("saucer-k")
-        self.units = W.ToggleButtons(options=[("dimensionless", "dimensionless"), ("SI", "SI")],
-                                     value=s.units, style={"button_width": "100px"})
+        self.units = guarded(W.ToggleButtons, err, "units",
+                             options=[("dimensionless", "dimensionless"), ("SI", "SI")],
+                             value=s.units, style={"button_width": "100px"})
         self.units.add_class("saucer-units")
-        self.projector = W.Checkbox(value=s.projector, description="projector mode", indent=False)
+        self.projector = guarded(W.Checkbox, err, "projector mode", value=s.projector,
+                                 description="projector mode", indent=False)
         self.projector.add_class("saucer-projector-toggle")
         for w in (self.robot_mode, self.gait_mode, self.k, self.units):
             w.observe(lambda c: self._changed(), "value")
@@ -590,6 +631,10 @@ class Dashboard(W.VBox):
         s = self._summary
         if s is None:
             return ""
+        now = time.monotonic()
+        if now - self._last_export < 1.0:  # a flood of clicks must not stall the kernel
+            return ""
+        self._last_export = now
         try:
             if kind == "csv":
                 data, mime, fname = _csv(s).encode(), "text/csv", "saucer_trajectory.csv"
