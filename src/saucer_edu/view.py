@@ -58,9 +58,7 @@ def unpack_frames(data: bytes, fields: Sequence[str], n: int) -> dict[str, np.nd
     """Inverse of :func:`pack_frames`: return ``{field: row}``."""
     arr = np.frombuffer(data, dtype="<f8")
     if arr.size != len(fields) * n:
-        raise ValueError(
-            f"frames holds {arr.size} numbers, expected {len(fields)} x {n} = {len(fields) * n}"
-        )
+        raise ValueError(f"frames holds {arr.size} numbers, expected {len(fields)} x {n} = {len(fields) * n}")
     arr = arr.reshape(len(fields), n)
     return {name: arr[i] for i, name in enumerate(fields)}
 
@@ -79,28 +77,31 @@ class SaucerView(anywidget.AnyWidget):
     _css = _STATIC / "view.css"
 
     # --- trajectory (one binary message per parameter change) -------------------------
-    frames = traitlets.Bytes(b"", help="float64 LE row-major array (len(fields), n)").tag(
-        sync=True
-    )
-    fields = traitlets.List(traitlets.Unicode(), default_value=[], help="row names").tag(
-        sync=True
-    )
+    frames = traitlets.Bytes(b"", help="float64 LE row-major array (len(fields), n)").tag(sync=True)
+    fields = traitlets.List(traitlets.Unicode(), default_value=[], help="row names").tag(sync=True)
     n_samples = traitlets.Int(0, help="number of time samples (columns)").tag(sync=True)
 
     # --- geometry ----------------------------------------------------------------------
     semi_axes = traitlets.List(
-        traitlets.Float(), default_value=[1.0, 0.6], minlen=2, maxlen=2,
+        traitlets.Float(),
+        default_value=[1.0, 0.6],
+        minlen=2,
+        maxlen=2,
         help="[a_xi, a_eta]: ellipse semi-axes along the body xi and eta axes",
     ).tag(sync=True)
     actuator_radius = traitlets.Float(0.1, help="radius of the actuator disc").tag(sync=True)
     rail_angle = traitlets.Float(
-        0.0, allow_none=True,
+        0.0,
+        allow_none=True,
         help="slope psi of the internal rail in body axes (rad); None = orbit mode",
     ).tag(sync=True)
 
     # --- derived physics shown as overlays --------------------------------------------
     mean_velocity = traitlets.List(
-        traitlets.Float(), default_value=[0.0, 0.0], minlen=2, maxlen=2,
+        traitlets.Float(),
+        default_value=[0.0, 0.0],
+        minlen=2,
+        maxlen=2,
         help="[Vx, Vy]: period-mean velocity of the centroid (lab frame)",
     ).tag(sync=True)
     inertial_radius = traitlets.Float(
@@ -114,19 +115,15 @@ class SaucerView(anywidget.AnyWidget):
     trail_time = traitlets.Float(
         2 * math.pi, help="length of the centroid trail in simulated time units"
     ).tag(sync=True)
-    seconds_per_period = traitlets.Float(
-        4.0, help="wall-clock seconds one period takes at 1x speed"
-    ).tag(sync=True)
-    follow = traitlets.Bool(
-        True, help="camera follows the robot (True) or fits the whole path (False)"
-    ).tag(sync=True)
+    seconds_per_period = traitlets.Float(4.0, help="wall-clock seconds one period takes at 1x speed").tag(
+        sync=True
+    )
+    follow = traitlets.Bool(True, help="camera follows the robot (True) or fits the whole path (False)").tag(
+        sync=True
+    )
     projector = traitlets.Bool(False, help="large type and thick lines").tag(sync=True)
-    units = traitlets.Unicode("", help='length unit for labels, e.g. "m" ("" = none)').tag(
-        sync=True
-    )
-    message = traitlets.Unicode("", help="if non-empty, shown as a banner over the canvas").tag(
-        sync=True
-    )
+    units = traitlets.Unicode("", help='length unit for labels, e.g. "m" ("" = none)').tag(sync=True)
+    message = traitlets.Unicode("", help="if non-empty, shown as a banner over the canvas").tag(sync=True)
     height = traitlets.Int(420, help="canvas height in CSS pixels").tag(sync=True)
 
     # --- validation ----------------------------------------------------------------------
@@ -190,8 +187,17 @@ class SaucerView(anywidget.AnyWidget):
         message, so the browser never draws a half-updated state.
         """
         series = {
-            "t": t, "X": X, "Y": Y, "phi": phi, "xi": xi, "eta": eta, "spin": spin,
-            "X0x": X0x, "X0y": X0y, "Vsx": Vsx, "Vsy": Vsy,
+            "t": t,
+            "X": X,
+            "Y": Y,
+            "phi": phi,
+            "xi": xi,
+            "eta": eta,
+            "spin": spin,
+            "X0x": X0x,
+            "X0y": X0y,
+            "Vsx": Vsx,
+            "Vsy": Vsy,
         }
         rows = []
         n = None
