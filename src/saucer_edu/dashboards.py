@@ -551,7 +551,7 @@ class Dashboard(W.VBox):
 
     def _push_readouts(self, s: st.Summary) -> None:
         vu = f" {s.velocity_unit}" if s.velocity_unit else ""
-        v = s.mean_velocity
+        v = s.mean_velocity + 0.0  # no "-0" on screen
         er = "∞ (no mean motion)" if not math.isfinite(s.energy_ratio) else f"{s.energy_ratio:.5g}"
         rows = [
             ("mean speed |V̄*|", f'<span class="saucer-mean-speed">{s.speed:.6g}</span>{vu}'),

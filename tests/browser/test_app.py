@@ -1,0 +1,152 @@
+"""The Voila app (apps/saucer.ipynb) served with the project's settings, driven in Chromium.
+
+Checks what a student does: the app renders without console errors; sliders and typed
+values change the readouts and the picture; Play animates; each preset loads (screenshot
+per preset in tests/browser/output/); a link reproduces a state; bad input shows a message
+and the app keeps working. Readouts are compared with saucer_edu.core.
+"""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+
+from saucer_edu import examples, state as st
+
+pytestmark = pytest.mark.browser
+
+APP = "apps/saucer.ipynb"
+READY = """() => {
+  const v = document.querySelector('.saucer-view');
+  return !!v && Number(v.dataset.nSamples) > 0 && Number(v.dataset.draws) > 0
+    && !!document.querySelector('.saucer-mean-speed');
+}"""
+
+
+def open_app(page_factory, url: str, query: str = ""):
+    pg = page_factory(viewport={"width": 1400, "height": 1000})
+    pg.goto(url + (f"?{query}" if query else ""))
+    pg.wait_for_function(READY, timeout=90_000)
+    return pg
+
+
+def speed_shown(pg) -> float:
+    return float(pg.inner_text(".saucer-mean-speed"))
+
+
+def expected_speed(s: st.AppState) -> float:
+    robot, _ = s.build_robot()
+    return float(np.hypot(*s.build_gait().mean_velocity(robot, s.omega)))
+
+
+def draws(pg) -> int:
+    return int(pg.get_attribute(".saucer-view", "data-draws"))
+
+
+def wait_speed(pg, value: float, rel: float = 1e-4, timeout: float = 15_000) -> None:
+    pg.wait_for_function(
+        """([v, rel]) => { const e = document.querySelector('.saucer-mean-speed');
+             return e && Math.abs(Number(e.textContent) - v) <= rel * Math.abs(v) + 1e-12; }""",
+        arg=[value, rel], timeout=timeout)
+
+
+def type_value(pg, name: str, text: str) -> None:
+    box = pg.locator(f".saucer-{name}-text input")
+    box.fill(text)
+    box.press("Enter")
+
+
+@pytest.fixture(scope="module")
+def app_url(voila_server):
+    return voila_server(APP)
+
+
+def test_renders_without_errors_and_matches_core(page_factory, app_url, output_dir):
+    pg = open_app(page_factory, app_url)
+    s = st.AppState()
+    assert speed_shown(pg) == pytest.approx(expected_speed(s), rel=1e-5)
+    assert float(pg.inner_text(".saucer-Lambda")) == pytest.approx(
+        s.build_robot()[0].Lambda, rel=1e-5)
+    er = s.build_gait().energy_ratio(s.build_robot()[0])
+    assert float(pg.inner_text(".saucer-energy-ratio")) == pytest.approx(er, rel=1e-4)
+    assert len(re.sub(r"\D", "", pg.inner_text(".saucer-mean-speed"))) >= 4  # 4+ digits
+    pg.screenshot(path=str(output_dir / "app_default.png"), full_page=True)
+    pg.assert_no_console_errors()
+    assert not pg.external_requests, pg.external_requests  # the saucer template is CDN-free
+
+
+def test_slider_changes_readouts_and_view(page_factory, app_url):
+    pg = open_app(page_factory, app_url)
+    before, d0 = speed_shown(pg), draws(pg)
+    handle = pg.locator(".saucer-phi_hat .noUi-handle, .saucer-phi_hat .slider-handle").first
+    handle.focus()
+    for _ in range(20):
+        pg.keyboard.press("ArrowLeft")
+    pg.wait_for_function("() => Math.abs(Number(document.querySelector("
+                         "'.saucer-phi_hat-text input').value) - 1.64) < 0.006")
+    phi = float(pg.input_value(".saucer-phi_hat-text input"))
+    assert speed_shown(pg) != before
+    wait_speed(pg, expected_speed(st.AppState().replace(phi_hat=phi)))
+    assert draws(pg) > d0
+    pg.assert_no_console_errors()
+
+
+def test_play_advances_frames(page_factory, app_url):
+    pg = open_app(page_factory, app_url)
+    f0 = int(pg.get_attribute(".saucer-view", "data-frame"))
+    pg.click(".saucer-play")
+    pg.wait_for_timeout(1200)
+    f1 = int(pg.get_attribute(".saucer-view", "data-frame"))
+    assert f1 != f0
+    pg.click(".saucer-play")
+    assert int(pg.get_attribute(".saucer-view", "data-kernel-msgs")) == 0
+
+
+def test_each_preset_loads(page_factory, app_url, output_dir):
+    pg = open_app(page_factory, app_url)
+    for name in st.preset_names():
+        pg.click(f".saucer-preset-{name}")
+        s = st.preset_state(name)
+        wait_speed(pg, expected_speed(s))
+        title = examples.presets()[name].title.split(":")[0]
+        pg.wait_for_function("(t) => document.querySelector('.saucer-caption')"
+                             ".textContent.includes(t)", arg=title)
+        pg.wait_for_timeout(900)  # the plots are redrawn 0.3 s after the last change
+        pg.screenshot(path=str(output_dir / f"app_preset_{name}.png"), full_page=True)
+    pg.assert_no_console_errors()
+
+
+def test_url_query_reproduces_state(page_factory, app_url):
+    q = "gait=zigzag&lambda1=0.3&lambda2=0.1&psi=0.3&phi_hat=1.2&b1=1&a2=0.4"
+    pg = open_app(page_factory, app_url, q)
+    s = st.AppState.from_query(q)
+    wait_speed(pg, expected_speed(s))
+    assert float(pg.input_value(".saucer-lambda1-text input")) == 0.3
+    link = pg.get_attribute(".saucer-share-link", "href")
+    assert st.AppState.from_query(link.split("?", 1)[1]) == s
+    pg2 = open_app(page_factory, app_url, "preset=ex3-smooth")
+    wait_speed(pg2, expected_speed(st.preset_state("ex3-smooth")))
+
+
+@pytest.mark.parametrize("text,needle", [("banana", "not a number"), ("NaN", "finite"),
+                                         ("1e400", "finite"), ("12", "between")])
+def test_bad_typed_values(page_factory, app_url, text, needle):
+    pg = open_app(page_factory, app_url)
+    good = speed_shown(pg)
+    type_value(pg, "phi_hat", text)
+    pg.wait_for_function("(n) => document.querySelector('.saucer-message')"
+                         ".textContent.includes(n)", arg=needle)
+    assert speed_shown(pg) == good
+    type_value(pg, "phi_hat", "1.1")  # the app keeps working
+    wait_speed(pg, expected_speed(st.AppState().replace(phi_hat=1.1)))
+    assert pg.inner_text(".saucer-message").strip() == ""
+    pg.assert_no_console_errors()
+
+
+def test_bad_link_shows_message(page_factory, app_url):
+    pg = open_app(page_factory, app_url, "phi_hat=oops&gait=zigzag")
+    pg.wait_for_function("() => document.querySelector('.saucer-message')"
+                         ".textContent.includes('Link not applied')")
+    wait_speed(pg, expected_speed(st.AppState()))
