@@ -45,7 +45,7 @@ def check_against_core(d: Dashboard) -> None:
     assert float(readout(d, "saucer-agreement")) < 1e-8
     # the view received the trajectory of this state
     data = unpack_frames(d.view.frames, d.view.fields, d.view.n_samples)
-    ref = se.exact_trajectory(robot, gait, s.omega, periods=4, samples=2001)
+    ref = se.exact_trajectory(robot, gait, s.omega, periods=1, samples=501)
     np.testing.assert_allclose(data["X"], ref.X, atol=1e-12)
     np.testing.assert_allclose(data["phi"], ref.phi, atol=1e-12)
     assert d.view.mean_velocity == pytest.approx(list(v), abs=1e-15)

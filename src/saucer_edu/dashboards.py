@@ -545,7 +545,7 @@ class Dashboard(W.VBox):
             tr.t, tr.X, tr.Y, tr.phi, tr.xi, tr.eta, tr.spin, tr.X0, tr.Y0, tr.U_star,
             tr.V_star, period=2 * math.pi / s.state.omega,
             semi_axes=axes, rail_angle=rail, mean_velocity=[float(x) for x in s.mean_velocity],
-            inertial_radius=s.inertial_radius, trail_time=Ttot / 2,
+            inertial_radius=s.inertial_radius, trail_time=2 * Ttot,
             actuator_radius=min(axes) / 5, units=s.length_unit, message="",
         )
 
@@ -616,7 +616,10 @@ class Dashboard(W.VBox):
             plots.speed_vs_phi_hat(s.robot, s.gait, s.state.omega, ax=a1)
             a1.set_title("mean speed vs φ̂ (eq. V-final)")
         else:
-            plots.trajectory(s.trajectory, ax=a1, bodies=3, units=s.length_unit)
+            from .core import exact_trajectory
+
+            path = exact_trajectory(s.robot, s.gait, s.state.omega, periods=4, samples=801)
+            plots.trajectory(path, ax=a1, bodies=3, units=s.length_unit)
             a1.set_title("path over 4 periods")
         plots.energy_split(s.trajectory, ax=a2)
         plots.sigma_of_tau(s.robot, s.gait, s.state.omega, ax=a3)
@@ -697,8 +700,10 @@ def _axes_guess(s: st.Summary) -> list[float]:
     return [1.6 * r, 1.0 * r]
 
 
-def _csv(s: st.Summary) -> str:
-    tr = s.trajectory
+def _csv(s: st.Summary, periods: int = 4, samples: int = 2001) -> str:
+    from .core import exact_trajectory
+
+    tr = exact_trajectory(s.robot, s.gait, s.state.omega, periods=periods, samples=samples)
     cols = ["t", "tau", "X", "Y", "phi", "xi", "eta", "sigma", "spin", "X0", "Y0", "U_star",
             "V_star"]
     arr = np.column_stack([getattr(tr, c) for c in cols])

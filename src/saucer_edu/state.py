@@ -279,7 +279,7 @@ class Summary:
     state: AppState
     robot: core.Robot
     gait: core.ExactGait
-    trajectory: core.Trajectory  #: exact gait, ``periods`` periods, closed forms + quadrature
+    trajectory: core.Trajectory  #: exact gait over ``periods`` periods (closed forms + quadrature)
     mean_velocity: np.ndarray  #: closed form [length/time]
     speed: float
     direction_deg: float  #: angle of the mean velocity from the X axis [deg]
@@ -298,8 +298,13 @@ class Summary:
         return "m/s" if self.state.units == "SI" else ""
 
 
-def evaluate(state: AppState, periods: int = 4, samples: int = 2001) -> Summary:
-    """Compute what the dashboard shows for ``state`` (``ValueError`` for bad input)."""
+def evaluate(state: AppState, periods: int = 1, samples: int = 501) -> Summary:
+    """Compute what the dashboard shows for ``state`` (``ValueError`` for bad input).
+
+    The view gets one period (it continues the motion over later periods by the rigid
+    motion of the body over one period), sampled on a period-aligned grid so that the
+    quadrature is one inverse FFT.
+    """
     robot, note = state.build_robot()
     gait = state.build_gait()
     w = state.omega

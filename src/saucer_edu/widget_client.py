@@ -1,0 +1,396 @@
+"""A client that drives the served app over the kernel websocket, as a browser would.
+
+It speaks the Jupyter widget protocol directly (no browser): it loads the app page over HTTP,
+reads the kernel id from the page, connects to ``api/kernels/<id>/channels``, asks the kernel
+for every widget model (``jupyter.widget.control`` / ``request_states``) and then sends
+``comm_msg`` updates to the models. Used by the serving tests and the load benchmark, and by a
+lecturer to check a deployment::
+
+    python -m saucer_edu.widget_client http://127.0.0.1:8866/
+
+loads the app, moves the φ̂ slider, checks the readout against :func:`saucer_edu.state.evaluate`
+and prints the round-trip time.
+
+Everything waits with a timeout: a kernel that stops answering gives ``TimeoutError``, never a
+hang. Only ``tornado`` is needed (it comes with Voila and Jupyter Server).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import html
+import json
+import re
+import struct
+import time
+import uuid
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from http.cookies import SimpleCookie
+from typing import Any
+from urllib.parse import urlencode, urljoin, urlsplit
+
+__all__ = ["WidgetSession", "Message", "parse_readouts", "expected_readouts", "kernel_id_from_page"]
+
+PROTOCOL_VERSION = "5.3"
+_CONFIG_RE = re.compile(r'<script id="jupyter-config-data" type="application/json">(.*?)</script>', re.S)
+
+
+def kernel_id_from_page(page: str) -> str:
+    """The kernel id in a Voila page (its ``jupyter-config-data``), or ``""``."""
+    m = _CONFIG_RE.search(page)
+    if not m:
+        return ""
+    try:
+        return str(json.loads(m.group(1)).get("kernelId") or "")
+    except ValueError:
+        return ""
+
+
+def _decode(frame: bytes | str) -> dict:
+    """One websocket frame of the default (legacy) kernel protocol as a message dict."""
+    if isinstance(frame, str):
+        msg = json.loads(frame)
+        msg.setdefault("buffers", [])
+        return msg
+    nbufs = struct.unpack("!I", frame[:4])[0]
+    offsets = list(struct.unpack("!" + "I" * nbufs, frame[4:4 * (nbufs + 1)])) + [len(frame)]
+    msg = json.loads(frame[offsets[0]:offsets[1]].decode("utf8"))
+    msg["buffers"] = [frame[a:b] for a, b in zip(offsets[1:-1], offsets[2:], strict=True)]
+    return msg
+
+
+@dataclass
+class Message:
+    """A kernel message received by the client, with its arrival time [s, monotonic]."""
+
+    t: float
+    msg: dict
+
+    @property
+    def msg_type(self) -> str:
+        return self.msg.get("header", {}).get("msg_type", "")
+
+    @property
+    def parent_id(self) -> str:
+        return self.msg.get("parent_header", {}).get("msg_id", "")
+
+    @property
+    def content(self) -> dict:
+        return self.msg.get("content", {})
+
+
+@dataclass
+class WidgetSession:
+    """One app session: the page's kernel, driven over its websocket.
+
+    Create with ``await WidgetSession.open(url)``; :attr:`models` maps model id to the model's
+    current state as the kernel last sent it (updates applied as they arrive).
+    """
+
+    base_url: str
+    kernel_id: str
+    ws: Any = None
+    headers: dict[str, str] = field(default_factory=dict)
+    models: dict[str, dict] = field(default_factory=dict)
+    received: list[Message] = field(default_factory=list)
+    closed: bool = False
+    close_reason: str = ""
+    page: str = ""
+    session_id: str = field(default_factory=lambda: uuid.uuid4().hex)
+    _reader: asyncio.Task | None = None
+    _event: asyncio.Event = field(default_factory=asyncio.Event)
+    keep: int = 5000  #: most messages kept in :attr:`received` (a flood must not eat memory)
+
+    # ------------------------------------------------------------------ opening
+    @classmethod
+    async def open(cls, url: str, *, headers: dict[str, str] | None = None, timeout: float = 90.0,
+                   request_states: bool = True) -> WidgetSession:
+        """Load the app page at ``url``, connect to its kernel and fetch every widget model."""
+        from tornado.httpclient import AsyncHTTPClient, HTTPRequest
+
+        headers = dict(headers or {})
+        client = AsyncHTTPClient()
+        resp = await client.fetch(HTTPRequest(url, headers=headers, request_timeout=timeout,
+                                              connect_timeout=min(timeout, 20.0), follow_redirects=True),
+                                  raise_error=False)
+        body = resp.body.decode("utf8", "replace") if resp.body else ""
+        if resp.code != 200:
+            raise PageError(resp.code, body)
+        kid = kernel_id_from_page(body)
+        if not kid:
+            raise PageError(resp.code, body, "no kernel id in the page")
+        cookies = SimpleCookie()
+        for c in resp.headers.get_list("Set-Cookie"):
+            cookies.load(c)
+        if cookies:
+            jar = "; ".join(f"{k}={v.value}" for k, v in cookies.items())
+            headers["Cookie"] = "; ".join(x for x in (headers.get("Cookie"), jar) if x)
+            if "_xsrf" in cookies:
+                headers["X-XSRFToken"] = cookies["_xsrf"].value
+        base = _base_url(resp.effective_url or url, body)
+        self = cls(base_url=base, kernel_id=kid, headers=headers, page=body)
+        await self.connect(timeout=min(timeout, 30.0))
+        if request_states:
+            await self.request_states(timeout=timeout)
+        return self
+
+    async def connect(self, timeout: float = 30.0) -> None:
+        """Open the kernel websocket (a new connection; models are kept)."""
+        from tornado.httpclient import HTTPRequest
+        from tornado.websocket import websocket_connect
+
+        parts = urlsplit(self.base_url)
+        scheme = "wss" if parts.scheme == "https" else "ws"
+        ws_url = (f"{scheme}://{parts.netloc}{parts.path}api/kernels/{self.kernel_id}/channels?"
+                  + urlencode({"session_id": self.session_id}))
+        req = HTTPRequest(ws_url, headers=self.headers, connect_timeout=timeout, request_timeout=timeout)
+        self.ws = await asyncio.wait_for(websocket_connect(req, max_message_size=256 * 2**20), timeout)
+        self.closed = False
+        self._reader = asyncio.ensure_future(self._read())
+
+    async def _read(self) -> None:
+        while True:
+            frame = await self.ws.read_message()
+            if frame is None:
+                self.closed = True
+                self.close_reason = f"websocket closed ({self.ws.close_code} {self.ws.close_reason})"
+                self._event.set()
+                return
+            try:
+                msg = _decode(frame)
+            except (ValueError, struct.error):
+                continue
+            self._apply(msg)
+            self.received.append(Message(time.monotonic(), msg))
+            if len(self.received) > self.keep:
+                del self.received[: len(self.received) - self.keep]
+            self._event.set()
+
+    def _apply(self, msg: dict) -> None:
+        mt = msg.get("header", {}).get("msg_type")
+        content = msg.get("content", {})
+        if mt == "comm_open" and content.get("target_name") == "jupyter.widget":
+            state = dict(content.get("data", {}).get("state", {}))
+            self.models[content["comm_id"]] = state
+        elif mt == "comm_msg":
+            data = content.get("data", {})
+            method = data.get("method")
+            if method in ("update", "echo_update") and content.get("comm_id") in self.models:
+                self.models[content["comm_id"]].update(data.get("state", {}))
+            elif method == "update_states":
+                for mid, m in data.get("states", {}).items():
+                    self.models.setdefault(mid, {}).update(m.get("state", {}))
+        elif mt == "comm_close":
+            self.models.pop(content.get("comm_id"), None)
+
+    # ------------------------------------------------------------------ sending
+    def _msg(self, msg_type: str, content: dict, channel: str = "shell") -> dict:
+        mid = uuid.uuid4().hex
+        return {
+            "header": {"msg_id": mid, "msg_type": msg_type, "username": "widget_client",
+                       "session": self.session_id, "date": "", "version": PROTOCOL_VERSION},
+            "parent_header": {}, "metadata": {}, "content": content, "channel": channel,
+            "buffers": [],
+        }
+
+    async def send(self, msg_type: str, content: dict, channel: str = "shell") -> str:
+        """Send one message; returns its ``msg_id``."""
+        msg = self._msg(msg_type, content, channel)
+        msg.pop("buffers")
+        await self.ws.write_message(json.dumps(msg))
+        return msg["header"]["msg_id"]
+
+    async def send_raw(self, text: str | bytes) -> None:
+        """Send a frame as is (for tests of malformed input)."""
+        await self.ws.write_message(text, binary=isinstance(text, bytes))
+
+    async def request_states(self, timeout: float = 60.0) -> None:
+        """Ask the kernel for the state of every widget model (what a page does on load)."""
+        comm_id = uuid.uuid4().hex
+        await self.send("comm_open", {"comm_id": comm_id, "target_name": "jupyter.widget.control",
+                                      "data": {}})
+        mid = await self.send("comm_msg", {"comm_id": comm_id, "data": {"method": "request_states"}})
+        await self.wait_for(lambda m: m.parent_id == mid and m.msg_type == "comm_msg"
+                            and m.content.get("data", {}).get("method") == "update_states", timeout)
+
+    async def update(self, model_id: str, state: dict, buffer_paths: list | None = None) -> str:
+        """Send a widget state update to the kernel, as the browser does when a control moves."""
+        return await self.send("comm_msg", {"comm_id": model_id, "data": {
+            "method": "update", "state": state, "buffer_paths": buffer_paths or []}})
+
+    async def custom(self, model_id: str, content: dict) -> str:
+        """Send a custom widget message, e.g. ``{"event": "click"}`` to a button."""
+        return await self.send("comm_msg", {"comm_id": model_id, "data": {"method": "custom",
+                                                                            "content": content}})
+
+    # ------------------------------------------------------------------ waiting
+    async def wait_for(self, pred: Callable[[Message], bool], timeout: float = 10.0,
+                       since: int = 0) -> Message:
+        """The first received message (index >= ``since``) with ``pred(message)``; waits for it."""
+        end = time.monotonic() + timeout
+        i = since
+        while True:
+            while i < len(self.received):
+                m = self.received[i]
+                i += 1
+                if pred(m):
+                    return m
+            if self.closed:
+                raise ConnectionError(self.close_reason)
+            left = end - time.monotonic()
+            if left <= 0:
+                raise TimeoutError(f"no matching kernel message within {timeout:g} s")
+            self._event.clear()
+            try:
+                await asyncio.wait_for(self._event.wait(), left)
+            except asyncio.TimeoutError:
+                pass
+
+    async def wait_idle(self, parent_id: str, timeout: float = 10.0) -> Message:
+        """Wait until the kernel reports idle after handling message ``parent_id``."""
+        return await self.wait_for(lambda m: m.parent_id == parent_id and m.msg_type == "status"
+                                   and m.content.get("execution_state") == "idle", timeout)
+
+    async def ping(self, timeout: float = 10.0) -> float:
+        """Round trip of a ``kernel_info_request`` [s] (the kernel still answers)."""
+        t0 = time.monotonic()
+        mid = await self.send("kernel_info_request", {})
+        await self.wait_for(lambda m: m.parent_id == mid and m.msg_type == "kernel_info_reply", timeout)
+        return time.monotonic() - t0
+
+    # ------------------------------------------------------------------ models
+    def find(self, dom_class: str) -> str:
+        """Model id of the widget carrying CSS class ``dom_class`` (``KeyError`` if none)."""
+        hits = [mid for mid, s in self.models.items() if dom_class in (s.get("_dom_classes") or ())]
+        if not hits:
+            raise KeyError(dom_class)
+        return hits[0]
+
+    def value(self, dom_class: str) -> Any:
+        return self.models[self.find(dom_class)].get("value")
+
+    def readouts(self) -> dict[str, str]:
+        """The readouts now shown (``{"mean-speed": "0.0123", ...}``), see :func:`parse_readouts`."""
+        return parse_readouts(self.value("saucer-readouts") or "")
+
+    def message(self) -> str:
+        """The text of the app's message area (``saucer-message``), tags removed."""
+        return _text(self.value("saucer-message") or "")
+
+    def tracebacks(self) -> list[str]:
+        """Received messages that carry a Python traceback (there must be none)."""
+        out = []
+        for m in self.received:
+            c = m.content
+            text = ""
+            if m.msg_type == "error":
+                text = "\n".join(c.get("traceback", [])) + c.get("evalue", "")
+            elif m.msg_type == "stream":
+                text = c.get("text", "")
+            elif m.msg_type in ("display_data", "execute_result", "update_display_data"):
+                text = json.dumps(c.get("data", {}))
+            elif m.msg_type == "comm_msg":
+                text = json.dumps(c.get("data", {}).get("state", {}))
+            if "Traceback (most recent call last)" in text or "File \"" in text and ", line " in text:
+                out.append(f"{m.msg_type}: {text[:500]}")
+        return out
+
+    # ------------------------------------------------------------------ closing
+    async def close(self, shutdown: bool = True, timeout: float = 15.0) -> None:
+        """Close the websocket; with ``shutdown`` ask the server to stop the kernel, as the
+        page does when its tab closes."""
+        if shutdown:
+            from tornado.httpclient import AsyncHTTPClient, HTTPRequest
+
+            h = dict(self.headers)
+            h["Content-Type"] = "application/x-www-form-urlencoded"
+            xsrf = h.get("X-XSRFToken", "")
+            await AsyncHTTPClient().fetch(
+                HTTPRequest(f"{self.base_url}voila/api/shutdown/{self.kernel_id}", method="POST",
+                            headers=h, body=urlencode({"_xsrf": xsrf}), request_timeout=timeout),
+                raise_error=False)
+        if self.ws is not None:
+            self.ws.close()
+        if self._reader is not None:
+            try:
+                await asyncio.wait_for(self._reader, 5)
+            except (asyncio.TimeoutError, Exception):  # noqa: BLE001
+                self._reader.cancel()
+        self.closed = True
+
+
+class PageError(RuntimeError):
+    """The app page did not load (e.g. 503 "server full")."""
+
+    def __init__(self, code: int, body: str, why: str = "") -> None:
+        self.code, self.body = code, body
+        super().__init__(f"HTTP {code}: {why or _text(body)[:200]}")
+
+
+def _text(markup: str) -> str:
+    return html.unescape(re.sub(r"<[^>]+>", " ", markup)).strip()
+
+
+def _base_url(url: str, page: str) -> str:
+    """Server base URL of a Voila page (``baseUrl`` of its page config)."""
+    m = _CONFIG_RE.search(page)
+    base = "/"
+    if m:
+        try:
+            base = json.loads(m.group(1)).get("baseUrl") or "/"
+        except ValueError:
+            pass
+    return urljoin(url, base)
+
+
+_READOUT_RE = re.compile(r'<span class="saucer-([\w-]+)">([^<]*)</span>')
+
+
+def parse_readouts(markup: str) -> dict[str, str]:
+    """``{name: text}`` of the ``saucer-<name>`` spans in the readouts HTML."""
+    return {k: html.unescape(v) for k, v in _READOUT_RE.findall(markup)}
+
+
+def expected_readouts(**params: object) -> dict[str, str]:
+    """The readouts the app must show for these parameters (from :func:`saucer_edu.state.evaluate`),
+    formatted as the dashboard formats them."""
+    import math
+
+    from . import state as st
+
+    s = st.evaluate(st.AppState().replace(**params))
+    v = s.mean_velocity
+    er = "∞ (no mean motion)" if not math.isfinite(s.energy_ratio) else f"{s.energy_ratio:.5g}"
+    return {"mean-speed": f"{s.speed:.6g}", "mean-velocity": f"({v[0]:.6g}, {v[1]:.6g})",
+            "energy-ratio": er, "Lambda": f"{s.robot.Lambda:.6g}"}
+
+
+async def _check(url: str, value: float) -> int:
+    s = await WidgetSession.open(url)
+    try:
+        slider = s.find("saucer-phi_hat")
+        t0 = time.monotonic()
+        want = expected_readouts(phi_hat=value)["mean-speed"]
+        n = len(s.received)
+        await s.update(slider, {"value": value})
+        await s.wait_for(lambda m: s.readouts().get("mean-speed") == want, 30, since=n)
+        print(f"kernel {s.kernel_id}: φ̂ = {value} gives mean speed {want} "
+              f"(as saucer_edu.state.evaluate) in {1000 * (time.monotonic() - t0):.0f} ms")
+        return 0
+    finally:
+        await s.close()
+
+
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+
+    p = argparse.ArgumentParser(description="Check a served saucer app over the widget protocol.")
+    p.add_argument("url", help="the app page, e.g. http://127.0.0.1:8866/")
+    p.add_argument("--phi-hat", type=float, default=1.2)
+    a = p.parse_args(argv)
+    return asyncio.run(_check(a.url, a.phi_hat))
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
