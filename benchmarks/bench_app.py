@@ -101,7 +101,8 @@ def bench_app(p) -> dict:
         handle.focus()
         before = page.input_value(".saucer-phi_hat-text input")
         page.evaluate("""() => { window.__draws = []; const v = document.querySelector('.saucer-view');
-            new MutationObserver(() => window.__draws.push(performance.now()))
+            new MutationObserver(() => window.__draws.push([performance.now(),
+                Number(v.dataset.drawnVersion)]))
               .observe(v, {attributes: true, attributeFilter: ['data-draws']}); }""")
         for _ in range(30):
             page.keyboard.press("ArrowRight")
@@ -109,7 +110,11 @@ def bench_app(p) -> dict:
         page.wait_for_timeout(1500)
         draws = page.evaluate("window.__draws")
         after = page.input_value(".saucer-phi_hat-text input")
-        out["burst_settle_ms"] = (max(draws) - t_last) if draws else float("nan")
+        final = max(v for _, v in draws) if draws else None
+        first_final = min(t for t, v in draws if v == final) if draws else float("nan")
+        out["burst_settle_ms"] = first_final - t_last
+        out["burst_last_draw_ms"] = (max(t for t, _ in draws) - t_last) if draws else float("nan")
+        out["burst_versions"] = len({v for _, v in draws})
         out["burst_values"] = (before, after)
         out["burst_speed"] = page.inner_text(".saucer-mean-speed")
         # animation
@@ -175,9 +180,11 @@ def main() -> None:
           f"p90 {pct(b, 90):.1f} ms (interact + %matplotlib inline)")
     print(f"ratio app/baseline (median): {statistics.median(a) / statistics.median(b):.2f} "
           f"(target <= 0.3)")
-    print(f"burst of 30 steps: last redraw {app['burst_settle_ms']:.0f} ms after the last key "
-          f"(target <= 100 ms); phi_hat {app['burst_values'][0]} -> {app['burst_values'][1]}, "
-          f"speed shown {app['burst_speed']}")
+    print(f"burst of 30 steps: final trajectory on screen {app['burst_settle_ms']:.0f} ms after "
+          f"the last key (target <= 100 ms), last redraw of any kind at "
+          f"{app['burst_last_draw_ms']:.0f} ms; {app['burst_versions']} trajectories drawn; "
+          f"phi_hat {app['burst_values'][0]} -> {app['burst_values'][1]}, speed shown "
+          f"{app['burst_speed']}")
     print(f"animation: {app['fps']:.1f} frames/s, {app['kernel_msgs_during_play']} messages "
           f"from the page to the kernel during 3 s of playback (targets >= 55, 0)")
     n = app["nav_s"]

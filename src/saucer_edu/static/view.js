@@ -550,6 +550,7 @@ function render({ model, el: host }) {
     resize();
     const moving = draw(dtWall);
     draws++;
+    root.dataset.drawnVersion = String(dataVersion);
     root.dataset.draws = String(draws);
     if (playing) {
       fpsTimes.push(now);
@@ -582,7 +583,9 @@ function render({ model, el: host }) {
       scrubber.max = "0";
       root.dataset.nSamples = "0";
     }
-    retarget = true;
+    // new data: glide the camera only for a big change of view; a slider step snaps, so
+    // the picture settles on the first frame after the data arrives
+    retarget = "data";
     updateBanner();
   }
 
@@ -682,8 +685,11 @@ function render({ model, el: host }) {
     model.on(`change:${name}`, cb);
     listeners.push([`change:${name}`, cb]);
   };
+  let dataVersion = 0; // trajectories received (tests: which one is on screen)
   const markData = () => {
     dataDirty = true;
+    dataVersion++;
+    root.dataset.dataVersion = String(dataVersion);
     requestDraw();
   };
   on("frames", markData);
@@ -838,6 +844,9 @@ function render({ model, el: host }) {
       camOff.x = cam.x - tgt.x;
       camOff.y = cam.y - tgt.y;
       camOff.logS = cam.logS - tgt.logS;
+      const small = Math.hypot(camOff.x, camOff.y) * Math.exp(cam.logS) < 40 &&
+        Math.abs(camOff.logS) < 0.1;
+      if (retarget === "data" && small) camOff.x = camOff.y = camOff.logS = 0;
       retarget = false;
     } else if (prevFit) {
       camOff.x += prevFit.x - tgt.x;
