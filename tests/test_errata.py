@@ -137,11 +137,11 @@ def test_E9_sigma_sin(psi):
 
 
 def test_E10_example2_energy_ratio_number():
-    """Example 2 prints 'about 0.16' for 1/(2 J1^2) - 1 at phi^ = 1.84; it is 0.4767."""
+    """Example 2 prints 'about 0.16' for 1/(2 J1^2) - 1 at phi^ = 1.84; it is 0.4768."""
     opt = se.examples.simplest_optimum()
     assert opt.phi_hat == pytest.approx(1.8411837813, abs=1e-9)
     assert opt.J1 == pytest.approx(0.5818652242, abs=1e-9)
-    assert opt.energy_ratio == pytest.approx(0.47675, abs=1e-4)
+    assert opt.energy_ratio == pytest.approx(0.47681, abs=1e-5)
     g = se.examples.simplest_zigzag(0.3, opt.phi_hat, 1.0)
     tr = se.simulate(R, g, periods=1, samples=2049)
     assert tr.energy_ratio() == pytest.approx(opt.energy_ratio, rel=1e-9)

@@ -59,14 +59,15 @@ def test_example2_energy_ratio_formula():
         assert g.energy_ratio(R) == pytest.approx(float(ex.simplest_energy_ratio(p)), rel=1e-12)
 
 
-def test_example3_smooth_vs_impulsive_same_mean_class():
-    """Both start forms give a mean velocity along (sin psi, cos psi)."""
+def test_example3_smooth_vs_impulsive_same_mean_velocity():
+    """The impulsive start is the smooth one a quarter period later: same mean velocity."""
     s = ex.smooth_start(0.3, 1.2, 0.5, 3)
     i = ex.impulsive_start(0.3, 1.2, 0.5, 3)
     for g in (s, i):
         v = se.simulate(R, g, periods=1).mean_velocity()
         np.testing.assert_allclose(v, g.mean_velocity(R), atol=1e-13)
     v = s.mean_velocity(R)
+    np.testing.assert_allclose(i.mean_velocity(R), v, atol=1e-15)
     assert v[0] / v[1] == pytest.approx(math.tan(0.3))
     assert np.hypot(*v) == pytest.approx(abs(R.Lambda) * 0.5 * (special.j1(1.2)
                                                                  + special.jv(3, 1.2)))
@@ -108,8 +109,9 @@ def test_example5_linear_spin_reproduces_linear_speed():
 def test_example6_si_numbers():
     est = ex.example6()
     assert est.omega == pytest.approx(2 * math.pi)
-    assert est.robot.semi_axes == (1.5, 0.75)
-    assert est.robot.total_mass == pytest.approx(1000 * math.pi * 1.5 * 0.75)
+    assert est.robot.semi_axes == (2.5, 1.25)
+    assert est.robot.total_mass == pytest.approx(1000 * math.pi * 2.5 * 1.25)
+    assert min(est.robot.semi_axes) > est.amplitude  # a 1 m orbit fits inside the hull
     tr = se.simulate(est.robot, se.Zigzag(psi=0.0, phi_hat=1.8412, b={1: 1.0}),
                      omega=est.omega, periods=1)
     assert np.hypot(*tr.mean_velocity()) == pytest.approx(est.speed_zigzag_max, rel=1e-6)

@@ -122,7 +122,7 @@ def simplest_optimum() -> Optimum:
     r"""First maximum of :math:`J_1(\hat\varphi)`: :math:`\hat\varphi^* = 1.8412\ldots`.
 
     At it :math:`|\overline{\mathbf V}_*| = 0.5819\,\omega|\Lambda| b_1` and the energy
-    ratio :math:`1/(2J_1^2) - 1 = 0.4767` (the paper prints 0.16, see ``docs/errata.md``).
+    ratio :math:`1/(2J_1^2) - 1 = 0.4768` (the paper prints 0.16, see ``docs/errata.md``).
     """
     x = optimize.brentq(lambda z: special.jvp(1, z), 1.0, 3.0, xtol=1e-15)
     j1 = float(special.j1(x))
@@ -143,14 +143,20 @@ def smooth_start(psi: float, phi_hat: float, zeta_hat: float, k: int = 3) -> Smo
 
 
 def impulsive_start(psi: float, phi_hat: float, zeta_hat: float, k: int = 3) -> Zigzag:
-    r"""The impulsive counterpart of :func:`smooth_start` for side-by-side comparison.
+    r"""The impulsive counterpart of :func:`smooth_start`, for side-by-side comparison.
 
-    Same :math:`\zeta_\tau` but :math:`\varphi = \hat\varphi\sin\tau`: the body must jump to
-    a finite angular velocity at :math:`t = 0`.
+    The same motion a quarter period later, :math:`\tau \to \tau - \pi/2`: then
+    :math:`\varphi = \hat\varphi\sin\tau` and
+    :math:`\zeta_\tau = \hat\zeta(\sin\tau - (-1)^{(k-1)/2}\sin k\tau)`, so the robot starts
+    at :math:`t = 0` with finite body rate and actuator speed (an impulsive start, allowed
+    since the total momentum and angular momentum are zero). Same mean velocity.
     """
     k = v.positive_int("k", k)
+    if k < 3 or k % 2 == 0:
+        raise ValueError(f"k must be an odd integer >= 3, got {k!r}")
     zh = v.finite("zeta_hat", zeta_hat)
-    return Zigzag(psi=psi, phi_hat=phi_hat, a={1: zh, k: -zh})
+    sign = -1.0 if (k - 1) // 2 % 2 else 1.0
+    return Zigzag(psi=psi, phi_hat=phi_hat, b={1: zh, k: -sign * zh})
 
 
 # ---------------------------------------------------------------------------------------
@@ -212,7 +218,7 @@ class Estimate:
     speed_zigzag_max: float  #: J1(1.8412) omega |Lambda| amplitude, C = 0.58 [m/s]
 
 
-def example6(frequency_hz: float = 1.0, amplitude: float = 1.0, alpha: float = 1.5) -> Estimate:
+def example6(frequency_hz: float = 1.0, amplitude: float = 1.0, alpha: float = 2.5) -> Estimate:
     r"""Example 6: a neutrally buoyant ellipse, :math:`g = 1/2`, :math:`h = 2`, in water.
 
     Parameters
@@ -222,8 +228,8 @@ def example6(frequency_hz: float = 1.0, amplitude: float = 1.0, alpha: float = 1
     amplitude : float
         Actuator amplitude :math:`\max(|\xi|, |\eta|)` [m].
     alpha : float
-        Semi-axis of the body along :math:`\xi` [m]; it must exceed the amplitude for the
-        actuator to stay inside (default 1.5 m).
+        Semi-axis of the body along :math:`\xi` [m]; the smaller semi-axis ``alpha / 2``
+        must exceed the amplitude for a tumbling orbit to stay inside (default 2.5 m).
     """
     f = v.positive("frequency_hz", frequency_hz)
     A = v.positive("amplitude", amplitude)
@@ -292,7 +298,7 @@ def _presets() -> dict[str, Preset]:
                "φ̂, b1 ≪ 1: speed ∝ ε², spin σ ≈ σ̂ cos τ.", r,
                simplest_zigzag(0.3, 0.2, 0.2), 1.0),
         Preset("ex6-engineering", "Example 6: a robot in water, 1 Hz, 1 m",
-               "Ellipse 3 m × 1.5 m, g = 1/2, tumbling with a 1 m actuator orbit at 1 Hz: "
+               "Ellipse 5 m × 2.5 m, g = 1/2, tumbling with a 1 m actuator orbit at 1 Hz: "
                f"{est.speed_tumbling:.2f} m/s.", est.robot, Tumbling(xi0=0.0, eta0=1.0),
                est.omega, "SI"),
         Preset("tumbling", "Tumbling locomotion",
