@@ -23,6 +23,7 @@ import traitlets
 
 from . import plots
 from . import state as st
+from .serving.kernel import report_callback_errors
 from .view import SaucerView
 
 __all__ = ["Dashboard", "query_string"]
@@ -276,6 +277,7 @@ class Dashboard(W.VBox):
         self._last_export = -1e9
         self._mute = False
         self._build_widgets()
+        report_callback_errors(self._error)  # a raising callback shows a message, no traceback
         startup_error = ""
         try:
             s = st.preset_state(preset) if preset else st.AppState()
@@ -354,7 +356,8 @@ class Dashboard(W.VBox):
         self.gif_button = W.Button(description="GIF", icon="film",
                                    tooltip="animated GIF of one period")
         self.gif_button.add_class("saucer-export-gif")
-        self.png_button = W.Button(description="PNG", icon="image", tooltip="picture of the path")
+        self.png_button = W.Button(description="path PNG", icon="image",
+                                   tooltip="figure of the path over 4 periods")
         self.png_button.add_class("saucer-export-png")
         self.csv_button.on_click(lambda _b: self.export("csv"))
         self.gif_button.on_click(lambda _b: self.export("gif"))

@@ -13,7 +13,8 @@ import re
 import numpy as np
 import pytest
 
-from saucer_edu import examples, state as st
+from saucer_edu import examples
+from saucer_edu import state as st
 
 pytestmark = pytest.mark.browser
 
@@ -150,3 +151,13 @@ def test_bad_link_shows_message(page_factory, app_url):
     pg.wait_for_function("() => document.querySelector('.saucer-message')"
                          ".textContent.includes('Link not applied')")
     wait_speed(pg, expected_speed(st.AppState()))
+
+
+def test_png_of_the_view_downloads(page_factory, app_url, tmp_path):
+    pg = open_app(page_factory, app_url)
+    with pg.expect_download() as dl:
+        pg.click(".saucer-snapshot")
+    path = tmp_path / "view.png"
+    dl.value.save_as(path)
+    assert path.read_bytes()[:4] == b"\x89PNG" and path.stat().st_size > 5000
+    pg.assert_no_console_errors()

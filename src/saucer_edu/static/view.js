@@ -455,6 +455,15 @@ function render({ model, el: host }) {
     },
     "<span>Legend</span>",
   );
+  const btnSnapshot = el(
+    "button",
+    {
+      type: "button",
+      class: "saucer-btn saucer-snapshot",
+      title: "Save the picture as a PNG file",
+    },
+    "<span>PNG</span>",
+  );
   controls.append(
     btnReset,
     btnBack,
@@ -465,6 +474,7 @@ function render({ model, el: host }) {
     timeOut,
     btnFollow,
     btnLegend,
+    btnSnapshot,
   );
   root.append(stage, controls);
   host.append(root);
@@ -656,6 +666,16 @@ function render({ model, el: host }) {
     requestDraw();
   };
   btnLegend.addEventListener("click", toggleLegend);
+  // PNG of the view, made in the browser from the canvas (no kernel round trip)
+  btnSnapshot.addEventListener("click", () => {
+    const a = document.createElement("a");
+    a.download = "saucer_view.png";
+    a.href = canvas.toDataURL("image/png");
+    a.className = "saucer-snapshot-link";
+    document.body.append(a);
+    a.click();
+    a.remove();
+  });
   speedSel.addEventListener("change", () => setSpeed(parseFloat(speedSel.value)));
   scrubber.addEventListener("input", () => {
     if (!D.ok) return;
