@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import asyncio
 import base64
+import dataclasses
 import html
 import io
 import math
@@ -472,8 +473,7 @@ class Dashboard(W.VBox):
         if not query:
             return
         try:
-            s = st.AppState.from_query(query) if "preset=" in query else \
-                self._state.replace(**dict(_parse(query)))
+            s = st.AppState.from_query(query, base=self._state)
         except ValueError as e:
             self._error(f"Link not applied: {e}")
             return
@@ -514,7 +514,7 @@ class Dashboard(W.VBox):
         except ValueError as e:
             self._error(str(e))
             return
-        self._state = dataclasses_replace_preset(s, self._state)
+        self._state = _keep_preset(s, self._state)
         self.update()
 
     def update(self) -> None:
@@ -683,18 +683,10 @@ class _LazyControls(dict):
         return c
 
 
-def dataclasses_replace_preset(new: st.AppState, old: st.AppState) -> st.AppState:
+def _keep_preset(new: st.AppState, old: st.AppState) -> st.AppState:
     """Keep the preset caption only while the parameters still equal the preset."""
-    import dataclasses
-
     keep = old.preset if old.preset and new == st.preset_state(old.preset) else ""
     return dataclasses.replace(new, preset=keep)
-
-
-def _parse(query: str) -> list[tuple[str, str]]:
-    from urllib.parse import parse_qsl
-
-    return parse_qsl(query[1:] if query.startswith("?") else query, keep_blank_values=True)
 
 
 def _axes_guess(s: st.Summary) -> list[float]:

@@ -138,12 +138,13 @@ class AppState:
         return state.replace(**values)
 
     @classmethod
-    def from_query(cls, query: str) -> AppState:
-        """Parse a URL query string such as ``gait=zigzag&lambda1=0.3&b1=1``."""
+    def from_query(cls, query: str, base: AppState | None = None) -> AppState:
+        """Parse a URL query string such as ``gait=zigzag&lambda1=0.3&b1=1``; parameters
+        not in it keep their values in ``base`` (the defaults if None)."""
         if len(query) > 4096:
             raise ValueError("the link is too long")
         q = query[1:] if query.startswith("?") else query
-        return cls.from_mapping(dict(parse_qsl(q, keep_blank_values=True)))
+        return cls.from_mapping(dict(parse_qsl(q, keep_blank_values=True)), base)
 
     def replace(self, **changes: object) -> AppState:
         """Validated copy with some parameters changed (values may be untrusted)."""
