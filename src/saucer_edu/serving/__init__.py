@@ -1,0 +1,10 @@
+"""Serving the app to a whole class.
+
+* :mod:`saucer_edu.serving.server` runs in the Voila / Jupyter Server process: a kernel
+  manager with a cap on kernels and a "server full" page, and a kernel websocket connection
+  that keeps tracebacks and malformed frames away (both named in ``voila.json``).
+* :mod:`saucer_edu.serving.kernel` runs in each student's kernel: errors raised inside
+  widget callbacks become a short message in the app instead of a traceback.
+
+Nothing here is imported by ``import saucer_edu``.
+"""

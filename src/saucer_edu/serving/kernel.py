@@ -1,0 +1,154 @@
+"""Kernel side of serving the app: an error inside a widget callback becomes a short message.
+
+Python reports an exception raised in a widget callback in three places, none of which a
+student should see: ``InteractiveShell.showtraceback`` (button clicks), the ``Comm`` loggers
+(trait observers fired by a browser update) and the asyncio loop's exception handler
+(scheduled callbacks). All three write a traceback to the kernel's ``stderr``, which the
+kernel forwards to the browser. :func:`report_callback_errors` routes them to a function of
+the app (the dashboard's message area) as one plain sentence, and writes the full traceback
+to the kernel process's own stderr, i.e. the server's log, for the lecturer.
+
+Errors of notebook cells are not touched (Voila's ``show_tracebacks`` governs those).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+import os
+import sys
+import traceback
+import weakref
+from collections.abc import Callable
+
+__all__ = ["report_callback_errors", "short_message"]
+
+_sinks: list[weakref.ref] = []
+_installed = False
+_CALLBACK_MSGS = ("comm_msg", "comm_open", "comm_close")
+_LOGGERS = ("Comm", "ipykernel.comm")
+
+
+def short_message(exc: BaseException | type | None) -> str:
+    """The sentence a student sees for an unexpected error (no traceback, no detail)."""
+    name = exc.__name__ if isinstance(exc, type) else type(exc).__name__ if exc is not None else "error"
+    return (f"Something went wrong in the app ({name}). The last good values are kept; "
+            "if the app stops answering, reload the page.")
+
+
+def report_callback_errors(on_error: Callable[[str], None]) -> None:
+    """Show errors raised in widget callbacks as ``on_error(short_message)``.
+
+    Call it from the app (the dashboard does); several apps in one kernel each get the
+    message. Outside IPython (tests, scripts) nothing changes. ``on_error`` is held weakly.
+    """
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover - IPython comes with ipykernel
+        return
+    ip = get_ipython()
+    if ip is None:
+        return
+    ref = weakref.WeakMethod(on_error) if hasattr(on_error, "__self__") else weakref.ref(on_error)
+    _sinks.append(ref)
+    _install(ip)
+
+
+def _notify(exc: BaseException | type | None) -> None:
+    """Tell every app. Deferred to the loop's next turn, after an update the failing callback
+    may have scheduled (which would clear the message again)."""
+    text = short_message(exc)
+    try:
+        asyncio.get_running_loop().call_soon(_deliver, text)
+    except RuntimeError:
+        _deliver(text)
+
+
+def _deliver(text: str) -> None:
+    alive = []
+    for ref in _sinks:
+        fn = ref()
+        if fn is None:
+            continue
+        alive.append(ref)
+        try:
+            fn(text)
+        except Exception:  # noqa: BLE001 - reporting must not raise
+            _server_log("error while reporting an error:\n" + traceback.format_exc())
+    _sinks[:] = alive
+
+
+def _server_log(text: str) -> None:
+    """Write to the kernel process's own stderr: the server's log, not the browser.
+
+    ipykernel forwards what is written to file descriptor 2 to the browser as well; the copy
+    of the original descriptor it keeps is written to directly.
+    """
+    data = f"[saucer_edu kernel] {text.rstrip()}\n".encode("utf8", "replace")
+    fd = getattr(sys.stderr, "_original_stdstream_copy", None)
+    try:
+        if isinstance(fd, int):
+            os.write(fd, data)
+        else:
+            sys.__stderr__.buffer.write(data)
+            sys.__stderr__.flush()
+    except Exception:  # noqa: BLE001
+        pass
+
+
+def _in_callback(ip) -> bool:
+    parent = getattr(ip, "parent_header", None) or {}
+    return parent.get("header", {}).get("msg_type") in _CALLBACK_MSGS
+
+
+class _ToServerLog(logging.Handler):
+    """Comm errors: full record to the server log, a short message to the app."""
+
+    def emit(self, record: logging.LogRecord) -> None:
+        try:
+            _server_log(self.format(record))
+        except Exception:  # noqa: BLE001
+            pass
+        if record.exc_info and record.levelno >= logging.ERROR:
+            _notify(record.exc_info[1])
+
+
+def _install(ip) -> None:
+    global _installed
+    if _installed:
+        return
+    _installed = True
+
+    original = ip.showtraceback
+
+    def showtraceback(exc_tuple=None, *args, **kwargs):
+        if not _in_callback(ip):
+            return original(exc_tuple, *args, **kwargs)
+        etype, value, tb = exc_tuple or sys.exc_info()
+        _server_log("exception in a widget callback:\n"
+                    + "".join(traceback.format_exception(etype, value, tb)))
+        _notify(value if value is not None else etype)
+        return None
+
+    ip.showtraceback = showtraceback
+
+    handler = _ToServerLog()
+    handler.setFormatter(logging.Formatter("%(name)s %(levelname)s: %(message)s"))
+    for name in _LOGGERS:
+        log = logging.getLogger(name)
+        log.addHandler(handler)
+        log.propagate = False  # else logging's last-resort handler prints to sys.stderr
+
+    try:
+        loop = asyncio.get_event_loop()
+    except RuntimeError:  # pragma: no cover - a kernel always has a loop
+        return
+
+    def on_loop_error(loop, context) -> None:
+        exc = context.get("exception")
+        detail = "".join(traceback.format_exception(type(exc), exc, exc.__traceback__)) if exc \
+            else str(context.get("message", ""))
+        _server_log("exception in a scheduled callback:\n" + detail)
+        _notify(exc)
+
+    loop.set_exception_handler(on_loop_error)
