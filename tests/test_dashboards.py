@@ -162,7 +162,7 @@ def test_exports(dash):
 
 def test_plots_render():
     d = Dashboard()
-    assert d.plot_image.value[:4] == b"\x89PNG"
+    assert bytes(d.plot_image.value)[:4] == b"\x89PNG"
 
 
 def test_projector_mode(dash):
@@ -193,3 +193,17 @@ def test_huge_text_is_refused(dash):
 def test_export_flood_is_rate_limited(dash):
     assert dash.export("csv")
     assert dash.export("gif") == ""  # within a second of the last export
+
+
+def test_updates_are_synchronous_outside_a_kernel_even_with_a_running_loop():
+    """Only a Jupyter kernel defers updates to its loop; a script or a test that happens to
+    run an asyncio loop (Playwright's sync API does) still sees every change at once."""
+    import asyncio
+
+    async def main():
+        d = Dashboard(plots=False)
+        d.controls["phi_hat"].slider.value = 1.2
+        assert d.state.phi_hat == 1.2
+        check_against_core(d)
+
+    asyncio.run(main())

@@ -109,12 +109,15 @@ class _Guarded:
 
     def set_state(self, sync_data) -> None:
         try:
+            if isinstance(sync_data, dict) and "index" in sync_data and sync_data["index"] is None:
+                raise TypeError("a choice is required")  # None would mean "nothing selected"
             super().set_state(sync_data)  # type: ignore[misc]
         except (traitlets.TraitError, TypeError, ValueError):
             if self._on_reject is not None:
                 self._on_reject(f"{self._label or 'a control'}: the browser sent a value "
                                 "that is not allowed")
-            keys = [k for k in sync_data if self.has_trait(k)]  # type: ignore[attr-defined]
+            keys = [k for k in sync_data if isinstance(k, str) and self.has_trait(k)] \
+                if isinstance(sync_data, dict) else []  # type: ignore[attr-defined]
             if keys:
                 self.send_state(keys)  # type: ignore[attr-defined]
 
@@ -150,6 +153,8 @@ class GuardedFloatSlider(W.FloatSlider):
     def set_state(self, sync_data) -> None:
         """Apply a state message from the browser; a wrongly typed value is refused."""
         try:
+            if isinstance(sync_data, dict) and isinstance(sync_data.get("value"), bool):
+                raise TypeError("a slider value must be a number, not true/false")
             super().set_state(sync_data)
         except (traitlets.TraitError, TypeError, ValueError):
             if self._on_reject is not None:
@@ -496,10 +501,7 @@ class Dashboard(W.VBox):
     def _changed(self) -> None:
         if self._mute:
             return
-        try:
-            loop = asyncio.get_running_loop()
-        except RuntimeError:
-            loop = None
+        loop = _kernel_loop()
         if loop is None:
             self._flush()
         elif not self._scheduled:
@@ -596,9 +598,8 @@ class Dashboard(W.VBox):
     def _schedule_plots(self) -> None:
         if not self._show_plots:
             return
-        try:
-            loop = asyncio.get_running_loop()
-        except RuntimeError:
+        loop = _kernel_loop()
+        if loop is None:
             self.render_plots()
             return
         if self._plot_handle is not None:
@@ -658,6 +659,21 @@ class Dashboard(W.VBox):
                               f'href="data:{mime};base64,{b64}">Download {fname}</a> '
                               f"({len(data) / 1024:.0f} KB)")
         return fname
+
+
+def _kernel_loop() -> asyncio.AbstractEventLoop | None:
+    """The running event loop when inside a Jupyter kernel, else None (scripts and tests
+    update synchronously, even if some other library runs a loop in this thread)."""
+    try:
+        from ipykernel.kernelapp import IPKernelApp
+    except ImportError:  # pragma: no cover
+        return None
+    if not IPKernelApp.initialized():
+        return None
+    try:
+        return asyncio.get_running_loop()
+    except RuntimeError:
+        return None
 
 
 def _value_in(s: st.AppState, name: str) -> float:
