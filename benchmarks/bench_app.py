@@ -180,6 +180,12 @@ def main() -> None:
           f"p90 {pct(b, 90):.1f} ms (interact + %matplotlib inline)")
     print(f"ratio app/baseline (median): {statistics.median(a) / statistics.median(b):.2f} "
           f"(target <= 0.3)")
+    from saucer_edu import state as st
+
+    want = st.evaluate(st.AppState(phi_hat=float(app["burst_values"][1]))).speed
+    ok = abs(float(app["burst_speed"]) - want) <= 1e-5 * want
+    print(f"burst: final readout {'matches' if ok else 'DOES NOT match'} the closed form "
+          f"for the final phi_hat ({want:.6g})")
     print(f"burst of 30 steps: final trajectory on screen {app['burst_settle_ms']:.0f} ms after "
           f"the last key (target <= 100 ms), last redraw of any kind at "
           f"{app['burst_last_draw_ms']:.0f} ms; {app['burst_versions']} trajectories drawn; "

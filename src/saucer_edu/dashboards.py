@@ -239,10 +239,10 @@ class ParamControl(W.HBox):
             return
         del x
         self._value = float(change["new"])
+        self._on_change()  # the picture first: its message leaves the kernel before the text's
         self._mute = True
         self.text.value = f"{self._value:.6g}"
         self._mute = False
-        self._on_change()
 
     def _typed(self, change) -> None:
         if self._mute:
@@ -277,7 +277,6 @@ class Dashboard(W.VBox):
                  **params: object) -> None:
         self._state = st.AppState()
         self._summary: st.Summary | None = None
-        self._scheduled = False
         self._plot_handle: asyncio.TimerHandle | None = None
         self._show_plots = plots
         self._last_export = -1e9
@@ -501,16 +500,12 @@ class Dashboard(W.VBox):
     def _changed(self) -> None:
         if self._mute:
             return
-        loop = _kernel_loop()
-        if loop is None:
-            self._flush()
-        elif not self._scheduled:
-            # coalesce a burst of widget messages into one computation
-            self._scheduled = True
-            loop.call_soon(self._flush)
+        # Synchronous: a burst of slider steps does not queue up here, because the browser's
+        # widget manager sends at most one update while the kernel is busy and merges the
+        # rest into it.
+        self._flush()
 
     def _flush(self) -> None:
-        self._scheduled = False
         try:
             s = self.read_widgets()
         except ValueError as e:
