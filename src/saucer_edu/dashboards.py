@@ -462,35 +462,25 @@ class Dashboard(W.VBox):
 
     def apply_preset(self, name: str) -> None:
         """Load one of the paper's presets (one click in the app)."""
-        try:
-            s = st.preset_state(name)
-        except ValueError as e:
-            self._error(str(e))
-            return
-        self._state = s
-        self._load_state(s)
-        self.update()
+        self._apply(lambda: st.preset_state(name))
 
     def apply_query(self, query: str) -> None:
         """Apply a URL query string (``preset=...`` and/or parameters); bad links show a
         message and leave the app as it is."""
-        if not query:
-            return
-        try:
-            s = st.AppState.from_query(query, base=self._state)
-        except ValueError as e:
-            self._error(f"Link not applied: {e}")
-            return
-        self._state = s
-        self._load_state(s)
-        self.update()
+        if query:
+            self._apply(lambda: st.AppState.from_query(query, base=self._state),
+                        "Link not applied: ")
 
     def set(self, **params: object) -> None:
         """Change parameters from code, e.g. ``dash.set(phi_hat=1.2)`` (validated)."""
+        self._apply(lambda: self._state.replace(**params))
+
+    def _apply(self, make: Callable[[], st.AppState], prefix: str = "") -> None:
+        """Switch to the state ``make()`` builds, or show why it cannot be built."""
         try:
-            s = self._state.replace(**params)
+            s = make()
         except ValueError as e:
-            self._error(str(e))
+            self._error(f"{prefix}{e}")
             return
         self._state = s
         self._load_state(s)
