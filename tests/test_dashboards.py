@@ -199,6 +199,7 @@ def test_updates_are_synchronous_outside_a_kernel_even_with_a_running_loop():
     """Only a Jupyter kernel defers updates to its loop; a script or a test that happens to
     run an asyncio loop (Playwright's sync API does) still sees every change at once."""
     import asyncio
+    import threading
 
     async def main():
         d = Dashboard(plots=False)
@@ -206,4 +207,16 @@ def test_updates_are_synchronous_outside_a_kernel_even_with_a_running_loop():
         assert d.state.phi_hat == 1.2
         check_against_core(d)
 
-    asyncio.run(main())
+    errors: list[BaseException] = []
+
+    def run() -> None:  # a thread of its own: this one may already run a loop (Playwright)
+        try:
+            asyncio.run(main())
+        except BaseException as e:  # noqa: BLE001 - re-raised below
+            errors.append(e)
+
+    t = threading.Thread(target=run)
+    t.start()
+    t.join()
+    if errors:
+        raise errors[0]
