@@ -43,11 +43,28 @@ app() {
   fi
 }
 
+need_proxy() {
+  # JupyterHub's proxy for tests/serving/test_hub.py, from the npm registry, kept in build/
+  if [ -x build/node/node_modules/.bin/configurable-http-proxy ]; then return 0; fi
+  if command -v npm >/dev/null 2>&1; then
+    echo "Installing configurable-http-proxy (npm) into build/node ..."
+    npm install --silent --prefix build/node configurable-http-proxy@5 --no-audit --no-fund
+  fi
+}
+
 tests() {
   setup
   need_chromium
-  "$VENV/bin/ruff" check src tests benchmarks
-  "$VENV/bin/python" -m pytest "$@"
+  need_proxy
+  "$VENV/bin/ruff" check src tests benchmarks deploy
+  if [ "$#" -gt 0 ]; then
+    "$VENV/bin/python" -m pytest "$@"
+  else
+    # two processes: Playwright's sync API allows one instance per process, and the browser
+    # tests and the serving tests each keep one for their whole session
+    "$VENV/bin/python" -m pytest --ignore=tests/serving
+    "$VENV/bin/python" -m pytest tests/serving
+  fi
 }
 
 case "${1:-}" in

@@ -72,7 +72,7 @@ def voila_server(notebook: str | os.PathLike = "apps/saucer.ipynb", *extra: str,
                             stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
     url = f"http://127.0.0.1:{port}/"
     try:
-        wait_http(url, timeout, proc)
+        wait_http(url + "voila/static/voila.js", timeout, proc)  # a static file: starts no kernel
         yield url
     finally:
         with contextlib.suppress(ProcessLookupError):

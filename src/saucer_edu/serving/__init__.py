@@ -5,6 +5,10 @@
   that keeps tracebacks and malformed frames away (both named in ``voila.json``).
 * :mod:`saucer_edu.serving.kernel` runs in each student's kernel: errors raised inside
   widget callbacks become a short message in the app instead of a traceback.
+* :mod:`saucer_edu.serving.client` drives a served app over the kernel websocket (the widget
+  protocol, no browser): ``python -m saucer_edu.serving.client URL`` checks a deployment.
+* :mod:`saucer_edu.serving.load` runs many such sessions at once (tests, benchmarks).
 
-Nothing here is imported by ``import saucer_edu``.
+The dashboard imports only :mod:`~saucer_edu.serving.kernel`; nothing here is imported by
+``import saucer_edu``.
 """

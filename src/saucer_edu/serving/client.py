@@ -6,7 +6,7 @@ for every widget model (``jupyter.widget.control`` / ``request_states``) and the
 ``comm_msg`` updates to the models. Used by the serving tests and the load benchmark, and by a
 lecturer to check a deployment::
 
-    python -m saucer_edu.widget_client http://127.0.0.1:8866/
+    python -m saucer_edu.serving.client http://127.0.0.1:8866/
 
 loads the app, moves the φ̂ slider, checks the readout against :func:`saucer_edu.state.evaluate`
 and prints the round-trip time.
@@ -33,6 +33,7 @@ from urllib.parse import urlencode, urljoin, urlsplit
 __all__ = ["WidgetSession", "Message", "parse_readouts", "expected_readouts", "kernel_id_from_page"]
 
 PROTOCOL_VERSION = "5.3"
+CONTROL_PROTOCOL = "1.0.0"  #: ipywidgets' jupyter.widget.control protocol
 _CONFIG_RE = re.compile(r'<script id="jupyter-config-data" type="application/json">(.*?)</script>', re.S)
 
 
@@ -47,17 +48,40 @@ def kernel_id_from_page(page: str) -> str:
         return ""
 
 
-def _decode(frame: bytes | str) -> dict:
-    """One websocket frame of the default (legacy) kernel protocol as a message dict."""
-    if isinstance(frame, str):
+V1 = "v1.kernel.websocket.jupyter.org"  #: the websocket protocol browsers use
+
+
+def _decode(frame: bytes | str, v1: bool) -> dict:
+    """One websocket frame from the server as a message dict (with ``channel`` and ``buffers``)."""
+    if isinstance(frame, str):  # legacy protocol, no buffers
         msg = json.loads(frame)
         msg.setdefault("buffers", [])
+        return msg
+    if v1:
+        n = int.from_bytes(frame[:8], "little")
+        offs = [int.from_bytes(frame[8 * (i + 1):8 * (i + 2)], "little") for i in range(n)]
+        parts = [frame[a:b] for a, b in zip(offs[:-1], offs[1:], strict=True)]
+        msg = {k: json.loads(p) for k, p in zip(("header", "parent_header", "metadata", "content"),
+                                                 parts[1:5], strict=True)}
+        msg["channel"] = parts[0].decode()
+        msg["buffers"] = parts[5:]
         return msg
     nbufs = struct.unpack("!I", frame[:4])[0]
     offsets = list(struct.unpack("!" + "I" * nbufs, frame[4:4 * (nbufs + 1)])) + [len(frame)]
     msg = json.loads(frame[offsets[0]:offsets[1]].decode("utf8"))
     msg["buffers"] = [frame[a:b] for a, b in zip(offsets[1:-1], offsets[2:], strict=True)]
     return msg
+
+
+def _encode_v1(msg: dict, buffers: list[bytes] | None = None) -> bytes:
+    parts = [msg["channel"].encode()] + [json.dumps(msg[k]).encode() for k in
+                                         ("header", "parent_header", "metadata", "content")]
+    parts += list(buffers or [])
+    offsets = [8 * (len(parts) + 2)]
+    for p in parts:
+        offsets.append(offsets[-1] + len(p))
+    head = len(offsets).to_bytes(8, "little") + b"".join(o.to_bytes(8, "little") for o in offsets)
+    return head + b"".join(parts)
 
 
 @dataclass
@@ -97,23 +121,29 @@ class WidgetSession:
     closed: bool = False
     close_reason: str = ""
     page: str = ""
+    protocol: str = V1  #: websocket subprotocol asked for ("" for the legacy JSON protocol)
     session_id: str = field(default_factory=lambda: uuid.uuid4().hex)
     _reader: asyncio.Task | None = None
     _event: asyncio.Event = field(default_factory=asyncio.Event)
     keep: int = 5000  #: most messages kept in :attr:`received` (a flood must not eat memory)
+    dropped: int = 0  #: messages removed from the front of :attr:`received`
+    _tracebacks: list[str] = field(default_factory=list)
 
     # ------------------------------------------------------------------ opening
     @classmethod
     async def open(cls, url: str, *, headers: dict[str, str] | None = None, timeout: float = 90.0,
-                   request_states: bool = True) -> WidgetSession:
+                   request_states: bool = True, protocol: str = V1) -> WidgetSession:
         """Load the app page at ``url``, connect to its kernel and fetch every widget model."""
         from tornado.httpclient import AsyncHTTPClient, HTTPRequest
 
         headers = dict(headers or {})
-        client = AsyncHTTPClient()
-        resp = await client.fetch(HTTPRequest(url, headers=headers, request_timeout=timeout,
-                                              connect_timeout=min(timeout, 20.0), follow_redirects=True),
-                                  raise_error=False)
+        client = AsyncHTTPClient(force_instance=True)  # the shared one queues beyond 10 requests
+        try:
+            resp = await client.fetch(HTTPRequest(url, headers=headers, request_timeout=timeout,
+                                                  connect_timeout=min(timeout, 20.0),
+                                                  follow_redirects=True), raise_error=False)
+        finally:
+            client.close()
         body = resp.body.decode("utf8", "replace") if resp.body else ""
         if resp.code != 200:
             raise PageError(resp.code, body)
@@ -129,7 +159,7 @@ class WidgetSession:
             if "_xsrf" in cookies:
                 headers["X-XSRFToken"] = cookies["_xsrf"].value
         base = _base_url(resp.effective_url or url, body)
-        self = cls(base_url=base, kernel_id=kid, headers=headers, page=body)
+        self = cls(base_url=base, kernel_id=kid, headers=headers, page=body, protocol=protocol)
         await self.connect(timeout=min(timeout, 30.0))
         if request_states:
             await self.request_states(timeout=timeout)
@@ -145,7 +175,9 @@ class WidgetSession:
         ws_url = (f"{scheme}://{parts.netloc}{parts.path}api/kernels/{self.kernel_id}/channels?"
                   + urlencode({"session_id": self.session_id}))
         req = HTTPRequest(ws_url, headers=self.headers, connect_timeout=timeout, request_timeout=timeout)
-        self.ws = await asyncio.wait_for(websocket_connect(req, max_message_size=256 * 2**20), timeout)
+        self.ws = await asyncio.wait_for(
+            websocket_connect(req, max_message_size=256 * 2**20,
+                              subprotocols=[self.protocol] if self.protocol else None), timeout)
         self.closed = False
         self._reader = asyncio.ensure_future(self._read())
 
@@ -158,13 +190,18 @@ class WidgetSession:
                 self._event.set()
                 return
             try:
-                msg = _decode(frame)
+                msg = _decode(frame, self.v1)
             except (ValueError, struct.error):
                 continue
             self._apply(msg)
+            bad = _traceback_in(msg)
+            if bad:
+                self._tracebacks.append(bad)
             self.received.append(Message(time.monotonic(), msg))
-            if len(self.received) > self.keep:
-                del self.received[: len(self.received) - self.keep]
+            if len(self.received) > 2 * self.keep:
+                extra = len(self.received) - self.keep
+                del self.received[:extra]
+                self.dropped += extra
             self._event.set()
 
     def _apply(self, msg: dict) -> None:
@@ -184,21 +221,31 @@ class WidgetSession:
         elif mt == "comm_close":
             self.models.pop(content.get("comm_id"), None)
 
+    @property
+    def v1(self) -> bool:
+        """Whether the server accepted the v1 websocket protocol."""
+        return self.ws is not None and self.ws.selected_subprotocol == V1
+
     # ------------------------------------------------------------------ sending
-    def _msg(self, msg_type: str, content: dict, channel: str = "shell") -> dict:
+    def _msg(self, msg_type: str, content: dict, channel: str = "shell",
+             metadata: dict | None = None) -> dict:
         mid = uuid.uuid4().hex
         return {
             "header": {"msg_id": mid, "msg_type": msg_type, "username": "widget_client",
                        "session": self.session_id, "date": "", "version": PROTOCOL_VERSION},
-            "parent_header": {}, "metadata": {}, "content": content, "channel": channel,
-            "buffers": [],
+            "parent_header": {}, "metadata": metadata or {}, "content": content, "channel": channel,
         }
 
-    async def send(self, msg_type: str, content: dict, channel: str = "shell") -> str:
+    async def send(self, msg_type: str, content: dict, channel: str = "shell",
+                   metadata: dict | None = None, buffers: list[bytes] | None = None) -> str:
         """Send one message; returns its ``msg_id``."""
-        msg = self._msg(msg_type, content, channel)
-        msg.pop("buffers")
-        await self.ws.write_message(json.dumps(msg))
+        msg = self._msg(msg_type, content, channel, metadata)
+        if self.v1:
+            await self.ws.write_message(_encode_v1(msg, buffers), binary=True)
+        elif buffers:
+            raise ValueError("buffers need the v1 protocol in this client")
+        else:
+            await self.ws.write_message(json.dumps(msg))
         return msg["header"]["msg_id"]
 
     async def send_raw(self, text: str | bytes) -> None:
@@ -209,15 +256,17 @@ class WidgetSession:
         """Ask the kernel for the state of every widget model (what a page does on load)."""
         comm_id = uuid.uuid4().hex
         await self.send("comm_open", {"comm_id": comm_id, "target_name": "jupyter.widget.control",
-                                      "data": {}})
+                                      "data": {}}, metadata={"version": CONTROL_PROTOCOL})
         mid = await self.send("comm_msg", {"comm_id": comm_id, "data": {"method": "request_states"}})
-        await self.wait_for(lambda m: m.parent_id == mid and m.msg_type == "comm_msg"
+        del mid  # the kernel may parent its answer to the comm_open: match the comm instead
+        await self.wait_for(lambda m: m.msg_type == "comm_msg" and m.content.get("comm_id") == comm_id
                             and m.content.get("data", {}).get("method") == "update_states", timeout)
 
-    async def update(self, model_id: str, state: dict, buffer_paths: list | None = None) -> str:
+    async def update(self, model_id: str, state: dict, buffer_paths: list | None = None,
+                     buffers: list[bytes] | None = None) -> str:
         """Send a widget state update to the kernel, as the browser does when a control moves."""
         return await self.send("comm_msg", {"comm_id": model_id, "data": {
-            "method": "update", "state": state, "buffer_paths": buffer_paths or []}})
+            "method": "update", "state": state, "buffer_paths": buffer_paths or []}}, buffers=buffers)
 
     async def custom(self, model_id: str, content: dict) -> str:
         """Send a custom widget message, e.g. ``{"event": "click"}`` to a button."""
@@ -225,15 +274,21 @@ class WidgetSession:
                                                                             "content": content}})
 
     # ------------------------------------------------------------------ waiting
+    @property
+    def count(self) -> int:
+        """Number of messages received so far (``since`` of :meth:`wait_for`)."""
+        return self.dropped + len(self.received)
+
     async def wait_for(self, pred: Callable[[Message], bool], timeout: float = 10.0,
                        since: int = 0) -> Message:
-        """The first received message (index >= ``since``) with ``pred(message)``; waits for it."""
+        """The first message received as number ``since`` or later (see :attr:`count`) with
+        ``pred(message)``; waits for it."""
         end = time.monotonic() + timeout
         i = since
         while True:
-            while i < len(self.received):
-                m = self.received[i]
-                i += 1
+            while i < self.count:
+                m = self.received[max(0, i - self.dropped)]
+                i = max(i, self.dropped) + 1
                 if pred(m):
                     return m
             if self.closed:
@@ -253,11 +308,17 @@ class WidgetSession:
                                    and m.content.get("execution_state") == "idle", timeout)
 
     async def ping(self, timeout: float = 10.0) -> float:
-        """Round trip of a ``kernel_info_request`` [s] (the kernel still answers)."""
+        """Round trip of a ``kernel_info_request`` [s]: the kernel still answers, and every
+        message it sent before (on iopub too) has arrived."""
         t0 = time.monotonic()
+        n = self.count
         mid = await self.send("kernel_info_request", {})
-        await self.wait_for(lambda m: m.parent_id == mid and m.msg_type == "kernel_info_reply", timeout)
-        return time.monotonic() - t0
+        await self.wait_for(lambda m: m.parent_id == mid and m.msg_type == "kernel_info_reply", timeout,
+                            since=n)
+        t = time.monotonic() - t0
+        await self.wait_for(lambda m: m.parent_id == mid and m.msg_type == "status"
+                            and m.content.get("execution_state") == "idle", max(1.0, timeout - t), since=n)
+        return t
 
     # ------------------------------------------------------------------ models
     def find(self, dom_class: str) -> str:
@@ -279,22 +340,8 @@ class WidgetSession:
         return _text(self.value("saucer-message") or "")
 
     def tracebacks(self) -> list[str]:
-        """Received messages that carry a Python traceback (there must be none)."""
-        out = []
-        for m in self.received:
-            c = m.content
-            text = ""
-            if m.msg_type == "error":
-                text = "\n".join(c.get("traceback", [])) + c.get("evalue", "")
-            elif m.msg_type == "stream":
-                text = c.get("text", "")
-            elif m.msg_type in ("display_data", "execute_result", "update_display_data"):
-                text = json.dumps(c.get("data", {}))
-            elif m.msg_type == "comm_msg":
-                text = json.dumps(c.get("data", {}).get("state", {}))
-            if "Traceback (most recent call last)" in text or "File \"" in text and ", line " in text:
-                out.append(f"{m.msg_type}: {text[:500]}")
-        return out
+        """Every received message that carried a Python traceback (there must be none)."""
+        return list(self._tracebacks)
 
     # ------------------------------------------------------------------ closing
     async def close(self, shutdown: bool = True, timeout: float = 15.0) -> None:
@@ -306,10 +353,14 @@ class WidgetSession:
             h = dict(self.headers)
             h["Content-Type"] = "application/x-www-form-urlencoded"
             xsrf = h.get("X-XSRFToken", "")
-            await AsyncHTTPClient().fetch(
-                HTTPRequest(f"{self.base_url}voila/api/shutdown/{self.kernel_id}", method="POST",
-                            headers=h, body=urlencode({"_xsrf": xsrf}), request_timeout=timeout),
-                raise_error=False)
+            client = AsyncHTTPClient(force_instance=True)
+            try:
+                await client.fetch(
+                    HTTPRequest(f"{self.base_url}voila/api/shutdown/{self.kernel_id}", method="POST",
+                                headers=h, body=urlencode({"_xsrf": xsrf}), request_timeout=timeout),
+                    raise_error=False)
+            finally:
+                client.close()
         if self.ws is not None:
             self.ws.close()
         if self._reader is not None:
@@ -318,6 +369,25 @@ class WidgetSession:
             except (asyncio.TimeoutError, Exception):  # noqa: BLE001
                 self._reader.cancel()
         self.closed = True
+
+
+def _traceback_in(msg: dict) -> str:
+    """A short description of the traceback a message carries ("" if none)."""
+    mt = msg.get("header", {}).get("msg_type", "")
+    c = msg.get("content", {})
+    if mt == "error":
+        text = "\n".join(c.get("traceback", [])) + c.get("evalue", "")
+    elif mt == "stream":
+        text = c.get("text", "")
+    elif mt in ("display_data", "execute_result", "update_display_data"):
+        text = json.dumps(c.get("data", {}))
+    elif mt == "comm_msg":
+        text = json.dumps(c.get("data", {}).get("state", {}))[:200_000]
+    else:
+        return ""
+    if "Traceback (most recent call last)" in text or ('File "' in text and ", line " in text):
+        return f"{mt}: {text[:500]}"
+    return ""
 
 
 class PageError(RuntimeError):
@@ -357,10 +427,10 @@ def expected_readouts(**params: object) -> dict[str, str]:
     formatted as the dashboard formats them."""
     import math
 
-    from . import state as st
+    from .. import state as st
 
     s = st.evaluate(st.AppState().replace(**params))
-    v = s.mean_velocity
+    v = s.mean_velocity + 0.0  # the app shows no "-0"
     er = "∞ (no mean motion)" if not math.isfinite(s.energy_ratio) else f"{s.energy_ratio:.5g}"
     return {"mean-speed": f"{s.speed:.6g}", "mean-velocity": f"({v[0]:.6g}, {v[1]:.6g})",
             "energy-ratio": er, "Lambda": f"{s.robot.Lambda:.6g}"}
@@ -372,7 +442,7 @@ async def _check(url: str, value: float) -> int:
         slider = s.find("saucer-phi_hat")
         t0 = time.monotonic()
         want = expected_readouts(phi_hat=value)["mean-speed"]
-        n = len(s.received)
+        n = s.count
         await s.update(slider, {"value": value})
         await s.wait_for(lambda m: s.readouts().get("mean-speed") == want, 30, since=n)
         print(f"kernel {s.kernel_id}: φ̂ = {value} gives mean speed {want} "

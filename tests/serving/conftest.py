@@ -1,0 +1,172 @@
+"""Fixtures of the serving tests: Voila servers with the shipped settings, their kernels, a
+widget-protocol client and headless Chromium.
+
+Every server runs on 127.0.0.1 (a free port) from the repository root, so ``voila.json`` there
+applies exactly as for ``bash run.sh app``; the servers and their kernels are stopped at the
+end. Waits are bounded everywhere: a hung kernel fails a test, it never hangs the suite.
+
+Browser tests skip with a reason when Chromium or Playwright is missing, unless ``CI`` is set.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import concurrent.futures
+import contextlib
+import importlib.util
+import os
+import signal
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import psutil
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+if importlib.util.find_spec("saucer_edu") is None:  # not installed: use the source tree
+    sys.path.insert(0, str(ROOT / "src"))
+
+from saucer_edu.serve import voila_server  # noqa: E402
+
+OUTPUT = Path(__file__).resolve().parent / "output"
+CHROMIUM = os.environ.get("SAUCER_CHROMIUM", "/usr/bin/chromium")
+CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
+                 "--disable-component-update", "--no-first-run"]
+
+
+def unavailable(reason: str) -> None:
+    """Skip (or fail in CI) a test whose tools are missing."""
+    if os.environ.get("CI"):
+        pytest.fail(f"must run in CI but {reason}", pytrace=False)
+    pytest.skip(reason)
+
+
+def run(coro, timeout: float = 120.0):
+    """Run a coroutine to completion with a hard time limit, in a thread of its own (the
+    thread of the tests may run Playwright's event loop)."""
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:
+        return pool.submit(asyncio.run, asyncio.wait_for(coro, timeout)).result(timeout + 30)
+
+
+@dataclass
+class Server:
+    """A running Voila server: its URL, process and log file."""
+
+    url: str
+    proc: psutil.Process
+    log: Path
+
+    @property
+    def port(self) -> int:
+        return int(self.url.rstrip("/").rsplit(":", 1)[1])
+
+    def kernels(self) -> dict[str, psutil.Process]:
+        """``{kernel_id: process}`` of the kernels this server runs now."""
+        out = {}
+        for p in self.proc.children(recursive=True):
+            with contextlib.suppress(psutil.Error):
+                if p.status() == psutil.STATUS_ZOMBIE:
+                    continue
+                for arg in p.cmdline():
+                    name = os.path.basename(arg)
+                    if name.startswith("kernel-") and name.endswith(".json"):
+                        out[name[len("kernel-"):-len(".json")]] = p
+        return out
+
+    def wait_kernels(self, pred, timeout: float = 30.0) -> int:
+        """Wait until ``pred(number_of_kernels)``; returns the last count."""
+        end = time.monotonic() + timeout
+        n = len(self.kernels())
+        while not pred(n) and time.monotonic() < end:
+            time.sleep(0.2)
+            n = len(self.kernels())
+        return n
+
+    def log_text(self) -> str:
+        try:
+            return self.log.read_text(errors="replace")
+        except OSError:
+            return ""
+
+
+def _process_on_port(port: int) -> psutil.Process:
+    for p in psutil.process_iter(["cmdline"]):
+        if f"--port={port}" in (p.info["cmdline"] or []):
+            return p
+    raise RuntimeError(f"no server process on port {port}")
+
+
+@contextlib.contextmanager
+def serve(notebook: str = "apps/saucer.ipynb", *args: str, name: str = "voila", pool: bool = True):
+    """Serve ``notebook`` with the project settings (plus ``args``) and yield a :class:`Server`.
+
+    With ``pool`` it waits until the preheated kernel is ready.
+    """
+    OUTPUT.mkdir(exist_ok=True)
+    log = OUTPUT / f"{name}.log"
+    with voila_server(notebook, *args, log=log) as url:
+        server = Server(url, _process_on_port(int(url.rstrip("/").rsplit(":", 1)[1])), log)
+        if pool:
+            server.wait_kernels(lambda n: n >= 1, 60)
+            end = time.monotonic() + 60
+            while "is filled with" not in server.log_text() and time.monotonic() < end:
+                time.sleep(0.2)
+        yield server
+
+
+def alive(pids) -> list[int]:
+    out = []
+    for pid in pids:
+        with contextlib.suppress(psutil.Error):
+            if psutil.Process(pid).status() != psutil.STATUS_ZOMBIE:
+                out.append(pid)
+    return out
+
+
+def kill_tree(proc: psutil.Process, sig=signal.SIGKILL) -> None:
+    for p in [proc, *proc.children(recursive=True)]:
+        with contextlib.suppress(psutil.Error):
+            p.send_signal(sig)
+
+
+@pytest.fixture(scope="session")
+def app_server():
+    """The app served with the shipped settings (one preheated kernel)."""
+    with serve("apps/saucer.ipynb", name="app") as server:
+        yield server
+
+
+@pytest.fixture(scope="session")
+def faulty_server():
+    """A notebook whose callbacks raise (tests/serving/faulty_app.ipynb)."""
+    with serve("tests/serving/faulty_app.ipynb", name="faulty") as server:
+        yield server
+
+
+@pytest.fixture(scope="session")
+def browser():
+    if not Path(CHROMIUM).exists():
+        unavailable(f"Chromium not found at {CHROMIUM} (Debian package 'chromium', or set SAUCER_CHROMIUM)")
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        unavailable("the 'playwright' Python package is not installed")
+    with sync_playwright() as pw:
+        b = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True)
+        try:
+            yield b
+        finally:
+            b.close()
+
+
+@pytest.fixture
+def context(browser):
+    """A fresh browser context whose requests to anything but loopback are refused."""
+    ctx = browser.new_context(viewport={"width": 1200, "height": 900})
+    ctx.route(lambda url: not url.startswith(("http://127.0.0.1:", "ws://127.0.0.1:", "data:", "blob:")),
+              lambda route: route.abort())
+    ctx.set_default_timeout(60_000)
+    yield ctx
+    ctx.close()

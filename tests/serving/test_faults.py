@@ -1,0 +1,223 @@
+"""Faults and limits of the served app, with the shipped settings (``voila.json``).
+
+* a kernel killed mid-session: the page says so and offers a reload; the reload works;
+* a Voila restart (SIGTERM, and even SIGKILL) leaves no kernel process behind;
+* a callback that raises: a short message, no traceback anywhere, the session goes on;
+* a failing notebook cell: no traceback in the page;
+* the cap on kernels: a "server full" page, and a place again once a tab closes;
+* closed tabs give their kernels back; idle kernels are culled and the page says so.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import re
+import signal
+import time
+import urllib.request
+
+import pytest
+
+from conftest import alive, run, serve
+from saucer_edu.serving.client import PageError, WidgetSession, expected_readouts
+
+KERNEL_ID_JS = "JSON.parse(document.getElementById('jupyter-config-data').textContent).kernelId"
+
+
+def _open_app(context, url):
+    page = context.new_page()
+    page.goto(url)
+    page.wait_for_selector(".saucer-mean-speed", timeout=90_000)
+    return page
+
+
+def _type_phi_hat(page, value: float) -> None:
+    box = page.locator(".saucer-phi_hat-text input")
+    box.fill(str(value))
+    box.press("Enter")
+    want = expected_readouts(phi_hat=value)["mean-speed"]
+    page.wait_for_function(f"document.querySelector('.saucer-mean-speed').textContent === '{want}'",
+                           timeout=30_000)
+
+
+# --------------------------------------------------------------------------- killed kernel
+@pytest.mark.browser
+def test_killed_kernel_gives_a_clear_message_and_a_reload_gives_a_working_app(app_server, context):
+    page = _open_app(context, app_server.url)
+    _type_phi_hat(page, 1.5)
+    kid = page.evaluate(KERNEL_ID_JS)
+    proc = app_server.kernels()[kid]
+    proc.kill()
+    banner = page.locator(".saucer-connection-lost")
+    banner.wait_for(state="visible", timeout=30_000)
+    text = banner.inner_text()
+    assert "Reload" in text and "ended" in text and "Traceback" not in text
+    page.locator(".saucer-reload").click()
+    page.wait_for_selector(".saucer-mean-speed", timeout=90_000)
+    assert page.evaluate(KERNEL_ID_JS) != kid
+    _type_phi_hat(page, 2.0)
+    assert not page.locator(".saucer-connection-lost").is_visible()
+    assert kid not in app_server.kernels()
+    page.close(run_before_unload=True)  # its new kernel is given back, the pool refilled
+    assert app_server.wait_kernels(lambda n: n == 1, 60) == 1
+
+
+# --------------------------------------------------------------------------- restarts
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL], ids=["SIGTERM", "SIGKILL"])
+def test_stopping_voila_leaves_no_kernel_processes(sig):
+    with serve("apps/saucer.ipynb", name=f"restart-{sig.name}") as server:
+        async def open_two():
+            return [await WidgetSession.open(server.url), await WidgetSession.open(server.url)]
+
+        sessions = run(open_two(), 180)  # the pool's kernel and one started for the second
+        del sessions  # left open, as tabs of students would be
+        kernels = [p.pid for p in server.kernels().values()]
+        assert len(kernels) >= 2
+        server.proc.send_signal(sig)
+        end = time.monotonic() + 30
+        while alive(kernels) and time.monotonic() < end:
+            time.sleep(0.25)
+        assert not alive(kernels), f"kernels left after {sig.name}: {alive(kernels)}"
+    # and a new server works
+    with serve("apps/saucer.ipynb", name=f"restarted-{sig.name}") as server:
+        async def works():
+            s = await WidgetSession.open(server.url)
+            try:
+                await s.update(s.find("saucer-phi_hat"), {"value": 1.1})
+                want = expected_readouts(phi_hat=1.1)["mean-speed"]
+                await s.wait_for(lambda m: s.readouts().get("mean-speed") == want, 30)
+            finally:
+                await s.close()
+
+        run(works(), 120)
+
+
+# --------------------------------------------------------------------------- errors
+def test_a_raising_callback_shows_a_short_message_and_the_session_goes_on(faulty_server):
+    async def go():
+        s = await WidgetSession.open(faulty_server.url)
+        seen = []
+        try:
+            for what, send in [
+                ("button", lambda: s.custom(s.find("saucer-test-boom"), {"event": "click"})),
+                ("scheduled", lambda: s.custom(s.find("saucer-test-later"), {"event": "click"})),
+                ("observer", lambda: s.update(s.find("saucer-phi_hat"), {"value": 4.32})),
+            ]:
+                await s.update(s.find("saucer-phi_hat"), {"value": 1.2})
+                await s.ping()
+                await send()
+                await s.ping()
+                await asyncio.sleep(0.3)  # the message is shown on the loop's next turn
+                await s.ping()
+                seen.append((what, s.message()))
+            want = expected_readouts(phi_hat=0.9)["mean-speed"]
+            await s.update(s.find("saucer-phi_hat"), {"value": 0.9})
+            await s.wait_for(lambda m: s.readouts().get("mean-speed") == want, 30)
+            return seen, s.tracebacks(), [m.msg for m in s.received]
+        finally:
+            await s.close()
+
+    seen, tracebacks, messages = run(go(), 180)
+    for what, msg in seen:
+        assert msg.startswith("⚠ Something went wrong in the app"), (what, msg)
+        assert "secret" not in msg and "Traceback" not in msg and len(msg) < 200, (what, msg)
+    assert not tracebacks
+    assert "secret-detail" not in repr(messages), "an exception's detail reached the client"
+    log = faulty_server.log_text()
+    assert "secret-detail-in-observer" in log and "ZeroDivisionError" in log  # for the lecturer
+
+
+def test_a_failing_cell_shows_no_traceback_in_the_page():
+    with serve("tests/serving/render_error.ipynb", name="render-error") as server:
+        with urllib.request.urlopen(server.url, timeout=90) as r:
+            page = r.read().decode("utf8", "replace")
+    assert "secret-detail-at-render" not in page
+    assert "Traceback" not in page and 'File "' not in page
+    assert "There was an error when executing cell" in page
+
+
+# --------------------------------------------------------------------------- cap
+def test_a_full_server_answers_with_a_server_full_page_and_frees_places():
+    with serve("apps/saucer.ipynb", "--CappedKernelManager.max_kernels=2",
+               "--CappedKernelManager.full_wait=1", name="full") as server:
+        async def go():
+            a = await WidgetSession.open(server.url)  # the pool's kernel; the pool refills (2)
+            server.wait_kernels(lambda n: n == 2, 60)
+            await asyncio.sleep(2)
+            b = await WidgetSession.open(server.url)  # the refilled one; no refill (cap)
+            with pytest.raises(PageError) as full:
+                await WidgetSession.open(server.url)
+            await a.close()  # a tab closes: a place again, the pool refills
+            server.wait_kernels(lambda n: n == 2, 60)
+            await asyncio.sleep(2)
+            c = await WidgetSession.open(server.url)
+            await b.close()
+            await c.close()
+            return full.value
+
+        full = run(go(), 300)
+    assert full.code == 503
+    assert "The app is full right now" in full.body and "tries again by itself" in full.body
+    assert "Traceback" not in full.body
+    assert re.search(r'<meta http-equiv="refresh" content="\d+">', full.body)
+
+
+def test_server_full_page_is_shown_to_a_browser(context):
+    with serve("apps/saucer.ipynb", "--CappedKernelManager.max_kernels=1",
+               "--CappedKernelManager.full_wait=0", "--pool_size=0", name="full-browser", pool=False) as s:
+        first = _open_app(context, s.url)
+        page = context.new_page()
+        response = page.goto(s.url)
+        assert response.status == 503
+        assert page.locator(".saucer-server-full h1").inner_text() == "The app is full right now"
+        first.close(run_before_unload=True)
+        s.wait_kernels(lambda n: n == 0, 30)
+        page.reload()
+        page.wait_for_selector(".saucer-mean-speed", timeout=90_000)
+
+
+# --------------------------------------------------------------------------- leaks, culling
+@pytest.mark.browser
+def test_closed_tabs_give_their_kernels_back(app_server, context):
+    base = app_server.wait_kernels(lambda n: n == 1, 60)
+    pages = [context.new_page() for _ in range(10)]
+    for p in pages:  # ten students open the link at the same moment
+        p.goto(app_server.url, wait_until="commit")
+    for p in pages:
+        p.wait_for_selector(".saucer-mean-speed", timeout=180_000)
+    kids = {p.evaluate(KERNEL_ID_JS) for p in pages}
+    open_now = len(app_server.kernels())
+    for p in pages:
+        p.close(run_before_unload=True)
+    t0 = time.monotonic()
+    left = app_server.wait_kernels(lambda n: n == base, 60)
+    print(f"\n10 tabs: {len(kids)} kernels, {open_now} running with the pool; "
+          f"{left} left {time.monotonic() - t0:.1f} s after closing them (pool {base})")
+    assert len(kids) == 10 and open_now >= 10
+    assert left == base
+    assert not kids & set(app_server.kernels())
+
+
+@pytest.mark.browser
+def test_an_idle_kernel_is_culled_and_the_page_says_so(context):
+    with serve("apps/saucer.ipynb", "--MappingKernelManager.cull_idle_timeout=4",
+               "--MappingKernelManager.cull_interval=1", name="cull") as server:
+        page = _open_app(context, server.url)
+        kid = page.evaluate(KERNEL_ID_JS)
+        page.locator(".saucer-connection-lost").wait_for(state="visible", timeout=60_000)
+        assert server.wait_kernels(lambda n: n == 1, 30) == 1  # the pool's kernel is kept
+        assert kid not in server.kernels()
+        assert "Culling" in server.log_text()
+
+
+def test_a_kernel_no_page_connects_to_is_shut_down():
+    """A page load without JavaScript (a script, a link preview) starts a kernel no websocket
+    ever joins; it is shut down after ``CappedKernelManager.unconnected_timeout``."""
+    with serve("apps/saucer.ipynb", "--CappedKernelManager.unconnected_timeout=3",
+               "--MappingKernelManager.cull_interval=1", name="unconnected") as server:
+        for _ in range(2):
+            with urllib.request.urlopen(server.url, timeout=90) as r:
+                assert r.status == 200
+        assert server.wait_kernels(lambda n: n >= 2, 30) >= 2
+        assert server.wait_kernels(lambda n: n == 1, 60) == 1
+        assert "no page connected to it" in server.log_text()

@@ -1,0 +1,74 @@
+"""The shipped settings (no server needed): what ``bash run.sh app`` and the JupyterHub
+single-user servers run with, and the websocket frame guard."""
+
+from __future__ import annotations
+
+import json
+import struct
+
+import pytest
+
+from conftest import ROOT
+from saucer_edu.serving.server import CappedKernelManager, GuardedWebsocketConnection, frame_is_sane
+
+
+def _v1(parts: list[bytes]) -> bytes:
+    offsets = [8 * (len(parts) + 2)]
+    for p in parts:
+        offsets.append(offsets[-1] + len(p))
+    return struct.pack("<Q", len(offsets)) + b"".join(struct.pack("<Q", o) for o in offsets) + b"".join(parts)
+
+
+def test_voila_json_holds_the_hardened_settings():
+    cfg = json.loads((ROOT / "voila.json").read_text())
+    vc, km = cfg["VoilaConfiguration"], cfg["MappingKernelManager"]
+    assert vc["template"] == "saucer" and vc["preheat_kernel"] is True and vc["default_pool_size"] >= 1
+    assert vc["show_tracebacks"] is False and vc["strip_sources"] is True
+    assert vc["allow_template_override"] == "NO" and vc["allow_theme_override"] == "NO"
+    assert vc["multi_kernel_manager_class"] == "saucer_edu.serving.server.CappedKernelManager"
+    assert cfg["Voila"]["ip"] == "127.0.0.1"
+    assert cfg["Voila"]["kernel_websocket_connection_class"] == \
+        "saucer_edu.serving.server.GuardedWebsocketConnection"
+    assert cfg["Voila"]["tornado_settings"] == {"disable_check_xsrf": True}  # unload beacon
+    assert km["allow_tracebacks"] is False
+    assert km["cull_idle_timeout"] > 0 and km["cull_interval"] > 0 and km["cull_connected"] is True
+    assert cfg["CappedKernelManager"]["max_kernels"] > 0
+    assert cfg["KernelRestarter"]["restart_limit"] == 0
+    # the classes named there import (the server would not start otherwise)
+    from traitlets.utils.importstring import import_item
+
+    assert import_item(vc["multi_kernel_manager_class"]) is CappedKernelManager
+    assert import_item(cfg["Voila"]["kernel_websocket_connection_class"]) is GuardedWebsocketConnection
+
+
+def test_the_app_command_serves_from_the_folder_of_voila_json():
+    run_sh = (ROOT / "run.sh").read_text()
+    assert 'cd "$(dirname "$0")"' in run_sh and "apps/saucer.ipynb" in run_sh
+    assert (ROOT / "share/jupyter/voila/templates/saucer/503.html").is_file()
+
+
+def test_single_user_settings_for_jupyterhub():
+    text = (ROOT / "deploy" / "jupyter_server_config.py").read_text()
+    for needle in ("GuardedWebsocketConnection", "CappedKernelManager", "allow_tracebacks = False",
+                   "cull_idle_timeout", 'template = "saucer"', "show_tracebacks = False",
+                   "/voila/render/apps/saucer.ipynb"):
+        assert needle in text, needle
+
+
+@pytest.mark.parametrize("v1", [True, False], ids=["v1", "legacy"])
+def test_frame_guard_rejects_absurd_offset_tables(v1):
+    fmt = "<Q" if v1 else "!I"
+    assert not frame_is_sane(struct.pack(fmt, 2**31) + b"\0" * 64, v1)
+    assert not frame_is_sane(b"\0" * 3, v1)
+    assert not frame_is_sane(struct.pack(fmt, 3) + struct.pack(fmt[0] + fmt[1] * 3, 10**9, 1, 2), v1)
+
+
+def test_frame_guard_accepts_real_frames():
+    parts = [b"shell", b'{"msg_type": "comm_msg"}', b"{}", b"{}", b'{"comm_id": "x"}', b"\0" * 1000]
+    assert frame_is_sane(_v1(parts), True)
+    # legacy binary: nbufs, offsets, JSON message, buffers
+    bufs = [b'{"header": {}}', b"\1" * 10]
+    offsets = [4 * (len(bufs) + 1)]
+    offsets.append(offsets[0] + len(bufs[0]))
+    frame = struct.pack("!III", len(bufs), *offsets) + b"".join(bufs)
+    assert frame_is_sane(frame, False)

@@ -1,0 +1,193 @@
+"""Untrusted input over the kernel websocket: a client that speaks the widget protocol itself.
+
+A page gives the client a kernel; the client then sends what no slider would: values out of
+range, NaN and infinities (as JSON null or strings), wrong types, megabyte strings, malformed
+messages and frames, floods. The kernel must refuse each bad value with a visible message in
+``saucer-message``, keep the last good state (controls and readouts), keep answering, and
+never send a traceback. Every wait is bounded.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import struct
+import time
+import urllib.request
+from pathlib import Path
+
+from conftest import run
+from saucer_edu.serving.client import WidgetSession, expected_readouts
+
+MB = "x" * 2**20
+BAD_SLIDER = [99.0, -1e9, None, "NaN", "inf", "-Infinity", "1e400", [1, 2], {"a": 1}, True, MB]
+BAD_TEXT = [MB, "nan", "inf", "1e308", "", "1,5", "2**10", "__import__('os')", None, 12]
+BAD_INDEX = [99, -1, None, "zigzag", 2.5, MB]
+
+
+async def _message_after(s: WidgetSession, send, timeout: float = 5.0) -> str:
+    """Send (``await send()``) and return the app's next non-empty message ("" if none)."""
+    mid = s.find("saucer-message")
+    n = s.count
+    await send()
+    try:
+        await s.wait_for(lambda m: m.msg_type == "comm_msg" and m.content.get("comm_id") == mid
+                         and m.content["data"].get("state", {}).get("value"), timeout, since=n)
+    except TimeoutError:
+        pass
+    await s.ping()
+    return s.message()
+
+
+async def _good(s: WidgetSession, value: float) -> dict[str, str]:
+    """Make a valid change (clears the message); returns the readouts now shown."""
+    readouts = s.find("saucer-readouts")
+    n = s.count
+    await s.update(s.find("saucer-phi_hat"), {"value": value})
+    await s.wait_for(lambda m: m.msg_type == "comm_msg" and m.content.get("comm_id") == readouts
+                     and "value" in m.content["data"].get("state", {}), 15, since=n)
+    await s.ping()
+    assert s.message() == "", s.message()
+    got = s.readouts()
+    assert got["mean-speed"] == expected_readouts(phi_hat=value)["mean-speed"]
+    return got
+
+
+def test_bad_values_are_refused_with_a_message_and_the_last_good_state_kept(app_server):
+    async def go():
+        s = await WidgetSession.open(app_server.url)
+        problems: list[str] = []
+        try:
+            slider, text = s.find("saucer-phi_hat"), s.find("saucer-phi_hat-text")
+            cases = [("slider", slider, {"value": v}) for v in BAD_SLIDER]
+            cases += [("text", text, {"value": v}) for v in BAD_TEXT]
+            cases += [("gait", s.find("saucer-gait"), {"index": v}) for v in BAD_INDEX]
+            cases += [("k", s.find("saucer-k"), {"index": v}) for v in BAD_INDEX]
+            cases += [("Fourier b1", s.find("saucer-b1-text"), {"value": v}) for v in ("1e9", "nan", MB)]
+            cases += [("state not a dict", slider, "value"), ("state a list", slider, [1, 2])]
+            cases += [("view", s.find("saucer-view-widget"), {"speed": "NaN"}),
+                      ("view", s.find("saucer-view-widget"), {"semi_axes": [-1, 1e400]})]
+            for i, (what, model, state) in enumerate(cases):
+                good_value = 1.0 + 0.1 * (i % 2)
+                before = await _good(s, good_value)
+                t0 = time.monotonic()
+                msg = await _message_after(s, lambda m=model, st=state: s.update(m, st))
+                shown = repr(state)[:40]
+                if not msg.startswith("⚠"):
+                    problems.append(f"{what} {shown}: no message ({msg!r})")
+                if "Traceback" in msg or len(msg) > 400:
+                    problems.append(f"{what} {shown}: message too technical ({msg[:80]!r})")
+                if s.readouts() != before:
+                    problems.append(f"{what} {shown}: readouts changed")
+                if abs(float(s.value("saucer-phi_hat")) - good_value) > 1e-12:
+                    problems.append(f"{what} {shown}: slider left at {s.value('saucer-phi_hat')!r}")
+                if s.models[s.find("saucer-gait")].get("index") != 0:
+                    problems.append(f"{what} {shown}: gait changed")
+                if time.monotonic() - t0 > 10:
+                    problems.append(f"{what} {shown}: took {time.monotonic() - t0:.1f} s")
+            problems += s.tracebacks()
+        finally:
+            await s.close()
+        return problems
+
+    problems = run(go(), 300)
+    assert not problems, "\n".join(problems)
+
+
+def test_a_flood_of_updates_leaves_a_working_kernel_with_the_final_state(app_server):
+    async def go():
+        s = await WidgetSession.open(app_server.url)
+        try:
+            slider = s.find("saucer-phi_hat")
+            t0 = time.monotonic()
+            for i in range(500):  # as fast as the socket takes them
+                await s.update(slider, {"value": round(-4 + 8 * (i % 97) / 97, 2)})
+            await s.update(slider, {"value": 2.5})
+            ping = await s.ping(60)
+            settled = time.monotonic() - t0
+            want = expected_readouts(phi_hat=2.5)
+            readouts = s.find("saucer-readouts")
+            await s.wait_for(lambda m: s.readouts()["mean-speed"] == want["mean-speed"], 30)
+            del readouts
+            assert s.message() == ""
+            # a flood of bad values: refused, a message, the state of before kept
+            before = s.readouts()
+            for i in range(500):
+                await s.update(slider, {"value": None if i % 2 else "NaN"})
+            await s.ping(60)
+            assert s.message().startswith("⚠")
+            await s.request_states()  # the kernel's own state, as a reloaded page would get it
+            assert s.readouts() == before
+            assert float(s.value("saucer-phi_hat")) == 2.5
+            assert not s.tracebacks()
+            print(f"\n500 updates: kernel answered {settled:.2f} s after the first "
+                  f"(ping {ping * 1000:.0f} ms)")
+        finally:
+            await s.close()
+
+    run(go(), 180)
+
+
+def _server_answers(url: str, timeout: float = 5.0) -> bool:
+    try:
+        with urllib.request.urlopen(url + "voila/static/voila.js", timeout=timeout) as r:
+            return r.status == 200
+    except OSError:
+        return False
+
+
+def test_protocol_abuse_does_not_run_code_or_stall_the_server(app_server, tmp_path: Path):
+    marker = tmp_path / "executed"
+
+    async def go():
+        s = await WidgetSession.open(app_server.url)
+        try:
+            # code execution is not among the allowed message types: ignored
+            code = f"open({str(marker)!r}, 'w').write('x')"
+            for mt in ("execute_request", "inspect_request", "complete_request", "history_request"):
+                await s.send(mt, {"code": code, "silent": False, "store_history": False,
+                                  "user_expressions": {}, "allow_stdin": False, "cursor_pos": 0,
+                                  "hist_access_type": "tail", "n": 1})
+            # unknown comms, bad buffer paths, custom messages to non-buttons
+            await s.update("no-such-model", {"value": 1})
+            await s.update(s.find("saucer-phi_hat"), {"value": 1.5}, buffer_paths=[["value", 7, "x"]])
+            await s.custom(s.find("saucer-readouts"), {"event": "click"})
+            # malformed binary frames: absurd offset tables, offsets outside the frame, noise
+            for frame in (struct.pack("<Q", 2**60) + b"\0" * 64, struct.pack("<QQQQ", 3, 32, 999, 9999),
+                          bytes(range(256)) * 64, b"\xff" * 7):
+                await s.send_raw(frame)
+            for _ in range(3):
+                assert await asyncio.to_thread(_server_answers, app_server.url), "server stalled"
+            await s.ping(15)
+            await asyncio.sleep(1.0)
+            assert not marker.exists(), "code sent by a client was executed"
+            assert not any(m.msg_type in ("execute_reply", "execute_input", "inspect_reply",
+                                          "complete_reply", "history_reply") for m in s.received)
+            await _good(s, 1.3)
+            assert not s.tracebacks()
+        finally:
+            await s.close()
+
+    run(go(), 120)
+
+
+def test_legacy_protocol_client_gets_binary_messages_without_stalling_the_server(app_server):
+    """Voila's handler parses binary frames as v1 even for legacy clients: without the guard in
+    ``GuardedWebsocketConnection`` the first view update (a binary message) hangs the server."""
+
+    async def go():
+        s = await WidgetSession.open(app_server.url, protocol="")
+        try:
+            assert not s.v1
+            await _good(s, 0.7)
+            assert any(m.msg["buffers"] for m in s.received), "no binary message arrived"
+            assert await asyncio.to_thread(_server_answers, app_server.url)
+            # malformed legacy binary frames and text frames
+            for frame in (struct.pack("!I", 2**31) + b"\0" * 16, b"\0\0\0\x02\0\0\0\x0c\xff\xff\xff\xff",
+                          "not json", json.dumps([1, 2]), json.dumps({"channel": "nope"})):
+                await s.send_raw(frame)
+            assert await asyncio.to_thread(_server_answers, app_server.url), "server stalled"
+        finally:
+            await s.close()
+
+    run(go(), 120)
