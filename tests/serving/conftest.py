@@ -125,6 +125,20 @@ def alive(pids) -> list[int]:
     return out
 
 
+def descendants(proc: psutil.Process | int, needle: str) -> list[psutil.Process]:
+    """Live (not zombie) descendants of ``proc`` whose command line contains ``needle``.
+
+    A process may exit between listing and reading its command line: such a process is
+    simply not counted (psutil raises for it, and zombies have no command line)."""
+    root = proc if isinstance(proc, psutil.Process) else psutil.Process(proc)
+    out = []
+    for p in root.children(recursive=True):
+        with contextlib.suppress(psutil.Error):
+            if p.status() != psutil.STATUS_ZOMBIE and needle in " ".join(p.cmdline()):
+                out.append(p)
+    return out
+
+
 def kill_tree(proc: psutil.Process, sig=signal.SIGKILL) -> None:
     for p in [proc, *proc.children(recursive=True)]:
         with contextlib.suppress(psutil.Error):

@@ -23,7 +23,7 @@ from pathlib import Path
 import psutil
 import pytest
 
-from conftest import OUTPUT, ROOT, alive, unavailable
+from conftest import OUTPUT, ROOT, alive, descendants, unavailable
 from saucer_edu.serve import free_port
 from saucer_edu.serving.client import expected_readouts
 
@@ -78,7 +78,7 @@ def hub(tmp_path_factory):
                 time.sleep(0.5)
         yield url, proc
     finally:
-        descendants = [p.pid for p in psutil.Process(proc.pid).children(recursive=True)] \
+        family = [p.pid for p in psutil.Process(proc.pid).children(recursive=True)] \
             if proc.poll() is None else []
         with contextlib.suppress(ProcessLookupError):
             os.killpg(proc.pid, signal.SIGTERM)  # the hub stops the users' servers
@@ -88,9 +88,9 @@ def hub(tmp_path_factory):
             os.killpg(proc.pid, signal.SIGKILL)
             proc.wait(10)
         end = time.monotonic() + 30
-        while alive(descendants) and time.monotonic() < end:
+        while alive(family) and time.monotonic() < end:
             time.sleep(0.25)
-        for pid in alive(descendants):
+        for pid in alive(family):
             with contextlib.suppress(psutil.Error):
                 psutil.Process(pid).kill()
         log.close()
@@ -118,8 +118,7 @@ def _login_and_open(context, url: str, user: str):
 
 
 def _kernels(hub_proc) -> list[psutil.Process]:
-    return [k for k in psutil.Process(hub_proc.pid).children(recursive=True)
-            if "ipykernel" in " ".join(k.cmdline())]
+    return descendants(hub_proc.pid, "ipykernel")
 
 
 def _set_phi_hat(page, value: float) -> str:
@@ -152,13 +151,12 @@ def test_two_students_get_independent_working_apps_through_jupyterhub(hub, brows
             assert p.evaluate("window.WebSocket.__saucerWatched === true")
             assert "Traceback" not in p.content()
         # each user has a server of their own (two single-user processes)
-        singles = [c for c in psutil.Process(proc.pid).children(recursive=True)
-                   if any("jupyterhub-singleuser" in a for a in c.cmdline())]
+        singles = descendants(proc.pid, "jupyterhub-singleuser")
         assert len(singles) == 2, singles
         with contextlib.suppress(psutil.Error):
             server_uss = [c.memory_full_info().uss / 2**20 for c in singles]
             kernel_uss = [k.memory_full_info().uss / 2**20 for c in singles
-                          for k in c.children(recursive=True) if "ipykernel" in " ".join(k.cmdline())]
+                          for k in descendants(c, "ipykernel")]
             print(f"\nper student: single-user server USS {[round(x) for x in server_uss]} MiB, "
                   f"kernel USS {[round(x) for x in kernel_uss]} MiB")
         # the single-user servers run with deploy/jupyter_server_config.py
@@ -171,7 +169,8 @@ def test_two_students_get_independent_working_apps_through_jupyterhub(hub, brows
         end = time.monotonic() + 30
         while time.monotonic() < end and _kernels(proc):
             time.sleep(0.5)
-        assert not _kernels(proc), f"kernels left after closing every tab: {len(_kernels(proc))}"
+        left = _kernels(proc)
+        assert not left, f"kernels left after closing every tab: {len(left)}"
     finally:
         for ctx in contexts:
             ctx.close()
