@@ -18,6 +18,7 @@ c.ServerApp.default_url = APP
 c.ServerApp.terminals_enabled = False  # students get the app, not a shell
 c.ServerApp.kernel_websocket_connection_class = "saucer_edu.serving.server.GuardedWebsocketConnection"
 c.ServerApp.kernel_manager_class = "saucer_edu.serving.server.CappedKernelManager"
+c.CappedKernelManager.kernel_manager_class = "saucer_edu.serving.server.LeanKernelManager"  # no debugger
 c.CappedKernelManager.max_kernels = 4  # one student's tabs; more gets the "app is full" page
 c.CappedKernelManager.unconnected_timeout = 120  # a page left before it loaded: kernel shut down
 

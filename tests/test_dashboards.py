@@ -160,9 +160,40 @@ def test_exports(dash):
     assert "data:image/gif;base64,R0lG" in dash.exports.value  # GIF magic
 
 
-def test_plots_render():
+def test_plots_panel_opens_on_request():
     d = Dashboard()
+    assert d.plots_box.children == (d.plots_toggle,) and not bytes(d.plot_image.value)
+    d.plots_toggle.value = True  # the student opens the panel: drawn at once
+    assert d.plot_image in d.plots_box.children
     assert bytes(d.plot_image.value)[:4] == b"\x89PNG"
+    d.set(gait="tumbling")
+    first = bytes(d.plot_image.value)
+    d.set(gait="zigzag")  # outside a kernel the plots follow at once
+    assert bytes(d.plot_image.value)[:4] == b"\x89PNG" and bytes(d.plot_image.value) != first
+    d.plots_toggle.value = False
+    assert d.plots_box.children == (d.plots_toggle,)
+    assert bytes(Dashboard(plots=True).plot_image.value)[:4] == b"\x89PNG"
+
+
+def test_a_session_that_never_opens_the_plots_imports_neither_matplotlib_nor_scipy_solvers():
+    """What a served kernel holds in memory: no matplotlib (~25 MiB) and no scipy.integrate /
+    scipy.optimize (~16 MiB) unless a student asks for plots, exports or ``simulate(method="ivp")``."""
+    import subprocess
+    import sys
+
+    code = ("import sys\n"
+            "from saucer_edu.dashboards import Dashboard\n"
+            "d = Dashboard()\n"
+            "for p in ('ex1-sine', 'ex3-smooth', 'tumbling', 'ex6-engineering'):\n"
+            "    d.apply_preset(p)\n"
+            "d.set(phi_hat=1.2, psi=0.4)\n"
+            "heavy = sorted({'.'.join(m.split('.')[:2]) for m in sys.modules\n"
+            "                if m.split('.')[0] == 'matplotlib'\n"
+            "                or m.startswith(('scipy.integrate', 'scipy.optimize'))})\n"
+            "print(heavy)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "[]", out.stdout
 
 
 def test_projector_mode(dash):
@@ -220,3 +251,53 @@ def test_updates_are_synchronous_outside_a_kernel_even_with_a_running_loop():
     t.join()
     if errors:
         raise errors[0]
+
+
+def test_query_string_of_a_preheated_kernel_comes_over_voilas_query_socket(monkeypatch):
+    """The protocol of ``voila.utils.get_query_string``: the kernel connects to
+    ``ws://<ip>:<port><base>voila/query/<kernel id>`` and receives the page's request
+    variables once a page takes it -- done here without importing Voila into the kernel."""
+    import asyncio
+    import json
+    import subprocess
+    import sys
+    import threading
+
+    from websockets.asyncio.server import serve
+
+    seen: list[str] = []
+    ready = threading.Event()
+    port: list[int] = []
+
+    async def handler(ws):
+        seen.append(ws.request.path)
+        await ws.send(json.dumps({"QUERY_STRING": "preset=ex3-smooth&phi_hat=1.2",
+                                  "SERVER_NAME": "localhost"}))
+
+    async def main():
+        async with serve(handler, "127.0.0.1", 0) as server:
+            port.append(server.sockets[0].getsockname()[1])
+            ready.set()
+            while not seen:
+                await asyncio.sleep(0.02)
+            await asyncio.sleep(0.2)
+
+    t = threading.Thread(target=asyncio.run, args=(main(),), daemon=True)
+    t.start()
+    assert ready.wait(10)
+    env = {"VOILA_PREHEAT": "True", "VOILA_APP_IP": "127.0.0.1", "VOILA_APP_PORT": str(port[0]),
+           "VOILA_SERVER_URL": "/base/", "VOILA_KERNEL_ID": "abc-123"}
+    for k, v in env.items():
+        monkeypatch.setenv(k, v)
+    code = ("import sys, os; from saucer_edu.dashboards import query_string; "
+            "print(query_string(), os.environ['SERVER_NAME'], 'voila' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    t.join(10)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == ["preset=ex3-smooth&phi_hat=1.2", "localhost", "False"]
+    assert seen == ["/base/voila/query/abc-123"]
+    monkeypatch.setenv("VOILA_PREHEAT", "False")
+    monkeypatch.setenv("QUERY_STRING", "phi_hat=2")
+    from saucer_edu.dashboards import query_string
+
+    assert query_string() == "phi_hat=2"

@@ -3,7 +3,8 @@
 No physics here: a callback reads the widget values into an
 :class:`~saucer_edu.state.AppState` (which validates them), calls
 :func:`saucer_edu.state.evaluate` once, and pushes the result to the view, the readouts
-and the plots.
+and the plots (drawn with matplotlib only while the plots panel is open, so a served
+session that never opens it never imports matplotlib).
 """
 
 from __future__ import annotations
@@ -22,9 +23,8 @@ import ipywidgets as W
 import numpy as np
 import traitlets
 
-from . import plots
 from . import state as st
-from .serving.kernel import report_callback_errors
+from .serving.kernel import page_query_string, report_callback_errors
 from .view import SaucerView
 
 __all__ = ["Dashboard", "query_string"]
@@ -68,16 +68,10 @@ def query_string() -> str:
     """The page's URL query string when running under Voila ("" elsewhere).
 
     With preheated kernels (the app's settings) this waits until the kernel is handed to a
-    page request, as Voila's ``get_query_string`` does.
+    page request, as Voila's ``get_query_string`` does
+    (see :func:`saucer_edu.serving.kernel.page_query_string`).
     """
-    try:
-        from voila.utils import get_query_string
-    except ImportError:  # pragma: no cover - voila is an app dependency
-        return os.environ.get("QUERY_STRING", "")
-    try:
-        return get_query_string() or ""
-    except Exception:  # noqa: BLE001 - never let the link break the app
-        return os.environ.get("QUERY_STRING", "")
+    return page_query_string()
 
 
 _SHARED: dict[str, W.Widget] = {}
@@ -268,12 +262,13 @@ class Dashboard(W.VBox):
     query : str, optional
         A URL query string (``gait=zigzag&lambda1=0.3&...``), applied after ``preset``.
     plots : bool
-        Show the matplotlib plots (speed vs φ̂, energy split, σ(τ)).
+        Open the plots panel (speed vs φ̂, energy split, σ(τ)) at start. Closed, it costs
+        nothing: matplotlib is imported and the figure drawn only once a student opens it.
     **params
         Any :class:`~saucer_edu.state.AppState` field, e.g. ``phi_hat=1.2``.
     """
 
-    def __init__(self, preset: str | None = None, query: str = "", plots: bool = True,
+    def __init__(self, preset: str | None = None, query: str = "", plots: bool = False,
                  **params: object) -> None:
         self._state = st.AppState()
         self._summary: st.Summary | None = None
@@ -369,6 +364,14 @@ class Dashboard(W.VBox):
         self.png_button.on_click(lambda _b: self.export("png"))
         self.plot_image = W.Image(format="png", layout=W.Layout(width="100%", max_width="980px"))
         self.plot_image.add_class("saucer-plots")
+        self.plots_toggle = guarded(
+            W.ToggleButton, err, "plots", value=self._show_plots, icon="line-chart",
+            description="Plots: speed vs φ̂, energy split, σ(τ)",
+            tooltip="show or hide the plots (drawn in the kernel with matplotlib)",
+            layout=W.Layout(width="auto", align_self="flex-start"))
+        self.plots_toggle.add_class("saucer-plots-toggle")
+        self.plots_toggle.observe(self._toggle_plots, "value")
+        self.plots_box = W.VBox([self.plots_toggle])
 
         self.robot_box = W.VBox()
         self.gait_box = W.VBox()
@@ -394,10 +397,9 @@ class Dashboard(W.VBox):
         ])
         body = W.HBox([left, centre, right], layout=W.Layout(flex_flow="row wrap",
                                                              align_items="flex-start"))
-        children = [header, body]
         if self._show_plots:
-            children.append(self.plot_image)
-        super().__init__(children)
+            self.plots_box.children = [self.plots_toggle, self.plot_image]
+        super().__init__([header, body, self.plots_box])
         self.add_class("saucer-app")
         self._relayout()
 
@@ -580,6 +582,17 @@ class Dashboard(W.VBox):
         self._changed()
 
     # ------------------------------------------------------------------ plots
+    def _toggle_plots(self, change) -> None:
+        self._show_plots = bool(change["new"])
+        if self._show_plots:
+            self.render_plots()  # at once: the student asked for them
+            self.plots_box.children = [self.plots_toggle, self.plot_image]
+        else:
+            if self._plot_handle is not None:
+                self._plot_handle.cancel()
+                self._plot_handle = None
+            self.plots_box.children = [self.plots_toggle]
+
     def _schedule_plots(self) -> None:
         if not self._show_plots:
             return
@@ -594,9 +607,11 @@ class Dashboard(W.VBox):
     def render_plots(self) -> None:
         """Draw speed vs φ̂, the energy split and σ(τ) for the current state."""
         s = self._summary
-        if s is None:
+        if s is None or not self._show_plots:
             return
         from matplotlib.figure import Figure
+
+        from . import plots
 
         big = s.state.projector
         fig = Figure(figsize=(12, 3.2), dpi=80 if not big else 100, layout="constrained")
@@ -710,6 +725,8 @@ def _csv(s: st.Summary, periods: int = 4, samples: int = 2001) -> str:
 
 
 def _png(s: st.Summary) -> bytes:
+    from . import plots
+
     fig = plots.trajectory(s.trajectory, units=s.length_unit)
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=120)
@@ -724,6 +741,7 @@ def _gif(s: st.Summary, frames: int = 40) -> bytes:
     from matplotlib.figure import Figure
     from matplotlib.patches import Ellipse
 
+    from . import plots
     from .core import exact_trajectory, kinematics
 
     tr = exact_trajectory(s.robot, s.gait, s.state.omega, periods=1, samples=frames + 1)

@@ -119,6 +119,24 @@ def test_each_preset_loads(page_factory, app_url, output_dir):
     pg.assert_no_console_errors()
 
 
+def test_plots_open_on_request_and_follow_the_controls(page_factory, app_url, output_dir):
+    pg = open_app(page_factory, app_url)
+    assert pg.locator(".saucer-plots").count() == 0  # closed: nothing drawn, nothing sent
+    pg.click(".saucer-plots-toggle")
+    drawn = ("(s) => { const i = document.querySelector('img.saucer-plots'); "
+             "return i && i.complete && i.naturalWidth > 0 && i.src !== s; }")
+    pg.wait_for_function(drawn, arg="", timeout=30_000)
+    first = pg.get_attribute("img.saucer-plots", "src")
+    box = pg.locator(".saucer-phi_hat-text input")
+    box.fill("1.2")
+    box.press("Enter")
+    pg.wait_for_function(drawn, arg=first, timeout=30_000)  # redrawn for the new φ̂
+    pg.screenshot(path=str(output_dir / "app_plots_open.png"), full_page=True)
+    pg.click(".saucer-plots-toggle")
+    pg.wait_for_function("document.querySelectorAll('.saucer-plots').length === 0")
+    pg.assert_no_console_errors()
+
+
 def test_url_query_reproduces_state(page_factory, app_url):
     q = "gait=zigzag&lambda1=0.3&lambda2=0.1&psi=0.3&phi_hat=1.2&b1=1&a2=0.4"
     pg = open_app(page_factory, app_url, q)

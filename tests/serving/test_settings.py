@@ -9,7 +9,13 @@ import struct
 import pytest
 
 from conftest import ROOT
-from saucer_edu.serving.server import CappedKernelManager, GuardedWebsocketConnection, frame_is_sane
+from saucer_edu.serving.server import (
+    CappedKernelManager,
+    GuardedWebsocketConnection,
+    LeanKernelManager,
+    frame_is_sane,
+    lean_kernel_cmd,
+)
 
 
 def _v1(parts: list[bytes]) -> bytes:
@@ -39,6 +45,7 @@ def test_voila_json_holds_the_hardened_settings():
 
     assert import_item(vc["multi_kernel_manager_class"]) is CappedKernelManager
     assert import_item(cfg["Voila"]["kernel_websocket_connection_class"]) is GuardedWebsocketConnection
+    assert import_item(cfg["CappedKernelManager"]["kernel_manager_class"]) is LeanKernelManager
 
 
 def test_the_app_command_serves_from_the_folder_of_voila_json():
@@ -49,7 +56,8 @@ def test_the_app_command_serves_from_the_folder_of_voila_json():
 
 def test_single_user_settings_for_jupyterhub():
     text = (ROOT / "deploy" / "jupyter_server_config.py").read_text()
-    for needle in ("GuardedWebsocketConnection", "CappedKernelManager", "allow_tracebacks = False",
+    for needle in ("GuardedWebsocketConnection", "CappedKernelManager", "LeanKernelManager",
+                   "allow_tracebacks = False",
                    "cull_idle_timeout", 'template = "saucer"', "show_tracebacks = False",
                    "/voila/render/apps/saucer.ipynb"):
         assert needle in text, needle
@@ -72,3 +80,52 @@ def test_frame_guard_accepts_real_frames():
     offsets.append(offsets[0] + len(bufs[0]))
     frame = struct.pack("!III", len(bufs), *offsets) + b"".join(bufs)
     assert frame_is_sane(frame, False)
+
+
+def test_lean_kernels_run_code_without_the_debugger_and_use_less_memory():
+    """A kernel started the way the shipped settings start it: same answers, no debugpy,
+    no history, and less unique memory than the stock ``ipykernel_launcher`` kernel."""
+    import psutil
+    from jupyter_client import KernelManager
+
+    class SyncLean(KernelManager):  # the same command line, started synchronously
+        lean = True
+
+        def format_kernel_cmd(self, extra_arguments=None):
+            cmd = super().format_kernel_cmd(extra_arguments)
+            return lean_kernel_cmd(cmd) if self.lean else cmd
+
+    def start(lean: bool):
+        km = SyncLean(kernel_name="python3")
+        km.lean = lean
+        km.start_kernel()
+        kc = km.client()
+        kc.start_channels()
+        kc.wait_for_ready(timeout=60)
+        return km, kc
+
+    def run(kc, code: str) -> str:
+        out: list[str] = []
+        kc.execute_interactive(code, timeout=60, output_hook=lambda m: out.append(
+            m["content"].get("text", "")) if m["msg_type"] == "stream" else None)
+        return "".join(out).strip()
+
+    probe = ("import sys, saucer_edu.state as s; "
+             "print('debugpy' in sys.modules and sys.modules['debugpy'] is not None, "
+             "get_ipython().history_manager.enabled, round(s.evaluate(s.AppState()).speed, 12))")
+    got, uss = {}, {}
+    for lean in (True, False):
+        km, kc = start(lean)
+        try:
+            cmd = psutil.Process(km.provisioner.process.pid).cmdline()
+            assert ("saucer_edu.serving.lean_kernel" in cmd) is lean, cmd
+            got[lean] = run(kc, probe)
+            uss[lean] = psutil.Process(km.provisioner.process.pid).memory_full_info().uss / 2**20
+        finally:
+            kc.stop_channels()
+            km.shutdown_kernel(now=True)
+    assert got[True].split()[:2] == ["False", "False"], got
+    assert got[False].split()[:2] == ["True", "True"], got
+    assert got[True].split()[2] == got[False].split()[2]  # the same physics
+    print(f"\nkernel USS after the same code: lean {uss[True]:.1f} MiB, stock {uss[False]:.1f} MiB")
+    assert uss[True] < uss[False] - 4, uss

@@ -12,7 +12,7 @@ from functools import lru_cache
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import optimize, special
+from scipy import special
 
 from . import _validate as v
 from .gaits import ExactGait, SmoothStart, Tumbling, Zigzag
@@ -124,7 +124,16 @@ def simplest_optimum() -> Optimum:
     At it :math:`|\overline{\mathbf V}_*| = 0.5819\,\omega|\Lambda| b_1` and the energy
     ratio :math:`1/(2J_1^2) - 1 = 0.4768` (the paper prints 0.16, see ``docs/errata.md``).
     """
-    x = optimize.brentq(lambda z: special.jvp(1, z), 1.0, 3.0, xtol=1e-15)
+    # Newton on J1'(x) = 0 with J1'' = -J1'/x - (1 - 1/x^2) J1 (Bessel's equation); from
+    # 1.84 it converges to round-off in 3 steps (scipy.optimize is not needed for this).
+    x = 1.84
+    for _ in range(20):
+        d1 = float(special.jvp(1, x))
+        d2 = -d1 / x - (1.0 - 1.0 / x**2) * float(special.j1(x))
+        step = d1 / d2
+        x -= step
+        if abs(step) < 1e-15:
+            break
     j1 = float(special.j1(x))
     return Optimum(phi_hat=float(x), J1=j1, energy_ratio=simplest_energy_ratio(x))
 

@@ -31,7 +31,6 @@ from functools import lru_cache
 import numpy as np
 from numpy.polynomial import chebyshev as C
 from numpy.typing import NDArray
-from scipy.integrate import solve_ivp
 
 from . import _validate as v
 from . import kinematics as kin
@@ -245,6 +244,8 @@ def _simulate_ivp(
         Om = kin.body_rate(robot, xi, eta, xi_t, eta_t, sigma)
         U, V = kin.lab_velocity(robot, y[0], xi, eta, xi_t, eta_t, Om)
         return np.array([Om, U, V, sigma], dtype=float)
+
+    from scipy.integrate import solve_ivp  # here: a served app never needs it (~8 MiB)
 
     scale = 1.0 + max(float(np.max(np.abs(gait.xi(omega * t_out)))),
                       float(np.max(np.abs(gait.eta(omega * t_out)))))

@@ -9,19 +9,25 @@ the app (the dashboard's message area) as one plain sentence, and writes the ful
 to the kernel process's own stderr, i.e. the server's log, for the lecturer.
 
 Errors of notebook cells are not touched (Voila's ``show_tracebacks`` governs those).
+
+:func:`page_query_string` gives the app the URL query of the page a preheated kernel was
+handed to, as ``voila.utils.get_query_string`` does, without importing Voila's server stack
+(Jupyter Server, nbconvert, JupyterLab Server, ...: ~45 MiB) into every student's kernel.
 """
 
 from __future__ import annotations
 
 import asyncio
+import json
 import logging
 import os
 import sys
+import threading
 import traceback
 import weakref
 from collections.abc import Callable
 
-__all__ = ["report_callback_errors", "short_message"]
+__all__ = ["page_query_string", "report_callback_errors", "short_message"]
 
 _sinks: list[weakref.ref] = []
 _installed = False
@@ -152,3 +158,51 @@ def _install(ip) -> None:
         _notify(exc)
 
     loop.set_exception_handler(on_loop_error)
+
+
+def page_query_string() -> str:
+    """The URL query string of the page this kernel serves ("" outside Voila).
+
+    A preheated Voila kernel runs the app before any page asks for it; Voila tells it the
+    page's request (``QUERY_STRING`` and the other CGI-style variables) over a websocket at
+    ``<ws>://<ip>:<port><base>voila/query/<kernel id>`` once a page takes the kernel. Like
+    ``voila.utils.get_query_string`` this waits for that message (in a thread: the kernel's
+    own event loop is busy running the cell) and puts its variables into ``os.environ``.
+    """
+    if os.environ.get("VOILA_PREHEAT", "False") != "False":
+        info = _request_info(_query_url())
+        for key, value in info.items():
+            if isinstance(key, str) and isinstance(value, str):
+                os.environ[key] = value
+    return os.environ.get("QUERY_STRING", "")
+
+
+def _query_url() -> str:
+    env = os.environ.get
+    base = env("VOILA_WS_BASE_URL", env("VOILA_SERVER_URL", "/"))
+    return (f"{env('VOILA_WS_PROTOCOL', 'ws')}://{env('VOILA_APP_IP', '127.0.0.1')}:"
+            f"{env('VOILA_APP_PORT', '8866')}{base}voila/query/{env('VOILA_KERNEL_ID', '')}")
+
+
+def _request_info(url: str) -> dict:
+    out: dict = {}
+
+    async def receive() -> None:
+        from websockets.asyncio.client import connect
+
+        async with connect(url, open_timeout=5) as ws:
+            text = await ws.recv()  # sent when a page request takes this kernel
+        info = json.loads(text)
+        if isinstance(info, dict):
+            out.update(info)
+
+    def run() -> None:
+        try:
+            asyncio.run(receive())
+        except Exception as e:  # noqa: BLE001 - no link then, but the app still starts
+            print(f"saucer_edu: no page request info from {url}: {e!r}", file=sys.stderr)
+
+    t = threading.Thread(target=run, name="voila-query", daemon=True)
+    t.start()
+    t.join()
+    return out

@@ -9,6 +9,11 @@ Named in ``voila.json`` at the repository root, so ``bash run.sh app`` uses both
     try again", retrying by itself) instead of a kernel. When a kernel ends (tab closed,
     culled, killed) the preheated pool is refilled.
 
+``LeanKernelManager``
+    Starts the Python kernels as :mod:`saucer_edu.serving.lean_kernel` (no debugger, fewer
+    malloc arenas, no history file): the same ipykernel, ~10 MiB less memory per student.
+    Set as ``CappedKernelManager.kernel_manager_class``.
+
 ``GuardedWebsocketConnection``
     The kernel websocket connection with three guards for untrusted clients:
 
@@ -31,12 +36,35 @@ import weakref
 from functools import partial
 
 from jupyter_server.services.kernels.connection.channels import ZMQChannelsWebsocketConnection
-from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
+from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager, ServerKernelManager
 from tornado import web
 from tornado.websocket import WebSocketHandler
-from traitlets import Float, Integer
+from traitlets import Bool, Float, Integer
 
-__all__ = ["CappedKernelManager", "GuardedWebsocketConnection", "frame_is_sane"]
+__all__ = ["CappedKernelManager", "GuardedWebsocketConnection", "LeanKernelManager", "frame_is_sane",
+           "lean_kernel_cmd"]
+
+LAUNCHER = "ipykernel_launcher"
+LEAN_LAUNCHER = "saucer_edu.serving.lean_kernel"
+
+
+class LeanKernelManager(ServerKernelManager):
+    """Starts ``python -m ipykernel_launcher`` kernels as ``python -m
+    saucer_edu.serving.lean_kernel`` (see that module); other kernels unchanged."""
+
+    lean = Bool(True, config=True, help="Start Python kernels without debugger and history.")
+
+    def format_kernel_cmd(self, extra_arguments: list[str] | None = None) -> list[str]:
+        cmd = super().format_kernel_cmd(extra_arguments)
+        return lean_kernel_cmd(cmd) if self.lean else cmd
+
+
+def lean_kernel_cmd(cmd: list[str]) -> list[str]:
+    """The command line of a lean kernel for the command line ``cmd`` of a kernel spec
+    (unchanged unless it is ``python -m ipykernel_launcher ...``)."""
+    if cmd[1:3] == ["-m", LAUNCHER]:
+        return [cmd[0], "-m", LEAN_LAUNCHER, *cmd[3:], "--HistoryManager.enabled=False"]
+    return list(cmd)
 
 V1 = "v1.kernel.websocket.jupyter.org"
 MAX_PARTS = 64  #: most parts (header, content, buffers ...) of one websocket frame
