@@ -301,3 +301,16 @@ def test_query_string_of_a_preheated_kernel_comes_over_voilas_query_socket(monke
     from saucer_edu.dashboards import query_string
 
     assert query_string() == "phi_hat=2"
+
+
+def test_fourier_tabs_build_their_controls_when_first_selected():
+    d = Dashboard(query="b1=0.7&a2=0.25")
+    a_page, b_page = d.fourier_box.children
+    assert [c.name for c in a_page.children] == [f"a{n}" for n in range(1, 7)]
+    assert b_page.children == ()  # not sent to the browser until a student opens the tab
+    d.fourier_box.selected_index = 1
+    assert [c.name for c in b_page.children] == [f"b{n}" for n in range(1, 7)]
+    assert b_page.children[0].value == 0.7 and float(b_page.children[0].text.value) == 0.7
+    b_page.children[1].text.value = "0.3"  # typing in the new tab drives the app
+    assert d.state.b[:2] == (0.7, 0.3) and d.state.a[1] == 0.25
+    check_against_core(d)

@@ -89,9 +89,33 @@ def _shared(key: str) -> W.Widget:
             "text_style": lambda: W.widgets.widget_string.TextStyle(),
             "label_style": lambda: W.widgets.widget_string.LabelStyle(),
             "row": lambda: W.Layout(),
+            "plain": lambda: W.Layout(),  # never changed: shared by boxes, texts, buttons
+            "auto": lambda: W.Layout(width="auto"),
+            "html_style": lambda: W.widgets.widget_string.HTMLStyle(),
+            "button_style": lambda: W.ButtonStyle(),
+            "toggles_style": lambda: W.ToggleButtonsStyle(button_width="95px"),
         }[key]
         _SHARED[key] = make()
     return _SHARED[key]
+
+
+def _html(value: str = "", cls: str = "") -> W.HTML:
+    """An HTML widget with the shared layout and style (two models fewer)."""
+    w = W.HTML(value, layout=_shared("plain"), style=_shared("html_style"))
+    if cls:
+        w.add_class(cls)
+    return w
+
+
+def _button(cls: str, width: str = "plain", **kwargs) -> W.Button:
+    """A button with the shared style and a shared layout."""
+    b = W.Button(layout=_shared(width), style=_shared("button_style"), **kwargs)
+    b.add_class(cls)
+    return b
+
+
+def _box(kind: type, children=(), layout: W.Layout | None = None) -> W.Box:
+    return kind(list(children), layout=layout or _shared("plain"))
 
 
 class _Guarded:
@@ -302,12 +326,12 @@ class Dashboard(W.VBox):
         self.robot_mode = guarded(
             W.ToggleButtons, err, "robot",
             options=[("λ₁, λ₂", "lambdas"), ("ellipse (SI)", "ellipse"), ("masses", "physical")],
-            value=s.robot, style={"button_width": "95px"})
+            value=s.robot, style=_shared("toggles_style"))
         self.robot_mode.add_class("saucer-robot")
         self.gait_mode = guarded(
             W.ToggleButtons, err, "gait",
             options=[("zigzag", "zigzag"), ("tumbling", "tumbling"), ("smooth start", "smooth")],
-            value=s.gait, style={"button_width": "95px"})
+            value=s.gait, style=_shared("toggles_style"))
         self.gait_mode.add_class("saucer-gait")
         self.k = guarded(W.Dropdown, err, "k", options=list(st.K_CHOICES), value=s.k,
                          description="k", layout=W.Layout(width="150px"))
@@ -331,34 +355,25 @@ class Dashboard(W.VBox):
         info = examples.presets()
         self.preset_buttons = []
         for name in presets:
-            b = W.Button(description=name, tooltip=info[name].title,
-                         layout=W.Layout(width="auto"))
-            b.add_class(f"saucer-preset-{name}")
+            b = _button(f"saucer-preset-{name}", "auto", description=name,
+                        tooltip=info[name].title)
             b.on_click(lambda _b, n=name: self.apply_preset(n))
             self.preset_buttons.append(b)
-        self.caption = W.HTML()
-        self.caption.add_class("saucer-caption")
+        self.caption = _html(cls="saucer-caption")
 
         self.view = SaucerView(height=440)
         self.view.add_class("saucer-view-widget")
-        self.readouts = W.HTML()
-        self.readouts.add_class("saucer-readouts")
-        self.message = W.HTML()
-        self.message.add_class("saucer-message")
-        self.note = W.HTML()
-        self.note.add_class("saucer-note")
-        self.share = W.HTML()
-        self.share.add_class("saucer-share")
-        self.exports = W.HTML()
-        self.exports.add_class("saucer-exports")
-        self.csv_button = W.Button(description="CSV", icon="table", tooltip="trajectory as CSV")
-        self.csv_button.add_class("saucer-export-csv")
-        self.gif_button = W.Button(description="GIF", icon="film",
-                                   tooltip="animated GIF of one period")
-        self.gif_button.add_class("saucer-export-gif")
-        self.png_button = W.Button(description="path PNG", icon="image",
-                                   tooltip="figure of the path over 4 periods")
-        self.png_button.add_class("saucer-export-png")
+        self.readouts = _html(cls="saucer-readouts")
+        self.message = _html(cls="saucer-message")
+        self.note = _html(cls="saucer-note")
+        self.share = _html(cls="saucer-share")
+        self.exports = _html(cls="saucer-exports")
+        self.csv_button = _button("saucer-export-csv", description="CSV", icon="table",
+                                  tooltip="trajectory as CSV")
+        self.gif_button = _button("saucer-export-gif", description="GIF", icon="film",
+                                  tooltip="animated GIF of one period")
+        self.png_button = _button("saucer-export-png", description="path PNG", icon="image",
+                                  tooltip="figure of the path over 4 periods")
         self.csv_button.on_click(lambda _b: self.export("csv"))
         self.gif_button.on_click(lambda _b: self.export("gif"))
         self.png_button.on_click(lambda _b: self.export("png"))
@@ -371,28 +386,29 @@ class Dashboard(W.VBox):
             layout=W.Layout(width="auto", align_self="flex-start"))
         self.plots_toggle.add_class("saucer-plots-toggle")
         self.plots_toggle.observe(self._toggle_plots, "value")
-        self.plots_box = W.VBox([self.plots_toggle])
+        self.plots_box = _box(W.VBox, [self.plots_toggle])
 
-        self.robot_box = W.VBox()
-        self.gait_box = W.VBox()
+        self.robot_box = _box(W.VBox)
+        self.gait_box = _box(W.VBox)
+        self._fourier_title = _html("Fourier coefficients of ζ_τ = Σ aₙ cos nτ + bₙ sin nτ")
         self._fourier_box: W.Tab | None = None
-        left = W.VBox([
-            W.HTML("<b>Robot</b>"), self.robot_mode, self.robot_box, self.controls["omega"],
-            W.HTML("<b>Gait</b>"), self.gait_mode, self.gait_box,
+        left = _box(W.VBox, [
+            _html("<b>Robot</b>"), self.robot_mode, self.robot_box, self.controls["omega"],
+            _html("<b>Gait</b>"), self.gait_mode, self.gait_box,
         ], layout=W.Layout(width="350px"))
         left.add_class("saucer-box")
-        right = W.VBox([
-            W.HTML("<b>Readouts</b>"), self.readouts, self.note, self.units, self.projector,
-            W.HTML("<b>Share and export</b>"), self.share,
-            W.HBox([self.csv_button, self.gif_button, self.png_button]), self.exports,
+        right = _box(W.VBox, [
+            _html("<b>Readouts</b>"), self.readouts, self.note, self.units, self.projector,
+            _html("<b>Share and export</b>"), self.share,
+            _box(W.HBox, [self.csv_button, self.gif_button, self.png_button]), self.exports,
         ], layout=W.Layout(width="300px"))
         right.add_class("saucer-box")
         centre = W.VBox([self.view, self.message], layout=W.Layout(flex="1 1 480px",
                                                                    min_width="420px"))
-        header = W.VBox([
-            W.HTML(_CSS + '<div class="saucer-title">Flying/swimming saucer — '
+        header = _box(W.VBox, [
+            _html(_CSS + '<div class="saucer-title">Flying/swimming saucer — '
                    'locomotion with zero momentum</div>'),
-            W.HBox(self.preset_buttons, layout=W.Layout(flex_flow="row wrap")),
+            _box(W.HBox, self.preset_buttons, layout=W.Layout(flex_flow="row wrap")),
             self.caption,
         ])
         body = W.HBox([left, centre, right], layout=W.Layout(flex_flow="row wrap",
@@ -405,13 +421,24 @@ class Dashboard(W.VBox):
 
     @property
     def fourier_box(self) -> W.Tab:
-        """Tabs with the Fourier coefficients a_n, b_n (built when first shown)."""
+        """Tabs with the Fourier coefficients a_n, b_n (built when first shown; the
+        controls of a tab when it is first selected)."""
         if self._fourier_box is None:
-            self._fourier_box = W.Tab(
-                [W.VBox([self.controls[f"a{n}"] for n in range(1, st.HARMONICS + 1)]),
-                 W.VBox([self.controls[f"b{n}"] for n in range(1, st.HARMONICS + 1)])],
-                titles=("aₙ  (cos nτ)", "bₙ  (sin nτ)"))
-            self._fourier_box.add_class("saucer-fourier")
+            pages = [_box(W.VBox), _box(W.VBox)]
+            tab = guarded(W.Tab, self._error, "Fourier tabs", children=pages,
+                          titles=("aₙ  (cos nτ)", "bₙ  (sin nτ)"), selected_index=0,
+                          layout=_shared("plain"))
+            tab.add_class("saucer-fourier")
+
+            def fill(change=None) -> None:
+                i = tab.selected_index
+                if i in (0, 1) and not pages[i].children:
+                    pages[i].children = [self.controls[f"{'ab'[i]}{n}"]
+                                         for n in range(1, st.HARMONICS + 1)]
+
+            tab.observe(fill, "selected_index")
+            fill()
+            self._fourier_box = tab
         return self._fourier_box
 
     def _relayout(self) -> None:
@@ -419,8 +446,7 @@ class Dashboard(W.VBox):
         g = self.gait_mode.value
         kids: list[W.Widget] = [self.controls[n] for n in GAIT_PARAMS[g]]
         if g == "zigzag":
-            kids += [W.HTML("Fourier coefficients of ζ_τ = Σ aₙ cos nτ + bₙ sin nτ"),
-                     self.fourier_box]
+            kids += [self._fourier_title, self.fourier_box]
         elif g == "smooth":
             kids.append(self.k)
         self.gait_box.children = kids

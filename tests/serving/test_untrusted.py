@@ -59,10 +59,17 @@ def test_bad_values_are_refused_with_a_message_and_the_last_good_state_kept(app_
         problems: list[str] = []
         try:
             slider, text = s.find("saucer-phi_hat"), s.find("saucer-phi_hat-text")
+            tabs = s.find("saucer-fourier")
+            await s.update(tabs, {"selected_index": 1})  # the bₙ tab: its controls are built now
+            end = time.monotonic() + 10
+            while not any("saucer-b1-text" in (m.get("_dom_classes") or ()) for m in s.models.values()):
+                assert time.monotonic() < end, "the bₙ tab did not get its controls"
+                await asyncio.sleep(0.05)
             cases = [("slider", slider, {"value": v}) for v in BAD_SLIDER]
             cases += [("text", text, {"value": v}) for v in BAD_TEXT]
             cases += [("gait", s.find("saucer-gait"), {"index": v}) for v in BAD_INDEX]
             cases += [("k", s.find("saucer-k"), {"index": v}) for v in BAD_INDEX]
+            cases += [("Fourier tabs", tabs, {"selected_index": v}) for v in (7, -3, "b", MB)]
             cases += [("Fourier b1", s.find("saucer-b1-text"), {"value": v}) for v in ("1e9", "nan", MB)]
             cases += [("state not a dict", slider, "value"), ("state a list", slider, [1, 2])]
             cases += [("view", s.find("saucer-view-widget"), {"speed": "NaN"}),
