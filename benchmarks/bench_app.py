@@ -56,6 +56,17 @@ PROBE = """
 """
 
 
+NAV_RUNS = 7
+
+
+def _fill_delay() -> float:
+    """Seconds Voila waits before refilling the preheated pool (``voila.json``)."""
+    import json
+
+    cfg = json.loads((ROOT / "voila.json").read_text())
+    return float(cfg.get("VoilaKernelManager", {}).get("fill_delay", 1.0))
+
+
 def pct(xs, p):
     xs = sorted(xs)
     k = max(0, min(len(xs) - 1, round(p / 100 * (len(xs) - 1))))
@@ -131,10 +142,32 @@ def bench_app(p) -> dict:
         out["kernel_msgs_during_play"] = len(ws_frames) - n_before
         page.click(".saucer-play")
         browser.close()
-        # navigation to first pixels (new browser each time, pool refills in between)
+        # navigation to first pixels, two ways; between navigations the preheated pool
+        # refills (Voila waits fill_delay after a page takes the kernel, then the new
+        # kernel runs the notebook for ~3 s)
+        settle = _fill_delay() + 6.0
+        # (a) a student's open browser window (its own profile: nothing cached) follows a
+        #     link: timed from the navigation, after the new window has finished its own
+        #     start-up work (Chromium preloads its omnibox WebUI renderer in every window)
+        nav_window = []
+        browser = launch(p)
+        for _ in range(NAV_RUNS):
+            time.sleep(settle)
+            ctx = browser.new_context(viewport={"width": 1400, "height": 1000})
+            pg = ctx.new_page()
+            pg.goto("about:blank")
+            pg.wait_for_timeout(2500)
+            t0 = time.monotonic()
+            pg.goto(url)
+            pg.wait_for_selector(".saucer-view[data-draws]", timeout=90_000)
+            nav_window.append(time.monotonic() - t0)
+            ctx.close()
+        browser.close()
+        # (b) a new browser process each time, timed from its first navigation (Chromium's
+        #     own start-up work competes with the page for the two cores)
         nav = []
-        for _ in range(5):
-            time.sleep(6)
+        for _ in range(NAV_RUNS):
+            time.sleep(settle)
             b = launch(p)
             pg = b.new_page(viewport={"width": 1400, "height": 1000})
             t0 = time.monotonic()
@@ -142,6 +175,7 @@ def bench_app(p) -> dict:
             pg.wait_for_selector(".saucer-view[data-draws]", timeout=90_000)
             nav.append(time.monotonic() - t0)
             b.close()
+        out["nav_window_s"] = nav_window
         out["nav_s"] = nav
     return out
 
@@ -166,7 +200,20 @@ def bench_baseline(p) -> dict:
             pg.wait_for_selector(".jp-OutputArea-output img", timeout=90_000)
             nav.append(time.monotonic() - t0)
             b.close()
-    return {"baseline_latency": lat, "baseline_nav_s": nav}
+        nav_window = []
+        browser = launch(p)
+        for _ in range(3):
+            ctx = browser.new_context()
+            pg = ctx.new_page()
+            pg.goto("about:blank")
+            pg.wait_for_timeout(2500)
+            t0 = time.monotonic()
+            pg.goto(url)
+            pg.wait_for_selector(".jp-OutputArea-output img", timeout=90_000)
+            nav_window.append(time.monotonic() - t0)
+            ctx.close()
+        browser.close()
+    return {"baseline_latency": lat, "baseline_nav_s": nav, "baseline_nav_window_s": nav_window}
 
 
 def main() -> None:
@@ -193,11 +240,11 @@ def main() -> None:
           f"{app['burst_speed']}")
     print(f"animation: {app['fps']:.1f} frames/s, {app['kernel_msgs_during_play']} messages "
           f"from the page to the kernel during 3 s of playback (targets >= 55, 0)")
-    n = app["nav_s"]
-    print(f"navigation to first pixels: median {statistics.median(n):.2f} s "
-          f"(all {', '.join(f'{x:.2f}' for x in n)}; target <= 1.5 s); default Voila "
-          f"baseline notebook: median {statistics.median(base['baseline_nav_s']):.2f} s")
-
-
-if __name__ == "__main__":
-    main()
+    for key, what in (("nav_window_s", "open browser window, new profile"),
+                      ("nav_s", "new browser process")):
+        n = app[key]
+        print(f"navigation to first pixels ({what}): median {statistics.median(n):.2f} s "
+              f"(all {', '.join(f'{x:.2f}' for x in n)}; target <= 1.5 s)")
+    print(f"default Voila, baseline notebook (no preheat): median "
+          f"{statistics.median(base['baseline_nav_window_s']):.2f} s in an open window, "
+          f"{statistics.median(base['baseline_nav_s']):.2f} s with a new browser process")

@@ -115,6 +115,7 @@ def _button(cls: str, width: str = "plain", **kwargs) -> W.Button:
 
 
 def _box(kind: type, children=(), layout: W.Layout | None = None) -> W.Box:
+    """A VBox/HBox of ``children`` with the shared plain layout unless ``layout`` is given."""
     return kind(list(children), layout=layout or _shared("plain"))
 
 
