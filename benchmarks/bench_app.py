@@ -158,7 +158,7 @@ def bench_app(p) -> dict:
             pg.goto("about:blank")
             pg.wait_for_timeout(2500)
             t0 = time.monotonic()
-            pg.goto(url)
+            pg.goto(url, wait_until="commit", timeout=90_000)
             pg.wait_for_selector(".saucer-view[data-draws]", timeout=90_000)
             nav_window.append(time.monotonic() - t0)
             ctx.close()
@@ -171,7 +171,7 @@ def bench_app(p) -> dict:
             b = launch(p)
             pg = b.new_page(viewport={"width": 1400, "height": 1000})
             t0 = time.monotonic()
-            pg.goto(url)
+            pg.goto(url, wait_until="commit", timeout=90_000)
             pg.wait_for_selector(".saucer-view[data-draws]", timeout=90_000)
             nav.append(time.monotonic() - t0)
             b.close()
@@ -196,7 +196,7 @@ def bench_baseline(p) -> dict:
             b = launch(p)
             pg = b.new_page()
             t0 = time.monotonic()
-            pg.goto(url)
+            pg.goto(url, wait_until="commit", timeout=90_000)
             pg.wait_for_selector(".jp-OutputArea-output img", timeout=90_000)
             nav.append(time.monotonic() - t0)
             b.close()
@@ -208,7 +208,7 @@ def bench_baseline(p) -> dict:
             pg.goto("about:blank")
             pg.wait_for_timeout(2500)
             t0 = time.monotonic()
-            pg.goto(url)
+            pg.goto(url, wait_until="commit", timeout=90_000)
             pg.wait_for_selector(".jp-OutputArea-output img", timeout=90_000)
             nav_window.append(time.monotonic() - t0)
             ctx.close()
@@ -248,3 +248,7 @@ def main() -> None:
     print(f"default Voila, baseline notebook (no preheat): median "
           f"{statistics.median(base['baseline_nav_window_s']):.2f} s in an open window, "
           f"{statistics.median(base['baseline_nav_s']):.2f} s with a new browser process")
+
+
+if __name__ == "__main__":
+    main()

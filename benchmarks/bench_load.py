@@ -46,14 +46,16 @@ MiB = 2**20
 BREAKDOWN = [
     ("numpy", "import numpy"),
     ("scipy.special", "import scipy.special"),
-    ("scipy.integrate, scipy.optimize", "import scipy.integrate, scipy.optimize"),
     ("ipywidgets, anywidget", "import ipywidgets, anywidget"),
     ("saucer_edu.core, saucer_edu.state", "import saucer_edu.core, saucer_edu.state"),
-    ("matplotlib (Figure, Agg)", "import matplotlib; matplotlib.use('agg'); import matplotlib.figure"),
-    ("saucer_edu.dashboards (plots, view)", "import saucer_edu.dashboards"),
-    ("Dashboard() built, first update (its plots drawn 0.3 s later)",
-     "app = saucer_edu.dashboards.Dashboard()"),
-    ("plots drawn again", "app.render_plots()"),
+    ("saucer_edu.dashboards (view, serving.kernel)", "import saucer_edu.dashboards"),
+    ("Dashboard() built, first update (plots panel closed)", "app = saucer_edu.dashboards.Dashboard()"),
+    ("10 presets applied (every gait and robot mode)",
+     "for n in saucer_edu.state.preset_names(): app.apply_preset(n)"),
+    ("-- not in a session that never opens them: --", ""),
+    ("plots panel opened (imports matplotlib, draws)", "app.plots_toggle.value = True"),
+    ("scipy.integrate, scipy.optimize", "import scipy.integrate, scipy.optimize"),
+    ("voila.utils (what voila.utils.get_query_string would import)", "import voila.utils"),
 ]
 
 
@@ -67,20 +69,35 @@ def pss(p: psutil.Process) -> float:
 
 def memory_breakdown() -> list[tuple[str, float, float]]:
     """USS of a fresh kernel after each import step: (step, USS, increment) [MiB]."""
-    from jupyter_client.manager import start_new_kernel
+    from jupyter_client import KernelManager
 
-    km, kc = start_new_kernel(kernel_name="python3")
+    from saucer_edu.serving.server import lean_kernel_cmd
+
+    class Lean(KernelManager):  # started as the shipped settings start the app's kernels
+        def format_kernel_cmd(self, extra_arguments=None):
+            return lean_kernel_cmd(super().format_kernel_cmd(extra_arguments))
+
+    km = Lean(kernel_name="python3")
+    km.start_kernel()
+    kc = km.client()
+    kc.start_channels()
+    kc.wait_for_ready(timeout=60)
     try:
         proc = psutil.Process(km.provisioner.process.pid)
         time.sleep(1.0)
-        rows = [("bare ipykernel (includes debugpy, ~8 MiB)", uss(proc), float("nan"))]
+        rows = [("bare lean ipykernel (no debugpy, no history)", uss(proc), float("nan"))]
         for name, code in BREAKDOWN:
+            if not code:
+                rows.append((name, float("nan"), float("nan")))
+                continue
             kc.execute_interactive(code, timeout=120, output_hook=lambda msg: None)
             time.sleep(0.5)
             u = uss(proc)
-            rows.append((name, u, u - rows[-1][1]))
+            last = next(r[1] for r in reversed(rows) if r[1] == r[1])
+            rows.append((name, u, u - last))
         return rows
     finally:
+        kc.stop_channels()
         km.shutdown_kernel(now=True)
 
 
@@ -165,7 +182,8 @@ def main() -> int:
     print(f"| changes answered with readouts equal to `evaluate` | all | {total - wrong} of "
           f"{len(runs) * a.sessions * a.changes} |")
     print(f"| kernel USS per session: mean / min / max | <= 70 MB | **{fmt(mean_uss)}** / "
-          f"{fmt(min(session_uss))} / {fmt(max(session_uss))} MiB (PSS mean "
+          f"{fmt(min(session_uss))} / {fmt(max(session_uss))} MiB "
+          f"(mean {mean_uss * MiB / 1e6:.0f} MB; PSS mean "
           f"{fmt(statistics.fmean(session_pss))} MiB) |")
     print(f"| server (Voila) USS: idle / with {a.sessions} sessions | | {fmt(out['server_uss'][0])} / "
           f"{fmt(out['server_uss'][1])} MiB ({per_server:.1f} MiB per session) |")
@@ -180,7 +198,7 @@ def main() -> int:
     print("\nKernel memory, imports one by one in a fresh kernel (USS, MiB):\n")
     print("| step | USS | + |\n|---|---|---|")
     for name, u, inc in breakdown:
-        print(f"| {name} | {u:.1f} | {'' if inc != inc else f'{inc:+.1f}'} |")
+        print(f"| {name} | {'' if u != u else f'{u:.1f}'} | {'' if inc != inc else f'{inc:+.1f}'} |")
     return 0
 
 
