@@ -85,7 +85,8 @@ def memory_breakdown() -> list[tuple[str, float, float]]:
     try:
         proc = psutil.Process(km.provisioner.process.pid)
         time.sleep(1.0)
-        rows = [("bare lean ipykernel (no debugpy, no history)", uss(proc), float("nan"))]
+        rows = [("bare lean ipykernel (no debugpy, no history; its launcher is in saucer_edu, "
+                 "whose package brings numpy and scipy.special)", uss(proc), float("nan"))]
         for name, code in BREAKDOWN:
             if not code:
                 rows.append((name, float("nan"), float("nan")))
@@ -120,7 +121,7 @@ def main() -> int:
     ap.add_argument("--changes", type=int, default=50)
     ap.add_argument("--pauses", default="0.5,2", help="mean pauses of the paced phases [s]")
     ap.add_argument("--notebook", default="apps/saucer.ipynb",
-                    help="e.g. benchmarks/app_without_plots.ipynb, to see what the plots cost")
+                    help="e.g. benchmarks/app_with_plots.ipynb, to see what open plots cost")
     ap.add_argument("--no-breakdown", action="store_true", help="skip the kernel memory breakdown")
     a = ap.parse_args()
     load0 = os.getloadavg()

@@ -118,7 +118,8 @@ def _login_and_open(context, url: str, user: str):
 
 
 def _kernels(hub_proc) -> list[psutil.Process]:
-    return descendants(hub_proc.pid, "ipykernel")
+    """The kernels under the hub (any launcher: they all get a ``kernel-<id>.json`` file)."""
+    return descendants(hub_proc.pid, "/kernel-")
 
 
 def _set_phi_hat(page, value: float) -> str:
@@ -156,12 +157,18 @@ def test_two_students_get_independent_working_apps_through_jupyterhub(hub, brows
         with contextlib.suppress(psutil.Error):
             server_uss = [c.memory_full_info().uss / 2**20 for c in singles]
             kernel_uss = [k.memory_full_info().uss / 2**20 for c in singles
-                          for k in descendants(c, "ipykernel")]
+                          for k in descendants(c, "/kernel-")]
             print(f"\nper student: single-user server USS {[round(x) for x in server_uss]} MiB, "
                   f"kernel USS {[round(x) for x in kernel_uss]} MiB")
         # the single-user servers run with deploy/jupyter_server_config.py
         log = (OUTPUT / "hub.log").read_text(errors="replace")
         assert "Culling kernels with idle durations > 1800 seconds" in log
+        # the single-user servers start lean kernels (deploy/jupyter_server_config.py)
+        running = _kernels(proc)
+        assert len(running) >= 2, running
+        for k in running:
+            with contextlib.suppress(psutil.Error):
+                assert "saucer_edu.serving.lean_kernel" in k.cmdline(), k.cmdline()
         # closed tabs give their kernels back here too
         for landing, page in opened.values():
             landing.close(run_before_unload=True)
