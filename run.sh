@@ -19,13 +19,20 @@ setup() {
   "$VENV/bin/python" -m pip install --quiet -e ".[app,test]"
 }
 
-need_chromium() {
-  if [ -x /usr/bin/chromium ]; then return 0; fi
-  echo "Installing Chromium for the browser tests (Debian package 'chromium') ..."
+need_debs() {
+  # Debian packages of the tests: Chromium (browser tests), nginx and openssl (the reverse
+  # proxy of docs/deploy.md, tests/serving/test_nginx.py)
+  local missing=""
+  [ -x /usr/bin/chromium ] || missing="$missing chromium"
+  command -v nginx >/dev/null 2>&1 || [ -x /usr/sbin/nginx ] || missing="$missing nginx"
+  command -v openssl >/dev/null 2>&1 || missing="$missing openssl"
+  [ -n "$missing" ] || return 0
+  echo "Installing Debian packages for the tests:$missing ..."
   local sudo=""
   [ "$(id -u)" -eq 0 ] || sudo="sudo"
   $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq chromium >/dev/null
+  # shellcheck disable=SC2086
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq $missing >/dev/null
 }
 
 app() {
@@ -54,7 +61,7 @@ need_proxy() {
 
 tests() {
   setup
-  need_chromium
+  need_debs
   need_proxy
   "$VENV/bin/ruff" check src tests benchmarks deploy
   if [ "$#" -gt 0 ]; then

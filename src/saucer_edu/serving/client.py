@@ -122,6 +122,7 @@ class WidgetSession:
     close_reason: str = ""
     page: str = ""
     protocol: str = V1  #: websocket subprotocol asked for ("" for the legacy JSON protocol)
+    ca_certs: str | None = None  #: CA bundle (PEM) for an https server with a private CA
     session_id: str = field(default_factory=lambda: uuid.uuid4().hex)
     _reader: asyncio.Task | None = None
     _event: asyncio.Event = field(default_factory=asyncio.Event)
@@ -132,8 +133,13 @@ class WidgetSession:
     # ------------------------------------------------------------------ opening
     @classmethod
     async def open(cls, url: str, *, headers: dict[str, str] | None = None, timeout: float = 90.0,
-                   request_states: bool = True, protocol: str = V1) -> WidgetSession:
-        """Load the app page at ``url``, connect to its kernel and fetch every widget model."""
+                   request_states: bool = True, protocol: str = V1,
+                   ca_certs: str | None = None) -> WidgetSession:
+        """Load the app page at ``url``, connect to its kernel and fetch every widget model.
+
+        ``ca_certs``: a PEM file of the certificate authority of an ``https`` server whose
+        certificate the system does not trust (a university CA, a test certificate).
+        """
         from tornado.httpclient import AsyncHTTPClient, HTTPRequest
 
         headers = dict(headers or {})
@@ -141,7 +147,8 @@ class WidgetSession:
         try:
             resp = await client.fetch(HTTPRequest(url, headers=headers, request_timeout=timeout,
                                                   connect_timeout=min(timeout, 20.0),
-                                                  follow_redirects=True), raise_error=False)
+                                                  follow_redirects=True, ca_certs=ca_certs),
+                                      raise_error=False)
         finally:
             client.close()
         body = resp.body.decode("utf8", "replace") if resp.body else ""
@@ -159,7 +166,8 @@ class WidgetSession:
             if "_xsrf" in cookies:
                 headers["X-XSRFToken"] = cookies["_xsrf"].value
         base = _base_url(resp.effective_url or url, body)
-        self = cls(base_url=base, kernel_id=kid, headers=headers, page=body, protocol=protocol)
+        self = cls(base_url=base, kernel_id=kid, headers=headers, page=body, protocol=protocol,
+                   ca_certs=ca_certs)
         await self.connect(timeout=min(timeout, 30.0))
         if request_states:
             await self.request_states(timeout=timeout)
@@ -174,7 +182,8 @@ class WidgetSession:
         scheme = "wss" if parts.scheme == "https" else "ws"
         ws_url = (f"{scheme}://{parts.netloc}{parts.path}api/kernels/{self.kernel_id}/channels?"
                   + urlencode({"session_id": self.session_id}))
-        req = HTTPRequest(ws_url, headers=self.headers, connect_timeout=timeout, request_timeout=timeout)
+        req = HTTPRequest(ws_url, headers=self.headers, connect_timeout=timeout, request_timeout=timeout,
+                          ca_certs=self.ca_certs)
         self.ws = await asyncio.wait_for(
             websocket_connect(req, max_message_size=256 * 2**20,
                               subprotocols=[self.protocol] if self.protocol else None), timeout)
@@ -357,7 +366,8 @@ class WidgetSession:
             try:
                 await client.fetch(
                     HTTPRequest(f"{self.base_url}voila/api/shutdown/{self.kernel_id}", method="POST",
-                                headers=h, body=urlencode({"_xsrf": xsrf}), request_timeout=timeout),
+                                headers=h, body=urlencode({"_xsrf": xsrf}), request_timeout=timeout,
+                                ca_certs=self.ca_certs),
                     raise_error=False)
             finally:
                 client.close()
@@ -436,8 +446,8 @@ def expected_readouts(**params: object) -> dict[str, str]:
             "energy-ratio": er, "Lambda": f"{s.robot.Lambda:.6g}"}
 
 
-async def _check(url: str, value: float) -> int:
-    s = await WidgetSession.open(url)
+async def _check(url: str, value: float, ca_certs: str | None = None) -> int:
+    s = await WidgetSession.open(url, ca_certs=ca_certs)
     try:
         slider = s.find("saucer-phi_hat")
         t0 = time.monotonic()
@@ -458,8 +468,9 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description="Check a served saucer app over the widget protocol.")
     p.add_argument("url", help="the app page, e.g. http://127.0.0.1:8866/")
     p.add_argument("--phi-hat", type=float, default=1.2)
+    p.add_argument("--ca-certs", help="PEM file of the server certificate's CA (private CAs)")
     a = p.parse_args(argv)
-    return asyncio.run(_check(a.url, a.phi_hat))
+    return asyncio.run(_check(a.url, a.phi_hat, a.ca_certs))
 
 
 if __name__ == "__main__":
