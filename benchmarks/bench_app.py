@@ -16,9 +16,11 @@ from __future__ import annotations
 
 import statistics
 import sys
+import tempfile
 import time
 from pathlib import Path
 
+from playwright.sync_api import TimeoutError as PlaywrightTimeoutError
 from playwright.sync_api import sync_playwright
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -57,6 +59,7 @@ PROBE = """
 
 
 NAV_RUNS = 7
+NAV_TIMEOUT_MS = 30_000  # a navigation that takes longer is reported as a time-out
 
 
 def _fill_delay() -> float:
@@ -146,37 +149,52 @@ def bench_app(p) -> dict:
         # refills (Voila waits fill_delay after a page takes the kernel, then the new
         # kernel runs the notebook for ~3 s)
         settle = _fill_delay() + 6.0
-        # (a) a student's open browser window (its own profile: nothing cached) follows a
-        #     link: timed from the navigation, after the new window has finished its own
-        #     start-up work (Chromium preloads its omnibox WebUI renderer in every window)
-        nav_window = []
-        browser = launch(p)
-        for _ in range(NAV_RUNS):
-            time.sleep(settle)
-            ctx = browser.new_context(viewport={"width": 1400, "height": 1000})
-            pg = ctx.new_page()
-            pg.goto("about:blank")
-            pg.wait_for_timeout(2500)
-            t0 = time.monotonic()
-            pg.goto(url, wait_until="commit", timeout=90_000)
-            pg.wait_for_selector(".saucer-view[data-draws]", timeout=90_000)
-            nav_window.append(time.monotonic() - t0)
-            ctx.close()
-        browser.close()
-        # (b) a new browser process each time, timed from its first navigation (Chromium's
-        #     own start-up work competes with the page for the two cores)
-        nav = []
-        for _ in range(NAV_RUNS):
-            time.sleep(settle)
-            b = launch(p)
-            pg = b.new_page(viewport={"width": 1400, "height": 1000})
-            t0 = time.monotonic()
-            pg.goto(url, wait_until="commit", timeout=90_000)
-            pg.wait_for_selector(".saucer-view[data-draws]", timeout=90_000)
-            nav.append(time.monotonic() - t0)
-            b.close()
+        nav_window = time_navigations(p, url, ".saucer-view[data-draws]", NAV_RUNS, settle,
+                                      open_window=True)
+        nav = time_navigations(p, url, ".saucer-view[data-draws]", NAV_RUNS, settle,
+                               open_window=False)
         out["nav_window_s"] = nav_window
         out["nav_s"] = nav
+    return out
+
+
+def time_navigations(p, url: str, ready: str, runs: int, settle: float,
+                     open_window: bool) -> list[float]:
+    """Seconds from navigating to ``url`` until ``ready`` is on the page, ``runs`` times.
+
+    ``open_window``: a student's open browser window (its own profile: nothing cached)
+    follows a link -- timed from the navigation, after the new window has finished its own
+    start-up work (Chromium preloads its omnibox WebUI renderer in every window). Otherwise a
+    new browser process each time, timed from its first navigation (Chromium's start-up work
+    then competes with the page for the two cores). ``settle``: seconds to wait before each.
+    """
+    out = []
+    browser = launch(p) if open_window else None
+    for _ in range(runs):
+        time.sleep(settle)
+        size = {"width": 1400, "height": 1000}
+        if browser is not None:
+            b = browser.new_context(viewport=size)
+            pg = b.new_page()
+            pg.goto("about:blank")
+            pg.wait_for_timeout(2500)
+        else:
+            b = launch(p)
+            pg = b.new_page(viewport=size)
+        t0 = time.monotonic()
+        pg.goto(url, wait_until="commit", timeout=90_000)
+        try:
+            pg.wait_for_selector(ready, timeout=NAV_TIMEOUT_MS)
+            out.append(time.monotonic() - t0)
+        except PlaywrightTimeoutError:  # reported, not hidden: the page is kept as a picture
+            shot = Path(tempfile.gettempdir()) / f"saucer_nav_timeout_{len(out)}.png"
+            pg.screenshot(path=str(shot))
+            print(f"navigation to {url}: {ready!r} not shown within "
+                  f"{NAV_TIMEOUT_MS / 1000:g} s (screenshot {shot})")
+            out.append(float("nan"))
+        b.close()
+    if browser is not None:
+        browser.close()
     return out
 
 
@@ -191,28 +209,9 @@ def bench_baseline(p) -> dict:
         lat = slider_latency(page, ".saucer-phi_hat", ".widget-output", None)
         browser.close()
         # default Voila navigation (no preheat) for reference
-        nav = []
-        for _ in range(3):
-            b = launch(p)
-            pg = b.new_page()
-            t0 = time.monotonic()
-            pg.goto(url, wait_until="commit", timeout=90_000)
-            pg.wait_for_selector(".jp-OutputArea-output img", timeout=90_000)
-            nav.append(time.monotonic() - t0)
-            b.close()
-        nav_window = []
-        browser = launch(p)
-        for _ in range(3):
-            ctx = browser.new_context()
-            pg = ctx.new_page()
-            pg.goto("about:blank")
-            pg.wait_for_timeout(2500)
-            t0 = time.monotonic()
-            pg.goto(url, wait_until="commit", timeout=90_000)
-            pg.wait_for_selector(".jp-OutputArea-output img", timeout=90_000)
-            nav_window.append(time.monotonic() - t0)
-            ctx.close()
-        browser.close()
+        nav = time_navigations(p, url, ".jp-OutputArea-output img", 3, 0.0, open_window=False)
+        nav_window = time_navigations(p, url, ".jp-OutputArea-output img", 3, 0.0,
+                                      open_window=True)
     return {"baseline_latency": lat, "baseline_nav_s": nav, "baseline_nav_window_s": nav_window}
 
 
@@ -243,12 +242,23 @@ def main() -> None:
     for key, what in (("nav_window_s", "open browser window, new profile"),
                       ("nav_s", "new browser process")):
         n = app[key]
-        print(f"navigation to first pixels ({what}): median {statistics.median(n):.2f} s "
-              f"(all {', '.join(f'{x:.2f}' for x in n)}; target <= 1.5 s)")
+        print(f"navigation to first pixels ({what}): median {_median(n):.2f} s "
+              f"(all {', '.join(f'{x:.2f}' for x in n)}; target <= 1.5 s){_timeouts(n)}")
     print(f"default Voila, baseline notebook (no preheat): median "
-          f"{statistics.median(base['baseline_nav_window_s']):.2f} s in an open window, "
-          f"{statistics.median(base['baseline_nav_s']):.2f} s with a new browser process")
+          f"{_median(base['baseline_nav_window_s']):.2f} s in an open window"
+          f"{_timeouts(base['baseline_nav_window_s'])}, "
+          f"{_median(base['baseline_nav_s']):.2f} s with a new browser process"
+          f"{_timeouts(base['baseline_nav_s'])}")
 
+
+def _median(xs: list[float]) -> float:
+    done = [x for x in xs if x == x]
+    return statistics.median(done) if done else float("nan")
+
+
+def _timeouts(xs: list[float]) -> str:
+    n = sum(x != x for x in xs)
+    return f" -- {n} of {len(xs)} timed out (nan), median of the others" if n else ""
 
 if __name__ == "__main__":
     main()
