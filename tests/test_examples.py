@@ -124,3 +124,16 @@ def test_presets_are_consistent():
         tr = se.exact_trajectory(p.robot, p.gait, p.omega, periods=1, samples=257)
         np.testing.assert_allclose(tr.mean_velocity(), p.gait.mean_velocity(p.robot, p.omega),
                                    atol=1e-12 * max(1.0, p.omega))
+
+
+def test_example2_optimum_is_the_first_zero_of_J1_prime_to_round_off():
+    """The Newton iteration of ``simplest_optimum`` (no scipy.optimize in a served kernel)
+    against scipy's tabulated zero of J1' and a bracketing root finder."""
+    from scipy import optimize, special
+
+    opt = ex.simplest_optimum()
+    assert opt.phi_hat == pytest.approx(float(special.jnp_zeros(1, 1)[0]), rel=1e-15)
+    assert opt.phi_hat == pytest.approx(
+        optimize.brentq(lambda z: special.jvp(1, z), 1.0, 3.0, xtol=1e-15), rel=1e-15)
+    assert abs(special.jvp(1, opt.phi_hat)) < 1e-15
+    assert opt.J1 == pytest.approx(0.5818652, abs=1e-7)
