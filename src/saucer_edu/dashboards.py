@@ -641,7 +641,10 @@ class Dashboard(W.VBox):
         from . import plots
 
         big = s.state.projector
-        fig = Figure(figsize=(12, 3.2), dpi=80 if not big else 100, layout="constrained")
+        # fixed margins: matplotlib's constrained layout took ~40 % of a redraw's CPU, and a
+        # served kernel redraws after every pause of a student who keeps the panel open
+        fig = Figure(figsize=(12, 3.4), dpi=80 if not big else 100)
+        fig.subplots_adjust(left=0.06, right=0.99, bottom=0.17, top=0.9, wspace=0.28)
         a1, a2, a3 = fig.subplots(1, 3, width_ratios=[1.4, 0.9, 1.2])
         if isinstance(s.gait, st.core.Zigzag) and not isinstance(s.gait, st.core.SmoothStart):
             plots.speed_vs_phi_hat(s.robot, s.gait, s.state.omega, ax=a1)
