@@ -16,7 +16,6 @@ import signal
 import subprocess
 import sys
 import time
-import urllib.error
 import urllib.request
 from pathlib import Path
 
@@ -67,15 +66,17 @@ def hub(tmp_path_factory):
             if proc.poll() is not None:
                 tail = (OUTPUT / "hub.log").read_text()[-3000:]
                 pytest.fail(f"jupyterhub exited with {proc.returncode}:\n{tail}")
+            # ready when the hub itself answers through the proxy: the proxy alone answers
+            # 404 until the hub has registered its route
             try:
-                with urllib.request.urlopen(url + "hub/api/", timeout=5):
-                    break
-            except urllib.error.HTTPError:
-                break
-            except OSError:
-                if time.monotonic() > end:
-                    pytest.fail("jupyterhub did not answer within 90 s")
-                time.sleep(0.5)
+                with urllib.request.urlopen(url + "hub/api/", timeout=5) as r:
+                    if r.status == 200 and b"version" in r.read():
+                        break
+            except OSError:  # refused, or an HTTPError (the proxy's 404) -- not ready yet
+                pass
+            if time.monotonic() > end:
+                pytest.fail("jupyterhub did not answer within 90 s")
+            time.sleep(0.5)
         yield url, proc
     finally:
         family = [p.pid for p in psutil.Process(proc.pid).children(recursive=True)] \
