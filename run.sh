@@ -67,8 +67,8 @@ tests() {
   if [ "$#" -gt 0 ]; then
     "$VENV/bin/python" -m pytest "$@"
   else
-    # two processes: Playwright's sync API allows one instance per process, and the browser
-    # tests and the serving tests each keep one for their whole session
+    # two processes: the serving tests (Voila servers of their own, JupyterHub, nginx, load)
+    # start after everything the first run started has been stopped
     "$VENV/bin/python" -m pytest --ignore=tests/serving
     "$VENV/bin/python" -m pytest tests/serving
   fi

@@ -1,6 +1,11 @@
-"""Fixtures of the validation suite (robots, gaits, frequencies from support.py)."""
+"""Fixtures of the validation suite (robots, gaits, frequencies from support.py), and the one
+headless Chromium shared by the browser and serving tests (Playwright's sync API allows one
+instance per process)."""
 
 from __future__ import annotations
+
+import os
+from pathlib import Path
 
 import pytest
 
@@ -21,3 +26,32 @@ def gait(request) -> se.ExactGait:
 @pytest.fixture(params=OMEGAS, ids=[f"omega={w:.3g}" for w in OMEGAS])
 def omega(request) -> float:
     return request.param
+
+
+CHROMIUM = os.environ.get("SAUCER_CHROMIUM", "/usr/bin/chromium")
+CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
+                 "--disable-component-update", "--no-first-run"]
+
+
+def _browser_unavailable(reason: str) -> None:
+    if os.environ.get("CI"):
+        pytest.fail(f"browser tests must run in CI but {reason}", pytrace=False)
+    pytest.skip(reason)
+
+
+@pytest.fixture(scope="session")
+def browser():
+    """Headless system Chromium (skipped with a reason when missing, unless ``CI`` is set)."""
+    if not Path(CHROMIUM).exists():
+        _browser_unavailable(f"Chromium not found at {CHROMIUM} (install the Debian package "
+                             "'chromium' or set SAUCER_CHROMIUM)")
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        _browser_unavailable("the 'playwright' Python package is not installed")
+    with sync_playwright() as pw:
+        b = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True)
+        try:
+            yield b
+        finally:
+            b.close()

@@ -3,7 +3,8 @@
 * ``voila_server`` (session): a factory ``voila_server("tests/browser/x.ipynb") -> url``.
   Each notebook (path relative to the repository root) gets one Voila process on a free
   127.0.0.1 port; all of them, and the kernels they started, are stopped at the end.
-* ``browser`` (session): Playwright's sync API driving the system Chromium.
+* ``browser`` (session, from tests/conftest.py): Playwright's sync API driving the system
+  Chromium.
 * ``page`` (function): a fresh page whose console errors and uncaught exceptions are
   recorded in ``page.console_errors``; call ``assert_no_console_errors(page)``.
 
@@ -31,22 +32,8 @@ REPO_ROOT = Path(__file__).resolve().parents[2]
 if importlib.util.find_spec("saucer_edu") is None:  # not installed: use the source tree
     sys.path.insert(0, str(REPO_ROOT / "src"))
 OUTPUT_DIR = Path(__file__).resolve().parent / "output"
-CHROMIUM = os.environ.get("SAUCER_CHROMIUM", "/usr/bin/chromium")
-CHROMIUM_ARGS = [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--no-first-run",
-]
 STARTUP_TIMEOUT_S = 90.0
 LOCAL_PREFIXES = ("http://127.0.0.1:", "ws://127.0.0.1:", "data:", "blob:", "about:")
-
-
-def _unavailable(reason: str):
-    if os.environ.get("CI"):
-        pytest.fail(f"browser tests must run in CI but {reason}", pytrace=False)
-    pytest.skip(reason)
 
 
 def _free_port() -> int:
@@ -250,24 +237,6 @@ def voila_server(output_dir):
     yield start
     stop_all()
     atexit.unregister(stop_all)
-
-
-@pytest.fixture(scope="session")
-def browser():
-    if not Path(CHROMIUM).exists():
-        _unavailable(
-            f"Chromium not found at {CHROMIUM} (install the Debian package 'chromium' or set SAUCER_CHROMIUM)"
-        )
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        _unavailable("the 'playwright' Python package is not installed")
-    with sync_playwright() as pw:
-        b = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True)
-        try:
-            yield b
-        finally:
-            b.close()
 
 
 @pytest.fixture

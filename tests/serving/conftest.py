@@ -1,5 +1,5 @@
 """Fixtures of the serving tests: Voila servers with the shipped settings, their kernels, a
-widget-protocol client and headless Chromium.
+widget-protocol client and browser contexts (the Chromium itself: tests/conftest.py).
 
 Every server runs on 127.0.0.1 (a free port) from the repository root, so ``voila.json`` there
 applies exactly as for ``bash run.sh app``; the servers and their kernels are stopped at the
@@ -29,11 +29,9 @@ if importlib.util.find_spec("saucer_edu") is None:  # not installed: use the sou
     sys.path.insert(0, str(ROOT / "src"))
 
 from saucer_edu.serve import voila_server  # noqa: E402
+from saucer_edu.serving.client import expected_readouts  # noqa: E402
 
 OUTPUT = Path(__file__).resolve().parent / "output"
-CHROMIUM = os.environ.get("SAUCER_CHROMIUM", "/usr/bin/chromium")
-CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
-                 "--disable-component-update", "--no-first-run"]
 
 
 def unavailable(reason: str) -> None:
@@ -139,6 +137,18 @@ def descendants(proc: psutil.Process | int, needle: str) -> list[psutil.Process]
     return out
 
 
+def type_phi_hat(page, value: float) -> str:
+    """Type φ̂ into the app's text box and wait until the page shows its mean speed (that
+    of ``saucer_edu.state.evaluate``); returns that readout."""
+    box = page.locator(".saucer-phi_hat-text input")
+    box.fill(str(value))
+    box.press("Enter")
+    want = expected_readouts(phi_hat=value)["mean-speed"]
+    page.wait_for_function(f"document.querySelector('.saucer-mean-speed').textContent === '{want}'",
+                           timeout=30_000)
+    return want
+
+
 def kill_tree(proc: psutil.Process, sig=signal.SIGKILL) -> None:
     for p in [proc, *proc.children(recursive=True)]:
         with contextlib.suppress(psutil.Error):
@@ -158,21 +168,6 @@ def faulty_server():
     with serve("tests/serving/faulty_app.ipynb", name="faulty") as server:
         yield server
 
-
-@pytest.fixture(scope="session")
-def browser():
-    if not Path(CHROMIUM).exists():
-        unavailable(f"Chromium not found at {CHROMIUM} (Debian package 'chromium', or set SAUCER_CHROMIUM)")
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        unavailable("the 'playwright' Python package is not installed")
-    with sync_playwright() as pw:
-        b = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True)
-        try:
-            yield b
-        finally:
-            b.close()
 
 
 @pytest.fixture

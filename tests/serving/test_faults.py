@@ -18,7 +18,7 @@ import urllib.request
 
 import pytest
 
-from conftest import alive, run, serve
+from conftest import alive, run, serve, type_phi_hat
 from saucer_edu.serving.client import PageError, WidgetSession, expected_readouts
 
 KERNEL_ID_JS = "JSON.parse(document.getElementById('jupyter-config-data').textContent).kernelId"
@@ -31,20 +31,12 @@ def _open_app(context, url):
     return page
 
 
-def _type_phi_hat(page, value: float) -> None:
-    box = page.locator(".saucer-phi_hat-text input")
-    box.fill(str(value))
-    box.press("Enter")
-    want = expected_readouts(phi_hat=value)["mean-speed"]
-    page.wait_for_function(f"document.querySelector('.saucer-mean-speed').textContent === '{want}'",
-                           timeout=30_000)
-
 
 # --------------------------------------------------------------------------- killed kernel
 @pytest.mark.browser
 def test_killed_kernel_gives_a_clear_message_and_a_reload_gives_a_working_app(app_server, context):
     page = _open_app(context, app_server.url)
-    _type_phi_hat(page, 1.5)
+    type_phi_hat(page, 1.5)
     kid = page.evaluate(KERNEL_ID_JS)
     proc = app_server.kernels()[kid]
     proc.kill()
@@ -55,7 +47,7 @@ def test_killed_kernel_gives_a_clear_message_and_a_reload_gives_a_working_app(ap
     page.locator(".saucer-reload").click()
     page.wait_for_selector(".saucer-mean-speed", timeout=90_000)
     assert page.evaluate(KERNEL_ID_JS) != kid
-    _type_phi_hat(page, 2.0)
+    type_phi_hat(page, 2.0)
     assert not page.locator(".saucer-connection-lost").is_visible()
     assert kid not in app_server.kernels()
     page.close(run_before_unload=True)  # its new kernel is given back, the pool refilled

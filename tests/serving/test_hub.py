@@ -22,9 +22,8 @@ from pathlib import Path
 import psutil
 import pytest
 
-from conftest import OUTPUT, ROOT, alive, descendants, unavailable
+from conftest import OUTPUT, ROOT, alive, descendants, type_phi_hat, unavailable
 from saucer_edu.serve import free_port
-from saucer_edu.serving.client import expected_readouts
 
 PASSWORD = "saucer-test"
 USERS = ("alice", "bob")
@@ -123,15 +122,6 @@ def _kernels(hub_proc) -> list[psutil.Process]:
     return descendants(hub_proc.pid, "/kernel-")
 
 
-def _set_phi_hat(page, value: float) -> str:
-    box = page.locator(".saucer-phi_hat-text input")
-    box.fill(str(value))
-    box.press("Enter")
-    want = expected_readouts(phi_hat=value)["mean-speed"]
-    page.wait_for_function(f"document.querySelector('.saucer-mean-speed').textContent === '{want}'",
-                           timeout=30_000)
-    return want
-
 
 @pytest.mark.browser
 def test_two_students_get_independent_working_apps_through_jupyterhub(hub, browser):
@@ -143,8 +133,8 @@ def test_two_students_get_independent_working_apps_through_jupyterhub(hub, brows
         kernel = {u: p.evaluate("JSON.parse(document.getElementById('jupyter-config-data')"
                                 ".textContent).kernelId") for u, p in pages.items()}
         assert kernel["alice"] != kernel["bob"]
-        want_a = _set_phi_hat(pages["alice"], 1.5)
-        want_b = _set_phi_hat(pages["bob"], 2.5)
+        want_a = type_phi_hat(pages["alice"], 1.5)
+        want_b = type_phi_hat(pages["bob"], 2.5)
         assert want_a != want_b
         # alice's app did not move when bob changed his
         assert pages["alice"].inner_text(".saucer-mean-speed") == want_a

@@ -24,7 +24,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import OUTPUT, ROOT, run, serve, unavailable
+from conftest import OUTPUT, ROOT, run, serve, type_phi_hat, unavailable
 from saucer_edu.serve import free_port
 from saucer_edu.serving.client import WidgetSession, expected_readouts
 
@@ -164,12 +164,7 @@ def test_a_student_uses_the_app_through_the_proxy_in_chromium(proxied, browser):
         want = expected_readouts(phi_hat=1.1)["mean-speed"]
         page.wait_for_function(
             f"document.querySelector('.saucer-mean-speed')?.textContent === '{want}'", timeout=90_000)
-        box = page.locator(".saucer-phi_hat-text input")
-        box.fill("2.2")
-        box.press("Enter")
-        want = expected_readouts(phi_hat=2.2)["mean-speed"]
-        page.wait_for_function(
-            f"document.querySelector('.saucer-mean-speed').textContent === '{want}'", timeout=30_000)
+        type_phi_hat(page, 2.2)
         page.screenshot(path=str(OUTPUT / "behind_nginx.png"))
         assert not errors, errors
         assert "Traceback" not in page.content()
