@@ -10,13 +10,17 @@ PYTHON=${PYTHON:-python3}
 VENV=${VENV:-.venv}
 PORT=${PORT:-8866}
 
+UV_VERSION=0.13.15   # the installer itself is pinned too (build/uv)
+
 setup() {
-  if [ ! -x "$VENV/bin/python" ]; then
-    echo "Creating virtual environment in $VENV ..."
-    "$PYTHON" -m venv "$VENV"
+  # the environment is exactly uv.lock (app + test extras, every transitive dependency)
+  if ! build/uv/bin/uv --version 2>/dev/null | grep -qF "uv $UV_VERSION"; then
+    echo "Installing uv $UV_VERSION into build/uv ..."
+    "$PYTHON" -m venv build/uv
+    build/uv/bin/python -m pip install --quiet "uv==$UV_VERSION"
   fi
-  "$VENV/bin/python" -m pip install --quiet --upgrade pip
-  "$VENV/bin/python" -m pip install --quiet -e ".[app,test]"
+  UV_PYTHON_DOWNLOADS=never UV_PROJECT_ENVIRONMENT="$VENV" \
+    build/uv/bin/uv sync --quiet --frozen --extra app --extra test --python "$PYTHON"
 }
 
 need_debs() {
