@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import saucer_edu as se
-from saucer_edu.core.gaits import derivative
+from saucer_edu.core.controls import derivative
 
 R = se.Robot(M=1.0, m=0.5, mu1=0.3, mu2=1.2, J_body=0.2, J_fluid=0.1, j=0.05)
 
@@ -47,3 +47,20 @@ def test_arbitrary_controls_two_integrators_agree():
     np.testing.assert_allclose(a.Y, b.Y, atol=1e-9)
     Px, Py = a.momentum()
     assert np.max(np.abs(Px)) < 1e-13 and np.max(np.abs(Py)) < 1e-13
+
+
+def test_controls_fields_match_its_arguments():
+    import dataclasses
+
+    R = se.Robot.from_lambdas(2 / 9, 1 / 9)
+    c = se.Controls(xi=np.cos, eta=np.sin, sigma=lambda t: 0.2 * np.cos(t))
+    moved = dataclasses.replace(c, phi0=1.0)
+    assert moved.phi0 == 1.0 and moved.xi_fn is np.cos and c.phi0 == 0.0
+    other = dataclasses.replace(c, eta=np.cos)
+    assert other.eta_fn is np.cos and other.xi_fn is np.cos
+    # same controls, body turned by 1 rad at the start: the mean velocity turns with it
+    v0, v1 = c.mean_velocity(R), moved.mean_velocity(R)
+    rot = np.array([[np.cos(1.0), -np.sin(1.0)], [np.sin(1.0), np.cos(1.0)]])
+    np.testing.assert_allclose(v1, rot @ v0, rtol=1e-8, atol=1e-12)
+    with pytest.raises(ValueError, match="phi0"):
+        dataclasses.replace(c, phi0=float("nan"))

@@ -1,7 +1,9 @@
-"""The physics layer imports numpy and scipy only."""
+"""Layers: the physics imports numpy and scipy only; its modules import each other in one order."""
 
+import ast
 import subprocess
 import sys
+from pathlib import Path
 
 
 def test_core_imports_no_gui_or_plotting():
@@ -14,3 +16,49 @@ def test_core_imports_no_gui_or_plotting():
     )
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert res.returncode == 0, res.stdout + res.stderr
+
+
+# ---- the order of the core modules ------------------------------------------------------
+SRC = Path(__file__).resolve().parents[1] / "src" / "saucer_edu"
+
+#: Each core module may import only modules before it (at the top or inside a function).
+CORE_ORDER = ("_validate", "robot", "kinematics", "gaits", "trajectory", "simulate", "controls",
+              "examples")
+
+
+def _relative_imports(path: Path, package: str) -> set[str]:
+    """Modules of ``package`` that the file imports (``from . import x``, ``from .x import y``,
+    ``import saucer_edu.core.x``), wherever in the file the import stands."""
+    out: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf8"))):
+        if isinstance(node, ast.ImportFrom):
+            if node.level == 1 and node.module:
+                out.add(node.module.split(".")[0])
+            elif node.level == 1:
+                out.update(a.name for a in node.names)
+            elif node.level == 0 and node.module and node.module.startswith(package + "."):
+                out.add(node.module[len(package) + 1:].split(".")[0])
+        elif isinstance(node, ast.Import):
+            out.update(a.name[len(package) + 1:].split(".")[0] for a in node.names
+                       if a.name.startswith(package + "."))
+    return out
+
+
+def test_core_modules_import_each_other_in_one_order():
+    modules = {p.stem for p in (SRC / "core").glob("*.py")} - {"__init__"}
+    assert modules == set(CORE_ORDER), ("add a new core module to CORE_ORDER, after what it "
+                                        f"imports: {sorted(modules ^ set(CORE_ORDER))}")
+    problems = []
+    for i, name in enumerate(CORE_ORDER):
+        later = set(CORE_ORDER[i:])
+        bad = _relative_imports(SRC / "core" / f"{name}.py", "saucer_edu.core") & later
+        if bad:
+            problems.append(f"core.{name} imports {sorted(bad)}, which come at or after it")
+    assert not problems, "\n".join(problems)
+
+
+def test_the_order_check_sees_imports_inside_functions(tmp_path):
+    f = tmp_path / "m.py"
+    f.write_text("from . import kinematics as kin\n\ndef g():\n    from .simulate import simulate\n"
+                 "    import saucer_edu.core.examples\n")
+    assert _relative_imports(f, "saucer_edu.core") == {"kinematics", "simulate", "examples"}

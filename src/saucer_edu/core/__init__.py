@@ -5,8 +5,8 @@ for rectilinear locomotion*. Nothing here imports a plotting or widget library.
 """
 
 from . import examples, kinematics
+from .controls import Controls
 from .gaits import (
-    Controls,
     ExactGait,
     Gait,
     SmoothStart,
@@ -16,8 +16,8 @@ from .gaits import (
     zigzag_mean_velocity,
 )
 from .robot import Robot
-from .simulate import Trajectory, simulate
-from .trajectory import exact_trajectory, periodic_integral
+from .simulate import simulate
+from .trajectory import Trajectory, exact_trajectory, periodic_integral
 
 __all__ = [
     "Controls",

@@ -12,7 +12,8 @@ Conventions (all functions of the dimensionless phase :math:`\tau = \omega t`):
   (eq. ``solution-form1``); starts from rest.
 * :class:`Tumbling` -- :math:`\varphi = -\tau`,
   :math:`(\xi, \eta) = \mathbb{A}(\varphi)(\xi_0, \eta_0)` (eq. ``contr-funct-1``).
-* :class:`Controls` -- any student-supplied :math:`\xi(\tau), \eta(\tau), \sigma(\tau)`.
+* :class:`~saucer_edu.core.controls.Controls` (module ``controls``) -- any student-supplied
+  :math:`\xi(\tau), \eta(\tau), \sigma(\tau)`.
 
 :math:`\sigma` is the actuator's spin relative to the body [rad/s]. Lengths are in the
 unit of the robot (m in SI), velocities in that unit times :math:`\omega` [m/s].
@@ -25,7 +26,7 @@ from __future__ import annotations
 
 import math
 from abc import ABC, abstractmethod
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -524,125 +525,3 @@ class Tumbling(ExactGait):
         r""":math:`\sigma = \omega(J + 2\nu(\tau))/j` (eq. ``V-tumbl``) [rad/s]."""
         w = v.positive("omega", omega)
         return w * (robot.J + 2.0 * self.nu(robot, tau)) / robot.j
-
-
-# ---------------------------------------------------------------------------------------
-# Student-supplied controls
-# ---------------------------------------------------------------------------------------
-_FD_H = 1e-2
-_FD_C = np.array([4 / 5, -1 / 5, 4 / 105, -1 / 280])
-
-
-def derivative(f: Callable[[Array], ArrayLike], tau: ArrayLike) -> Array:
-    r"""Derivative of a smooth function of :math:`\tau` by 8th-order central differences.
-
-    Step :math:`h = 10^{-2}`: truncation error :math:`h^8 f^{(9)}/630`, rounding about
-    :math:`5\cdot10^{-14}\max|f|`. Accurate to ~1e-12 for harmonics up to about 10.
-    """
-    t = _tau(tau)
-    out = np.zeros_like(t)
-    for i, c in enumerate(_FD_C, start=1):
-        out = out + c * (_call(f, t + i * _FD_H) - _call(f, t - i * _FD_H))
-    return out / _FD_H
-
-
-def _call(f: Callable[[Array], ArrayLike], t: Array, name: str = "control") -> Array:
-    try:
-        r = f(t)
-        out = np.broadcast_to(np.asarray(r, dtype=float), t.shape)
-    except (TypeError, ValueError):
-        out = np.array([float(f(float(x))) for x in np.ravel(t)]).reshape(t.shape)
-    if not np.all(np.isfinite(out)):
-        raise ValueError(f"{name}(tau) returned non-finite values")
-    return np.array(out, dtype=float)
-
-
-@dataclass(frozen=True)
-class Controls(Gait):
-    r"""Any control functions of :math:`\tau`, e.g. typed by a student.
-
-    Parameters
-    ----------
-    xi, eta : callable
-        :math:`\xi(\tau), \eta(\tau)` [m]. Vectorised numpy functions are fastest; scalar
-        functions work too.
-    sigma : callable
-        :math:`\sigma(\tau)` [rad/s], the actuator spin relative to the body.
-    xi_tau, eta_tau : callable, optional
-        :math:`d\xi/d\tau, d\eta/d\tau` [m]; found by 8th-order differences when omitted.
-    phi0 : float
-        Body angle at :math:`\tau = 0` [rad].
-
-    Notes
-    -----
-    No closed form exists for arbitrary controls: the body angle and the mean velocity come
-    from :func:`saucer_edu.simulate`.
-    """
-
-    xi_fn: Callable[[Array], ArrayLike] = field(repr=False)
-    eta_fn: Callable[[Array], ArrayLike] = field(repr=False)
-    sigma_fn: Callable[[Array], ArrayLike] = field(repr=False)
-    xi_tau_fn: Callable[[Array], ArrayLike] | None = field(default=None, repr=False)
-    eta_tau_fn: Callable[[Array], ArrayLike] | None = field(default=None, repr=False)
-    phi_start: float = 0.0
-
-    def __init__(
-        self,
-        xi: Callable[[Array], ArrayLike],
-        eta: Callable[[Array], ArrayLike],
-        sigma: Callable[[Array], ArrayLike],
-        xi_tau: Callable[[Array], ArrayLike] | None = None,
-        eta_tau: Callable[[Array], ArrayLike] | None = None,
-        phi0: float = 0.0,
-    ) -> None:
-        for name, f in (("xi", xi), ("eta", eta), ("sigma", sigma)):
-            if not callable(f):
-                raise ValueError(f"{name} must be a function of tau, got {f!r}")
-        for name, f in (("xi_tau", xi_tau), ("eta_tau", eta_tau)):
-            if f is not None and not callable(f):
-                raise ValueError(f"{name} must be a function of tau or None, got {f!r}")
-        object.__setattr__(self, "xi_fn", xi)
-        object.__setattr__(self, "eta_fn", eta)
-        object.__setattr__(self, "sigma_fn", sigma)
-        object.__setattr__(self, "xi_tau_fn", xi_tau)
-        object.__setattr__(self, "eta_tau_fn", eta_tau)
-        object.__setattr__(self, "phi_start", v.finite("phi0", phi0))
-        # Fail early, in plain words, if a function cannot be evaluated.
-        probe = np.linspace(0.0, 2 * np.pi, 7)
-        self.xi(probe), self.eta(probe), _call(sigma, probe, "sigma")
-
-    @property
-    def phi0(self) -> float:
-        return self.phi_start
-
-    def xi(self, tau: ArrayLike) -> Array:
-        return _call(self.xi_fn, _tau(tau), "xi")
-
-    def eta(self, tau: ArrayLike) -> Array:
-        return _call(self.eta_fn, _tau(tau), "eta")
-
-    def xi_tau(self, tau: ArrayLike) -> Array:
-        if self.xi_tau_fn is not None:
-            return _call(self.xi_tau_fn, _tau(tau), "xi_tau")
-        return derivative(self.xi_fn, tau)
-
-    def eta_tau(self, tau: ArrayLike) -> Array:
-        if self.eta_tau_fn is not None:
-            return _call(self.eta_tau_fn, _tau(tau), "eta_tau")
-        return derivative(self.eta_fn, tau)
-
-    def sigma(self, robot: Robot | None, tau: ArrayLike, omega: float = 1.0) -> Array:
-        """The prescribed spin :math:`\\sigma(\\tau)` [rad/s] (``robot``/``omega`` unused)."""
-        return _call(self.sigma_fn, _tau(tau), "sigma")
-
-    def mean_velocity(self, robot: Robot, omega: float = 1.0, periods: int = 1) -> Array:
-        """Mean velocity over ``periods`` periods, by integrating the equations of motion [m/s]."""
-        from .simulate import simulate
-
-        return simulate(robot, self, omega=omega, periods=periods).mean_velocity()
-
-    def energy_ratio(self, robot: Robot, omega: float = 1.0, periods: int = 1) -> float:
-        """Energy ratio of the active motion over ``periods`` periods, from simulation."""
-        from .simulate import simulate
-
-        return simulate(robot, self, omega=omega, periods=periods).energy_ratio()

@@ -25,7 +25,6 @@ Two integrators are offered:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 from functools import lru_cache
 
 import numpy as np
@@ -36,110 +35,11 @@ from . import _validate as v
 from . import kinematics as kin
 from .gaits import Gait
 from .robot import Robot
+from .trajectory import Trajectory
 
 Array = NDArray[np.float64]
 
 
-@dataclass(frozen=True, eq=False)
-class Trajectory:
-    r"""Sampled motion of the robot.
-
-    Attributes
-    ----------
-    t : ndarray
-        Time [s] (dimensionless when :math:`\omega = 1` and the robot is dimensionless).
-    tau : ndarray
-        Phase :math:`\tau = \omega t` [rad].
-    X, Y : ndarray
-        Centroid position in lab axes [m]; ``X[0] = Y[0] = 0``.
-    phi : ndarray
-        Body angle [rad].
-    xi, eta : ndarray
-        Actuator position in body axes [m].
-    sigma : ndarray
-        Actuator spin relative to the body [rad/s].
-    spin : ndarray
-        Actuator rotation angle relative to the body, :math:`\int_0^t\sigma\,dt` [rad].
-    X0, Y0 : ndarray
-        Inertial displacement (eq. ``XYdot1``) [m].
-    U_star, V_star : ndarray
-        Active velocity (eq. ``XYdot2``) [m/s].
-    U, V : ndarray
-        Centroid velocity [m/s].
-    Omega : ndarray
-        Body angular velocity :math:`\dot\varphi` [rad/s].
-    xi_t, eta_t : ndarray
-        :math:`\dot\xi, \dot\eta` [m/s].
-    omega : float
-        Frequency [rad/s].
-    robot : Robot
-    """
-
-    t: Array
-    tau: Array
-    X: Array
-    Y: Array
-    phi: Array
-    xi: Array
-    eta: Array
-    sigma: Array
-    spin: Array
-    X0: Array
-    Y0: Array
-    U_star: Array
-    V_star: Array
-    U: Array
-    V: Array
-    Omega: Array
-    xi_t: Array
-    eta_t: Array
-    omega: float
-    robot: Robot
-    info: dict = field(default_factory=dict)
-
-    @property
-    def duration(self) -> float:
-        """Length of the sampled interval [s]."""
-        return float(self.t[-1] - self.t[0])
-
-    def mean_velocity(self) -> Array:
-        r"""Mean centroid velocity :math:`(\mathbf X(t_{end}) - \mathbf X(0))/t_{end}` [m/s].
-
-        Over whole periods this is the mean active velocity :math:`\overline{\mathbf V}_*`,
-        since :math:`\mathbf X_0` is periodic.
-        """
-        return np.array([self.X[-1] - self.X[0], self.Y[-1] - self.Y[0]]) / self.duration
-
-    def energy_ratio(self) -> float:
-        r""":math:`\langle|\widetilde{\mathbf V}_*|^2\rangle/|\overline{\mathbf V}_*|^2` from samples.
-
-        Time averages by the trapezoidal rule (spectrally accurate over whole periods of
-        uniformly sampled periodic motion).
-        """
-        T = self.duration
-        mu = np.trapezoid(self.U_star, self.t) / T, np.trapezoid(self.V_star, self.t) / T
-        ms = np.trapezoid(self.U_star**2 + self.V_star**2, self.t) / T
-        mean2 = mu[0] ** 2 + mu[1] ** 2
-        return math.inf if mean2 == 0.0 else max(ms - mean2, 0.0) / mean2
-
-    def momentum(self) -> tuple[Array, Array]:
-        """Total momentum rebuilt from the stored velocities (eq. ``momentum``) [kg/s]."""
-        return kin.total_momentum(
-            self.robot, self.phi, self.U, self.V, self.xi, self.eta, self.xi_t, self.eta_t,
-            self.Omega,
-        )
-
-    def angular_momentum(self) -> Array:
-        """Total angular momentum rebuilt from the stored state (eq. ``L1``) [kg m/s]."""
-        return kin.total_angular_momentum(
-            self.robot, self.X, self.Y, self.phi, self.U, self.V, self.xi, self.eta,
-            self.xi_t, self.eta_t, self.Omega, self.sigma,
-        )
-
-
-# ---------------------------------------------------------------------------------------
-# Chebyshev panel quadrature
-# ---------------------------------------------------------------------------------------
 @lru_cache(maxsize=8)
 def _cheb(p: int) -> tuple[Array, Array, Array, Array]:
     """Chebyshev-Lobatto nodes on [-1, 1] (ascending), value->coefficient matrix,

@@ -1,4 +1,7 @@
-r"""Fast trajectories of the exact gaits, for dashboards and animation.
+r"""Sampled motions (:class:`Trajectory`) and fast trajectories of the exact gaits.
+
+:class:`Trajectory` holds a sampled motion, whichever way it was found (closed forms here,
+numerical integration in :mod:`saucer_edu.core.simulate`).
 
 For a gait of the inverse method everything but one integral is in closed form:
 :math:`\varphi(\tau)` is prescribed, :math:`\sigma(\tau)` follows from eq. ``phi-tilde``,
@@ -12,6 +15,9 @@ solver is involved, so a 2000-sample trajectory costs about a millisecond.
 
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass, field
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -19,11 +25,110 @@ from . import _validate as v
 from . import kinematics as kin
 from .gaits import ExactGait
 from .robot import Robot
-from .simulate import Trajectory
 
 Array = NDArray[np.float64]
 
 
+@dataclass(frozen=True, eq=False)
+class Trajectory:
+    r"""Sampled motion of the robot.
+
+    Attributes
+    ----------
+    t : ndarray
+        Time [s] (dimensionless when :math:`\omega = 1` and the robot is dimensionless).
+    tau : ndarray
+        Phase :math:`\tau = \omega t` [rad].
+    X, Y : ndarray
+        Centroid position in lab axes [m]; ``X[0] = Y[0] = 0``.
+    phi : ndarray
+        Body angle [rad].
+    xi, eta : ndarray
+        Actuator position in body axes [m].
+    sigma : ndarray
+        Actuator spin relative to the body [rad/s].
+    spin : ndarray
+        Actuator rotation angle relative to the body, :math:`\int_0^t\sigma\,dt` [rad].
+    X0, Y0 : ndarray
+        Inertial displacement (eq. ``XYdot1``) [m].
+    U_star, V_star : ndarray
+        Active velocity (eq. ``XYdot2``) [m/s].
+    U, V : ndarray
+        Centroid velocity [m/s].
+    Omega : ndarray
+        Body angular velocity :math:`\dot\varphi` [rad/s].
+    xi_t, eta_t : ndarray
+        :math:`\dot\xi, \dot\eta` [m/s].
+    omega : float
+        Frequency [rad/s].
+    robot : Robot
+    """
+
+    t: Array
+    tau: Array
+    X: Array
+    Y: Array
+    phi: Array
+    xi: Array
+    eta: Array
+    sigma: Array
+    spin: Array
+    X0: Array
+    Y0: Array
+    U_star: Array
+    V_star: Array
+    U: Array
+    V: Array
+    Omega: Array
+    xi_t: Array
+    eta_t: Array
+    omega: float
+    robot: Robot
+    info: dict = field(default_factory=dict)
+
+    @property
+    def duration(self) -> float:
+        """Length of the sampled interval [s]."""
+        return float(self.t[-1] - self.t[0])
+
+    def mean_velocity(self) -> Array:
+        r"""Mean centroid velocity :math:`(\mathbf X(t_{end}) - \mathbf X(0))/t_{end}` [m/s].
+
+        Over whole periods this is the mean active velocity :math:`\overline{\mathbf V}_*`,
+        since :math:`\mathbf X_0` is periodic.
+        """
+        return np.array([self.X[-1] - self.X[0], self.Y[-1] - self.Y[0]]) / self.duration
+
+    def energy_ratio(self) -> float:
+        r""":math:`\langle|\widetilde{\mathbf V}_*|^2\rangle/|\overline{\mathbf V}_*|^2` from samples.
+
+        Time averages by the trapezoidal rule (spectrally accurate over whole periods of
+        uniformly sampled periodic motion).
+        """
+        T = self.duration
+        mu = np.trapezoid(self.U_star, self.t) / T, np.trapezoid(self.V_star, self.t) / T
+        ms = np.trapezoid(self.U_star**2 + self.V_star**2, self.t) / T
+        mean2 = mu[0] ** 2 + mu[1] ** 2
+        return math.inf if mean2 == 0.0 else max(ms - mean2, 0.0) / mean2
+
+    def momentum(self) -> tuple[Array, Array]:
+        """Total momentum rebuilt from the stored velocities (eq. ``momentum``) [kg/s]."""
+        return kin.total_momentum(
+            self.robot, self.phi, self.U, self.V, self.xi, self.eta, self.xi_t, self.eta_t,
+            self.Omega,
+        )
+
+    def angular_momentum(self) -> Array:
+        """Total angular momentum rebuilt from the stored state (eq. ``L1``) [kg m/s]."""
+        return kin.total_angular_momentum(
+            self.robot, self.X, self.Y, self.phi, self.U, self.V, self.xi, self.eta,
+            self.xi_t, self.eta_t, self.Omega, self.sigma,
+        )
+
+
+# ---------------------------------------------------------------------------------------
+# Chebyshev panel quadrature
+# ---------------------------------------------------------------------------------------
 def periodic_integral(
     f, tau: Array, n0: int = 64, n_max: int = 1 << 14, tol: float = 1e-14
 ) -> tuple[Array, Array, dict]:
