@@ -10,8 +10,9 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 from urllib.parse import parse_qsl, urlencode
 
 import numpy as np
@@ -26,46 +27,182 @@ ROBOT_MODES = ("lambdas", "ellipse", "physical")
 UNITS = ("dimensionless", "SI")
 MAX_TEXT = 64  #: longest accepted text of one value from a URL or a text box
 
-#: (min, max) of every numeric parameter: the sliders' ranges and the validation bounds.
-BOUNDS: dict[str, tuple[float, float]] = {
-    "lambda1": (0.01, 0.98), "lambda2": (0.01, 0.98),
-    "mass_ratio": (0.05, 5.0), "aspect": (0.2, 5.0), "alpha": (0.1, 10.0),
-    "M": (0.01, 1e4), "m": (0.01, 1e4), "mu1": (0.0, 1e4), "mu2": (0.0, 1e4),
-    "J_body": (0.0, 1e4), "J_fluid": (0.0, 1e4), "j": (1e-4, 1e4),
-    "omega": (0.1, 20.0), "psi": (-math.pi, math.pi), "phi_hat": (-5.0, 5.0),
-    "xi0": (-2.0, 2.0), "eta0": (-2.0, 2.0), "zeta_hat": (-2.0, 2.0),
-    **{f"{c}{n}": (-2.0, 2.0) for c in "ab" for n in range(1, HARMONICS + 1)},
-}
-LABELS: dict[str, str] = {
-    "lambda1": "λ₁", "lambda2": "λ₂", "mass_ratio": "g = m/M", "aspect": "h = α/β",
-    "alpha": "α [m]", "M": "M", "m": "m", "mu1": "μ₁", "mu2": "μ₂", "J_body": "Jᵇ",
-    "J_fluid": "Jᶠ", "j": "j", "omega": "ω", "psi": "ψ", "phi_hat": "φ̂", "xi0": "ξ₀",
-    "eta0": "η₀", "zeta_hat": "ζ̂", "k": "k",
-    **{f"a{n}": f"a{chr(0x2080 + n)}" for n in range(1, HARMONICS + 1)},
-    **{f"b{n}": f"b{chr(0x2080 + n)}" for n in range(1, HARMONICS + 1)},
-}
+
+@dataclass(frozen=True)
+class Param:
+    """One numeric parameter a student can set: everything the app needs to know about it.
+
+    Validation (:meth:`AppState.replace`), the URL form (:meth:`AppState.to_query`), the
+    dashboard's slider and text box and the readouts all derive from :data:`PARAMS`; adding
+    a parameter is adding one entry there (:func:`register`).
+
+    Parameters
+    ----------
+    name : str
+        Attribute of :class:`AppState` (``state.phi_hat``).
+    label : str
+        What the student reads beside the control (``"φ̂"``).
+    default : float
+        Value of the default state.
+    bounds : tuple of float
+        ``(min, max)`` accepted from any source (URL, text box, slider, code).
+    step : float
+        Step of the slider.
+    groups : tuple of str
+        Where the control is shown: ``"robot:<mode>"``, ``"gait:<gait>"``, ``"common"``
+        (always) or ``"fourier"`` (the Fourier tabs).
+    unit : str
+        Unit in SI mode (``"m"``), "" for a dimensionless number.
+    url : str
+        Key in the URL query string ("" = ``name``).
+    fmt : str
+        Format of the value in text boxes, links and readouts (``".6g"``).
+    slider : tuple of float, optional
+        Range of the slider when narrower than ``bounds`` (values beyond it are typed).
+    readout : bool
+        Show the value among the readouts (``saucer-<name>-value``).
+    """
+
+    name: str
+    label: str
+    default: float
+    bounds: tuple[float, float]
+    step: float = 0.01
+    groups: tuple[str, ...] = ()
+    unit: str = ""
+    url: str = ""
+    fmt: str = ".6g"
+    slider: tuple[float, float] | None = None
+    readout: bool = False
+
+    @property
+    def key(self) -> str:
+        """The URL key."""
+        return self.url or self.name
+
+    @property
+    def slider_range(self) -> tuple[float, float]:
+        """``(min, max)`` of the slider."""
+        return self.slider or self.bounds
+
+    def format(self, value: float) -> str:
+        """The value as the app writes it (text box, link, readout)."""
+        return format(value, self.fmt)
+
+
+_SUB = "₀₁₂₃₄₅₆₇₈₉"
+_BIG = (0.0, 1e4)
+#: Every numeric parameter, in the order of the controls and of links.
+PARAMS: dict[str, Param] = {p.name: p for p in (
+    Param("lambda1", "λ₁", 2 / 9, (0.01, 0.98), groups=("robot:lambdas",)),
+    Param("lambda2", "λ₂", 1 / 9, (0.01, 0.98), groups=("robot:lambdas",)),
+    Param("mass_ratio", "g = m/M", 0.5, (0.05, 5.0), groups=("robot:ellipse",)),
+    Param("aspect", "h = α/β", 2.0, (0.2, 5.0), groups=("robot:ellipse",)),
+    Param("alpha", "α [m]", 1.5, (0.1, 10.0), groups=("robot:ellipse",), unit="m"),
+    Param("M", "M", 1.0, (0.01, 1e4), groups=("robot:physical",), unit="kg", slider=(0.01, 10.0)),
+    Param("m", "m", 0.5, (0.01, 1e4), groups=("robot:physical",), unit="kg", slider=(0.01, 10.0)),
+    Param("mu1", "μ₁", 0.3, _BIG, groups=("robot:physical",), unit="kg", slider=(0.0, 10.0)),
+    Param("mu2", "μ₂", 1.2, _BIG, groups=("robot:physical",), unit="kg", slider=(0.0, 10.0)),
+    Param("J_body", "Jᵇ", 0.2, _BIG, groups=("robot:physical",), unit="kg m²", slider=(0.0, 10.0)),
+    Param("J_fluid", "Jᶠ", 0.1, _BIG, groups=("robot:physical",), unit="kg m²",
+          slider=(0.0, 10.0)),
+    Param("j", "j", 0.05, (1e-4, 1e4), groups=("robot:physical",), unit="kg m²",
+          slider=(1e-4, 10.0)),
+    Param("omega", "ω", 1.0, (0.1, 20.0), step=0.05, groups=("common",), unit="rad/s"),
+    Param("psi", "ψ", 0.3, (-math.pi, math.pi), groups=("gait:zigzag", "gait:smooth"), unit="rad"),
+    Param("phi_hat", "φ̂", 1.84, (-5.0, 5.0), groups=("gait:zigzag", "gait:smooth"), unit="rad"),
+    Param("xi0", "ξ₀", 0.4, (-2.0, 2.0), groups=("gait:tumbling",), unit="m"),
+    Param("eta0", "η₀", -0.25, (-2.0, 2.0), groups=("gait:tumbling",), unit="m"),
+    Param("zeta_hat", "ζ̂", 0.5, (-2.0, 2.0), groups=("gait:smooth",), unit="m"),
+    *(Param(f"{c}{n}", f"{c}{_SUB[n]}", 1.0 if (c, n) == ("b", 1) else 0.0, (-2.0, 2.0),
+            groups=("fourier",), unit="m")
+      for c in "ab" for n in range(1, HARMONICS + 1)),
+)}
+
+#: The choices (not numbers) of a state: name -> accepted values.
+CHOICES: dict[str, tuple] = {"gait": GAITS, "robot": ROBOT_MODES, "k": K_CHOICES, "units": UNITS}
+
+
+def register(param: Param) -> None:
+    """Add a numeric parameter (``ValueError`` if the name is taken or the entry is wrong).
+
+    It is validated, linked, given a control in its groups and, with ``readout=True``, shown
+    among the readouts at once; what it does to the physics is up to
+    :meth:`AppState.build_robot` / :meth:`AppState.build_gait`.
+    """
+    if param.name in PARAMS or param.name in CHOICES or not param.name.isidentifier() \
+            or param.name in _STATE_NAMES:
+        raise ValueError(f"parameter name {param.name!r} is taken or not an identifier")
+    lo, hi = param.bounds
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi and lo <= param.default <= hi):
+        raise ValueError(f"{param.name}: bounds {param.bounds!r} must hold the default "
+                         f"{param.default!r}")
+    if any(p.key == param.key for p in PARAMS.values()):
+        raise ValueError(f"URL key {param.key!r} is taken")
+    PARAMS[param.name] = param
+
+
+def unregister(name: str) -> None:
+    """Remove a parameter added by :func:`register` (the built-in ones stay)."""
+    if name in _BUILTIN:
+        raise ValueError(f"{name!r} is a built-in parameter")
+    PARAMS.pop(name, None)
+
+
+def params_in(group: str) -> tuple[str, ...]:
+    """Names of the parameters shown in ``group`` (e.g. ``"gait:zigzag"``), in order."""
+    return tuple(p.name for p in PARAMS.values() if group in p.groups)
+
+
+def label(name: str) -> str:
+    """The label of parameter ``name`` (the name itself for choices)."""
+    p = PARAMS.get(name)
+    return p.label if p else name
+
+
+class _Derived(Mapping):
+    """A read-only view of one field of every :class:`Param` (kept for older callers)."""
+
+    def __init__(self, get) -> None:
+        self._get = get
+
+    def __getitem__(self, key: str):
+        return self._get(PARAMS[key])
+
+    def __iter__(self):
+        return iter(PARAMS)
+
+    def __len__(self) -> int:
+        return len(PARAMS)
+
+
+#: ``{name: (min, max)}`` of every numeric parameter (derived from :data:`PARAMS`).
+BOUNDS: Mapping[str, tuple[float, float]] = _Derived(lambda p: p.bounds)
+#: ``{name: label}`` of every numeric parameter (derived from :data:`PARAMS`).
+LABELS: Mapping[str, str] = _Derived(lambda p: p.label)
 
 
 def _num(name: str, value: object) -> float:
-    """Parse one untrusted numeric value and check it against :data:`BOUNDS`."""
+    """Parse one untrusted numeric value and check it against its :class:`Param` bounds."""
+    lab = label(name)
     if isinstance(value, bool) or value is None:
-        raise ValueError(f"{LABELS.get(name, name)}: {value!r} is not a number")
+        raise ValueError(f"{lab}: {value!r} is not a number")
     if isinstance(value, str):
         if len(value) > MAX_TEXT:
-            raise ValueError(f"{LABELS.get(name, name)}: the text is too long to be a number")
+            raise ValueError(f"{lab}: the text is too long to be a number")
         try:
             x = float(value.strip().replace("−", "-"))
         except ValueError:
-            raise ValueError(f"{LABELS.get(name, name)}: {value!r} is not a number") from None
+            raise ValueError(f"{lab}: {value!r} is not a number") from None
     elif isinstance(value, int | float | np.integer | np.floating):
         x = float(value)
     else:
-        raise ValueError(f"{LABELS.get(name, name)}: {type(value).__name__} is not a number")
+        raise ValueError(f"{lab}: {type(value).__name__} is not a number")
     if not math.isfinite(x):
-        raise ValueError(f"{LABELS.get(name, name)} must be a finite number, got {value!r}")
-    lo, hi = BOUNDS[name]
+        raise ValueError(f"{lab} must be a finite number, got {value!r}")
+    lo, hi = PARAMS[name].bounds
     if not lo <= x <= hi:
-        raise ValueError(f"{LABELS.get(name, name)} must be between {lo:g} and {hi:g}, got {x:g}")
+        raise ValueError(f"{lab} must be between {lo:g} and {hi:g}, got {x:g}")
     return x
 
 
@@ -92,36 +229,78 @@ def _bool(name: str, value: object) -> bool:
     raise ValueError(f"{name} must be true or false, got {value!r}")
 
 
-@dataclass(frozen=True)
+_STATE_NAMES = frozenset({"gait", "robot", "k", "units", "projector", "preset", "values", "a", "b"})
+_BUILTIN = frozenset(PARAMS)
+
+
+@dataclass(frozen=True, init=False)
 class AppState:
-    """Every parameter of the app (dimensionless unless ``units == "SI"``)."""
+    """Every parameter of the app (dimensionless unless ``units == "SI"``).
+
+    The choices are fields; the numbers are those of :data:`PARAMS`, read as attributes
+    (``state.phi_hat``; ``state.a``/``state.b`` are the Fourier coefficients as tuples).
+    Build states with :meth:`replace` (validated); ``AppState()`` is the default state.
+    """
 
     gait: str = "zigzag"
     robot: str = "lambdas"
-    lambda1: float = 2 / 9
-    lambda2: float = 1 / 9
-    mass_ratio: float = 0.5
-    aspect: float = 2.0
-    alpha: float = 1.5
-    M: float = 1.0
-    m: float = 0.5
-    mu1: float = 0.3
-    mu2: float = 1.2
-    J_body: float = 0.2
-    J_fluid: float = 0.1
-    j: float = 0.05
-    omega: float = 1.0
-    psi: float = 0.3
-    phi_hat: float = 1.84
-    a: tuple[float, ...] = (0.0,) * HARMONICS
-    b: tuple[float, ...] = (1.0,) + (0.0,) * (HARMONICS - 1)
-    xi0: float = 0.4
-    eta0: float = -0.25
-    zeta_hat: float = 0.5
     k: int = 3
     units: str = "dimensionless"
     projector: bool = False
     preset: str = field(default="", compare=False)
+    #: ``((name, value), ...)`` of the numbers that differ from their defaults, sorted.
+    values: tuple[tuple[str, float], ...] = ()
+
+    def __init__(self, gait: str = "zigzag", robot: str = "lambdas", k: int = 3,
+                 units: str = "dimensionless", projector: bool = False, preset: str = "",
+                 values: Mapping[str, float] | tuple[tuple[str, float], ...] = ()) -> None:
+        # no validation here (code that builds states goes through ``replace``)
+        items = dict(values)
+        kept = tuple(sorted((n, float(x)) for n, x in items.items()
+                            if n not in PARAMS or float(x) != PARAMS[n].default))
+        for name, value in (("gait", gait), ("robot", robot), ("k", k), ("units", units),
+                            ("projector", projector), ("preset", preset), ("values", kept)):
+            object.__setattr__(self, name, value)
+
+    if TYPE_CHECKING:  # every parameter of PARAMS is an attribute
+        def __getattr__(self, name: str) -> float: ...
+    else:
+        def __getattr__(self, name: str) -> float:
+            p = PARAMS.get(name)
+            if p is None:
+                raise AttributeError(name)
+            for n, x in self.__dict__["values"]:
+                if n == name:
+                    return x
+            return p.default
+
+    def __repr__(self) -> str:
+        nums = ", ".join(f"{n}={getattr(self, n)!r}" for n in PARAMS)
+        return (f"AppState(gait={self.gait!r}, robot={self.robot!r}, k={self.k!r}, "
+                f"units={self.units!r}, projector={self.projector!r}, {nums})")
+
+    def __getitem__(self, name: str) -> object:
+        """Any parameter or choice by name (``state["b3"]``)."""
+        if name in PARAMS:
+            return getattr(self, name)
+        if name in _STATE_NAMES and name not in ("values",):
+            return getattr(self, name)
+        raise KeyError(name)
+
+    @property
+    def numbers(self) -> dict[str, float]:
+        """``{name: value}`` of every numeric parameter."""
+        return {n: getattr(self, n) for n in PARAMS}
+
+    @property
+    def a(self) -> tuple[float, ...]:
+        """Fourier coefficients :math:`a_1 .. a_6` of :math:`\\zeta_\\tau` (cos terms) [m]."""
+        return tuple(getattr(self, f"a{n}") for n in range(1, HARMONICS + 1))
+
+    @property
+    def b(self) -> tuple[float, ...]:
+        """Fourier coefficients :math:`b_1 .. b_6` of :math:`\\zeta_\\tau` (sin terms) [m]."""
+        return tuple(getattr(self, f"b{n}") for n in range(1, HARMONICS + 1))
 
     # ---- parsing ----------------------------------------------------------------------
     @classmethod
@@ -144,12 +323,15 @@ class AppState:
         if len(query) > 4096:
             raise ValueError("the link is too long")
         q = query[1:] if query.startswith("?") else query
-        return cls.from_mapping(dict(parse_qsl(q, keep_blank_values=True)), base)
+        by_key = {p.key: p.name for p in PARAMS.values()}
+        pairs = [(by_key.get(k, k) if k not in PARAMS else k, v)
+                 for k, v in parse_qsl(q, keep_blank_values=True)]
+        return cls.from_mapping(dict(pairs), base)
 
     def replace(self, **changes: object) -> AppState:
         """Validated copy with some parameters changed (values may be untrusted)."""
         clean: dict[str, object] = {}
-        a, b = list(self.a), list(self.b)
+        nums = dict(self.values)
         for key, value in changes.items():
             if not isinstance(key, str) or len(key) > MAX_TEXT:
                 raise ValueError("unknown parameter")
@@ -157,29 +339,20 @@ class AppState:
                 seq = list(value) if isinstance(value, list | tuple) else None
                 if seq is None or len(seq) != HARMONICS:
                     raise ValueError(f"{key} must hold {HARMONICS} coefficients")
-                target = a if key == "a" else b
                 for n, c in enumerate(seq, start=1):
-                    target[n - 1] = _num(f"{key}{n}", c)
-            elif len(key) == 2 and key[0] in "ab" and key[1].isdigit() and 1 <= int(key[1]) <= HARMONICS:
-                (a if key[0] == "a" else b)[int(key[1]) - 1] = _num(key, value)
-            elif key == "gait":
-                clean[key] = _choice(key, value, GAITS)
-            elif key == "robot":
-                clean[key] = _choice(key, value, ROBOT_MODES)
-            elif key == "units":
-                clean[key] = _choice(key, value, UNITS)
-            elif key == "k":
-                clean[key] = _choice(key, value, K_CHOICES)
+                    nums[f"{key}{n}"] = _num(f"{key}{n}", c)
+            elif key in PARAMS:
+                nums[key] = _num(key, value)
+            elif key in CHOICES:
+                clean[key] = _choice(key, value, CHOICES[key])
             elif key == "projector":
                 clean[key] = _bool(key, value)
             elif key == "preset":
                 clean[key] = str(value)[:MAX_TEXT]
-            elif key in BOUNDS:
-                clean[key] = _num(key, value)
             else:
                 shown = key if key.isidentifier() else repr(key)
                 raise ValueError(f"unknown parameter {shown!r}")
-        return dataclasses.replace(self, a=tuple(a), b=tuple(b), **clean)
+        return dataclasses.replace(self, values=tuple(nums.items()), **clean)  # type: ignore[arg-type]
 
     # ---- URL ----------------------------------------------------------------------------
     def to_query(self) -> str:
@@ -187,17 +360,16 @@ class AppState:
         plus the gait), e.g. ``gait=zigzag&psi=0.3&b1=1``."""
         d = AppState()
         items: list[tuple[str, str]] = [("gait", self.gait)]
-        for f in dataclasses.fields(self):
-            name = f.name
-            if name in ("gait", "preset", "a", "b"):
-                continue
+        if self.robot != d.robot:
+            items.append(("robot", self.robot))
+        for p in PARAMS.values():
+            val = getattr(self, p.name)
+            if not _same(val, p.default):
+                items.append((p.key, p.format(val)))
+        for name in ("k", "units", "projector"):
             val = getattr(self, name)
-            if not _same(val, getattr(d, name)):
+            if val != getattr(d, name):
                 items.append((name, _fmt(val)))
-        for c in "ab":
-            for n, (x, x0) in enumerate(zip(getattr(self, c), getattr(d, c), strict=True), start=1):
-                if not _same(x, x0):
-                    items.append((f"{c}{n}", _fmt(x)))
         return urlencode(items)
 
     # ---- physics objects -------------------------------------------------------------------
@@ -322,3 +494,59 @@ def evaluate(state: AppState, periods: int = 1, samples: int = 501) -> Summary:
         energy_ratio=gait.energy_ratio(robot), simulated_mean_velocity=vs, agreement=agreement,
         inertial_radius=float(np.max(np.hypot(traj.X0, traj.Y0))), note=note,
     )
+
+
+# ---- readouts ---------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Readout:
+    """One line of the readouts: its CSS key (``saucer-<key>``), label and text.
+
+    ``text(summary)`` gives the number as shown; ``unit(summary)`` the unit after it ("" for
+    none). ``when(summary)`` says whether the line is shown at all.
+    """
+
+    key: str
+    label: str
+    text: Callable[[Summary], str]
+    unit: Callable[[Summary], str] = lambda s: ""
+    when: Callable[[Summary], bool] = lambda s: True
+
+
+def _energy_text(s: Summary) -> str:
+    return "∞ (no mean motion)" if not math.isfinite(s.energy_ratio) else f"{s.energy_ratio:.5g}"
+
+
+def _velocity_text(s: Summary) -> str:
+    v = s.mean_velocity + 0.0  # no "-0" on screen
+    return f"({v[0]:.6g}, {v[1]:.6g})"
+
+
+#: The readouts, in the order shown. Parameters with ``readout=True`` follow them.
+READOUTS: tuple[Readout, ...] = (
+    Readout("mean-speed", "mean speed |V̄*|", lambda s: f"{s.speed:.6g}", lambda s: s.velocity_unit),
+    Readout("mean-velocity", "mean velocity", _velocity_text, lambda s: s.velocity_unit),
+    Readout("mean-direction", "direction", lambda s: f"{s.direction_deg:.5g}", lambda s: "°"),
+    Readout("energy-ratio", "energy ratio ⟨|Ṽ*|²⟩/|V̄*|²", _energy_text),
+    Readout("lambda1-value", "λ₁", lambda s: f"{s.robot.lambda1:.6g}"),
+    Readout("lambda2-value", "λ₂", lambda s: f"{s.robot.lambda2:.6g}"),
+    Readout("Lambda", "Λ = λ₂ − λ₁", lambda s: f"{s.robot.Lambda:.6g}"),
+    Readout("agreement", "closed form vs simulation", lambda s: f"{s.agreement:.2e}",
+            lambda s: "relative"),
+    Readout("frequency", "frequency f = ω/2π", lambda s: f"{s.state.omega / (2 * math.pi):.5g}",
+            lambda s: "Hz", lambda s: s.state.units == "SI"),
+)
+
+
+def readouts(summary: Summary) -> list[tuple[str, str, str, str]]:
+    """``[(key, label, text, unit), ...]`` of what the readouts show for ``summary``: the
+    lines of :data:`READOUTS`, then the parameters registered with ``readout=True``."""
+    rows = [(r.key, r.label, r.text(summary), r.unit(summary)) for r in READOUTS if r.when(summary)]
+    si = summary.state.units == "SI"
+    rows += [(f"{p.name}-value", p.label, p.format(getattr(summary.state, p.name)),
+              p.unit if si else "") for p in PARAMS.values() if p.readout]
+    return rows
+
+
+def readout_texts(summary: Summary) -> dict[str, str]:
+    """``{key: text}`` of :func:`readouts` (what a test or a client compares with)."""
+    return {key: text for key, _, text, _ in readouts(summary)}

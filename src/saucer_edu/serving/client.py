@@ -433,17 +433,11 @@ def parse_readouts(markup: str) -> dict[str, str]:
 
 
 def expected_readouts(**params: object) -> dict[str, str]:
-    """The readouts the app must show for these parameters (from :func:`saucer_edu.state.evaluate`),
-    formatted as the dashboard formats them."""
-    import math
-
+    """The readouts the app must show for these parameters: :func:`saucer_edu.state.readout_texts`
+    of :func:`saucer_edu.state.evaluate` (the text the dashboard shows, formatted in one place)."""
     from .. import state as st
 
-    s = st.evaluate(st.AppState().replace(**params))
-    v = s.mean_velocity + 0.0  # the app shows no "-0"
-    er = "∞ (no mean motion)" if not math.isfinite(s.energy_ratio) else f"{s.energy_ratio:.5g}"
-    return {"mean-speed": f"{s.speed:.6g}", "mean-velocity": f"({v[0]:.6g}, {v[1]:.6g})",
-            "energy-ratio": er, "Lambda": f"{s.robot.Lambda:.6g}"}
+    return st.readout_texts(st.evaluate(st.AppState().replace(**params)))
 
 
 async def _check(url: str, value: float, ca_certs: str | None = None) -> int:
