@@ -12,6 +12,7 @@ import saucer_edu as se
 from saucer_edu import state as st
 from saucer_edu.dashboards import Dashboard
 from saucer_edu.view import unpack_frames
+from widget_support import from_browser
 
 
 def readout(d: Dashboard, cls: str) -> str:
@@ -90,12 +91,12 @@ def test_bad_text_shows_message_and_keeps_state(dash, text, needle):
 def test_forged_out_of_range_slider_value_is_rejected(dash):
     """The widget protocol lets a client set any value; the kernel checks it."""
     before = dash.state
-    dash.controls["lambda1"].slider.set_state({"value": 5.0})
+    from_browser(dash.controls["lambda1"].slider, {"value": 5.0})
     assert dash.state.lambda1 == before.lambda1
     assert "between" in dash.message.value
     assert dash.controls["lambda1"].slider.value == pytest.approx(before.lambda1)
     for bad in (float("nan"), None, "abc", [1, 2]):
-        dash.controls["phi_hat"].slider.set_state({"value": bad})
+        from_browser(dash.controls["phi_hat"].slider, {"value": bad})
         assert dash.state.phi_hat == before.phi_hat
     dash.controls["phi_hat"].slider.value = 1.5  # still works
     assert dash.state.phi_hat == 1.5 and dash.message.value == ""
@@ -153,9 +154,9 @@ def test_bad_query_shows_message():
 def test_exports(dash):
     assert dash.export("csv") == "saucer_trajectory.csv"
     assert "data:text/csv;base64," in dash.exports.value
-    dash._last_export = -1e9
+    dash.exporter._last = -1e9  # past the one-export-per-second limit
     assert dash.export("png") == "saucer_path.png"
-    dash._last_export = -1e9
+    dash.exporter._last = -1e9  # past the one-export-per-second limit
     assert dash.export("gif") == "saucer_period.gif"
     assert "data:image/gif;base64,R0lG" in dash.exports.value  # GIF magic
 
@@ -208,7 +209,7 @@ def test_projector_mode(dash):
 def test_forged_choices_are_refused(dash, widget, msg):
     before = dash.state
     w = getattr(dash, widget)
-    w.set_state(msg)
+    from_browser(w, msg)
     assert "not allowed" in dash.message.value
     assert dash.state == before
     dash.controls["phi_hat"].slider.value = 1.3  # keeps working
@@ -216,7 +217,7 @@ def test_forged_choices_are_refused(dash, widget, msg):
 
 
 def test_huge_text_is_refused(dash):
-    dash.controls["psi"].text.set_state({"value": "9" * 1_000_000})
+    from_browser(dash.controls["psi"].text, {"value": "9" * 1_000_000})
     assert "too long" in dash.message.value
     check_against_core(dash)
 
@@ -289,7 +290,7 @@ def test_query_string_of_a_preheated_kernel_comes_over_voilas_query_socket(monke
            "VOILA_SERVER_URL": "/base/", "VOILA_KERNEL_ID": "abc-123"}
     for k, v in env.items():
         monkeypatch.setenv(k, v)
-    code = ("import sys, os; from saucer_edu.dashboards import query_string; "
+    code = ("import sys, os; from saucer_edu.serving.kernel import page_query_string as query_string; "
             "print(query_string(), os.environ['SERVER_NAME'], 'voila' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     t.join(10)
@@ -298,9 +299,9 @@ def test_query_string_of_a_preheated_kernel_comes_over_voilas_query_socket(monke
     assert seen == ["/base/voila/query/abc-123"]
     monkeypatch.setenv("VOILA_PREHEAT", "False")
     monkeypatch.setenv("QUERY_STRING", "phi_hat=2")
-    from saucer_edu.dashboards import query_string
+    from saucer_edu.serving.kernel import page_query_string
 
-    assert query_string() == "phi_hat=2"
+    assert page_query_string() == "phi_hat=2"
 
 
 def test_fourier_tabs_build_their_controls_when_first_selected():

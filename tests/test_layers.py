@@ -62,3 +62,17 @@ def test_the_order_check_sees_imports_inside_functions(tmp_path):
     f.write_text("from . import kinematics as kin\n\ndef g():\n    from .simulate import simulate\n"
                  "    import saucer_edu.core.examples\n")
     assert _relative_imports(f, "saucer_edu.core") == {"kinematics", "simulate", "examples"}
+
+
+def test_dashboards_import_nothing_from_serving():
+    """Serving sits at the edge: the app notebook wires it; the widget layer does not know it."""
+    for path in (SRC / "dashboards").glob("*.py"):
+        mods = _relative_imports(path, "saucer_edu") | _relative_imports(path, "saucer_edu.dashboards")
+        tree = ast.parse(path.read_text(encoding="utf8"))
+        parents = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.level == 2}
+        assert "serving" not in mods and not any(m and m.startswith("serving") for m in parents), path
+    code = ("import sys\nfrom saucer_edu.dashboards import Dashboard\nDashboard()\n"
+            "print([m for m in sys.modules if m.startswith('saucer_edu.serving')])\n")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0, res.stderr
+    assert res.stdout.strip() == "[]", res.stdout

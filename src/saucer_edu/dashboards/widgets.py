@@ -1,0 +1,152 @@
+"""The app's building blocks: shared layouts, boxes, buttons and :class:`ParamControl`.
+
+Controls only wire: values go to :class:`~saucer_edu.state.AppState` (which validates them)
+and everything about a parameter (label, range, step, format) comes from its
+:class:`~saucer_edu.state.Param`. What the browser may send to any of these widgets is
+decided in one place, :mod:`saucer_edu.dashboards.guard`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+
+import ipywidgets as W
+
+from .. import state as st
+
+__all__ = ["ParamControl", "app_css", "box", "button", "html", "shared"]
+
+_CSS_FILE = Path(__file__).resolve().parents[1] / "static" / "dashboard.css"
+_SHARED: dict[str, W.Widget] = {}
+
+
+def app_css() -> str:
+    """The app's style sheet (``static/dashboard.css``) as a ``<style>`` element."""
+    return f"<style>\n{_CSS_FILE.read_text(encoding='utf8')}</style>\n"
+
+
+def shared(key: str) -> W.Widget:
+    """Layouts and styles shared by all controls: one browser model each instead of one
+    per widget (a dashboard has ~30 controls; fewer models render sooner)."""
+    if key not in _SHARED:
+        make = {
+            "slider": lambda: W.Layout(width="170px"),
+            "text": lambda: W.Layout(width="80px"),
+            "label": lambda: W.Layout(width="70px"),
+            "slider_style": lambda: W.SliderStyle(),
+            "text_style": lambda: W.widgets.widget_string.TextStyle(),
+            "label_style": lambda: W.widgets.widget_string.LabelStyle(),
+            "row": lambda: W.Layout(),
+            "plain": lambda: W.Layout(),  # never changed: shared by boxes, texts, buttons
+            "auto": lambda: W.Layout(width="auto"),
+            "html_style": lambda: W.widgets.widget_string.HTMLStyle(),
+            "button_style": lambda: W.ButtonStyle(),
+            "toggles_style": lambda: W.ToggleButtonsStyle(button_width="95px"),
+        }[key]
+        _SHARED[key] = make()
+    return _SHARED[key]
+
+
+def html(value: str = "", cls: str = "") -> W.HTML:
+    """An HTML widget with the shared layout and style (two models fewer)."""
+    w = W.HTML(value, layout=shared("plain"), style=shared("html_style"))
+    if cls:
+        w.add_class(cls)
+    return w
+
+
+def button(cls: str, width: str = "plain", **kwargs) -> W.Button:
+    """A button with the shared style and a shared layout."""
+    b = W.Button(layout=shared(width), style=shared("button_style"), **kwargs)
+    b.add_class(cls)
+    return b
+
+
+def box(kind: type, children=(), layout: W.Layout | None = None) -> W.Box:
+    """A VBox/HBox of ``children`` with the shared plain layout unless ``layout`` is given."""
+    return kind(list(children), layout=layout or shared("plain"))
+
+
+def name_for_messages(w: W.Widget, text: str) -> W.Widget:
+    """Name ``w`` in the guard's messages (``"φ̂ must be between ..."``); returns ``w``."""
+    w._guard_label = text  # type: ignore[attr-defined]
+    return w
+
+
+class ParamControl(W.HBox):
+    """A slider and a text box for one numeric parameter, kept in step.
+
+    The slider carries the CSS class ``saucer-<name>``, the text box
+    ``saucer-<name>-text``. Typed text is validated by :class:`AppState` before use. Label,
+    range, step and format come from ``saucer_edu.state.PARAMS[name]``.
+    """
+
+    def __init__(self, name: str, value: float, on_change: Callable[[], None],
+                 on_error: Callable[[str], None]) -> None:
+        p = st.PARAMS[name]
+        slo, shi = p.slider_range
+        self.name = name
+        self.param = p
+        self.slider = W.FloatSlider(value=min(max(value, slo), shi), min=slo, max=shi,
+                                    step=p.step, readout=False, continuous_update=True,
+                                    layout=shared("slider"), style=shared("slider_style"))
+        self.slider.add_class(f"saucer-{name}")
+        name_for_messages(self.slider, p.label)
+        self.text = W.Text(value=p.format(value), continuous_update=False, layout=shared("text"),
+                           style=shared("text_style"))
+        self.text.add_class(f"saucer-{name}-text")
+        name_for_messages(self.text, p.label)
+        label = W.Label(p.label, layout=shared("label"), style=shared("label_style"))
+        super().__init__([label, self.slider, self.text], layout=shared("row"))
+        self._value = float(value)
+        self._mute = False
+        self._on_change, self._on_error = on_change, on_error
+        self.slider.observe(self._slid, "value")
+        self.text.observe(self._typed, "value")
+
+    @property
+    def value(self) -> float:
+        return self._value
+
+    def set(self, value: float) -> None:
+        """Set from the program (a preset or a URL); does not fire ``on_change``."""
+        self._mute = True
+        try:
+            self._value = float(value)
+            lo, hi = self.slider.min, self.slider.max
+            self.slider.value = min(max(self._value, lo), hi)
+            self.text.value = self.param.format(self._value)
+        finally:
+            self._mute = False
+
+    def _slid(self, change) -> None:
+        if self._mute:
+            return
+        if abs(float(change["new"]) - self._value) < 0.5 * (self.slider.step or 0.0):
+            # the browser snapped a value set from code (a preset, a link) to the slider's
+            # step grid: not a student's move, keep the exact value
+            return
+        try:
+            st.AppState().replace(**{self.name: change["new"]})  # validates the value
+        except ValueError as e:
+            self._on_error(str(e))
+            self.set(self._value)
+            return
+        self._value = float(change["new"])
+        self._on_change()  # the picture first: its message leaves the kernel before the text's
+        self._mute = True
+        self.text.value = self.param.format(self._value)
+        self._mute = False
+
+    def _typed(self, change) -> None:
+        if self._mute:
+            return
+        try:
+            x = st.AppState().replace(**{self.name: change["new"]})
+        except ValueError as e:
+            self._on_error(str(e))
+            self.set(self._value)  # keep the last good value
+            return
+        self.set(getattr(x, self.name))
+        self._on_change()
