@@ -1,0 +1,144 @@
+"""The app's state (``saucer_edu.state``): the parameter registry and what derives from it."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import re
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as hs
+
+from saucer_edu import state as st
+
+
+def test_everything_derives_from_the_registry():
+    assert dict(st.BOUNDS) == {n: p.bounds for n, p in st.PARAMS.items()}
+    assert dict(st.LABELS) == {n: p.label for n, p in st.PARAMS.items()}
+    d = st.AppState()
+    for n, p in st.PARAMS.items():
+        lo, hi = p.bounds
+        assert lo <= p.default <= hi and getattr(d, n) == p.default, n
+        slo, shi = p.slider_range
+        assert lo <= slo < shi <= hi, n
+        assert p.groups, f"{n} is shown nowhere"
+    assert d.a == (0.0,) * st.HARMONICS and d.b == (1.0,) + (0.0,) * (st.HARMONICS - 1)
+    assert d.to_query() == "gait=zigzag"
+    groups = {g for p in st.PARAMS.values() for g in p.groups}
+    assert groups == {"common", "fourier"} | {f"robot:{m}" for m in st.ROBOT_MODES} | \
+        {f"gait:{g}" for g in st.GAITS}
+
+
+@pytest.mark.parametrize("name", list(st.PARAMS))
+def test_every_parameter_is_validated_against_its_bounds(name):
+    p = st.PARAMS[name]
+    lo, hi = p.bounds
+    assert getattr(st.AppState().replace(**{name: hi}), name) == hi
+    for bad in (hi + 1.0, lo - 1.0, math.nan, "x", None, True):
+        with pytest.raises(ValueError, match=re.escape(p.label)):
+            st.AppState().replace(**{name: bad})
+
+
+def _states():
+    nums = {n: hs.floats(*p.bounds, allow_nan=False) for n, p in st.PARAMS.items()}
+    return hs.builds(lambda changes, gait, robot, k, units, proj:
+                     st.AppState().replace(gait=gait, robot=robot, k=k, units=units,
+                                           projector=proj, **changes),
+                     hs.fixed_dictionaries({}, optional=nums), hs.sampled_from(st.GAITS),
+                     hs.sampled_from(st.ROBOT_MODES), hs.sampled_from(st.K_CHOICES),
+                     hs.sampled_from(st.UNITS), hs.booleans())
+
+
+@settings(max_examples=60, deadline=None)
+@given(_states())
+def test_a_link_reproduces_the_state_to_its_printed_digits(s):
+    back = st.AppState.from_query(s.to_query())
+    assert (back.gait, back.robot, back.k, back.units, back.projector) == \
+        (s.gait, s.robot, s.k, s.units, s.projector)
+    for n, p in st.PARAMS.items():
+        x = getattr(s, n)
+        if math.isclose(x, p.default, rel_tol=1e-9, abs_tol=1e-12):  # left out of links
+            assert getattr(back, n) == p.default, n
+        else:
+            assert p.format(getattr(back, n)) == p.format(x), n
+
+
+def test_states_are_values():
+    s = st.AppState().replace(phi_hat=1.2, b3=0.5)
+    assert s == st.AppState().replace(b3=0.5).replace(phi_hat=1.2)
+    assert s.replace(phi_hat=1.84) == st.AppState().replace(b3=0.5)  # back to the default
+    assert dataclasses.replace(s, preset="ex1-sine") == s  # the preset caption is not compared
+    assert s["b3"] == 0.5 and s["gait"] == "zigzag" and s.b[2] == 0.5
+    with pytest.raises(AttributeError):
+        s.no_such_parameter  # noqa: B018
+    with pytest.raises(ValueError, match="unknown parameter 'nope'"):
+        s.replace(nope=1)
+
+
+def test_readouts_are_formatted_once_from_the_summary():
+    sm = st.evaluate(st.AppState().replace(units="SI", robot="ellipse"))
+    rows = st.readouts(sm)
+    keys = [k for k, *_ in rows]
+    assert keys[:4] == ["mean-speed", "mean-velocity", "mean-direction", "energy-ratio"]
+    texts = st.readout_texts(sm)
+    assert float(texts["mean-speed"]) == pytest.approx(sm.speed, rel=1e-5)
+    assert float(texts["frequency"]) == pytest.approx(sm.state.omega / (2 * math.pi), rel=1e-4)
+    assert "frequency" not in st.readout_texts(st.evaluate(st.AppState()))  # SI only
+
+
+# ---- adding a parameter touches one place ------------------------------------------------
+@pytest.fixture
+def new_param():
+    p = st.Param("tilt", "θ_test", 0.25, (-1.0, 1.0), step=0.05, groups=("gait:zigzag",),
+                 unit="rad", url="th", fmt=".4g", readout=True)
+    st.register(p)
+    try:
+        yield p
+    finally:
+        st.unregister("tilt")
+    assert "tilt" not in st.PARAMS
+
+
+def test_a_registered_parameter_is_validated_linked_controlled_and_read_out(new_param):
+    from saucer_edu.dashboards import Dashboard
+    from widget_support import from_browser
+
+    # validation
+    assert st.AppState().tilt == 0.25
+    assert st.AppState().replace(tilt=-0.5).tilt == -0.5
+    with pytest.raises(ValueError, match="θ_test must be between -1 and 1"):
+        st.AppState().replace(tilt=3)
+    # the URL form, under its own key
+    s = st.AppState().replace(tilt=0.75)
+    assert "th=0.75" in s.to_query() and st.AppState.from_query(s.to_query()) == s
+    assert st.AppState.from_query("th=-0.125").tilt == -0.125
+    # a control in its group, with its label, range and step; the readouts show its value
+    d = Dashboard(query="th=0.5")
+    c = d.controls["tilt"]
+    assert c in d.gait_box.children and "saucer-tilt" in c.slider._dom_classes
+    assert (c.slider.min, c.slider.max, c.slider.step) == (-1.0, 1.0, 0.05)
+    assert c.children[0].value == "θ_test" and c.text.value == "0.5"
+    assert 'class="saucer-tilt-value">0.5<' in d.readouts.value
+    # a student moves it (through the browser's message, past the guard)
+    from_browser(c.slider, {"value": -0.35})
+    assert d.state.tilt == -0.35 and d.message.value == ""
+    assert 'class="saucer-tilt-value">-0.35<' in d.readouts.value
+    assert "th=-0.35" in d.share.value
+    from_browser(c.slider, {"value": 7.0})
+    assert "θ_test must be between -1 and 1" in d.message.value and d.state.tilt == -0.35
+    d.gait_mode.value = "tumbling"  # not a tumbling parameter: not shown there
+    assert c not in d.gait_box.children
+
+
+def test_register_refuses_bad_entries(new_param):
+    with pytest.raises(ValueError, match="taken"):
+        st.register(new_param)
+    with pytest.raises(ValueError, match="taken"):
+        st.register(dataclasses.replace(new_param, name="gait"))
+    with pytest.raises(ValueError, match="URL key"):
+        st.register(dataclasses.replace(new_param, name="tilt2"))  # same URL key "th"
+    with pytest.raises(ValueError, match="bounds"):
+        st.register(st.Param("tilt3", "x", 5.0, (0.0, 1.0)))
+    with pytest.raises(ValueError, match="built-in"):
+        st.unregister("phi_hat")
