@@ -25,10 +25,12 @@ is refused for a slider. A widget class can declare its own allow-list (opt in) 
 class attribute ``_browser_writable = {"trait": check}`` (``check(widget, value)`` returns an
 error text or None) and ``_browser_custom = check`` for custom messages.
 
-Which models are guarded: every model constructed while the app is being built or is
-handling a message (:meth:`BrowserGuard.owning`), and every model reachable from the app's
-root widget (children, layouts, styles, any widget-valued trait). A widget the app adds later
-is covered without code of its own.
+Which models are guarded: every model constructed while the app is being built, is handling
+a message or runs one of its public methods (:meth:`BrowserGuard.owning`), and every model
+reachable from the app's root widget (children, layouts, styles, any widget-valued trait)
+when the app starts and whenever it builds new models. A widget the app adds later is
+covered without code of its own; a widget built by other code and put into the app is
+guarded with :meth:`BrowserGuard.adopt` (or by building it inside ``guard.owning()``).
 """
 
 from __future__ import annotations
@@ -216,7 +218,8 @@ class BrowserGuard:
                 pending, self._pending = self._pending, []
                 for w in pending:  # constructed: their comms are open now
                     self.adopt(w)
-                self._adopt_roots()
+                if pending:  # new models may hold others (layouts, styles) built before
+                    self._adopt_roots()
 
     def label(self, w: W.Widget, text: str) -> W.Widget:
         """Name ``w`` in messages (``"φ̂ must be between ..."``); returns ``w``."""
