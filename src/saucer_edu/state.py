@@ -438,10 +438,12 @@ def preset_state(name: str) -> AppState:
         s.update(gait="tumbling", xi0=g.xi0, eta0=g.eta0)
     elif isinstance(g, core.SmoothStart):
         s.update(gait="smooth", psi=g.psi, phi_hat=g.phi_hat, zeta_hat=g.zeta_hat, k=g.k)
-    else:
+    elif isinstance(g, core.Zigzag):
         s.update(gait="zigzag", psi=g.psi, phi_hat=g.phi_hat,
                  a=tuple(g.a.get(n, 0.0) for n in range(1, HARMONICS + 1)),
                  b=tuple(g.b.get(n, 0.0) for n in range(1, HARMONICS + 1)))
+    else:
+        raise TypeError(f"preset {name!r} has a gait the app cannot show: {type(g).__name__}")
     return dataclasses.replace(AppState().replace(**s), preset=name)
 
 

@@ -45,7 +45,7 @@ def _call(f: Callable[[Array], ArrayLike], t: Array, name: str = "control") -> A
         r = f(t)
         out = np.broadcast_to(np.asarray(r, dtype=float), t.shape)
     except (TypeError, ValueError):
-        out = np.array([float(f(float(x))) for x in np.ravel(t)]).reshape(t.shape)
+        out = np.array([float(f(float(x))) for x in np.ravel(t)]).reshape(t.shape)  # type: ignore[arg-type]
     if not np.all(np.isfinite(out)):
         raise ValueError(f"{name}(tau) returned non-finite values")
     return np.array(out, dtype=float)
@@ -82,7 +82,7 @@ class Controls(Gait):
     sigma_fn: Callable[[Array], ArrayLike] = field(repr=False)
     xi_tau_fn: Callable[[Array], ArrayLike] | None = field(default=None, repr=False)
     eta_tau_fn: Callable[[Array], ArrayLike] | None = field(default=None, repr=False)
-    phi0: float = 0.0  # type: ignore[assignment]  # a field where Gait has a property
+    phi0: float = 0.0  # a field where Gait has an abstract property
 
     def __init__(
         self,

@@ -135,7 +135,7 @@ def simplest_optimum() -> Optimum:
         if abs(step) < 1e-15:
             break
     j1 = float(special.j1(x))
-    return Optimum(phi_hat=float(x), J1=j1, energy_ratio=simplest_energy_ratio(x))
+    return Optimum(phi_hat=float(x), J1=j1, energy_ratio=float(simplest_energy_ratio(x)))
 
 
 def simplest_energy_ratio(phi_hat: ArrayLike) -> Array:

@@ -9,6 +9,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
+from typing import Any
 
 from . import _validate as v
 
@@ -124,7 +125,7 @@ class Robot:
         """:math:`M + m` [kg/m]; the paper's mass unit in its dimensionless form."""
         return self.M + self.m
 
-    def set(self, **changes: float) -> Robot:
+    def set(self, **changes: Any) -> Robot:
         """Return a copy with some fields changed, e.g. ``robot.set(m=0.2)``."""
         return dataclasses.replace(self, **changes)
 

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import math
 from functools import lru_cache
+from typing import Any
 
 import numpy as np
 from numpy.polynomial import chebyshev as C
@@ -56,7 +57,7 @@ def _cheb(p: int) -> tuple[Array, Array, Array, Array]:
     w = (-1.0) ** np.arange(p + 1)
     w[0] *= 0.5
     w[-1] *= 0.5
-    return x, Vinv, Q, w
+    return x, Vinv, Q, w  # type: ignore[return-value]  # all float64
 
 
 def _tail(F: Array, Vinv: Array, ref: float = 0.0) -> float:
@@ -103,7 +104,7 @@ def _controls(gait: Gait, robot: Robot, tau: Array, omega: float) -> tuple[Array
 def _simulate_chebyshev(
     robot: Robot, gait: Gait, omega: float, t_end: float, t_out: Array, rtol: float,
     degree: int = 32, max_panels: int = 8192,
-) -> dict[str, Array]:
+) -> dict[str, Any]:
     x, Vinv, Q, w = _cheb(degree)
     T = 2.0 * np.pi / omega
     n = max(2, int(math.ceil(4 * t_end / T)))
@@ -128,7 +129,7 @@ def _simulate_chebyshev(
     spin = _cumint(sigma, Q, h)
     panel = np.minimum((t_out / h).astype(int), n - 1)
     s = 2.0 * (t_out - panel * h) / h - 1.0
-    out = {name: _interp(F, x, w, panel, s) for name, F in (
+    out: dict[str, Any] = {name: _interp(F, x, w, panel, s) for name, F in (
         ("X", X), ("Y", Y), ("phi", phi), ("spin", spin))}
     out["info"] = {"method": "chebyshev", "panels": n, "degree": degree, "tail": tail,
                    "evaluations": n * (degree + 1)}
@@ -137,7 +138,7 @@ def _simulate_chebyshev(
 
 def _simulate_ivp(
     robot: Robot, gait: Gait, omega: float, t_end: float, t_out: Array, rtol: float
-) -> dict[str, Array]:
+) -> dict[str, Any]:
     def rhs(t: float, y: Array) -> Array:
         tau = np.array(omega * t)
         xi, eta, xi_t, eta_t, sigma = _controls(gait, robot, tau, omega)

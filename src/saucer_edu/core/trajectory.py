@@ -109,7 +109,7 @@ class Trajectory:
         mu = np.trapezoid(self.U_star, self.t) / T, np.trapezoid(self.V_star, self.t) / T
         ms = np.trapezoid(self.U_star**2 + self.V_star**2, self.t) / T
         mean2 = mu[0] ** 2 + mu[1] ** 2
-        return math.inf if mean2 == 0.0 else max(ms - mean2, 0.0) / mean2
+        return math.inf if mean2 == 0.0 else float(max(ms - mean2, 0.0) / mean2)
 
     def momentum(self) -> tuple[Array, Array]:
         """Total momentum rebuilt from the stored velocities (eq. ``momentum``) [kg/s]."""
