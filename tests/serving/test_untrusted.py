@@ -198,3 +198,160 @@ def test_legacy_protocol_client_gets_binary_messages_without_stalling_the_server
             await s.close()
 
     run(go(), 120)
+
+
+# ---- issue 13: only what a control can send ---------------------------------------------------
+#: what each control of the app sends (``_model_name`` -> trait); every other trait is refused
+CONTROL_SENDS = {"FloatSliderModel": "value", "TextModel": "value", "ToggleButtonsModel": "index",
+                 "DropdownModel": "index", "CheckboxModel": "value", "ToggleButtonModel": "value",
+                 "TabModel": "selected_index"}
+
+
+def _forged(value: object) -> object:
+    if isinstance(value, bool):
+        return not value
+    if isinstance(value, int | float):
+        return 1e6
+    if isinstance(value, str):
+        return value + "<img src=x onerror=alert(1)>"
+    if isinstance(value, list):
+        return ["forged"]
+    return "forged"
+
+
+def _comparable(models: dict) -> dict:
+    return {mid: {k: (bytes(v) if isinstance(v, bytes | memoryview) else v) for k, v in st.items()}
+            for mid, st in models.items()}
+
+
+def test_the_seven_findings_of_issue_13_are_refused_in_the_served_app(app_server):
+    """Each finding of the review, reproduced over the widget protocol: refused with a message,
+    the kernel keeps the last good state (asked for again, as a reloaded page would)."""
+
+    async def go():
+        s = await WidgetSession.open(app_server.url)
+        problems: list[str] = []
+        try:
+            slider, view, readouts = (s.find("saucer-phi_hat"), s.find("saucer-view-widget"),
+                                      s.find("saucer-readouts"))
+            before = await _good(s, 1.1)
+            kept = _comparable({m: s.models[m] for m in (slider, view, readouts)})
+            cases = [("1 numeric string", slider, {"value": "0." + "1" * 2**20}),
+                     ("2 view _esm", view, {"_esm": "export default {render(){alert(1)}}"}),
+                     ("3 readouts", readouts, {"value": "<img src=x onerror=alert(1)>"}),
+                     ("4 view data", view, {"n_samples": 3, "fields": ["t"]}),
+                     ("5 slider min", slider, {"min": -1e308}), ("5 slider max", slider, {"max": 1e308}),
+                     ("6 slider step", slider, {"step": 1e6})]
+            for what, model, state in cases:
+                msg = await _message_after(s, lambda m=model, st=state: s.update(m, st))
+                if not msg.startswith("⚠"):
+                    problems.append(f"{what}: no message ({msg[:60]!r})")
+            await s.request_states()
+            now = _comparable({m: s.models[m] for m in (slider, view, readouts)})
+            for mid in now:
+                for k in set(kept[mid]) | set(now[mid]):
+                    if kept[mid].get(k) != now[mid].get(k):
+                        problems.append(f"{s.models[mid].get('_model_name')}.{k} changed")
+            if s.readouts() != before:
+                problems.append("readouts changed")
+            await _good(s, 0.88)  # 6: valid moves were silently ignored after a forged step
+            problems += s.tracebacks()
+        finally:
+            await s.close()
+        return problems
+
+    problems = run(go(), 240)
+    assert not problems, "\n".join(problems)
+
+
+def test_every_model_and_trait_of_the_served_app_is_refused_but_what_its_control_sends(app_server):
+    """Every model the kernel announced, every trait of its state: a forged value for each
+    (all sent at once), then the kernel's states are fetched again and must be as before."""
+
+    async def go():
+        s = await WidgetSession.open(app_server.url)
+        try:
+            await s.update(s.find("saucer-fourier"), {"selected_index": 1})  # build the bₙ tab too
+            await _good(s, 1.2)
+            await s.request_states()
+            before = _comparable(s.models)
+            shown = s.readouts()
+            message = s.find("saucer-message")
+            sent = 0
+            t0 = time.monotonic()
+            for mid, state in list(s.models.items()):
+                allowed = CONTROL_SENDS.get(state.get("_model_name"))
+                for k, v in state.items():
+                    if k != allowed:
+                        await s.update(mid, {k: _forged(v)})
+                        sent += 1
+                        if sent % 200 == 0:  # let the kernel keep up (a page would be slower)
+                            await s.ping(120)
+            await s.ping(120)
+            print(f"\n{sent} forged changes to {len(before)} models handled in "
+                  f"{time.monotonic() - t0:.1f} s")
+            await s.request_states()
+            after = _comparable(s.models)
+            changed = [f"{before[m].get('_model_name')}.{k}" for m in before for k in before[m]
+                       if after.get(m, {}).get(k) != before[m][k] and m != message]
+            return sent, changed, s.readouts() == shown, s.message(), s.tracebacks(), len(before)
+        finally:
+            await s.close()
+
+    sent, changed, same_readouts, message, tracebacks, n_models = run(go(), 400)
+    assert n_models > 100 and sent > 1000  # the whole app, not a sample
+    assert not changed, changed[:30]
+    assert same_readouts and message.startswith("⚠") and not tracebacks
+
+
+def _busy_neighbour(url: str, stop: asyncio.Event):
+    async def go():
+        s = await WidgetSession.open(url)
+        try:
+            slider, i = s.find("saucer-phi_hat"), 0
+            while not stop.is_set():
+                await s.update(slider, {"value": round(-4 + 8 * (i % 97) / 97, 2)})
+                i += 1
+                if i % 20 == 0:
+                    await s.ping(60)
+        finally:
+            await s.close()
+    return go()
+
+
+def test_ten_gif_clicks_in_a_fifth_of_a_second_with_busy_neighbours_make_at_most_two(app_server):
+    async def go():
+        stop = asyncio.Event()
+        s = await WidgetSession.open(app_server.url)
+        neighbours = [asyncio.ensure_future(_busy_neighbour(app_server.url, stop)) for _ in range(3)]
+        try:
+            await asyncio.sleep(3.0)  # the neighbours are busy now
+            gif, exports = s.find("saucer-export-gif"), s.find("saucer-exports")
+            n = s.count
+            t0 = time.monotonic()
+            for _ in range(10):
+                await s.custom(gif, {"event": "click"})
+                await asyncio.sleep(0.02)
+            spread = time.monotonic() - t0
+            made = set()
+            end = time.monotonic() + 90
+            while time.monotonic() < end:  # every link that arrives, until none is in flight
+                await asyncio.sleep(1.0)
+                for m in s.received[max(0, n - s.dropped):]:
+                    if m.msg_type == "comm_msg" and m.content.get("comm_id") == exports:
+                        v = m.content["data"].get("state", {}).get("value", "")
+                        if "saucer-download-gif" in v:
+                            made.add((m.t, len(v)))
+                if made and time.monotonic() - max(t for t, _ in made) > 10:
+                    break
+            await s.ping(60)
+            return spread, len(made), s.message(), s.tracebacks()
+        finally:
+            stop.set()
+            await asyncio.gather(*neighbours, return_exceptions=True)
+            await s.close()
+
+    spread, made, message, tracebacks = run(go(), 300)
+    assert spread < 1.0
+    assert 1 <= made <= 2, made
+    assert "dropped" in message and not tracebacks

@@ -1,0 +1,30 @@
+# pre-commit hooks: `pre-commit install` once, then they run on every commit
+# (`pre-commit run --all-files` runs them on everything). All hooks are local with their
+# versions pinned here and installed from PyPI, so no repository host is needed; the ruff
+# pin equals the one in uv.lock (tests/test_habits.py checks it).
+repos:
+  - repo: local
+    hooks:
+      - id: ruff
+        name: ruff (lint)
+        language: python
+        additional_dependencies: ["ruff==0.17.7"]
+        entry: ruff check --fix
+        types_or: [python, pyi]
+        files: ^(src|tests|benchmarks|deploy)/
+      - id: ruff-format
+        name: ruff (format)
+        language: python
+        additional_dependencies: ["ruff==0.17.7"]
+        entry: ruff format
+        types_or: [python, pyi]
+        # only the files already formatted with ruff format (grows as files are reformatted)
+        files: ^src/saucer_edu/dashboards/
+      - id: nbstripout
+        name: nbstripout (notebooks are committed without outputs)
+        language: python
+        additional_dependencies: ["nbstripout==0.9.1"]
+        entry: nbstripout
+        types: [jupyter]
+      # - id: js-css-format   <- slot for the JavaScript/CSS formatter and linter of js/
+      #   (added with the view's ES modules)
