@@ -250,3 +250,18 @@ def test_a_widget_class_can_opt_in_with_its_own_allow_list():
     from_browser(other, {"value": 5})
     assert knob.value == 2 and other.value == 0
     assert said == ["knob: 1, 2 or 3", "a control: changing value from the browser is not allowed"]
+
+
+def test_an_error_in_a_callback_is_reported_as_ipywidgets_reports_it(dash, caplog):
+    """Outside IPython a warning with the traceback (as ipywidgets does); the app keeps working."""
+    c = dash.controls["phi_hat"]
+
+    def explode(change):
+        raise RuntimeError("bug in an observer")
+
+    c.slider.observe(explode, "value")
+    with caplog.at_level("WARNING"):
+        from_browser(c.slider, {"value": 1.5})
+    assert any("bug in an observer" in str(r.exc_info[1]) for r in caplog.records if r.exc_info)
+    c.slider.unobserve(explode, "value")
+    good_move(dash, 1.6)

@@ -296,4 +296,13 @@ def _receive(guard_ref: weakref.ref, widget_ref: weakref.ref, msg: dict) -> None
         return
     if guard is None:  # the app is gone: nothing of it may change any more
         return
-    guard.receive(w, msg)
+    try:
+        guard.receive(w, msg)
+    except Exception as e:  # noqa: BLE001 - reported as ipywidgets reports a callback's error
+        from IPython import get_ipython
+
+        ip = get_ipython()
+        if ip is None:
+            w.log.warning("Exception in a widget callback: %s", e, exc_info=True)
+        else:  # JupyterLab: the traceback for the lecturer; served: rerouted by the app notebook
+            ip.showtraceback()
