@@ -9,6 +9,6 @@
   protocol, no browser): ``python -m saucer_edu.serving.client URL`` checks a deployment.
 * :mod:`saucer_edu.serving.load` runs many such sessions at once (tests, benchmarks).
 
-The dashboard imports only :mod:`~saucer_edu.serving.kernel`; nothing here is imported by
-``import saucer_edu``.
+Nothing here is imported by ``import saucer_edu`` or by :mod:`saucer_edu.dashboards`: the app
+notebook (``apps/saucer.ipynb``) wires :mod:`~saucer_edu.serving.kernel` into the app.
 """
