@@ -221,6 +221,11 @@ def _gif(s: st.Summary, frames: int = 40, time_limit: float | None = None) -> by
     anim = FuncAnimation(fig, draw, frames=frames, blit=False)
     with tempfile.TemporaryDirectory() as d:
         path = os.path.join(d, "saucer.gif")
-        anim.save(path, writer=PillowWriter(fps=20))
+        try:
+            anim.save(path, writer=PillowWriter(fps=20))
+        except Exception as e:  # matplotlib's clean-up may raise its own error over ours
+            if time.monotonic() > deadline:
+                raise ExportTooSlow("the GIF took too long to draw") from e
+            raise
         with open(path, "rb") as fh:
             return fh.read()
