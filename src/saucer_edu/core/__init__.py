@@ -4,7 +4,7 @@ Pure numerics for V. A. Vladimirov, *A theory of flying/swimming saucers. Exact 
 for rectilinear locomotion*. Nothing here imports a plotting or widget library.
 """
 
-from . import examples, kinematics
+from . import examples, kinematics, shape_space
 from .gaits import (
     Controls,
     ExactGait,
@@ -16,6 +16,18 @@ from .gaits import (
     zigzag_mean_velocity,
 )
 from .robot import Robot
+from .shape_space import (
+    ShapeField,
+    ShapeLoop,
+    area_law_displacement,
+    displacement_area_integral,
+    displacement_line_integral,
+    enclosed_area,
+    loop_moment,
+    shape_loop,
+    shape_space_field,
+    winding_number,
+)
 from .simulate import Trajectory, simulate
 from .trajectory import exact_trajectory, periodic_integral
 
@@ -24,15 +36,26 @@ __all__ = [
     "ExactGait",
     "Gait",
     "Robot",
+    "ShapeField",
+    "ShapeLoop",
     "SmoothStart",
     "Trajectory",
     "Tumbling",
     "Zigzag",
+    "area_law_displacement",
+    "displacement_area_integral",
+    "displacement_line_integral",
+    "enclosed_area",
     "exact_trajectory",
     "examples",
     "inverse_sigma",
     "kinematics",
+    "loop_moment",
     "periodic_integral",
+    "shape_loop",
+    "shape_space",
+    "shape_space_field",
     "simulate",
+    "winding_number",
     "zigzag_mean_velocity",
 ]
