@@ -4,7 +4,7 @@ Pure numerics for V. A. Vladimirov, *A theory of flying/swimming saucers. Exact 
 for rectilinear locomotion*. Nothing here imports a plotting or widget library.
 """
 
-from . import examples, kinematics, shape_space
+from . import examples, kinematics, optimal, shape_space
 from .gaits import (
     Controls,
     ExactGait,
@@ -14,6 +14,12 @@ from .gaits import (
     Zigzag,
     inverse_sigma,
     zigzag_mean_velocity,
+)
+from .optimal import (
+    bessel_sums,
+    best_phi_hat,
+    least_energy_ratio,
+    most_efficient_coefficients,
 )
 from .robot import Robot
 from .shape_space import (
@@ -43,6 +49,8 @@ __all__ = [
     "Tumbling",
     "Zigzag",
     "area_law_displacement",
+    "bessel_sums",
+    "best_phi_hat",
     "displacement_area_integral",
     "displacement_line_integral",
     "enclosed_area",
@@ -50,7 +58,10 @@ __all__ = [
     "examples",
     "inverse_sigma",
     "kinematics",
+    "least_energy_ratio",
     "loop_moment",
+    "most_efficient_coefficients",
+    "optimal",
     "periodic_integral",
     "shape_loop",
     "shape_space",

@@ -272,6 +272,37 @@ class Zigzag(ExactGait):
         object.__setattr__(self, "a", a)
         object.__setattr__(self, "b", b)
 
+    @classmethod
+    def most_efficient(cls, psi: float, phi_hat: float, terms: int = 6) -> Zigzag:
+        r"""The zigzag with the least energy ratio for :math:`\varphi = \hat\varphi\sin\tau`.
+
+        Among all :math:`\zeta_\tau` with harmonics up to ``terms`` and the effort of the
+        simplest gait with :math:`b_1 = 1`, :math:`\sum(a_n^2 + b_n^2) = 1`, the one that
+        swims fastest, hence with the least
+        :math:`\langle|\widetilde{\mathbf V}_*|^2\rangle/|\overline{\mathbf V}_*|^2
+        = 1/(2(W_1^2+W_2^2)) - 1`. By Cauchy--Schwarz,
+        :math:`b_{2n-1} \propto J_{2n-1}(\hat\varphi)` or (when
+        :math:`\sum J_{2n}^2 > \sum J_{2n-1}^2`) :math:`a_{2n} \propto J_{2n}(\hat\varphi)`;
+        see :mod:`saucer_edu.core.optimal` and ``docs/geometry.md``.
+
+        Parameters
+        ----------
+        psi : float
+            Rail slope [rad].
+        phi_hat : float
+            Body-angle amplitude [rad], non-zero.
+        terms : int
+            Highest harmonic allowed, 1 to 64 (``terms=1`` gives the simplest gait).
+
+        Returns
+        -------
+        Zigzag
+        """
+        from .optimal import most_efficient_coefficients
+
+        a, b = most_efficient_coefficients(phi_hat, terms)
+        return cls(psi=psi, phi_hat=phi_hat, a=a, b=b)
+
     # zeta and its derivative -----------------------------------------------------------
     def zeta_tau(self, tau: ArrayLike) -> Array:
         r""":math:`\zeta_\tau(\tau)` [m]."""
