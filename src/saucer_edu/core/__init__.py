@@ -4,7 +4,14 @@ Pure numerics for V. A. Vladimirov, *A theory of flying/swimming saucers. Exact 
 for rectilinear locomotion*. Nothing here imports a plotting or widget library.
 """
 
-from . import examples, kinematics, optimal, shape_space
+from . import energy, examples, kinematics, optimal, shape_space
+from .energy import (
+    ENERGY_PARTS,
+    EnergyBudget,
+    energy_budget,
+    kinetic_energy,
+    kinetic_energy_parts,
+)
 from .gaits import (
     Controls,
     ExactGait,
@@ -39,8 +46,10 @@ from .trajectory import exact_trajectory, periodic_integral
 
 __all__ = [
     "Controls",
+    "EnergyBudget",
     "ExactGait",
     "Gait",
+    "ENERGY_PARTS",
     "Robot",
     "ShapeField",
     "ShapeLoop",
@@ -54,10 +63,14 @@ __all__ = [
     "displacement_area_integral",
     "displacement_line_integral",
     "enclosed_area",
+    "energy",
+    "energy_budget",
     "exact_trajectory",
     "examples",
     "inverse_sigma",
     "kinematics",
+    "kinetic_energy",
+    "kinetic_energy_parts",
     "least_energy_ratio",
     "loop_moment",
     "most_efficient_coefficients",
