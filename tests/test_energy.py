@@ -162,3 +162,16 @@ def test_bad_objects():
         se.energy_budget(ROBOTS["lambdas"], {"b": 1})
     with pytest.raises(ValueError, match="tau must be finite"):
         se.kinetic_energy(ROBOTS["lambdas"], GAITS["tumbling"], [0.0, np.nan])
+
+
+@pytest.mark.parametrize("name", ["tumbling", "zigzag-design", "smooth-k3", "most-efficient"])
+def test_spin_energy_is_proportional_to_one_over_j(name):
+    """Inverse-method gaits: j (Omega + sigma) does not depend on j (eq. phi-tilde with
+    J = J^bf + j), so the spin part is exactly proportional to 1/j and nothing else moves."""
+    robot, gait = ROBOTS["design-doc"], ALL_GAITS[name]
+    b1 = se.energy_budget(robot, gait, 1.0)
+    b4 = se.energy_budget(robot.set(j=4 * robot.j), gait, 1.0)
+    assert b4.actuator_spin == pytest.approx(b1.actuator_spin / 4, rel=1e-12)
+    for k in se.ENERGY_PARTS:
+        if k != "actuator_spin":
+            assert getattr(b4, k) == pytest.approx(getattr(b1, k), rel=1e-12, abs=1e-16), k
