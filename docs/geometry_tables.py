@@ -50,7 +50,7 @@ def table_most_efficient() -> str:
     rows = [
         ("best φ̂ [rad]", _g(x1, 6), _g(x6, 6), _g(xi, 6)),
         ("energy ratio ⟨Ṽ*²⟩/V̄*²", _g(r1), _g(r6), _g(ri)),
-        ("speed at equal effort, V̄*/(ω|Λ|)", _g(simple.W()[1]), _g(best6.W()[1]),
+        ("speed at equal effort, V̄*/(ω\\|Λ\\|)", _g(simple.W()[1]), _g(best6.W()[1]),
          _g(math.sqrt(So_inf))),
         ("speed relative to the simplest gait", "1", _g(best6.W()[1] / simple.W()[1]),
          _g(math.sqrt(So_inf) / simple.W()[1])),

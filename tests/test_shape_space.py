@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 import saucer_edu as se
+from saucer_edu.core import shape_space as ss
 from support import GAITS, ROBOTS
 
 RAIL_GAITS = {k: g for k, g in GAITS.items() if not isinstance(g, se.Tumbling)}
@@ -252,3 +253,25 @@ def test_bad_other_arguments():
         se.winding_number([0, 1, np.inf], [0, 1, 0], 0, 0)
     with pytest.raises(ValueError, match="samples must be a positive integer"):
         se.shape_loop(g, "many")
+
+
+def _winding_by_angles(x, y, px, py):
+    """Brute force: total turning of the vector from the point to the loop, over 2 pi."""
+    ang = np.arctan2(y[None, None, :] - py[:, None, None], x[None, None, :] - px[None, :, None])
+    d = np.diff(np.concatenate([ang, ang[..., :1]], axis=-1), axis=-1)
+    return np.rint(((d + np.pi) % (2 * np.pi) - np.pi).sum(-1) / (2 * np.pi)).astype(int)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_winding_numbers_grid_points_and_angle_sum_agree(seed):
+    rng = np.random.default_rng(seed)
+    t = np.linspace(0, 2 * np.pi, 400)[:-1]
+    turns = 2 if seed == 0 else 1  # seed 0: a loop run round twice
+    x = np.cos(turns * t) + 0.5 * rng.normal() * np.sin(2 * t + rng.normal())
+    y = np.sin(rng.integers(1, 4) * turns * t + rng.normal()) + 0.4 * rng.normal() * np.cos(3 * t)
+    gx, gy = np.linspace(-2, 2, 41), np.linspace(-2, 2, 37)
+    brute = _winding_by_angles(x, y, gx, gy)
+    np.testing.assert_array_equal(se.winding_number(x, y, gx[None, :], gy[:, None]), brute)
+    np.testing.assert_array_equal(ss._winding_grid(x, y, gx, gy), brute)
+    if seed == 0:
+        assert brute.max() == 2

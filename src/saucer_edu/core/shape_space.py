@@ -363,6 +363,13 @@ def winding_number(
     ndarray of int
         +1 per counter-clockwise turn about the point (:math:`\varphi` right,
         :math:`\zeta` up), -1 per clockwise turn; shape of the broadcast points.
+
+    Notes
+    -----
+    Each edge that crosses the horizontal line through a point (half-open in
+    :math:`\zeta`) to the right of the point adds +1 going up and -1 going down. Points
+    that share a :math:`\zeta` are done together: the crossings of their line are sorted
+    once and counted by binary search.
     """
     x = np.asarray(loop_phi, dtype=float).ravel()
     y = np.asarray(loop_zeta, dtype=float).ravel()
@@ -376,22 +383,51 @@ def winding_number(
     px, py = np.broadcast_arrays(np.asarray(phi, dtype=float), np.asarray(zeta, dtype=float))
     shape = px.shape
     px, py = px.ravel(), py.ravel()
+    out = np.zeros(px.size, dtype=np.int64)
+    rows, inverse = np.unique(py, return_inverse=True)
+    step = max(1, 2_000_000 // x.size)
+    for r0 in range(0, rows.size, step):
+        r_idx, cut, sign = _edge_cuts(x, y, rows[r0:r0 + step])
+        bounds = np.searchsorted(r_idx, np.arange(min(step, rows.size - r0) + 1))
+        for r in range(bounds.size - 1):
+            c, sg = cut[bounds[r]:bounds[r + 1]], sign[bounds[r]:bounds[r + 1]]
+            if c.size:
+                order = np.argsort(c)
+                right = np.concatenate([np.cumsum(sg[order][::-1])[::-1], [0]])
+                idx = np.nonzero(inverse == r0 + r)[0]
+                out[idx] = right[np.searchsorted(c[order], px[idx], side="right")]
+    return out.reshape(shape)
+
+
+def _edge_cuts(
+    x: Array, y: Array, rows: Array
+) -> tuple[NDArray[np.int64], Array, NDArray[np.int64]]:
+    """Edges of the closed polygon (x, y) crossing the lines zeta = rows (half-open rule).
+
+    Returns the row of each crossing (ascending), the abscissa below which a point on that
+    row counts the crossing (where the edge crosses, less the on-edge tolerance) and the
+    sign (+1 up, -1 down)."""
     x1, y1 = np.roll(x, -1), np.roll(y, -1)
-    # A point closer to an edge than 1e-9 of the loop's size counts as on it (no crossing):
-    # a stroke run back and forth then encloses nothing instead of slivers of round-off.
-    extent = max(float(np.ptp(x)), float(np.ptp(y)), 1e-300)
-    tol = 1e-9 * extent * np.hypot(x1 - x, y1 - y)
-    w = np.zeros(px.size, dtype=np.int64)
-    chunk = max(1, 400_000 // max(px.size, 1))
-    for i in range(0, x.size, chunk):
-        ax, ay = x[i:i + chunk, None], y[i:i + chunk, None]
-        bx, by = x1[i:i + chunk, None], y1[i:i + chunk, None]
-        tl = tol[i:i + chunk, None]
-        left = (bx - ax) * (py[None, :] - ay) - (px[None, :] - ax) * (by - ay)
-        up = (ay <= py[None, :]) & (by > py[None, :]) & (left > tl)
-        down = (ay > py[None, :]) & (by <= py[None, :]) & (left < -tl)
-        w += np.sum(up, axis=0) - np.sum(down, axis=0)
-    return w.reshape(shape)
+    tol = 1e-9 * max(float(np.ptp(x)), float(np.ptp(y)), 1e-300)
+    up = (y[None, :] <= rows[:, None]) & (y1[None, :] > rows[:, None])
+    down = (y[None, :] > rows[:, None]) & (y1[None, :] <= rows[:, None])
+    r_idx, e_idx = np.nonzero(up | down)
+    ax, ay, bx, by = x[e_idx], y[e_idx], x1[e_idx], y1[e_idx]
+    xc = ax + (rows[r_idx] - ay) * (bx - ax) / (by - ay)
+    # a point on the line at horizontal distance d from the edge is d sin(angle) from it
+    cut = xc - tol * np.hypot(bx - ax, by - ay) / np.abs(by - ay)
+    return r_idx, cut, np.where(up[r_idx, e_idx], 1, -1)
+
+
+def _winding_grid(x: Array, y: Array, phi: Array, zeta: Array) -> NDArray[np.int64]:
+    """:func:`winding_number` on the grid ``phi`` (ascending) x ``zeta``, shape
+    (zeta.size, phi.size), all rows at once."""
+    r_idx, cut, sign = _edge_cuts(x, y, zeta)
+    # a crossing counts for the points phi_i < cut: add it at the first index not counted
+    k = np.searchsorted(phi, cut, side="left")
+    acc = np.zeros((zeta.size, phi.size + 1), dtype=np.int64)
+    np.add.at(acc, (r_idx, k), sign)
+    return np.cumsum(acc[:, ::-1], axis=1)[:, ::-1][:, 1:]
 
 
 def shape_space_field(
@@ -439,6 +475,6 @@ def shape_space_field(
     hx, hy = (x1 - x0) / nx, (y1 - y0) / ny
     phi = x0 + hx * (np.arange(nx) + 0.5)
     zeta = y0 + hy * (np.arange(ny) + 0.5)
-    w = winding_number(loop.phi[:-1], loop.zeta[:-1], phi[None, :], zeta[:, None])
+    w = _winding_grid(loop.phi[:-1], loop.zeta[:-1], phi, zeta)
     field = robot.Lambda * _unit_field(g.psi, phi)
     return ShapeField(phi=phi, zeta=zeta, winding=w, field=field, cell_area=hx * hy)
