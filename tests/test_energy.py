@@ -175,3 +175,34 @@ def test_spin_energy_is_proportional_to_one_over_j(name):
     for k in se.ENERGY_PARTS:
         if k != "actuator_spin":
             assert getattr(b4, k) == pytest.approx(getattr(b1, k), rel=1e-12, abs=1e-16), k
+
+
+def test_the_energy_is_the_one_whose_momenta_give_the_equations_of_motion():
+    """The kinetic energy checked above (lab form, _lab_energy) has, as derivatives with respect
+    to the body's velocity (U, V) and rate Omega, the total momentum (eq. momentum) and the
+    angular momentum about the centroid (eq. L1 with X = 0) that the library conserves -- at
+    any velocities, not only zero-momentum ones. T is quadratic, so central differences are
+    exact up to round-off."""
+    robot = ROBOTS["heavy-actuator"]
+    rng = np.random.default_rng(3)
+
+    class _S:  # the fields _lab_energy reads
+        pass
+
+    for _ in range(5):
+        phi, xi, eta, xi_t, eta_t, sigma, U, V, Om = rng.normal(size=9)
+        tr = _S()
+        tr.phi, tr.sigma = np.array(phi), np.array(sigma)
+
+        def T(U, V, Om, tr=tr, c=(phi, xi, eta, xi_t, eta_t)):
+            xd, yd = se.kinematics._actuator_rel_velocity(*c, Om)
+            return _lab_energy(tr, robot, U, V, Om, U + xd, V + yd)
+
+        h = 1e-3
+        dU = (T(U + h, V, Om) - T(U - h, V, Om)) / (2 * h)
+        dV = (T(U, V + h, Om) - T(U, V - h, Om)) / (2 * h)
+        dO = (T(U, V, Om + h) - T(U, V, Om - h)) / (2 * h)
+        P = se.kinematics.total_momentum(robot, phi, U, V, xi, eta, xi_t, eta_t, Om)
+        L = se.kinematics.total_angular_momentum(robot, 0.0, 0.0, phi, U, V, xi, eta, xi_t,
+                                                 eta_t, Om, sigma)
+        np.testing.assert_allclose([dU, dV, dO], [P[0], P[1], L], rtol=1e-9, atol=1e-11)
