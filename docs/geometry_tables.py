@@ -55,7 +55,7 @@ def table_most_efficient() -> str:
         ("speed relative to the simplest gait", "1", _g(best6.W()[1] / simple.W()[1]),
          _g(math.sqrt(So_inf) / simple.W()[1])),
         ("non-zero coefficients", "1 (b_1)", f"{nz6} ({_coeffs(best6)})", "all b_odd ∝ J_n(φ̂)"),
-        ("harmonics needed (optimum within 1e-3 / 1e-6 of the limit)", "—",
+        ("highest harmonic needed (optimum within 1e-3 / 1e-6 of the limit)", "—",
          f"{need[1e-3]} / {need[1e-6]}", "—"),
     ]
     head = ("| | simplest gait (Example 2) | most efficient, `terms=6` | most efficient, "
