@@ -2,7 +2,9 @@
 # saucer_edu developer entry point.
 #   bash run.sh app    set up (first time) and serve the Voila app on localhost
 #   bash run.sh test   set up (first time) and run the whole test suite
-#   bash run.sh setup  only create .venv and install the package with its extras
+#   bash run.sh setup  only create .venv and install exactly uv.lock (the package, every extra)
+#   bash run.sh lock   re-resolve uv.lock after a change of pyproject.toml; regenerate binder/
+#   bash run.sh upgrade  re-resolve everything to the newest versions, test, keep the lock if green
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -10,17 +12,53 @@ PYTHON=${PYTHON:-python3}
 VENV=${VENV:-.venv}
 PORT=${PORT:-8866}
 
-UV_VERSION=0.13.15   # the installer itself is pinned too (build/uv)
+UV_VERSION=0.13.15   # the installer is pinned too (build/uv); tests check it equals uv.lock's
+UV=build/uv/bin/uv
+export UV_PYTHON_DOWNLOADS=never   # use this machine's Python, never download one
 
-setup() {
-  # the environment is exactly uv.lock (app + test extras, every transitive dependency)
-  if ! build/uv/bin/uv --version 2>/dev/null | grep -qF "uv $UV_VERSION"; then
+ensure_uv() {
+  if ! "$UV" --version 2>/dev/null | grep -qF "uv $UV_VERSION"; then
     echo "Installing uv $UV_VERSION into build/uv ..."
     "$PYTHON" -m venv build/uv
-    build/uv/bin/python -m pip install --quiet "uv==$UV_VERSION"
+    build/uv/bin/python -m pip install --quiet --disable-pip-version-check "uv==$UV_VERSION"
   fi
-  UV_PYTHON_DOWNLOADS=never UV_PROJECT_ENVIRONMENT="$VENV" \
-    build/uv/bin/uv sync --quiet --frozen --extra app --extra test --python "$PYTHON"
+}
+
+setup() {
+  # .venv gets exactly what uv.lock says (the package editable, every extra, every transitive
+  # dependency at its locked version); --frozen: the lock is used as it is, never re-resolved
+  ensure_uv
+  UV_PROJECT_ENVIRONMENT="$VENV" "$UV" sync --quiet --frozen --all-extras --python "$PYTHON"
+}
+
+export_binder() {
+  # Binder's requirements are the lock's runtime part (the package's dependencies and the
+  # `lab` extra), with hashes; tests/test_binder.py checks the file equals this export
+  "$UV" export --quiet --frozen --no-dev --extra lab --no-emit-project --no-header \
+    --python "$PYTHON" --output-file binder/requirements.txt
+}
+
+lock() {
+  ensure_uv
+  "$UV" lock --python "$PYTHON" "$@"
+  export_binder
+}
+
+upgrade() {
+  # newest versions the package index serves today, tested before they replace the lock
+  ensure_uv
+  cp uv.lock build/uv.lock.before
+  cp binder/requirements.txt build/requirements.txt.before
+  lock --upgrade
+  if setup && tests; then
+    echo "uv.lock upgraded and tested: review 'git diff uv.lock binder/requirements.txt' and commit"
+  else
+    echo "tests failed with the upgraded lock: the previous lock is restored" >&2
+    cp build/uv.lock.before uv.lock
+    cp build/requirements.txt.before binder/requirements.txt
+    setup
+    return 1
+  fi
 }
 
 need_debs() {
@@ -41,17 +79,9 @@ need_debs() {
 
 app() {
   setup
-  local nb=apps/saucer.ipynb
-  if [ -f "$nb" ]; then
-    echo "Serving the saucer app at http://127.0.0.1:$PORT/  (Ctrl-C stops it)"
-    # voila.json in this folder holds the project's settings (preheated kernels, no
-    # tracebacks or sources in the browser, no template/theme override from the URL)
-    export JUPYTER_PATH="$PWD/share/jupyter${JUPYTER_PATH:+:$JUPYTER_PATH}"  # the app's template
-    exec "$VENV/bin/voila" "$nb" --no-browser --port="$PORT" --Voila.ip=127.0.0.1 "$@"
-  else
-    echo "Starting JupyterLab on notebooks/ at http://127.0.0.1:$PORT/lab"
-    exec "$VENV/bin/jupyter" lab notebooks/ --no-browser --port="$PORT" --ip=127.0.0.1 "$@"
-  fi
+  # the settings (voila.json), the template and the notebook ship inside the package
+  # (src/saucer_edu/app); the console command serves them from there
+  PORT="$PORT" exec "$VENV/bin/saucer-edu" app --port="$PORT" "$@"
 }
 
 need_proxy() {
@@ -82,5 +112,7 @@ case "${1:-}" in
   app) shift; app "$@" ;;
   test) shift; tests "$@" ;;
   setup) setup ;;
-  *) echo "usage: bash run.sh {app|test|setup}" >&2; exit 2 ;;
+  lock) shift; lock "$@" ;;
+  upgrade) upgrade ;;
+  *) echo "usage: bash run.sh {app|test|setup|lock|upgrade}" >&2; exit 2 ;;
 esac

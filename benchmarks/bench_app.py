@@ -26,7 +26,8 @@ from playwright.sync_api import sync_playwright
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
-from saucer_edu.serve import voila_server  # noqa: E402
+from saucer_edu import app  # noqa: E402
+from saucer_edu.serving.launch import voila_server  # noqa: E402
 
 ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
         "--disable-component-update", "--no-first-run"]
@@ -64,9 +65,7 @@ NAV_TIMEOUT_MS = 30_000  # a navigation that takes longer is reported as a time-
 
 def _fill_delay() -> float:
     """Seconds Voila waits before refilling the preheated pool (``voila.json``)."""
-    import json
-
-    cfg = json.loads((ROOT / "voila.json").read_text())
+    cfg = app.settings()
     return float(cfg.get("VoilaKernelManager", {}).get("fill_delay", 1.0))
 
 
@@ -101,7 +100,7 @@ def launch(p):
 
 def bench_app(p) -> dict:
     out = {}
-    with voila_server("apps/saucer.ipynb", "--pool_size=2") as url:
+    with voila_server(ROOT / "apps" / "saucer.ipynb", "--pool_size=2") as url:
         time.sleep(8)  # let the kernel pool fill
         browser = launch(p)
         page = browser.new_page(viewport={"width": 1400, "height": 1000})

@@ -1,9 +1,15 @@
-"""The Binder configuration reproduces the tested environment.
+"""One lock for the whole environment; Binder runs the lock's runtime part.
 
-``binder/requirements.txt`` pins every package; ``binder/postBuild`` installs saucer_edu itself
-and enables the Voila server extension. The last test builds a fresh virtual environment from
-those two files only (downloading from PyPI, a few minutes the first time, faster with pip's
-cache), then executes notebooks with it — the closest local equivalent of a Binder launch.
+``uv.lock`` pins every package of the app and the tests (every transitive dependency, exact
+versions, hashes); ``bash run.sh setup`` installs exactly it, ``bash run.sh lock`` re-resolves it
+after a change of ``pyproject.toml`` and regenerates ``binder/requirements.txt``, the lock's
+runtime part (the package's dependencies and its ``lab`` extra, with hashes).
+``binder/postBuild`` installs saucer_edu itself and enables the Voila server extension.
+
+These tests compare the lock, Binder's file, ``pyproject.toml`` and the installed environment
+with each other -- never with what the package index serves today. The last test builds a fresh
+virtual environment from Binder's two files only (a few minutes the first time, faster with
+pip's cache), then executes notebooks with it: the closest local equivalent of a Binder launch.
 """
 
 from __future__ import annotations
@@ -18,51 +24,145 @@ import textwrap
 from pathlib import Path
 
 import pytest
+from packaging.requirements import Requirement
+from packaging.utils import canonicalize_name
+from packaging.version import Version
+
+try:
+    import tomllib
+except ImportError:  # Python 3.10 (pytest brings tomli there)
+    import tomli as tomllib
 
 ROOT = Path(__file__).resolve().parents[1]
 BINDER = ROOT / "binder"
 REQUIRED = {"numpy", "scipy", "matplotlib", "ipywidgets", "anywidget", "voila", "jupyterlab",
-            "ipykernel", "nbclient", "nbformat"}
+            "ipykernel"}
 #: Notebooks executed in the fresh environment: a lecture, an instructor homework, the app.
 SMOKE = ["notebooks/02_tumbling.ipynb", "homework/instructor/hw3.ipynb", "apps/saucer.ipynb"]
 _PIN = re.compile(r"^([A-Za-z0-9][A-Za-z0-9._-]*)==([A-Za-z0-9.+!-]+)$")
+UV = Path(sys.executable).with_name("uv")
 
 
 def _norm(name: str) -> str:
-    return re.sub(r"[-_.]+", "-", name).lower()
+    return canonicalize_name(name)
 
 
-def pins() -> dict[str, str]:
-    out = {}
-    for line in (BINDER / "requirements.txt").read_text().splitlines():
-        line = line.strip()
-        if not line or line.startswith("#"):
+def requirements(text: str) -> list[tuple[Requirement, list[str]]]:
+    """``(requirement, hashes)`` of each entry of a requirements file in ``uv export`` form."""
+    out, entry = [], ""
+    for line in text.splitlines() + [""]:
+        line = line.split("#", 1)[0].rstrip() if not line.lstrip().startswith("--hash") else line.strip()
+        if entry.endswith("\\"):
+            entry = entry[:-1] + " " + line.strip()
             continue
-        m = _PIN.match(line)
-        assert m, f"not an exact pin: {line!r}"
-        out[_norm(m.group(1))] = m.group(2)
+        if entry:
+            spec, *hashes = entry.split(" --hash=")
+            out.append((Requirement(spec.strip()), [h.strip() for h in hashes]))
+        entry = line.strip()
     return out
 
 
-def test_every_requirement_is_pinned_and_the_app_stack_is_there():
+def pins() -> dict[str, str]:
+    """``{name: version}`` of Binder's requirements that apply to this Python and platform."""
+    out = {}
+    for req, _ in requirements((BINDER / "requirements.txt").read_text()):
+        if req.marker is None or req.marker.evaluate():
+            (spec,) = req.specifier
+            assert spec.operator == "==", f"not an exact pin: {req}"
+            out[_norm(req.name)] = spec.version
+    return out
+
+
+def lock() -> dict:
+    return tomllib.loads((ROOT / "uv.lock").read_text())
+
+
+def pyproject() -> dict:
+    return tomllib.loads((ROOT / "pyproject.toml").read_text())
+
+
+def test_every_requirement_is_pinned_with_hashes_and_the_app_stack_is_there():
+    entries = requirements((BINDER / "requirements.txt").read_text())
+    assert len(entries) > 50
+    for req, hashes in entries:
+        assert [s.operator for s in req.specifier] == ["=="], f"not an exact pin: {req}"
+        assert hashes and all(h.startswith("sha256:") for h in hashes), f"no hashes for {req}"
     p = pins()
     assert {_norm(n) for n in REQUIRED} <= set(p)
-    assert not {"pytest", "hypothesis", "ruff", "playwright"} & set(p), "test tools do not belong on Binder"
+    assert not {"pytest", "hypothesis", "ruff", "playwright", "uv"} & set(p), \
+        "test tools do not belong on Binder"
     assert "saucer-edu" not in p, "the package itself is installed by postBuild"
 
 
-def test_pins_are_the_versions_that_were_tested():
+def test_binder_requirements_are_the_runtime_part_of_the_lock():
+    """``binder/requirements.txt`` is exactly what ``bash run.sh lock`` exports from uv.lock
+    (``uv export --frozen`` reads the lock only: no resolution, no package index)."""
+    assert UV.exists(), f"uv is a test dependency (in uv.lock) but {UV} is missing"
+    res = subprocess.run([str(UV), "export", "--quiet", "--frozen", "--no-dev", "--extra", "lab",
+                          "--no-emit-project", "--no-header", "--offline"],
+                         cwd=ROOT, capture_output=True, text=True, timeout=120,
+                         env={**os.environ, "UV_PYTHON_DOWNLOADS": "never"})
+    assert res.returncode == 0, res.stderr
+    assert res.stdout == (BINDER / "requirements.txt").read_text(), \
+        "binder/requirements.txt is not the lock's runtime part: run `bash run.sh lock`"
+
+
+def test_the_lock_was_resolved_from_this_pyproject():
+    """uv.lock records the requirements it was resolved from; they must be pyproject's (else
+    `uv sync --frozen` would install a stale environment), and every locked version must
+    satisfy pyproject's specifiers."""
+    project = pyproject()["project"]
+    (me,) = [p for p in lock()["package"] if p["name"] == "saucer-edu"]
+    meta = me["metadata"]
+
+    def norm(reqs):
+        return sorted(str(Requirement(r)).replace(" ", "") for r in reqs)
+
+    wanted = list(project["dependencies"])
+    for extra, reqs in project.get("optional-dependencies", {}).items():
+        wanted += [f"{r}; extra == '{extra}'" for r in reqs]
+    recorded = []
+    for d in meta["requires-dist"]:
+        r = d["name"] + d.get("specifier", "")
+        if "marker" in d:
+            r += f"; {d['marker']}"
+        recorded.append(r)
+    assert norm(recorded) == norm(wanted), "uv.lock is stale: run `bash run.sh lock`"
+    assert sorted(meta.get("provides-extras", [])) == sorted(project.get("optional-dependencies", {}))
+
+    versions: dict[str, set[Version]] = {}
+    for p in lock()["package"]:
+        versions.setdefault(_norm(p["name"]), set()).add(Version(p["version"]))
+    for r in map(Requirement, wanted):
+        got = versions.get(_norm(r.name))
+        assert got, f"{r.name} is not in uv.lock"
+        assert any(r.specifier.contains(v, prereleases=True) for v in got), (str(r), got)
+
+
+def test_the_installed_environment_is_the_lock():
+    """What the tests run with is what the lock says (``run.sh setup`` = ``uv sync --frozen``)."""
+    locked = {}
+    for p in lock()["package"]:
+        locked.setdefault(_norm(p["name"]), set()).add(p["version"])
     mismatched = {}
-    for name, version in pins().items():
-        try:
-            installed = md.version(name)
-        except md.PackageNotFoundError:
-            continue
-        if installed != version:
-            mismatched[name] = (version, installed)
-    assert not mismatched, f"binder pins differ from the tested environment (pinned, installed): {mismatched}"
-    for name in REQUIRED:
-        assert md.version(name) == pins()[_norm(name)]
+    for dist in md.distributions():
+        name = _norm(dist.metadata["Name"])
+        if name in locked and dist.version not in locked[name]:
+            mismatched[name] = (sorted(locked[name]), dist.version)
+    assert not mismatched, f"installed versions differ from uv.lock (locked, installed): {mismatched}"
+    for name in REQUIRED | {"pytest", "playwright"}:
+        assert md.version(name) in locked[_norm(name)]
+    for name, version in pins().items():  # and Binder gets the same versions
+        assert version in locked[name], (name, version)
+
+
+def test_the_bootstrap_uv_is_the_locked_uv():
+    """run.sh installs uv itself before anything else; that version is the one in the lock."""
+    m = re.search(r"^UV_VERSION=(\S+)", (ROOT / "run.sh").read_text(), re.M)
+    assert m, "run.sh pins no UV_VERSION"
+    (uv,) = [p for p in lock()["package"] if p["name"] == "uv"]
+    assert m.group(1) == uv["version"]
+    assert md.version("uv") == uv["version"]
 
 
 def test_runtime_and_postbuild():

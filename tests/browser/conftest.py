@@ -15,15 +15,11 @@ unless the environment variable ``CI`` is set, in which case they fail instead.
 from __future__ import annotations
 
 import atexit
+import contextlib
 import importlib.util
 import os
-import signal
-import socket
-import subprocess
 import sys
 import time
-import urllib.error
-import urllib.request
 from pathlib import Path
 
 import pytest
@@ -31,171 +27,11 @@ import pytest
 REPO_ROOT = Path(__file__).resolve().parents[2]
 if importlib.util.find_spec("saucer_edu") is None:  # not installed: use the source tree
     sys.path.insert(0, str(REPO_ROOT / "src"))
+from saucer_edu.serving import launch  # noqa: E402
+
 OUTPUT_DIR = Path(__file__).resolve().parent / "output"
 STARTUP_TIMEOUT_S = 90.0
 LOCAL_PREFIXES = ("http://127.0.0.1:", "ws://127.0.0.1:", "data:", "blob:", "about:")
-
-
-def _free_port() -> int:
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def _descendants(pid: int) -> list[int]:
-    """PIDs of all descendants of ``pid`` (kernels run in their own sessions)."""
-    try:
-        import psutil
-
-        try:
-            return [p.pid for p in psutil.Process(pid).children(recursive=True)]
-        except psutil.Error:
-            return []
-    except ImportError:
-        pass
-    children: dict[int, list[int]] = {}
-    for entry in Path("/proc").iterdir():
-        if not entry.name.isdigit():
-            continue
-        try:
-            stat = (entry / "stat").read_text()
-        except OSError:
-            continue
-        ppid = int(stat.rsplit(")", 1)[1].split()[1])
-        children.setdefault(ppid, []).append(int(entry.name))
-    out, todo = [], [pid]
-    while todo:
-        for c in children.get(todo.pop(), []):
-            out.append(c)
-            todo.append(c)
-    return out
-
-
-def _alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
-    try:  # a zombie is not alive for our purposes
-        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
-        return state != "Z"
-    except OSError:
-        return True
-
-
-def _wait_gone(pids: list[int], timeout: float) -> list[int]:
-    end = time.monotonic() + timeout
-    left = [p for p in pids if _alive(p)]
-    while left and time.monotonic() < end:
-        time.sleep(0.1)
-        left = [p for p in left if _alive(p)]
-    return left
-
-
-def _die_with_parent() -> None:  # runs in the child between fork and exec (Linux only)
-    """Ask the kernel to send SIGINT to Voila if the test process dies without teardown
-    (e.g. ``timeout`` or a killed CI job); Voila then shuts its kernels down."""
-    try:
-        import ctypes
-
-        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGINT))  # PR_SET_PDEATHSIG
-    except Exception:  # noqa: BLE001 - best effort only
-        pass
-
-
-class _Voila:
-    def __init__(self, notebook: Path, log_path: Path, args=(), extra_env=None):
-        self.notebook = notebook
-        self.port = _free_port()
-        self.url = f"http://127.0.0.1:{self.port}/"
-        env = dict(os.environ)
-        env.update(extra_env or {})
-        src = str(REPO_ROOT / "src")
-        env["PYTHONPATH"] = src + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
-        templates = REPO_ROOT / "share" / "jupyter"  # the app's Voila template (as run.sh)
-        if templates.is_dir():
-            paths = [str(templates)] + ([env["JUPYTER_PATH"]] if env.get("JUPYTER_PATH") else [])
-            env["JUPYTER_PATH"] = os.pathsep.join(paths)
-        env.setdefault("PYDEVD_DISABLE_FILE_VALIDATION", "1")
-        cmd = [
-            sys.executable,
-            "-m",
-            "voila",
-            str(notebook),
-            f"--port={self.port}",
-            "--no-browser",
-            "--Voila.ip=127.0.0.1",
-            "--Voila.port_retries=0",
-            "--show_tracebacks=True",
-            *args,
-        ]
-        self.log_path = log_path
-        self._log = open(log_path, "wb")  # noqa: SIM115 - closed in stop()
-        self.proc = subprocess.Popen(
-            cmd,
-            cwd=str(REPO_ROOT),
-            env=env,
-            stdout=self._log,
-            stderr=subprocess.STDOUT,
-            start_new_session=True,
-            preexec_fn=_die_with_parent if sys.platform.startswith("linux") else None,
-        )
-        self._wait_ready()
-
-    def _wait_ready(self) -> None:
-        # Poll a static asset: answering HTTP there does not start a kernel.
-        probe = self.url + "voila/static/voila.js"
-        end = time.monotonic() + STARTUP_TIMEOUT_S
-        while time.monotonic() < end:
-            if self.proc.poll() is not None:
-                raise RuntimeError(f"voila exited with {self.proc.returncode}:\n{self.log()}")
-            try:
-                with urllib.request.urlopen(probe, timeout=2) as r:
-                    if r.status < 500:
-                        return
-            except urllib.error.HTTPError as e:  # any HTTP answer means it is up
-                if e.code < 500:
-                    return
-            except OSError:
-                pass
-            time.sleep(0.25)
-        self.stop()
-        raise RuntimeError(f"voila did not answer within {STARTUP_TIMEOUT_S} s:\n{self.log()}")
-
-    def log(self) -> str:
-        try:
-            return self.log_path.read_text(errors="replace")[-6000:]
-        except OSError:
-            return ""
-
-    def stop(self) -> None:
-        if self._log.closed:
-            return
-        if self.proc.poll() is None:
-            kids = _descendants(self.proc.pid)
-            self.proc.send_signal(signal.SIGINT)  # voila shuts its kernels down on ^C
-            try:
-                self.proc.wait(timeout=5)
-            except subprocess.TimeoutExpired:
-                self.proc.terminate()
-                try:
-                    self.proc.wait(timeout=5)
-                except subprocess.TimeoutExpired:
-                    self.proc.kill()
-                    self.proc.wait(timeout=5)
-            for pid in _wait_gone(kids, 5):
-                try:
-                    os.kill(pid, signal.SIGTERM)
-                except ProcessLookupError:
-                    pass
-            for pid in _wait_gone(kids, 5):
-                try:
-                    os.kill(pid, signal.SIGKILL)
-                except ProcessLookupError:
-                    pass
-        self._log.close()
 
 
 @pytest.fixture(scope="session")
@@ -208,16 +44,16 @@ def output_dir() -> Path:
 def voila_server(output_dir):
     """Factory ``voila_server(notebook_relpath, *voila_args, env=None) -> base URL``.
 
-    The notebook path is relative to the repository root. Voila runs as ``run.sh app``
-    runs it: repository root as working directory (so a ``voila.json`` there applies) and
-    ``share/jupyter`` of the repository (the app's template) prepended to ``JUPYTER_PATH``;
-    ``src`` prepended to ``PYTHONPATH`` (the kernel imports ``saucer_edu`` even when it is
-    not installed), ``--Voila.ip=127.0.0.1 --no-browser`` and a free port. Extra command
-    line arguments and environment variables can be given. One server per distinct
-    (notebook, args, env) for the whole session; all are stopped, kernels included, at the
-    end.
+    The notebook path is relative to the repository root. Voila is started by
+    :func:`saucer_edu.serving.launch.voila_server`, as ``saucer-edu app`` starts it: the
+    app's settings and template from the installed package, ``--Voila.ip=127.0.0.1``, a free
+    port; here also ``--show_tracebacks=True`` (a failing test shows why) and ``src`` first on
+    ``PYTHONPATH`` (the kernel imports this checkout's ``saucer_edu``). Extra command line
+    arguments and environment variables can be given. One server per distinct
+    (notebook, args, env) for the whole session; all are stopped, kernels included, at the end.
     """
-    servers: dict[tuple, _Voila] = {}
+    servers: dict[tuple, str] = {}
+    stack = contextlib.ExitStack()
 
     def start(notebook_relpath: str, *voila_args: str, env: dict[str, str] | None = None) -> str:
         nb = (REPO_ROOT / notebook_relpath).resolve()
@@ -226,17 +62,19 @@ def voila_server(output_dir):
         key = (nb, voila_args, tuple(sorted((env or {}).items())))
         if key not in servers:
             log = output_dir / f"voila-{nb.stem}-{len(servers)}.log"
-            servers[key] = _Voila(nb, log, voila_args, env)
-        return servers[key].url
+            full = dict(os.environ)
+            full.update(env or {})
+            src = str(REPO_ROOT / "src")
+            full["PYTHONPATH"] = src + (os.pathsep + full["PYTHONPATH"] if full.get("PYTHONPATH") else "")
+            servers[key] = stack.enter_context(
+                launch.voila_server(nb, "--show_tracebacks=True", *voila_args, cwd=REPO_ROOT,
+                                    log=log, env=full, timeout=STARTUP_TIMEOUT_S))
+        return servers[key]
 
-    def stop_all() -> None:
-        for server in servers.values():
-            server.stop()
-
-    atexit.register(stop_all)  # also on an interrupted session
+    atexit.register(stack.close)  # also on an interrupted session
     yield start
-    stop_all()
-    atexit.unregister(stop_all)
+    stack.close()
+    atexit.unregister(stack.close)
 
 
 @pytest.fixture

@@ -1,9 +1,10 @@
 """Fixtures of the serving tests: Voila servers with the shipped settings, their kernels, a
 widget-protocol client and browser contexts (the Chromium itself: tests/conftest.py).
 
-Every server runs on 127.0.0.1 (a free port) from the repository root, so ``voila.json`` there
-applies exactly as for ``bash run.sh app``; the servers and their kernels are stopped at the
-end. Waits are bounded everywhere: a hung kernel fails a test, it never hangs the suite.
+Every server runs on 127.0.0.1 (a free port), started by :mod:`saucer_edu.serving.launch` as
+``saucer-edu app`` starts it (the app's settings and template from the package); the servers
+and their kernels are stopped at the end. Waits are bounded everywhere: a hung kernel fails a
+test, it never hangs the suite.
 
 Browser tests skip with a reason when Chromium or Playwright is missing, unless ``CI`` is set.
 """
@@ -28,8 +29,8 @@ ROOT = Path(__file__).resolve().parents[2]
 if importlib.util.find_spec("saucer_edu") is None:  # not installed: use the source tree
     sys.path.insert(0, str(ROOT / "src"))
 
-from saucer_edu.serve import voila_server  # noqa: E402
 from saucer_edu.serving.client import expected_readouts  # noqa: E402
+from saucer_edu.serving.launch import voila_server  # noqa: E402
 
 OUTPUT = Path(__file__).resolve().parent / "output"
 
@@ -104,7 +105,7 @@ def serve(notebook: str = "apps/saucer.ipynb", *args: str, name: str = "voila", 
     """
     OUTPUT.mkdir(exist_ok=True)
     log = OUTPUT / f"{name}.log"
-    with voila_server(notebook, *args, log=log) as url:
+    with voila_server(notebook, *args, cwd=ROOT, log=log) as url:
         server = Server(url, _process_on_port(int(url.rstrip("/").rsplit(":", 1)[1])), log)
         if pool:
             server.wait_kernels(lambda n: n >= 1, 60)

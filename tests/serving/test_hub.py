@@ -23,7 +23,7 @@ import psutil
 import pytest
 
 from conftest import OUTPUT, ROOT, alive, descendants, type_phi_hat, unavailable
-from saucer_edu.serve import free_port
+from saucer_edu.serving.launch import free_port
 
 PASSWORD = "saucer-test"
 USERS = ("alice", "bob")

@@ -25,8 +25,8 @@ from pathlib import Path
 import pytest
 
 from conftest import OUTPUT, ROOT, run, serve, type_phi_hat, unavailable
-from saucer_edu.serve import free_port
 from saucer_edu.serving.client import WidgetSession, expected_readouts
+from saucer_edu.serving.launch import free_port
 
 GUIDE = ROOT / "docs" / "deploy.md"
 

@@ -3,12 +3,14 @@ single-user servers run with, and the websocket frame guard."""
 
 from __future__ import annotations
 
-import json
+import os
 import struct
 
 import pytest
 
 from conftest import ROOT
+from saucer_edu import app
+from saucer_edu.serving import launch
 from saucer_edu.serving.server import (
     CappedKernelManager,
     GuardedWebsocketConnection,
@@ -26,7 +28,7 @@ def _v1(parts: list[bytes]) -> bytes:
 
 
 def test_voila_json_holds_the_hardened_settings():
-    cfg = json.loads((ROOT / "voila.json").read_text())
+    cfg = app.settings()
     vc, km = cfg["VoilaConfiguration"], cfg["MappingKernelManager"]
     assert vc["template"] == "saucer" and vc["preheat_kernel"] is True and vc["default_pool_size"] >= 1
     assert vc["show_tracebacks"] is False and vc["strip_sources"] is True
@@ -48,10 +50,16 @@ def test_voila_json_holds_the_hardened_settings():
     assert import_item(cfg["CappedKernelManager"]["kernel_manager_class"]) is LeanKernelManager
 
 
-def test_the_app_command_serves_from_the_folder_of_voila_json():
+def test_the_app_command_serves_the_packaged_settings_and_template():
     run_sh = (ROOT / "run.sh").read_text()
-    assert 'cd "$(dirname "$0")"' in run_sh and "apps/saucer.ipynb" in run_sh
-    assert (ROOT / "share/jupyter/voila/templates/saucer/503.html").is_file()
+    assert 'cd "$(dirname "$0")"' in run_sh and '"$VENV/bin/saucer-edu" app' in run_sh
+    assert (app.template_dir() / "503.html").is_file() and (app.template_dir() / "index.html.j2").is_file()
+    assert app.notebook().is_file() and (app.config_dir() / "voila.json").is_file()
+    cmd = launch.voila_command(None, 1234)
+    assert f"--Voila.config_file_paths={app.config_dir()}" in cmd and str(app.notebook()) in cmd
+    assert launch.voila_env({})["JUPYTER_PATH"].split(os.pathsep)[0] == str(app.jupyter_dir())
+    # the repository's app notebook is the packaged one (a link), so both serve the same app
+    assert (ROOT / "apps" / "saucer.ipynb").resolve() == app.notebook().resolve()
 
 
 def test_single_user_settings_for_jupyterhub():
