@@ -240,6 +240,15 @@ def test_fresh_environment_from_binder_files_runs_the_notebooks(tmp_path):
     show = _run([py, "-m", "pip", "show", "saucer_edu"], env=env).stdout
     assert f"Location: {venv}" in show and "Editable project location" not in show, show
 
+    # the server extension finds the app's settings and template in the environment
+    from saucer_edu import app
+
+    etc = venv / "etc" / "jupyter" / "voila.json"
+    assert etc.read_text() == (app.config_dir() / "voila.json").read_text()
+    share = venv / "share" / "jupyter" / "voila" / "templates" / "saucer"
+    for f in app.template_dir().iterdir():
+        assert (share / f.name).read_bytes() == f.read_bytes(), f.name
+
     ext = _run([str(venv / "bin" / "jupyter"), "server", "extension", "list"], env=env)
     text = re.sub(r"\x1b\[[0-9;]*m", "", ext.stdout + ext.stderr)   # drop colour codes
     assert re.search(r"voila\S*\s+enabled", text), text
