@@ -275,3 +275,19 @@ def test_winding_numbers_grid_points_and_angle_sum_agree(seed):
     np.testing.assert_array_equal(ss._winding_grid(x, y, gx, gy), brute)
     if seed == 0:
         assert brute.max() == 2
+
+
+@pytest.mark.parametrize("name", ["zigzag-design", "smooth-k3", "tumbling", "controls"])
+def test_displacement_per_period_for_every_gait_family(name):
+    robot, omega = ROBOTS["design-doc"], 1.4
+    gait = (se.Controls(xi=lambda t: 0.3 * np.cos(t), eta=lambda t: 0.2 * np.sin(2 * t),
+                        sigma=lambda t: 0.4 * np.cos(t)) if name == "controls" else GAITS[name])
+    d = se.displacement_per_period(robot, gait, omega)
+    tr = se.simulate(robot, gait, omega=omega, periods=1, samples=33, method="ivp")
+    np.testing.assert_allclose(d, [tr.X[-1], tr.Y[-1]], rtol=0, atol=1e-9)
+    assert np.hypot(*d) > 1e-4
+    if name == "tumbling":
+        np.testing.assert_allclose(d, 2 * np.pi * robot.Lambda * np.array([gait.eta0, gait.xi0]),
+                                   atol=1e-15)
+    with pytest.raises(ValueError, match="omega must be positive"):
+        se.displacement_per_period(robot, gait, 0.0)

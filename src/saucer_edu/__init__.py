@@ -26,6 +26,7 @@ from .core import (
     best_phi_hat,
     displacement_area_integral,
     displacement_line_integral,
+    displacement_per_period,
     enclosed_area,
     energy,
     energy_budget,
@@ -51,10 +52,10 @@ __version__ = "0.1.0"
 
 __all__ = [
     "Controls",
+    "ENERGY_PARTS",
     "EnergyBudget",
     "ExactGait",
     "Gait",
-    "ENERGY_PARTS",
     "Robot",
     "ShapeField",
     "ShapeLoop",
@@ -67,6 +68,7 @@ __all__ = [
     "best_phi_hat",
     "displacement_area_integral",
     "displacement_line_integral",
+    "displacement_per_period",
     "enclosed_area",
     "energy",
     "energy_budget",

@@ -35,6 +35,7 @@ from .shape_space import (
     area_law_displacement,
     displacement_area_integral,
     displacement_line_integral,
+    displacement_per_period,
     enclosed_area,
     loop_moment,
     shape_loop,
@@ -46,10 +47,10 @@ from .trajectory import exact_trajectory, periodic_integral
 
 __all__ = [
     "Controls",
+    "ENERGY_PARTS",
     "EnergyBudget",
     "ExactGait",
     "Gait",
-    "ENERGY_PARTS",
     "Robot",
     "ShapeField",
     "ShapeLoop",
@@ -62,6 +63,7 @@ __all__ = [
     "best_phi_hat",
     "displacement_area_integral",
     "displacement_line_integral",
+    "displacement_per_period",
     "enclosed_area",
     "energy",
     "energy_budget",

@@ -38,6 +38,7 @@ their centre); smaller is better. Energies are per unit span [J/m] for a robot i
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -202,7 +203,10 @@ fluid_added_inertia, actuator_translation, actuator_spin : float
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(24)
 
 
-def _mean(f, t_end: float, rel: float = 1e-13, n0: int = 8, n_max: int = 1 << 14) -> Array:
+def _mean(
+    f: Callable[[Array], ArrayLike], t_end: float, rel: float = 1e-13, n0: int = 8,
+    n_max: int = 1 << 14,
+) -> Array:
     """Mean over [0, t_end] of f(t) (shape (k, N)) by composite 24-point Gauss--Legendre,
     panels doubled until two estimates agree to ``rel`` of the largest mean value."""
 

@@ -53,6 +53,7 @@ Units: :math:`\zeta` [m], :math:`\varphi` [rad], areas [m rad], displacements [m
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import NamedTuple
 
 import numpy as np
@@ -61,6 +62,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _validate as v
 from .gaits import Gait, Tumbling, Zigzag
 from .robot import Robot
+from .simulate import simulate
 
 Array = NDArray[np.float64]
 
@@ -129,7 +131,7 @@ def _rail_gait(gait: Gait) -> Zigzag:
     return gait
 
 
-def _periodic_mean(f, scale: float) -> Array:
+def _periodic_mean(f: Callable[[Array], ArrayLike], scale: float) -> Array:
     """Mean over one period of a smooth :math:`2\\pi`-periodic ``f(tau)`` (shape (k, N)),
     by the trapezoidal rule on a grid doubled until two grids agree to round-off."""
     n = _N0
@@ -340,6 +342,41 @@ def area_law_displacement(robot: Robot, gait: Gait) -> Array:
     """
     g = _rail_gait(gait)
     return robot.Lambda * enclosed_area(g) * np.array([math.sin(g.psi), math.cos(g.psi)])
+
+
+def displacement_per_period(robot: Robot, gait: Gait, omega: float = 1.0) -> Array:
+    r"""Displacement of the centroid over one period, for any gait [m].
+
+    Rail gaits: :func:`displacement_line_integral` (independent of :math:`\omega`).
+    Tumbling: :math:`2\pi\overline{\mathbf V}_*/\omega = 2\pi\Lambda(\eta_0, \xi_0)`
+    (eq. ``V-tumbl``; independent of :math:`\omega` too). Controls: by integrating the
+    equations of motion over :math:`0 \le t \le 2\pi/\omega` (:func:`~saucer_edu.simulate`;
+    the spin is prescribed in rad/s, so :math:`\omega` matters).
+
+    The magnitude is ``numpy.hypot(*d)`` and the direction, counter-clockwise from the lab
+    :math:`X` axis, ``numpy.degrees(numpy.arctan2(d[1], d[0]))``.
+
+    Parameters
+    ----------
+    robot : Robot
+    gait : Gait
+    omega : float
+        Frequency [rad/s].
+
+    Returns
+    -------
+    ndarray
+        :math:`(\Delta X, \Delta Y)`, shape (2,) [m].
+    """
+    w = v.positive("omega", omega)
+    if isinstance(gait, Zigzag):
+        return displacement_line_integral(robot, gait)
+    if isinstance(gait, Tumbling):
+        return gait.mean_velocity(robot, w) * (2.0 * np.pi / w)
+    if not isinstance(gait, Gait):
+        raise ValueError(f"gait must be a saucer_edu gait (Zigzag, Tumbling, ...), got {gait!r}")
+    tr = simulate(robot, gait, omega=w, periods=1, samples=3)
+    return np.array([tr.X[-1] - tr.X[0], tr.Y[-1] - tr.Y[0]])
 
 
 def winding_number(
