@@ -206,3 +206,11 @@ def test_the_energy_is_the_one_whose_momenta_give_the_equations_of_motion():
         L = se.kinematics.total_angular_momentum(robot, 0.0, 0.0, phi, U, V, xi, eta, xi_t,
                                                  eta_t, Om, sigma)
         np.testing.assert_allclose([dU, dV, dO], [P[0], P[1], L], rtol=1e-9, atol=1e-11)
+
+
+def test_rough_controls_are_refused_in_plain_words():
+    """A spin that jumps at tau = 1 and 1 + pi: the means converge too slowly to trust."""
+    c = se.Controls(xi=lambda t: 0.3 * np.sin(t), eta=lambda t: 0.1 + 0 * t,
+                    sigma=lambda t: 0.5 + np.sign(np.sin(t - 1)))
+    with pytest.raises(ValueError, match="controls must be smooth functions of tau"):
+        se.energy_budget(ROBOTS["lambdas"], c)

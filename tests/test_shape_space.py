@@ -291,3 +291,17 @@ def test_displacement_per_period_for_every_gait_family(name):
                                    atol=1e-15)
     with pytest.raises(ValueError, match="omega must be positive"):
         se.displacement_per_period(robot, gait, 0.0)
+
+
+def test_large_amplitudes_converge_or_are_refused():
+    robot = ROBOTS["lambdas"]
+    g = se.Zigzag(psi=0.2, phi_hat=100.0, a={2: 0.1, 64: 0.02}, b={1: 0.3, 63: -0.05})
+    line = se.displacement_line_integral(robot, g)
+    closed = g.mean_velocity(robot, 1.0) * 2 * np.pi
+    s = _scale(robot, g)
+    assert np.max(np.abs(line - closed)) <= TOL * s
+    assert np.max(np.abs(se.displacement_area_integral(robot, g, base=(-100.0, 1.0)) - line)) <= TOL * s
+    with pytest.raises(ValueError, match="phi_hat must be at most 100 rad in size"):
+        se.enclosed_area(se.Zigzag(psi=0.0, phi_hat=-100.5, b={1: 1.0}))
+    with pytest.raises(ValueError, match=r"base\[0\] must be at most 100 rad"):
+        se.displacement_area_integral(robot, g, base=(101.0, 0.0))

@@ -222,8 +222,16 @@ def _mean(
         n *= 2
         cur = est(n)
         scale = max(float(np.max(np.abs(cur))), 1e-300)
-        if np.max(np.abs(cur - prev)) <= rel * scale or n >= n_max:
+        change = float(np.max(np.abs(cur - prev)))
+        if change <= rel * scale:
             return cur
+        if n >= n_max:
+            if change <= 1e-8 * scale:  # converging, only slowly (a control with a kink)
+                return cur
+            raise ValueError(
+                f"the energy means did not converge on {n} quadrature panels (relative change "
+                f"{change / scale:.1e}): the controls must be smooth functions of tau"
+            )
         prev = cur
 
 

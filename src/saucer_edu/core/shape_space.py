@@ -69,6 +69,10 @@ Array = NDArray[np.float64]
 _N0 = 64
 _N_MAX = 1 << 15
 
+#: Largest body-angle amplitude [rad] the quadratures here are built for (16 turns each way);
+#: larger ones raise ValueError rather than return an unconverged number.
+MAX_PHI_HAT = 100.0
+
 
 class ShapeLoop(NamedTuple):
     r"""One period of a rail gait sampled in shape space.
@@ -128,6 +132,11 @@ def _rail_gait(gait: Gait) -> Zigzag:
             f"gait must be a rail gait (Zigzag or SmoothStart) with a closed-form body angle, "
             f"got {gait!r}"
         )
+    if abs(gait.phi_hat) > MAX_PHI_HAT:
+        raise ValueError(
+            f"phi_hat must be at most {MAX_PHI_HAT:g} rad in size for the shape-space "
+            f"quadratures, got {gait.phi_hat!r}"
+        )
     return gait
 
 
@@ -141,8 +150,10 @@ def _periodic_mean(f: Callable[[Array], ArrayLike], scale: float) -> Array:
         n *= 2
         grid = 2.0 * np.pi * np.arange(n) / n
         cur = np.mean(np.atleast_2d(f(grid)), axis=-1)
-        if np.max(np.abs(cur - prev)) <= 1e-15 * max(scale, 1e-300) or n >= _N_MAX:
+        if np.max(np.abs(cur - prev)) <= 1e-15 * max(scale, 1e-300):
             return cur
+        if n >= _N_MAX:  # pragma: no cover - MAX_PHI_HAT and MAX_FOURIER_INDEX prevent it
+            raise RuntimeError(f"periodic quadrature did not converge on {n} points")
         prev = cur
 
 
@@ -263,9 +274,11 @@ def displacement_area_integral(
         except (TypeError, ValueError):
             raise ValueError(f"base must be a pair (phi0, zeta0), got {base!r}") from None
         p0 = (v.finite("base[0]", b0), v.finite("base[1]", b1))
+        if abs(p0[0]) > MAX_PHI_HAT:
+            raise ValueError(f"base[0] must be at most {MAX_PHI_HAT:g} rad in size, got {b0!r}")
     tau = np.linspace(0.0, 2.0 * np.pi, 65)
     reach = float(np.max(np.abs(g.phi(tau) - p0[0])))
-    s, ws = _gauss(int(min(200, 24 + 2 * math.ceil(reach))))
+    s, ws = _gauss(24 + 2 * math.ceil(reach))  # reach <= 200: the phase varies by 200 rad
     psi = g.psi
 
     def integrand(t: Array) -> Array:
