@@ -209,8 +209,19 @@ def test_the_energy_is_the_one_whose_momenta_give_the_equations_of_motion():
 
 
 def test_rough_controls_are_refused_in_plain_words():
-    """A spin that jumps at tau = 1 and 1 + pi: the means converge too slowly to trust."""
-    c = se.Controls(xi=lambda t: 0.3 * np.sin(t), eta=lambda t: 0.1 + 0 * t,
-                    sigma=lambda t: 0.5 + np.sign(np.sin(t - 1)))
-    with pytest.raises(ValueError, match="controls must be smooth functions of tau"):
-        se.energy_budget(ROBOTS["lambdas"], c)
+    """The quadrature guard: an integrand that never settles (noise) gives no number; a spin
+    that merely jumps is integrated to about 1e-10 and accepted."""
+    from saucer_edu.core import energy
+
+    rng = np.random.default_rng(0)
+    with pytest.raises(ValueError, match="controls must be smooth, slowly varying functions of tau"):
+        energy._mean(lambda t: rng.random((1, t.size)), 2 * np.pi)
+    jump = se.Controls(xi=lambda t: 0.3 * np.sin(t), eta=lambda t: 0.1 + 0 * t,
+                       sigma=lambda t: 0.5 + np.sign(np.sin(t - 1)))
+    b = se.energy_budget(ROBOTS["lambdas"], jump)
+    tr = se.simulate(ROBOTS["lambdas"], jump, omega=1.0, periods=1, samples=400_001)
+    T = _lab_energy(tr, ROBOTS["lambdas"], tr.U, tr.V, tr.Omega,
+                    *(np.array(se.kinematics._actuator_rel_velocity(
+                        tr.phi, tr.xi, tr.eta, tr.xi_t, tr.eta_t, tr.Omega))
+                      + np.array([tr.U, tr.V])))
+    assert b.total == pytest.approx(np.trapezoid(T, tr.t) / tr.duration, rel=1e-8)

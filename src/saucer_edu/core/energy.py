@@ -208,20 +208,22 @@ def _mean(
     n_max: int = 1 << 14,
 ) -> Array:
     """Mean over [0, t_end] of f(t) (shape (k, N)) by composite 24-point Gauss--Legendre,
-    panels doubled until two estimates agree to ``rel`` of the largest mean value."""
+    panels doubled until two estimates agree to ``rel`` of the integrand's largest value."""
 
-    def est(n: int) -> Array:
+    def est(n: int) -> tuple[Array, float]:
         h = t_end / n
         t = (np.arange(n)[:, None] + (_GL_X[None, :] + 1.0) / 2.0) * h
         vals = np.atleast_2d(f(t.ravel()))
-        return vals.reshape(vals.shape[0], n, -1) @ _GL_W / 2.0 @ np.ones(n) / n
+        mean = vals.reshape(vals.shape[0], n, -1) @ _GL_W / 2.0 @ np.ones(n) / n
+        return mean, float(np.max(np.abs(vals)))
 
     n = n0
-    prev = est(n)
+    prev, _ = est(n)
     while True:
         n *= 2
-        cur = est(n)
-        scale = max(float(np.max(np.abs(cur))), 1e-300)
+        cur, peak = est(n)
+        # relative to the integrand's size, so that a mean which cancels to zero converges
+        scale = max(peak, 1e-300)
         change = float(np.max(np.abs(cur - prev)))
         if change <= rel * scale:
             return cur
@@ -230,7 +232,7 @@ def _mean(
                 return cur
             raise ValueError(
                 f"the energy means did not converge on {n} quadrature panels (relative change "
-                f"{change / scale:.1e}): the controls must be smooth functions of tau"
+                f"{change / scale:.1e}): the controls must be smooth, slowly varying functions of tau"
             )
         prev = cur
 
