@@ -305,3 +305,15 @@ def test_large_amplitudes_converge_or_are_refused():
         se.enclosed_area(se.Zigzag(psi=0.0, phi_hat=-100.5, b={1: 1.0}))
     with pytest.raises(ValueError, match=r"base\[0\] must be at most 100 rad"):
         se.displacement_area_integral(robot, g, base=(101.0, 0.0))
+
+
+@pytest.mark.parametrize("k", [3, 5, 7])
+def test_smooth_start_area_and_its_small_amplitude_speed(k):
+    """phi = phi_hat cos tau, zeta_tau = zeta_hat (cos tau - cos k tau): A = pi phi_hat zeta_hat,
+    so at small amplitude V = omega Lambda zeta_hat phi_hat / 2 (sin psi, cos psi), the first
+    term of eq. WJ (J_1 ~ phi_hat / 2)."""
+    g = se.SmoothStart(psi=0.4, phi_hat=0.02, zeta_hat=0.03, k=k)
+    assert se.enclosed_area(g) == pytest.approx(np.pi * 0.02 * 0.03, rel=1e-13)
+    robot = ROBOTS["lambdas"]
+    law = se.area_law_displacement(robot, g) / (2 * np.pi)
+    np.testing.assert_allclose(law, g.mean_velocity(robot, 1.0), rtol=1e-3)
