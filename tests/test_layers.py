@@ -22,8 +22,8 @@ def test_core_imports_no_gui_or_plotting():
 SRC = Path(__file__).resolve().parents[1] / "src" / "saucer_edu"
 
 #: Each core module may import only modules before it (at the top or inside a function).
-CORE_ORDER = ("_validate", "robot", "kinematics", "gaits", "trajectory", "simulate", "controls",
-              "examples")
+CORE_ORDER = ("_validate", "optimal", "robot", "kinematics", "gaits", "trajectory", "simulate",
+              "controls", "shape_space", "energy", "examples")
 
 
 def _relative_imports(path: Path, package: str) -> set[str]:

@@ -4,8 +4,15 @@ Pure numerics for V. A. Vladimirov, *A theory of flying/swimming saucers. Exact 
 for rectilinear locomotion*. Nothing here imports a plotting or widget library.
 """
 
-from . import examples, kinematics
+from . import energy, examples, kinematics, optimal, shape_space
 from .controls import Controls
+from .energy import (
+    ENERGY_PARTS,
+    EnergyBudget,
+    energy_budget,
+    kinetic_energy,
+    kinetic_energy_parts,
+)
 from .gaits import (
     ExactGait,
     Gait,
@@ -15,24 +22,66 @@ from .gaits import (
     inverse_sigma,
     zigzag_mean_velocity,
 )
+from .optimal import (
+    bessel_sums,
+    best_phi_hat,
+    least_energy_ratio,
+    most_efficient_coefficients,
+)
 from .robot import Robot
+from .shape_space import (
+    ShapeField,
+    ShapeLoop,
+    area_law_displacement,
+    displacement_area_integral,
+    displacement_line_integral,
+    displacement_per_period,
+    enclosed_area,
+    loop_moment,
+    shape_loop,
+    shape_space_field,
+    winding_number,
+)
 from .simulate import simulate
 from .trajectory import Trajectory, exact_trajectory, periodic_integral
 
 __all__ = [
     "Controls",
+    "ENERGY_PARTS",
+    "EnergyBudget",
     "ExactGait",
     "Gait",
     "Robot",
+    "ShapeField",
+    "ShapeLoop",
     "SmoothStart",
     "Trajectory",
     "Tumbling",
     "Zigzag",
+    "area_law_displacement",
+    "bessel_sums",
+    "best_phi_hat",
+    "displacement_area_integral",
+    "displacement_line_integral",
+    "displacement_per_period",
+    "enclosed_area",
+    "energy",
+    "energy_budget",
     "exact_trajectory",
     "examples",
     "inverse_sigma",
     "kinematics",
+    "kinetic_energy",
+    "kinetic_energy_parts",
+    "least_energy_ratio",
+    "loop_moment",
+    "most_efficient_coefficients",
+    "optimal",
     "periodic_integral",
+    "shape_loop",
+    "shape_space",
+    "shape_space_field",
     "simulate",
+    "winding_number",
     "zigzag_mean_velocity",
 ]
