@@ -21,6 +21,7 @@ import functools
 import html
 import io
 import math
+import sys
 from collections.abc import Callable
 
 import ipywidgets as W
@@ -200,21 +201,25 @@ class Dashboard(W.VBox):
         """Tabs with the Fourier coefficients a_n, b_n (built when first shown; the
         controls of a tab when it is first selected)."""
         if self._fourier_box is None:
-            pages = [box(W.VBox), box(W.VBox)]
-            tab = name_for_messages(W.Tab(children=pages, titles=("aₙ  (cos nτ)", "bₙ  (sin nτ)"),
-                                          selected_index=0, layout=shared("plain")), "Fourier tabs")
-            tab.add_class("saucer-fourier")
-
-            def fill(change=None) -> None:
-                i = tab.selected_index
-                if i in (0, 1) and not pages[i].children:
-                    pages[i].children = [self.controls[n] for n in st.params_in("fourier")
-                                         if n[0] == "ab"[i]]
-
-            tab.observe(fill, "selected_index")
-            fill()
-            self._fourier_box = tab
+            with self.guard.owning():
+                self._fourier_box = self._build_fourier_tabs()
         return self._fourier_box
+
+    def _build_fourier_tabs(self) -> W.Tab:
+        pages = [box(W.VBox), box(W.VBox)]
+        tab = name_for_messages(W.Tab(children=pages, titles=("aₙ  (cos nτ)", "bₙ  (sin nτ)"),
+                                      selected_index=0, layout=shared("plain")), "Fourier tabs")
+        tab.add_class("saucer-fourier")
+
+        def fill(change=None) -> None:
+            i = tab.selected_index
+            if i in (0, 1) and not pages[i].children:
+                pages[i].children = [self.controls[n] for n in st.params_in("fourier")
+                                     if n[0] == "ab"[i]]
+
+        tab.observe(fill, "selected_index")
+        fill()
+        return tab
 
     def _relayout(self) -> None:
         self.robot_box.children = [self.controls[n]
@@ -472,11 +477,10 @@ class Dashboard(W.VBox):
 def _kernel_loop() -> asyncio.AbstractEventLoop | None:
     """The running event loop when inside a Jupyter kernel, else None (scripts and tests
     update synchronously, even if some other library runs a loop in this thread)."""
-    try:
-        from ipykernel.kernelapp import IPKernelApp
-    except ImportError:  # pragma: no cover
-        return None
-    if not IPKernelApp.initialized():
+    # a kernel has imported ipykernel already; importing it here would change how later
+    # widgets of a plain process open their comms (ipykernel's comm manager, no kernel)
+    kernelapp = sys.modules.get("ipykernel.kernelapp")
+    if kernelapp is None or not kernelapp.IPKernelApp.initialized():
         return None
     try:
         return asyncio.get_running_loop()
@@ -495,7 +499,8 @@ class _LazyControls(dict):
         if name not in st.PARAMS:
             raise KeyError(name)
         d = self._dash
-        c = ParamControl(name, getattr(d.state, name), d._changed, d._error)
+        with d.guard.owning():  # built on demand (a relayout, a tab): guarded like the rest
+            c = ParamControl(name, getattr(d.state, name), d._changed, d._error)
         self[name] = c
         return c
 
