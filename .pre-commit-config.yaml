@@ -19,7 +19,7 @@ repos:
         entry: ruff format
         types_or: [python, pyi]
         # only the files already formatted with ruff format (grows as files are reformatted)
-        files: ^src/saucer_edu/dashboards/
+        files: ^(src/saucer_edu/dashboards/|tests/(test_guard|test_state|test_exports|test_habits|test_version|test_types|widget_support)\.py$)
       - id: nbstripout
         name: nbstripout (notebooks are committed without outputs)
         language: python
