@@ -199,11 +199,17 @@ def test_slider_takes_only_json_numbers_in_range(dash, value):
     good_move(dash, 1.3)
 
 
-@pytest.mark.parametrize("w,state", [("saucer-gait", {"index": "1"}), ("saucer-gait", {"index": True}),
-                                     ("saucer-gait", {"index": 1, "_dom_classes": []}),
-                                     ("saucer-projector-toggle", {"value": "true"}),
-                                     ("saucer-fourier", {"selected_index": 5}),
-                                     ("saucer-fourier", {"selected_index": None})])
+@pytest.mark.parametrize(
+    "w,state",
+    [
+        ("saucer-gait", {"index": "1"}),
+        ("saucer-gait", {"index": True}),
+        ("saucer-gait", {"index": 1, "_dom_classes": []}),
+        ("saucer-projector-toggle", {"value": "true"}),
+        ("saucer-fourier", {"selected_index": 5}),
+        ("saucer-fourier", {"selected_index": None}),
+    ],
+)
 def test_choices_take_only_what_their_control_sends(dash, w, state):
     before = dash.state
     from_browser(find(dash, w), state)
@@ -230,8 +236,10 @@ def test_a_refused_message_sends_the_last_good_state_back(dash):
     sent = []
     s._send = lambda msg, buffers=None: sent.append(msg)
     from_browser(s, {"step": 1e6, "value": 0.5})
-    assert any(m.get("method") == "update" and m["state"].get("step") == 0.01
-               and m["state"].get("value") == s.value for m in sent)
+    assert any(
+        m.get("method") == "update" and m["state"].get("step") == 0.01 and m["state"].get("value") == s.value
+        for m in sent
+    )
 
 
 def test_a_widget_class_can_opt_in_with_its_own_allow_list():

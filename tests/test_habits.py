@@ -30,8 +30,7 @@ def test_notebooks_are_committed_without_outputs():
     bad = []
     for nb_path in ROOT.glob("**/*.ipynb"):
         rel = nb_path.relative_to(ROOT)
-        if rel.parts[0] in (".venv", "build") or ".ipynb_checkpoints" in rel.parts or \
-                "output" in rel.parts:
+        if rel.parts[0] in (".venv", "build") or ".ipynb_checkpoints" in rel.parts or "output" in rel.parts:
             continue
         nb = json.loads(nb_path.read_text())
         for cell in nb["cells"]:

@@ -26,8 +26,9 @@ def test_everything_derives_from_the_registry():
     assert d.a == (0.0,) * st.HARMONICS and d.b == (1.0,) + (0.0,) * (st.HARMONICS - 1)
     assert d.to_query() == "gait=zigzag"
     groups = {g for p in st.PARAMS.values() for g in p.groups}
-    assert groups == {"common", "fourier"} | {f"robot:{m}" for m in st.ROBOT_MODES} | \
-        {f"gait:{g}" for g in st.GAITS}
+    assert groups == {"common", "fourier"} | {f"robot:{m}" for m in st.ROBOT_MODES} | {
+        f"gait:{g}" for g in st.GAITS
+    }
 
 
 @pytest.mark.parametrize("name", list(st.PARAMS))
@@ -42,20 +43,30 @@ def test_every_parameter_is_validated_against_its_bounds(name):
 
 def _states():
     nums = {n: hs.floats(*p.bounds, allow_nan=False) for n, p in st.PARAMS.items()}
-    return hs.builds(lambda changes, gait, robot, k, units, proj:
-                     st.AppState().replace(gait=gait, robot=robot, k=k, units=units,
-                                           projector=proj, **changes),
-                     hs.fixed_dictionaries({}, optional=nums), hs.sampled_from(st.GAITS),
-                     hs.sampled_from(st.ROBOT_MODES), hs.sampled_from(st.K_CHOICES),
-                     hs.sampled_from(st.UNITS), hs.booleans())
+    return hs.builds(
+        lambda changes, gait, robot, k, units, proj: st.AppState().replace(
+            gait=gait, robot=robot, k=k, units=units, projector=proj, **changes
+        ),
+        hs.fixed_dictionaries({}, optional=nums),
+        hs.sampled_from(st.GAITS),
+        hs.sampled_from(st.ROBOT_MODES),
+        hs.sampled_from(st.K_CHOICES),
+        hs.sampled_from(st.UNITS),
+        hs.booleans(),
+    )
 
 
 @settings(max_examples=60, deadline=None)
 @given(_states())
 def test_a_link_reproduces_the_state_to_its_printed_digits(s):
     back = st.AppState.from_query(s.to_query())
-    assert (back.gait, back.robot, back.k, back.units, back.projector) == \
-        (s.gait, s.robot, s.k, s.units, s.projector)
+    assert (back.gait, back.robot, back.k, back.units, back.projector) == (
+        s.gait,
+        s.robot,
+        s.k,
+        s.units,
+        s.projector,
+    )
     for n, p in st.PARAMS.items():
         x = getattr(s, n)
         if math.isclose(x, p.default, rel_tol=1e-9, abs_tol=1e-12):  # left out of links
@@ -90,8 +101,18 @@ def test_readouts_are_formatted_once_from_the_summary():
 # ---- adding a parameter touches one place ------------------------------------------------
 @pytest.fixture
 def new_param():
-    p = st.Param("tilt", "θ_test", 0.25, (-1.0, 1.0), step=0.05, groups=("gait:zigzag",),
-                 unit="rad", url="th", fmt=".4g", readout=True)
+    p = st.Param(
+        "tilt",
+        "θ_test",
+        0.25,
+        (-1.0, 1.0),
+        step=0.05,
+        groups=("gait:zigzag",),
+        unit="rad",
+        url="th",
+        fmt=".4g",
+        readout=True,
+    )
     st.register(p)
     try:
         yield p

@@ -16,6 +16,7 @@ def test_mypy_is_clean_on_core_state_and_view():
         if os.environ.get("CI"):
             pytest.fail("mypy is not installed (it is in the test extra)", pytrace=False)
         pytest.skip("mypy is not installed (it is in the test extra)")
-    res = subprocess.run([sys.executable, "-m", "mypy"], cwd=ROOT, capture_output=True, text=True,
-                         timeout=600)
+    res = subprocess.run(
+        [sys.executable, "-m", "mypy"], cwd=ROOT, capture_output=True, text=True, timeout=600
+    )
     assert res.returncode == 0, res.stdout + res.stderr

@@ -64,8 +64,9 @@ class Dashboard(W.VBox):
         Any :class:`~saucer_edu.state.AppState` field, e.g. ``phi_hat=1.2``.
     """
 
-    def __init__(self, preset: str | None = None, query: str = "", plots: bool = False,
-                 **params: object) -> None:
+    def __init__(
+        self, preset: str | None = None, query: str = "", plots: bool = False, **params: object
+    ) -> None:
         self._state = st.AppState()
         self._summary: st.Summary | None = None
         self._plot_handle: asyncio.TimerHandle | None = None
@@ -98,26 +99,42 @@ class Dashboard(W.VBox):
     def _build_widgets(self) -> None:
         s = self._state
         self.controls = _LazyControls(self)
-        for name in (*st.params_in(f"robot:{s.robot}"), *st.params_in("common"),
-                     *st.params_in(f"gait:{s.gait}")):
+        for name in (
+            *st.params_in(f"robot:{s.robot}"),
+            *st.params_in("common"),
+            *st.params_in(f"gait:{s.gait}"),
+        ):
             self.controls[name]  # noqa: B018 - create what is on screen at start
         self.robot_mode = W.ToggleButtons(
             options=[("λ₁, λ₂", "lambdas"), ("ellipse (SI)", "ellipse"), ("masses", "physical")],
-            value=s.robot, style=shared("toggles_style"))
+            value=s.robot,
+            style=shared("toggles_style"),
+        )
         self.robot_mode.add_class("saucer-robot")
         self.gait_mode = W.ToggleButtons(
             options=[("zigzag", "zigzag"), ("tumbling", "tumbling"), ("smooth start", "smooth")],
-            value=s.gait, style=shared("toggles_style"))
+            value=s.gait,
+            style=shared("toggles_style"),
+        )
         self.gait_mode.add_class("saucer-gait")
-        self.k = W.Dropdown(options=list(st.K_CHOICES), value=s.k, description="k",
-                            layout=W.Layout(width="150px"))
+        self.k = W.Dropdown(
+            options=list(st.K_CHOICES), value=s.k, description="k", layout=W.Layout(width="150px")
+        )
         self.k.add_class("saucer-k")
-        self.units = W.ToggleButtons(options=[("dimensionless", "dimensionless"), ("SI", "SI")],
-                                     value=s.units, style={"button_width": "100px"})
+        self.units = W.ToggleButtons(
+            options=[("dimensionless", "dimensionless"), ("SI", "SI")],
+            value=s.units,
+            style={"button_width": "100px"},
+        )
         self.units.add_class("saucer-units")
         self.projector = W.Checkbox(value=s.projector, description="projector mode", indent=False)
-        for w, text in ((self.robot_mode, "robot"), (self.gait_mode, "gait"), (self.k, "k"),
-                        (self.units, "units"), (self.projector, "projector mode")):
+        for w, text in (
+            (self.robot_mode, "robot"),
+            (self.gait_mode, "gait"),
+            (self.k, "k"),
+            (self.units, "units"),
+            (self.projector, "projector mode"),
+        ):
             name_for_messages(w, text)
         self.projector.add_class("saucer-projector-toggle")
         for w in (self.robot_mode, self.gait_mode, self.k, self.units):
@@ -132,8 +149,7 @@ class Dashboard(W.VBox):
         info = examples.presets()
         self.preset_buttons = []
         for name in presets:
-            b = button(f"saucer-preset-{name}", "auto", description=name,
-                        tooltip=info[name].title)
+            b = button(f"saucer-preset-{name}", "auto", description=name, tooltip=info[name].title)
             b.on_click(lambda _b, n=name: self.apply_preset(n))
             self.preset_buttons.append(b)
         self.caption = html_widget(cls="saucer-caption")
@@ -145,21 +161,32 @@ class Dashboard(W.VBox):
         self.note = html_widget(cls="saucer-note")
         self.share = html_widget(cls="saucer-share")
         self.exports = html_widget(cls="saucer-exports")
-        self.csv_button = button("saucer-export-csv", description="CSV", icon="table",
-                                  tooltip="trajectory as CSV")
-        self.gif_button = button("saucer-export-gif", description="GIF", icon="film",
-                                  tooltip="animated GIF of one period")
-        self.png_button = button("saucer-export-png", description="path PNG", icon="image",
-                                  tooltip="figure of the path over 4 periods")
+        self.csv_button = button(
+            "saucer-export-csv", description="CSV", icon="table", tooltip="trajectory as CSV"
+        )
+        self.gif_button = button(
+            "saucer-export-gif", description="GIF", icon="film", tooltip="animated GIF of one period"
+        )
+        self.png_button = button(
+            "saucer-export-png",
+            description="path PNG",
+            icon="image",
+            tooltip="figure of the path over 4 periods",
+        )
         for b, kind in ((self.csv_button, "csv"), (self.gif_button, "gif"), (self.png_button, "png")):
             b.on_click(lambda _b, k=kind: self._click_export(k))
         self.plot_image = W.Image(format="png", layout=W.Layout(width="100%", max_width="980px"))
         self.plot_image.add_class("saucer-plots")
-        self.plots_toggle = name_for_messages(W.ToggleButton(
-            value=self._show_plots, icon="line-chart",
-            description="Plots: speed vs φ̂, energy split, σ(τ)",
-            tooltip="show or hide the plots (drawn in the kernel with matplotlib)",
-            layout=W.Layout(width="auto", align_self="flex-start")), "plots")
+        self.plots_toggle = name_for_messages(
+            W.ToggleButton(
+                value=self._show_plots,
+                icon="line-chart",
+                description="Plots: speed vs φ̂, energy split, σ(τ)",
+                tooltip="show or hide the plots (drawn in the kernel with matplotlib)",
+                layout=W.Layout(width="auto", align_self="flex-start"),
+            ),
+            "plots",
+        )
         self.plots_toggle.add_class("saucer-plots-toggle")
         self.plots_toggle.observe(self._toggle_plots, "value")
         self.plots_box = box(W.VBox, [self.plots_toggle])
@@ -168,28 +195,49 @@ class Dashboard(W.VBox):
         self.gait_box = box(W.VBox)
         self._fourier_title = html_widget("Fourier coefficients of ζ_τ = Σ aₙ cos nτ + bₙ sin nτ")
         self._fourier_box: W.Tab | None = None
-        left = box(W.VBox, [
-            html_widget("<b>Robot</b>"), self.robot_mode, self.robot_box,
-            *(self.controls[n] for n in st.params_in("common")),
-            html_widget("<b>Gait</b>"), self.gait_mode, self.gait_box,
-        ], layout=W.Layout(width="350px"))
+        left = box(
+            W.VBox,
+            [
+                html_widget("<b>Robot</b>"),
+                self.robot_mode,
+                self.robot_box,
+                *(self.controls[n] for n in st.params_in("common")),
+                html_widget("<b>Gait</b>"),
+                self.gait_mode,
+                self.gait_box,
+            ],
+            layout=W.Layout(width="350px"),
+        )
         left.add_class("saucer-box")
-        right = box(W.VBox, [
-            html_widget("<b>Readouts</b>"), self.readouts, self.note, self.units, self.projector,
-            html_widget("<b>Share and export</b>"), self.share,
-            box(W.HBox, [self.csv_button, self.gif_button, self.png_button]), self.exports,
-        ], layout=W.Layout(width="300px"))
+        right = box(
+            W.VBox,
+            [
+                html_widget("<b>Readouts</b>"),
+                self.readouts,
+                self.note,
+                self.units,
+                self.projector,
+                html_widget("<b>Share and export</b>"),
+                self.share,
+                box(W.HBox, [self.csv_button, self.gif_button, self.png_button]),
+                self.exports,
+            ],
+            layout=W.Layout(width="300px"),
+        )
         right.add_class("saucer-box")
-        centre = W.VBox([self.view, self.message], layout=W.Layout(flex="1 1 480px",
-                                                                   min_width="420px"))
-        header = box(W.VBox, [
-            html_widget(app_css() + '<div class="saucer-title">Flying/swimming saucer — '
-                   'locomotion with zero momentum</div>'),
-            box(W.HBox, self.preset_buttons, layout=W.Layout(flex_flow="row wrap")),
-            self.caption,
-        ])
-        body = W.HBox([left, centre, right], layout=W.Layout(flex_flow="row wrap",
-                                                             align_items="flex-start"))
+        centre = W.VBox([self.view, self.message], layout=W.Layout(flex="1 1 480px", min_width="420px"))
+        header = box(
+            W.VBox,
+            [
+                html_widget(
+                    app_css() + '<div class="saucer-title">Flying/swimming saucer — '
+                    "locomotion with zero momentum</div>"
+                ),
+                box(W.HBox, self.preset_buttons, layout=W.Layout(flex_flow="row wrap")),
+                self.caption,
+            ],
+        )
+        body = W.HBox([left, centre, right], layout=W.Layout(flex_flow="row wrap", align_items="flex-start"))
         if self._show_plots:
             self.plots_box.children = [self.plots_toggle, self.plot_image]
         super().__init__([header, body, self.plots_box])
@@ -207,23 +255,28 @@ class Dashboard(W.VBox):
 
     def _build_fourier_tabs(self) -> W.Tab:
         pages = [box(W.VBox), box(W.VBox)]
-        tab = name_for_messages(W.Tab(children=pages, titles=("aₙ  (cos nτ)", "bₙ  (sin nτ)"),
-                                      selected_index=0, layout=shared("plain")), "Fourier tabs")
+        tab = name_for_messages(
+            W.Tab(
+                children=pages,
+                titles=("aₙ  (cos nτ)", "bₙ  (sin nτ)"),
+                selected_index=0,
+                layout=shared("plain"),
+            ),
+            "Fourier tabs",
+        )
         tab.add_class("saucer-fourier")
 
         def fill(change=None) -> None:
             i = tab.selected_index
             if i in (0, 1) and not pages[i].children:
-                pages[i].children = [self.controls[n] for n in st.params_in("fourier")
-                                     if n[0] == "ab"[i]]
+                pages[i].children = [self.controls[n] for n in st.params_in("fourier") if n[0] == "ab"[i]]
 
         tab.observe(fill, "selected_index")
         fill()
         return tab
 
     def _relayout(self) -> None:
-        self.robot_box.children = [self.controls[n]
-                                   for n in st.params_in(f"robot:{self.robot_mode.value}")]
+        self.robot_box.children = [self.controls[n] for n in st.params_in(f"robot:{self.robot_mode.value}")]
         g = self.gait_mode.value
         kids: list[W.Widget] = [self.controls[n] for n in st.params_in(f"gait:{g}")]
         if g == "zigzag" and st.params_in("fourier"):
@@ -246,8 +299,13 @@ class Dashboard(W.VBox):
     def read_widgets(self) -> st.AppState:
         """Collect the widget values into a validated state (``ValueError`` if bad)."""
         vals: dict[str, object] = {n: c.value for n, c in self.controls.items()}  # built ones
-        vals.update(gait=self.gait_mode.value, robot=self.robot_mode.value, k=self.k.value,
-                    units=self.units.value, projector=self.projector.value)
+        vals.update(
+            gait=self.gait_mode.value,
+            robot=self.robot_mode.value,
+            k=self.k.value,
+            units=self.units.value,
+            projector=self.projector.value,
+        )
         return self._state.replace(**vals)
 
     def _load_state(self, s: st.AppState) -> None:
@@ -266,8 +324,7 @@ class Dashboard(W.VBox):
         from ..core import examples
 
         p = examples.presets().get(s.preset)
-        self.caption.value = (f"<b>{html.escape(p.title)}.</b> {html.escape(p.description)}"
-                              if p else "")
+        self.caption.value = f"<b>{html.escape(p.title)}.</b> {html.escape(p.description)}" if p else ""
 
     @_owning
     def apply_preset(self, name: str) -> None:
@@ -279,8 +336,7 @@ class Dashboard(W.VBox):
         """Apply a URL query string (``preset=...`` and/or parameters); bad links show a
         message and leave the app as it is."""
         if query:
-            self._apply(lambda: st.AppState.from_query(query, base=self._state),
-                        "Link not applied: ")
+            self._apply(lambda: st.AppState.from_query(query, base=self._state), "Link not applied: ")
 
     @_owning
     def set(self, **params: object) -> None:
@@ -325,8 +381,7 @@ class Dashboard(W.VBox):
             self._error(str(e))
             return
         except Exception as e:  # noqa: BLE001 - the app must keep working
-            self._error(f"Could not compute this state ({type(e).__name__}). "
-                        "Try other values.")
+            self._error(f"Could not compute this state ({type(e).__name__}). Try other values.")
             return
         self._summary = summary
         self.message.value = ""
@@ -350,29 +405,48 @@ class Dashboard(W.VBox):
         rail = None if isinstance(s.gait, st.core.Tumbling) else float(s.gait.psi)
         Ttot = tr.duration
         self.view.set_trajectory(
-            tr.t, tr.X, tr.Y, tr.phi, tr.xi, tr.eta, tr.spin, tr.X0, tr.Y0, tr.U_star,
-            tr.V_star, period=2 * math.pi / s.state.omega,
-            semi_axes=axes, rail_angle=rail, mean_velocity=[float(x) for x in s.mean_velocity],
-            inertial_radius=s.inertial_radius, trail_time=2 * Ttot,
-            actuator_radius=min(axes) / 5, units=s.length_unit, message="",
+            tr.t,
+            tr.X,
+            tr.Y,
+            tr.phi,
+            tr.xi,
+            tr.eta,
+            tr.spin,
+            tr.X0,
+            tr.Y0,
+            tr.U_star,
+            tr.V_star,
+            period=2 * math.pi / s.state.omega,
+            semi_axes=axes,
+            rail_angle=rail,
+            mean_velocity=[float(x) for x in s.mean_velocity],
+            inertial_radius=s.inertial_radius,
+            trail_time=2 * Ttot,
+            actuator_radius=min(axes) / 5,
+            units=s.length_unit,
+            message="",
         )
 
     def _push_readouts(self, s: st.Summary) -> None:
         cells = []
         for key, label, text, unit in st.readouts(s):  # the text: formatted in state, once
             after = unit if unit in ("°",) else f" {unit}" if unit else ""
-            cells.append(f"<tr><td>{html.escape(label)}</td><td class='v'><span "
-                         f'class="saucer-{html.escape(key)}">{html.escape(text)}</span>'
-                         f"{html.escape(after)}</td></tr>")
+            cells.append(
+                f"<tr><td>{html.escape(label)}</td><td class='v'><span "
+                f'class="saucer-{html.escape(key)}">{html.escape(text)}</span>'
+                f"{html.escape(after)}</td></tr>"
+            )
         self.readouts.value = f"<table>{''.join(cells)}</table>"
         self.note.value = html.escape(s.note)
 
     def _share_html(self) -> str:
         q = html.escape(self._state.to_query(), quote=True)
-        return (f'<a class="saucer-share-link" href="?{q}" target="_blank" '
-                f'rel="noopener">Link to this state</a><br>'
-                f'<code class="saucer-share-query" style="font-size:0.8em;word-break:break-all">'
-                f"?{q}</code>")
+        return (
+            f'<a class="saucer-share-link" href="?{q}" target="_blank" '
+            f'rel="noopener">Link to this state</a><br>'
+            f'<code class="saucer-share-query" style="font-size:0.8em;word-break:break-all">'
+            f"?{q}</code>"
+        )
 
     def _projector(self, change) -> None:
         if change["new"]:

@@ -28,8 +28,11 @@ __all__ = ["GIF_TIME_LIMIT", "KINDS", "MIN_INTERVAL", "ExportTooSlow", "Exporter
 MIN_INTERVAL = 1.0  #: least time between two accepted export clicks of one app [s]
 GIF_TIME_LIMIT = 20.0  #: a GIF taking longer to draw is abandoned [s]
 #: kind -> (MIME type, file name)
-KINDS = {"csv": ("text/csv", "saucer_trajectory.csv"), "gif": ("image/gif", "saucer_period.gif"),
-         "png": ("image/png", "saucer_path.png")}
+KINDS = {
+    "csv": ("text/csv", "saucer_trajectory.csv"),
+    "gif": ("image/gif", "saucer_period.gif"),
+    "png": ("image/png", "saucer_path.png"),
+}
 
 
 class ExportTooSlow(RuntimeError):
@@ -51,8 +54,10 @@ def download_link(kind: str, data: bytes) -> str:
     """A data-URL download link for the file."""
     mime, fname = KINDS[kind]
     b64 = base64.b64encode(data).decode()
-    return (f'<a class="saucer-download-{kind}" download="{fname}" '
-            f'href="data:{mime};base64,{b64}">Download {fname}</a> ({len(data) / 1024:.0f} KB)')
+    return (
+        f'<a class="saucer-download-{kind}" download="{fname}" '
+        f'href="data:{mime};base64,{b64}">Download {fname}</a> ({len(data) / 1024:.0f} KB)'
+    )
 
 
 class Exporter:
@@ -162,8 +167,7 @@ def _csv(s: st.Summary, periods: int = 4, samples: int = 2001) -> str:
     from ..core import exact_trajectory
 
     tr = exact_trajectory(s.robot, s.gait, s.state.omega, periods=periods, samples=samples)
-    cols = ["t", "tau", "X", "Y", "phi", "xi", "eta", "sigma", "spin", "X0", "Y0", "U_star",
-            "V_star"]
+    cols = ["t", "tau", "X", "Y", "phi", "xi", "eta", "sigma", "spin", "X0", "Y0", "U_star", "V_star"]
     arr = np.column_stack([getattr(tr, c) for c in cols])
     buf = io.StringIO()
     buf.write(f"# saucer_edu trajectory; state: {s.state.to_query()}\n")

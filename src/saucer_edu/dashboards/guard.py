@@ -247,8 +247,11 @@ class BrowserGuard:
             elif method == "custom":
                 check = _custom_check(w)
                 body = data.get("content")  # type: ignore[union-attr]
-                err = (check(w, body) if check else
-                       f"{_label(w)}: the browser sent a message that is not allowed")
+                err = (
+                    check(w, body)
+                    if check
+                    else f"{_label(w)}: the browser sent a message that is not allowed"
+                )
                 if err:
                     self._refuse(w, err)
                 else:

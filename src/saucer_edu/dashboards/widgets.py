@@ -82,19 +82,28 @@ class ParamControl(W.HBox):
     range, step and format come from ``saucer_edu.state.PARAMS[name]``.
     """
 
-    def __init__(self, name: str, value: float, on_change: Callable[[], None],
-                 on_error: Callable[[str], None]) -> None:
+    def __init__(
+        self, name: str, value: float, on_change: Callable[[], None], on_error: Callable[[str], None]
+    ) -> None:
         p = st.PARAMS[name]
         slo, shi = p.slider_range
         self.name = name
         self.param = p
-        self.slider = W.FloatSlider(value=min(max(value, slo), shi), min=slo, max=shi,
-                                    step=p.step, readout=False, continuous_update=True,
-                                    layout=shared("slider"), style=shared("slider_style"))
+        self.slider = W.FloatSlider(
+            value=min(max(value, slo), shi),
+            min=slo,
+            max=shi,
+            step=p.step,
+            readout=False,
+            continuous_update=True,
+            layout=shared("slider"),
+            style=shared("slider_style"),
+        )
         self.slider.add_class(f"saucer-{name}")
         name_for_messages(self.slider, p.label)
-        self.text = W.Text(value=p.format(value), continuous_update=False, layout=shared("text"),
-                           style=shared("text_style"))
+        self.text = W.Text(
+            value=p.format(value), continuous_update=False, layout=shared("text"), style=shared("text_style")
+        )
         self.text.add_class(f"saucer-{name}-text")
         name_for_messages(self.text, p.label)
         label = W.Label(p.label, layout=shared("label"), style=shared("label_style"))
