@@ -2,7 +2,9 @@
 """Build the student and instructor homework notebooks from one source each.
 
     python homework/build.py           # write homework/student/hwN.ipynb, homework/instructor/hwN.ipynb
+                                       # and the checker's hashed table src/saucer_edu/homework/_table.py
     python homework/build.py --check   # exit with status 1 if a committed build is out of date
+    python homework/build.py --nbgrader COURSE   # an nbgrader course folder: COURSE/source/hwN/hwN.ipynb
 
 Sources live in ``homework/source/hwN.ipynb``; edit only those, then rebuild. Cell tags:
 
@@ -32,6 +34,7 @@ import nbformat
 
 HERE = Path(__file__).resolve().parent
 SOURCES = HERE / "source"
+TABLE = HERE.parent / "src" / "saucer_edu" / "homework" / "_table.py"
 VARIANTS = ("student", "instructor")
 BUILD_TAGS = {"solution", "instructor", "student"}
 STUB_MARK = "# YOUR CODE HERE"
@@ -104,12 +107,24 @@ def targets() -> list[tuple[Path, str, Path]]:
             for src in sorted(SOURCES.glob("hw*.ipynb")) for variant in VARIANTS]
 
 
-def stale() -> list[Path]:
-    """Built notebooks that are missing or differ from a fresh build of their source."""
+def table_text() -> str:
+    """The checker's hashed table, computed from ``answers.py`` (the equations of motion)."""
+    sys.path.insert(0, str(HERE))
+    try:
+        import answers
+    finally:
+        sys.path.remove(str(HERE))
+    return answers.render_table()
+
+
+def stale(table: bool = True) -> list[Path]:
+    """Built notebooks (and the hashed table) that are missing or differ from a fresh build."""
     out = []
     for src, variant, path in targets():
         if not path.exists() or path.read_text(encoding="utf-8") != render(build(src, variant)):
             out.append(path)
+    if table and (not TABLE.exists() or TABLE.read_text(encoding="utf-8") != table_text()):
+        out.append(TABLE)
     return out
 
 
@@ -117,7 +132,16 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--check", action="store_true",
                         help="only check that the committed builds are up to date")
+    parser.add_argument("--nbgrader", metavar="COURSE", type=Path,
+                        help="write an nbgrader course folder (source/ and nbgrader_config.py)")
     args = parser.parse_args(argv)
+    if args.nbgrader:
+        sys.path.insert(0, str(HERE))
+        import nbgrader_course
+
+        for path in nbgrader_course.write_course(args.nbgrader):
+            print(f"wrote {path}")
+        return 0
     if args.check:
         bad = stale()
         for path in bad:
@@ -129,6 +153,8 @@ def main(argv: list[str] | None = None) -> int:
         path.parent.mkdir(exist_ok=True)
         path.write_text(render(build(src, variant)), encoding="utf-8")
         print(f"wrote {path.relative_to(HERE.parent)}")
+    TABLE.write_text(table_text(), encoding="utf-8")
+    print(f"wrote {TABLE.relative_to(HERE.parent)}")
     return 0
 
 

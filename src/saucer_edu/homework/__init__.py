@@ -4,28 +4,54 @@
 >>> check("hw1.q3", answer_q3)          # doctest: +SKIP
 ✅ hw1.q3: Correct.
 
-:func:`check` never raises on a student's answer and never prints the reference value. It
-says whether the answer is right and, if not, *how* it is wrong: the sign, a factor of 2 (or
-1/2), a units slip (Hz for rad/s, cm for m, degrees for radians, minutes for seconds), swapped
-components, close but outside the tolerance, a known misconception (for example a misprinted
-number of the paper), or plain wrong, with a hint.
+:func:`check` never raises on a student's answer and never prints the reference value or the
+formula a question asks for. It says whether the answer is right and, if not, which *kind* of
+slip explains it (the sign, a factor of 2, a unit, degrees for radians, the wrong Bessel order,
+J for J′, ζ for ζ_τ, |Λ| for Λ, a misprint of the paper, ...); when two slips explain the same
+answer it names both. After repeated wrong tries it adds a hint ladder: the concept, then the
+equation label in the paper, then the step to take.
 
-Where the references come from: they are computed at check time from the question's
-parameters by calling :mod:`saucer_edu.core` (the equations of motion wherever possible), so
-they are stored nowhere; the few values the library cannot compute are kept encoded (see
-:mod:`saucer_edu.homework._codec`). Graded cells need no widgets.
+How answers stay hidden: the package holds no reference answer and computes none. The
+maintainer script ``homework/answers.py`` (in the repository, not installed) computes each
+reference and each modelled mistake from the equations of motion; only salted hashes of their
+rounded values are installed (:mod:`saucer_edu.homework._table`), and a check hashes the
+student's rounded answer and looks it up (:mod:`saucer_edu.homework._feedback`). Design
+questions are judged by simulating the student's gait against the targets the question states.
+Graded cells need no widgets. What this protects, and what not, is in ``docs/teaching.md``.
 """
 
 from __future__ import annotations
 
+import hashlib
+import time
 from collections.abc import Mapping
 
 import numpy as np
 
-from ._feedback import STATUSES, Feedback, diagnose
+from . import _table
+from ._feedback import STATUSES, Feedback, diagnose, items_of
 from ._questions import QUESTIONS, Question
 
-__all__ = ["STATUSES", "Feedback", "check", "questions", "report"]
+__all__ = ["STATUSES", "Feedback", "check", "questions", "report", "reset"]
+
+#: Distinct wrong answers to one question after which each rung of the hint ladder appears.
+LADDER_AFTER = (2, 3, 4)
+#: Distinct answers to one question in one session after which every further check of it
+#: waits :data:`THROTTLE_SECONDS` (a student never gets there; a search loop does).
+THROTTLE_AFTER = 40
+THROTTLE_SECONDS = 2.0
+
+_tries: dict[str, set[str]] = {}  # question -> fingerprints of the distinct wrong answers
+_seen: dict[str, set[str]] = {}   # question -> fingerprints of every distinct answer checked
+
+
+def reset(question: str | None = None) -> None:
+    """Forget the tries of one question (or of all): the hint ladder starts again."""
+    for d in (_tries, _seen):
+        if question is None:
+            d.clear()
+        else:
+            d.pop(question, None)
 
 
 def questions(homework: str | None = None) -> dict[str, str]:
@@ -54,7 +80,7 @@ def _as_array(answer: object, q: Question) -> tuple[np.ndarray | None, str]:
         a = a.reshape(())
     elif q.kind == "vector":
         a = a.ravel()
-        if q.length is not None and a.size != q.length:
+        if a.size != q.length:
             return None, (f"Expected {q.length} numbers (for example a tuple (Vx, Vy)), "
                           f"got {a.size}.")
     if not np.all(np.isfinite(a)):
@@ -62,13 +88,44 @@ def _as_array(answer: object, q: Question) -> tuple[np.ndarray | None, str]:
     return a, ""
 
 
+def _evaluate(f: object, q: Question) -> tuple[np.ndarray | None, str]:
+    if not callable(f):
+        return None, f"Expected a function, got a {type(f).__name__}."
+    try:
+        a = np.array([float(f(g, h)) for g, h in q.samples])
+    except Exception as exc:  # a student's function may fail in any way
+        return None, f"Calling your function failed: {type(exc).__name__}: {exc}"
+    if not np.all(np.isfinite(a)):
+        return None, ("Your function returned nan or inf for some inputs: look for a division by "
+                      "zero.")
+    return a, ""
+
+
+def _fingerprint(answer: object, values: np.ndarray | None) -> str:
+    raw = repr(answer) if values is None else np.round(values, 12).tobytes().hex()
+    return hashlib.sha256(raw.encode()).hexdigest()[:16]
+
+
+def _judge(q: Question, answer: object) -> tuple[str, str, np.ndarray | None]:
+    if q.kind == "design":
+        status, message = q.design(answer, q.params)  # type: ignore[misc]
+        return status, message, None
+    a, why = _evaluate(answer, q) if q.kind == "function" else _as_array(answer, q)
+    if a is None:
+        return "invalid", why, None
+    status, message = diagnose(_table.TABLE[q.id], _table.LEVELS[q.id], q.id,
+                               items_of(a, q.kind), q.rtol, q.slips)
+    return status, message, a
+
+
 def check(question: str, answer: object) -> Feedback:
     """Check ``answer`` to ``question`` (e.g. ``"hw1.q3"``) and return a :class:`Feedback`.
 
     Displaying the result in a notebook shows a coloured verdict; ``bool(feedback)`` is True
     for a correct answer. ``None`` (the stub in a student notebook) gives "not answered yet".
+    A question id that is not a string, or unknown, gives an "invalid" verdict, never an error.
     """
-    q = QUESTIONS.get(question)
+    q = QUESTIONS.get(question) if isinstance(question, str) else None
     if q is None:
         hw = str(question).split(".")[0]
         known = ", ".join(questions(hw)) or ", ".join(QUESTIONS)
@@ -76,33 +133,25 @@ def check(question: str, answer: object) -> Feedback:
     if _unanswered(answer):
         return Feedback(question, "unanswered",
                         "Not answered yet: replace None with your answer and run the cell again.")
-    p = q.params
     try:
-        if q.kind == "design":
-            status, message = q.design(answer, p)  # type: ignore[misc]
-            return Feedback(question, status, message)
-        if q.kind == "function":
-            if not callable(answer):
-                return Feedback(question, "invalid",
-                                f"Expected a function, got a {type(answer).__name__}.")
-            try:
-                a = q.evaluate(answer, p)  # type: ignore[misc]
-            except Exception as exc:  # a student's function may fail in any way
-                return Feedback(question, "invalid",
-                                f"Calling your function failed: {type(exc).__name__}: {exc}")
-            if not np.all(np.isfinite(a)):
-                return Feedback(question, "invalid", "Your function returned nan or inf for some "
-                                                     "inputs: look for a division by zero.")
-        else:
-            a, why = _as_array(answer, q)
-            if a is None:
-                return Feedback(question, "invalid", why)
+        status, message, values = _judge(q, answer)
     except Exception as exc:  # never let a self-check crash a notebook
         return Feedback(question, "invalid", f"Could not check this answer: {type(exc).__name__}: "
                                              f"{exc}")
-    ref = np.asarray(q.reference(p), dtype=float)  # type: ignore[misc]
-    traps = [(np.asarray(t.value(p), dtype=float), t) for t in q.traps]
-    status, message = diagnose(a, ref, traps, q.how)
+    if status in ("correct", "invalid"):
+        return Feedback(question, status, message)
+    fp = _fingerprint(answer, values) if q.kind != "design" else _fingerprint(repr(answer), None)
+    seen = _seen.setdefault(question, set())
+    seen.add(fp)
+    if len(seen) > THROTTLE_AFTER:
+        time.sleep(THROTTLE_SECONDS)
+    tries = _tries.setdefault(question, set())
+    tries.add(fp)
+    rungs = sum(len(tries) >= n for n in LADDER_AFTER)
+    hints = q.ladder.upto(rungs)
+    if hints:
+        labels = ("Concept", "In the paper", "Next step")
+        message += " " + " ".join(f"{label}: {h}" for label, h in zip(labels, hints, strict=False))
     return Feedback(question, status, message)
 
 
@@ -110,12 +159,17 @@ def report(homework: str, namespace: Mapping[str, object]) -> list[Feedback]:
     """Check every answer of ``homework`` found in ``namespace`` (pass ``globals()``).
 
     Question ``"hw2.q3"`` is read from the variable ``answer_q3``. Prints one line per
-    question and a score; returns the feedback list.
+    question and a score; returns the feedback list. Checking here does not count as a try.
     """
     out = []
     for qid in questions(homework):
         name = "answer_" + qid.split(".", 1)[1]
+        saved = {k: set(v) for k, v in _tries.items()}, {k: set(v) for k, v in _seen.items()}
         out.append(check(qid, namespace.get(name)))
+        _tries.clear()
+        _tries.update(saved[0])
+        _seen.clear()
+        _seen.update(saved[1])
     for fb in out:
         print(fb)
     n_ok = sum(fb.correct for fb in out)

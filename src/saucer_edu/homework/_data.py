@@ -2,8 +2,9 @@
 
 Each entry holds what a question is *about* (a robot, a gait, a frequency, a target), exactly
 as the homework notebook states it; the reference answer is computed from these parameters at
-check time by :mod:`saucer_edu.homework._questions`. The few reference values that the library
-cannot compute are stored under ``"encoded"`` (see :mod:`saucer_edu.homework._codec`).
+build time by ``homework/answers.py`` (not installed), and only salted hashes of rounded values
+reach the package (:mod:`saucer_edu.homework._table`). The design questions read their targets
+and constraints from here at check time.
 
 Fractions are written as strings (``"2/9"``) so that they are exact and do not appear as long
 decimals. Kept as a Python module rather than a JSON file so that it always ships with the
@@ -57,9 +58,4 @@ PARAMS: dict[str, dict] = {
                "frequency_hz": "3/2", "distance": "10"},
     "hw3.q9": {"mass_ratio": "1/2", "aspect": "2", "alpha": "1/2", "radius": "1/5",
                "speed": "1/2"},
-}
-
-#: Reference values that are not computed from the library (``_codec.encode``).
-ENCODED: dict[str, str] = {
-    "hw3.q3": "o2iXsaN5YYbf80g=",
 }

@@ -1,23 +1,37 @@
-"""Feedback objects and the diagnosis of a numeric answer against a reference.
+"""Feedback objects, and answers looked up as salted hashes of rounded values.
 
-The diagnosis never reports the reference value: it says *how* an answer is wrong (sign,
-a factor of 2, a units slip such as Hz for rad/s or cm for m, swapped components, close but
-outside the tolerance) so that the student can find the mistake.
+No reference answer is stored in the installed package or computed by it. A maintainer script
+(``homework/answers.py`` in the repository, not installed) computes every reference and every
+modelled wrong answer from the equations of motion, rounds each onto a grid around it, and
+writes only salted hashes of the grid cells to :mod:`saucer_edu.homework._table`, each with
+the *label* of what it stands for (``"ref"``, ``"sign"``, ``"no_fluid"``, ...). Checking an
+answer rounds it onto the same grids, hashes the cells and looks the labels up.
+
+The grids
+---------
+An answer is a list of *items*: one number, one two-component vector, or the values of a
+student's function at fixed sample points. An item is rounded in polar form: its magnitude on
+a logarithmic grid (relative steps), its direction as a sign (numbers) or an angle [rad]
+(vectors) on a uniform grid. A target with tolerance ``tol`` stores every cell within ``tol``
+of it (in ln-magnitude and in angle), on a grid of step ``tol/3``; an answer therefore passes
+if it is within ``tol`` of the reference, and may pass up to ``4/3 tol`` away. Exactly zero
+(``|x| <= 1e-12``) has a cell of its own.
 """
 
 from __future__ import annotations
 
+import hashlib
 import html
 import math
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
 #: Status of an answer. "correct" is the only passing one.
 STATUSES = (
-    "correct", "unanswered", "invalid", "trap", "sign", "swapped", "factor", "units", "close",
-    "direction", "magnitude", "constraint", "wrong",
+    "correct", "unanswered", "invalid", "trap", "misprint", "sign", "swapped", "factor", "units",
+    "bessel", "frame", "ambiguous", "close", "direction", "magnitude", "constraint", "wrong",
 )
 
 _ICONS = {"correct": "✅", "unanswered": "⏳", "close": "🟡", "invalid": "⚠️"}
@@ -35,7 +49,8 @@ class Feedback:
     status : str
         One of :data:`STATUSES`; ``"correct"`` passes.
     message : str
-        What is right or wrong, in words; never contains the reference answer.
+        What is right or wrong, in words; never contains the reference answer or the formula
+        the question asks for.
     """
 
     question: str
@@ -71,152 +86,206 @@ class Feedback:
 
 
 # ---------------------------------------------------------------------------------------
-# Factors that betray a typical slip
+# Tolerances
+# ---------------------------------------------------------------------------------------
+#: Tolerance used to *recognise* a modelled slip (a factor 2, a sign, ...): looser than the
+#: pass tolerance, since an answer with a slip may also be rounded.
+DIAGNOSIS_RTOL = 1e-2
+#: An answer within this relative distance (but outside the pass tolerance) is "close".
+CLOSE_RTOL = 5e-2
+#: Grid cells per tolerance: a target stores the cells within ``tol`` on a grid of ``tol/3``.
+CELLS_PER_TOL = 3
+#: |x| at or below this is the "zero" cell.
+ZERO = 1e-12
+
+_SALT = b"saucer_edu.homework/v2"
+
+
+# ---------------------------------------------------------------------------------------
+# Rounding and hashing (shared by the checker and the maintainer script that builds the table)
+# ---------------------------------------------------------------------------------------
+def items_of(answer: np.ndarray, kind: str) -> list[np.ndarray]:
+    """Split an answer array into items: numbers (shape ()) or two-component vectors (shape (2,)).
+
+    ``kind`` is "number" (one item), "vector" (one item of shape (2,)) or "function" (the
+    function's values at the sample points, one number each).
+    """
+    a = np.asarray(answer, dtype=float)
+    if kind == "vector":
+        return [a.reshape(2)]
+    return [np.asarray(x, dtype=float) for x in np.ravel(a)]
+
+
+def _polar(item: np.ndarray) -> tuple[float, float] | None:
+    """(ln magnitude, direction) of an item; None for zero. Direction: ±1 or an angle [rad]."""
+    if item.shape == ():
+        x = float(item)
+        if abs(x) <= ZERO:
+            return None
+        return math.log(abs(x)), 1.0 if x > 0 else -1.0
+    r = float(np.hypot(item[0], item[1]))
+    if r <= ZERO:
+        return None
+    return math.log(r), math.atan2(float(item[1]), float(item[0]))
+
+
+def _angle_cells(step: float) -> int:
+    return math.ceil(2 * math.pi / step)
+
+
+def cell(item: np.ndarray, tol: float) -> tuple:
+    """The grid cell of an item at tolerance ``tol``: ``("0",)``, or (magnitude, direction) cells."""
+    polar = _polar(item)
+    if polar is None:
+        return ("0",)
+    step = tol / CELLS_PER_TOL
+    k = math.floor(polar[0] / step)
+    if item.shape == ():
+        return (k, int(polar[1]))
+    n = _angle_cells(step)
+    return (k, math.floor((polar[1] + math.pi) / (2 * math.pi / n)) % n)
+
+
+def cells_near(item: np.ndarray, tol: float) -> list[tuple]:
+    """Every cell within ``tol`` of an item (maintainer side: what a target stores)."""
+    polar = _polar(item)
+    if polar is None:
+        return [("0",)]
+    step = tol / CELLS_PER_TOL
+    ks = range(math.floor((polar[0] - tol) / step), math.floor((polar[0] + tol) / step) + 1)
+    if item.shape == ():
+        return [(k, int(polar[1])) for k in ks]
+    n = _angle_cells(step)
+    da = 2 * math.pi / n
+    lo, hi = math.floor((polar[1] - tol + math.pi) / da), math.floor((polar[1] + tol + math.pi) / da)
+    return [(k, d % n) for k in ks for d in range(lo, hi + 1)]
+
+
+def part_cell(item: np.ndarray, tol: float, part: str) -> tuple:
+    """Only the magnitude (``part="mag"``) or the direction (``"dir"``) cell of a vector item."""
+    c = cell(item, tol)
+    return c if c == ("0",) else (part, c[0] if part == "mag" else c[1])
+
+
+def parts_near(item: np.ndarray, tol: float, part: str) -> list[tuple]:
+    out = {c if c == ("0",) else (part, c[0] if part == "mag" else c[1])
+           for c in cells_near(item, tol)}
+    return sorted(out, key=repr)
+
+
+def digest(question: str, tol: float, index: int, c: tuple) -> str:
+    """Salted hash of one cell of item ``index`` of an answer to ``question``."""
+    key = f"{question}|{tol!r}|{index}|{c!r}".encode()
+    return hashlib.blake2b(key, key=_SALT, digest_size=6).hexdigest()
+
+
+def lookup(table: dict[str, Sequence[str]], question: str, tol: float, items: Sequence[np.ndarray],
+           part: str | None = None) -> set[str]:
+    """Labels whose stored cells hold every item of the answer, at tolerance ``tol``."""
+    found: set[str] | None = None
+    for i, item in enumerate(items):
+        c = cell(item, tol) if part is None else part_cell(item, tol, part)
+        labels = set(table.get(digest(question, tol, i, c), ()))
+        found = labels if found is None else found & labels
+        if not found:
+            return set()
+    return found or set()
+
+
+# ---------------------------------------------------------------------------------------
+# Diagnosis from the looked-up labels
 # ---------------------------------------------------------------------------------------
 @dataclass(frozen=True)
-class Factor:
-    """A multiplicative slip: the answer equals ``value`` times the reference."""
+class Slip:
+    """What a modelled wrong answer means to the student: a status and a message."""
 
-    value: float
     status: str
     message: str
 
 
-_2PI = 2.0 * math.pi
-
-#: Named groups of factors; a question lists the groups it tests (default: all).
-FACTOR_GROUPS: dict[str, tuple[Factor, ...]] = {
-    "2": (
-        Factor(2.0, "factor", "Off by a factor of 2: your value is twice the expected one."),
-        Factor(0.5, "factor", "Off by a factor of 2: your value is half the expected one."),
-    ),
-    "2pi": (
-        Factor(_2PI, "units", "Off by a factor of 2π (your value is 2π times too large). A units "
-               "slip between frequency f [Hz] and angular frequency ω = 2πf [rad/s]?"),
-        Factor(1 / _2PI, "units", "Off by a factor of 2π (your value is 2π times too small). A units "
-               "slip between frequency f [Hz] and angular frequency ω = 2πf [rad/s]?"),
-    ),
-    "pi": (
-        Factor(math.pi, "factor", "Off by a factor of π (your value is π times too large)."),
-        Factor(1 / math.pi, "factor", "Off by a factor of π (your value is π times too small)."),
-    ),
-    "100": (
-        Factor(100.0, "units", "Off by a factor of 100 — centimetres instead of metres? "
-               "Give the answer in the units the question asks for."),
-        Factor(0.01, "units", "Off by a factor of 1/100 — metres where centimetres were "
-               "expected, or a length taken in cm? Check the units."),
-    ),
-    "1000": (
-        Factor(1000.0, "units", "Off by a factor of 1000 — millimetres or grams instead of "
-               "metres or kilograms?"),
-        Factor(0.001, "units", "Off by a factor of 1/1000 — a unit prefix (milli-, kilo-) slip?"),
-    ),
-    "deg": (
-        Factor(180 / math.pi, "units", "Off by a factor of 180/π — degrees instead of radians?"),
-        Factor(math.pi / 180, "units", "Off by a factor of π/180 — radians where degrees were "
-               "expected?"),
-    ),
-    "60": (
-        Factor(60.0, "units", "Off by a factor of 60 — minutes and seconds mixed up?"),
-        Factor(1 / 60, "units", "Off by a factor of 60 — minutes instead of seconds?"),
-    ),
-    "3.6": (
-        Factor(3.6, "units", "Off by a factor of 3.6 — km/h instead of m/s?"),
-        Factor(1 / 3.6, "units", "Off by a factor of 3.6 — m/s where km/h was expected?"),
-    ),
+#: Slips most questions share; a question may override any of them with its own words.
+STANDARD: dict[str, Slip] = {
+    "sign": Slip("sign", "The size is right but the sign is wrong."),
+    "twice": Slip("factor", "Off by a factor of 2: your value is twice the expected one."),
+    "half": Slip("factor", "Off by a factor of 2: your value is half the expected one."),
+    "swapped": Slip("swapped", "Both components are right but in the wrong order."),
+    "2pi_big": Slip("units", "Off by a factor of 2π, too large: an angular frequency [rad/s] "
+                    "where a frequency [Hz] belongs, or the reverse?"),
+    "2pi_small": Slip("units", "Off by a factor of 2π, too small: a frequency [Hz] taken as an "
+                      "angular frequency [rad/s], or the reverse?"),
+    "deg": Slip("units", "This looks like an angle in degrees where radians belong (or the "
+                "reverse): numpy's trigonometric and Bessel functions take radians."),
+    "cm": Slip("units", "Off by a factor of 100: centimetres where metres are asked for?"),
+    "kmh": Slip("units", "Off by a factor of 3.6: km/h where m/s is asked for?"),
+    "minutes": Slip("units", "Off by a factor of 60: minutes where seconds are asked for?"),
+    "per_minute": Slip("units", "Off by a factor of 60: per minute where per second (Hz) is "
+                       "asked for?"),
+    "percent": Slip("units", "This looks like a percentage: give the plain ratio (a fraction, "
+                    "not per cent)."),
+    "bessel_order": Slip("bessel", "A Bessel function of the wrong order: check which order n "
+                         "of Jₙ the term you need carries."),
+    "bessel_derivative": Slip("bessel", "J and J′ mixed up: a Bessel function where its "
+                              "derivative belongs, or the reverse."),
+    "abs_Lambda": Slip("sign", "The sign is wrong: Λ is negative for this robot; did you use |Λ| "
+                       "(or drop the sign) where Λ itself belongs?"),
+    "zeta": Slip("misprint", "ζ̃ and ζ̃_τ mixed up: the Fourier coefficients in the velocity "
+                 "formula are those of the actuator's velocity ζ̃_τ, not of its position ζ̃ "
+                 "(the paper's Example 2 writes ζ̃ for ζ̃_τ, erratum E8)."),
+    "omega": Slip("factor", "Your value fits a different ω: check that the frequency the question "
+                  "gives enters your answer (and with which power)."),
 }
 
-ALL_FACTORS = tuple(FACTOR_GROUPS)
+
+def slip_of(label: str, slips: dict[str, Slip]) -> Slip:
+    """The slip a label stands for; ``"x+sign"`` is slip x with the sign wrong as well."""
+    base, _, extra = label.partition("+")
+    s = slips.get(base) or STANDARD.get(base)
+    if s is None:
+        return Slip("wrong", "Not right yet.")
+    if extra == "sign":
+        return Slip(s.status, s.message + " The sign is wrong too.")
+    return s
 
 
-@dataclass(frozen=True)
-class Trap:
-    """A specific wrong answer (a known misconception or a misprint of the paper).
-
-    ``value(params)`` gives the wrong answer for the question's parameters; if the student's
-    answer matches it within ``rtol`` the ``message`` is shown.
-    """
-
-    value: Callable[[dict], object]
-    message: str
-    rtol: float = 1e-3
-
-
-# ---------------------------------------------------------------------------------------
-# Diagnosis
-# ---------------------------------------------------------------------------------------
-#: Tolerance used to *recognise* a slip (a factor 2, a sign, ...): looser than the pass
-#: tolerance, since an answer with a units slip may also be rounded.
-DIAGNOSIS_RTOL = 1e-2
-#: An answer within this relative distance (but outside the pass tolerance) is "close".
-CLOSE_RTOL = 5e-2
-
-
-def _near(a: np.ndarray, b: np.ndarray, rtol: float, atol: float = 0.0) -> bool:
-    return bool(np.linalg.norm(a - b) <= atol + rtol * np.linalg.norm(b))
-
-
-@dataclass(frozen=True)
-class Comparison:
-    """How to compare an answer with a reference (tolerances, slips to look for, hints)."""
-
-    rtol: float = 1e-3
-    atol: float = 0.0
-    factors: Sequence[str] = ALL_FACTORS
-    swapped: bool = False  #: look for swapped components (two-component vectors)
-    vector: bool = False  #: report direction/magnitude separately
-    hints: dict[str, str] = field(default_factory=dict)
-
-
-def diagnose(answer: np.ndarray, reference: np.ndarray, traps: Sequence[tuple[np.ndarray, Trap]],
-             how: Comparison) -> tuple[str, str]:
-    """Classify ``answer`` against ``reference``; return ``(status, message)``.
-
-    Order: pass; known traps; wrong sign; swapped components; a factor or units slip (with
-    or without a sign error); close; for vectors, right direction or right magnitude; wrong.
-    """
-    a = np.asarray(answer, dtype=float)
-    r = np.asarray(reference, dtype=float)
-    if _near(a, r, how.rtol, how.atol):
-        return "correct", _with_hint("Correct.", how.hints.get("correct"))
-    for value, trap in traps:
-        if _near(a, np.asarray(value, float), trap.rtol, how.atol):
-            return "trap", trap.message
-    loose = max(how.rtol, DIAGNOSIS_RTOL)
-    if _near(a, -r, loose, how.atol):
-        return "sign", _with_hint("The size is right but the sign is wrong.", how.hints.get("sign"))
-    if how.swapped and a.shape == (2,) and _near(a[::-1], r, loose, how.atol):
-        return "swapped", _with_hint("Both numbers are right but in the wrong order: the x and y "
-                                     "components are swapped.", how.hints.get("swapped"))
-    for group in how.factors:
-        for f in FACTOR_GROUPS[group]:
-            for sign, extra in ((1.0, ""), (-1.0, " The sign is wrong too.")):
-                if _near(a, sign * f.value * r, loose, how.atol):
-                    return f.status, _with_hint(f.message + extra, how.hints.get(group))
-    if _near(a, r, CLOSE_RTOL, how.atol):
-        return "close", _with_hint(
-            f"Close (within {CLOSE_RTOL:.0%}) but not within the {_pct(how.rtol)} tolerance. "
-            "Are you using rounded intermediate values or an approximation? Give at least four "
-            "significant digits.", how.hints.get("close"))
-    if how.vector and a.size >= 2 and np.linalg.norm(r) > 0 and np.linalg.norm(a) > 0:
-        na, nr = np.linalg.norm(a), np.linalg.norm(r)
-        cos = float(np.dot(a, r) / (na * nr))
-        if abs(na - nr) <= loose * nr:
-            if abs(cos) < 0.05:
-                return "direction", _with_hint(
-                    "The magnitude is right but the vector is perpendicular to the expected one.",
-                    how.hints.get("direction"))
-            return "direction", _with_hint("The magnitude is right but the direction is not.",
-                                           how.hints.get("direction"))
-        if cos > 1 - loose**2:
-            return "magnitude", _with_hint("The direction is right but the magnitude is not.",
-                                           how.hints.get("magnitude"))
-    return "wrong", _with_hint("Not right yet.", how.hints.get("wrong"))
+def explain(labels: Iterable[str], slips: dict[str, Slip]) -> tuple[str, str]:
+    """(status, message) naming every slip that explains an answer: one, or all of them."""
+    found = [slip_of(x, slips) for x in sorted(labels)]
+    unique = list(dict.fromkeys(found))
+    if len(unique) == 1:
+        return unique[0].status, unique[0].message
+    statuses = {s.status for s in unique}
+    status = statuses.pop() if len(statuses) == 1 else "ambiguous"
+    body = " ".join(f"({i}) {s.message}" for i, s in enumerate(unique, 1))
+    return status, f"Your answer fits more than one typical slip, so here are all of them: {body}"
 
 
 def _pct(x: float) -> str:
-    return f"{x:.0e}" if x < 1e-4 else f"{100 * x:g}%"
+    return f"{100 * x:g}%"
 
 
-def _with_hint(message: str, hint: str | None) -> str:
-    return f"{message} Hint: {hint}" if hint else message
+def diagnose(table: dict[str, Sequence[str]], levels: Sequence[float], question: str,
+             items: Sequence[np.ndarray], rtol: float, slips: dict[str, Slip]) -> tuple[str, str]:
+    """Classify an answer from the hashed table; return ``(status, message)``.
+
+    Order: pass; modelled slips (all of those that fit); close; for vectors, right magnitude
+    or right direction; wrong.
+    """
+    labels: set[str] = set()
+    for tol in levels:
+        labels |= lookup(table, question, tol, items)
+    if "ref" in labels:
+        return "correct", "Correct."
+    mistakes = labels - {"close", "ref_loose"}
+    if mistakes:
+        return explain(mistakes, slips)
+    if "close" in labels:
+        return "close", (f"Close (within {_pct(CLOSE_RTOL)}) but not within the {_pct(rtol)} "
+                         "tolerance. Rounded intermediate values, or an approximation? Give at "
+                         "least four significant digits.")
+    if len(items) == 1 and items[0].shape == (2,):
+        loose = max(rtol, DIAGNOSIS_RTOL)
+        if "ref_loose" in lookup(table, question, loose, items, part="mag"):
+            return "direction", "The magnitude is right but the direction is not."
+        if "ref_loose" in lookup(table, question, loose, items, part="dir"):
+            return "magnitude", "The direction is right but the magnitude is not."
+    return "wrong", "Not right yet."
