@@ -498,8 +498,12 @@ def table_of(question: str) -> tuple[tuple[float, ...], dict[str, tuple[str, ...
         levels.add(q.loose)
         for part in ("mag", "dir"):
             store("ref_loose", ans.reference, q.loose, part)
+    rn = float(np.linalg.norm(ans.reference))
     for label, t in ans.mistakes.items():
-        tol = t.tol or q.loose
+        # never wider than a fifth of the mistake's distance from the reference: an answer a
+        # little off the reference is "close", not a slip that happens to lie near it
+        dist = float(np.linalg.norm(t.value - ans.reference)) / rn
+        tol = min(t.tol or q.loose, float(f"{dist / 5:.0e}"))
         levels.add(tol)
         store(_label_of(label), t.value, tol)
     table = {k: tuple(sorted(v)) for k, v in sorted(entries.items())}

@@ -1,15 +1,19 @@
 """The homework self-checks, the student/instructor builds, and the secrecy of the answers.
 
-* every reference answer passes; every common slip (wrong sign, factor 2 or 1/2, 2π, 100,
-  swapped components, close but outside the tolerance, a known trap) gets its specific
-  feedback, and no feedback message contains the reference value;
+* every reference answer passes; every modelled slip of a question (sign, factor 2, units,
+  degrees, Bessel order, J for J′, ζ for ζ_τ, |Λ| for Λ, a misprint, ...) gets its own words,
+  and where two slips explain one answer both are named; the faults found by trying the sets
+  as a student (J₂ called a factor π, a percentage called centimetres, formulas in hints, the
+  exponent of hw3 q3 given away, degrees inside vectors) each have a test;
+* no message states a formula or a number, and the hint ladder climbs only with new wrong tries;
 * odd input (None, text, wrong length, nan, an unknown question, a failing function) never
   raises;
 * the committed student and instructor notebooks are exactly what ``homework/build.py`` makes
   from the sources, the instructor versions pass every check, and the student versions hold
   stubs;
 * no reference value (to four significant digits) appears in plain text in the student
-  notebooks or in the checker's source and data.
+  notebooks, the checker's source and data, or the lecturer's guide; the package has no
+  function that returns a reference (only salted hashes are installed).
 """
 
 from __future__ import annotations
@@ -17,6 +21,7 @@ from __future__ import annotations
 import importlib.util
 import math
 import re
+import sys
 from pathlib import Path
 
 import nbformat
@@ -26,31 +31,59 @@ import pytest
 import saucer_edu as se
 from saucer_edu import homework
 from saucer_edu.homework import _feedback, _questions
-from saucer_edu.homework._questions import QUESTIONS, reference
+from saucer_edu.homework._questions import QUESTIONS
 
 ROOT = Path(__file__).resolve().parents[1]
 CHECKER_DIR = ROOT / "src" / "saucer_edu" / "homework"
 NUMERIC = [q for q in QUESTIONS.values() if q.kind in ("number", "vector")]
+GRADED = [q for q in QUESTIONS.values() if q.kind != "design"]
 
 
-def _load_build():
-    spec = importlib.util.spec_from_file_location("homework_build", ROOT / "homework" / "build.py")
+def _load(name: str):
+    spec = importlib.util.spec_from_file_location(f"homework_{name}", ROOT / "homework" / f"{name}.py")
     mod = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = mod
     spec.loader.exec_module(mod)
     return mod
 
 
-build = _load_build()
+build = _load("build")
+answers = _load("answers")
+
+
+@pytest.fixture(autouse=True)
+def _fresh_tries():
+    homework.reset()
+    yield
+    homework.reset()
+
+
+def reference(qid: str) -> np.ndarray:
+    return np.asarray(answers.reference(qid), dtype=float)
 
 
 def _ref(q) -> np.ndarray:
-    return np.asarray(reference(q.id), dtype=float)
+    return reference(q.id)
 
 
-def _hits_trap(q, value) -> bool:
-    p = q.params
-    return any(_feedback._near(np.asarray(value, float), np.asarray(t.value(p), float), t.rtol)
-               for t in q.traps)
+def _answer(q, value):
+    """A value as a student would give it: a float, a tuple, or a function of (g, h)."""
+    value = np.asarray(value, dtype=float)
+    if q.kind == "function":
+        table = dict(zip(q.samples, value.tolist(), strict=True))
+        return lambda g, h: table[(g, h)]
+    return tuple(value.tolist()) if q.kind == "vector" else float(value)
+
+
+def _check(q, value):
+    homework.reset(q.id)
+    return homework.check(q.id, _answer(q, value))
+
+
+def _hits_mistake(q, value) -> bool:
+    v = np.asarray(value, float)
+    return any(np.linalg.norm(v - t.value) <= 0.02 * np.linalg.norm(t.value)
+               for t in answers.compute(q.id).mistakes.values())
 
 
 def _fmt(x: float) -> set[str]:
@@ -72,101 +105,186 @@ def _plain_values():
             yield q.id, float(v)
 
 
+def _all_texts(q) -> list[str]:
+    """Every sentence the checker can show for a question (its slips and its hint ladder)."""
+    texts = [s.message for s in q.slips.values()]
+    texts += [s.message for s in _feedback.STANDARD.values()]
+    return texts + [q.ladder.concept, q.ladder.equation, q.ladder.step]
+
+
 # ---------------------------------------------------------------------------------------
-# References pass, slips are named
+# References pass, modelled slips are named
 # ---------------------------------------------------------------------------------------
-@pytest.mark.parametrize("q", NUMERIC, ids=[q.id for q in NUMERIC])
+@pytest.mark.parametrize("q", GRADED, ids=[q.id for q in GRADED])
 def test_reference_is_accepted(q):
-    fb = homework.check(q.id, _ref(q) if q.kind == "vector" else float(_ref(q)))
+    fb = _check(q, _ref(q))
     assert fb.correct and fb.status == "correct", fb
     assert bool(fb)
 
 
-def _slips(q):
-    r = _ref(q)
-    yield "sign", -r
-    for group in q.how.factors:
-        for f in _feedback.FACTOR_GROUPS[group]:
-            yield f.status, f.value * r
-    if q.how.swapped:
-        yield "swapped", r[::-1]
-    yield "close", r * (1 + min(4 * q.how.rtol, (q.how.rtol + _feedback.CLOSE_RTOL) / 2))
-    if r.ndim:
-        c, s = np.cos(0.7), np.sin(0.7)
-        turned = np.array([[c, -s], [s, c]]) @ r
-        if q.how.vector:
-            yield "magnitude", 1.37 * r
-            yield "direction", turned
-        yield "wrong", 1.37 * turned
-    else:
-        yield "wrong", r * 1.37 + 0.0123 * abs(r)
+@pytest.mark.parametrize("q", GRADED, ids=[q.id for q in GRADED])
+def test_each_modelled_slip_is_named(q):
+    """Every modelled mistake gets its own slip's words (and, if another slip explains the same
+    answer, those too): never another slip alone, never "correct"."""
+    ans = answers.compute(q.id)
+    assert {"sign"} <= set(ans.mistakes) or q.id in ("hw2.q2", "hw2.q3", "hw2.q5"), q.id
+    for label, target in ans.mistakes.items():
+        fb = _check(q, target.value)
+        own = _feedback.slip_of(answers._label_of(label), q.slips)
+        assert not fb.correct, (q.id, label)
+        assert own.message in fb.message, (q.id, label, fb)
+        if fb.status != "ambiguous":
+            assert fb.status == own.status, (q.id, label, fb)
 
 
 @pytest.mark.parametrize("q", NUMERIC, ids=[q.id for q in NUMERIC])
-def test_each_common_slip_gets_its_own_feedback(q):
-    seen = set()
-    for expected, wrong in _slips(q):
-        if _hits_trap(q, wrong):
-            expected = "trap"
-        answer = wrong if q.kind == "vector" else float(wrong)
-        fb = homework.check(q.id, answer)
-        assert fb.status == expected, (q.id, expected, fb)
-        assert not fb.correct
-        seen.add(expected)
-    assert {"sign", "close", "wrong"} <= seen | {"trap"}
+def test_close_and_wrong(q):
+    r = _ref(q)
+    fb = _check(q, r * (1 + 0.03))
+    if not _hits_mistake(q, r * 1.03):
+        assert fb.status == "close" and "Close" in fb.message, fb
+    if not _hits_mistake(q, r * 0.965):
+        assert _check(q, r * 0.965).status == "close"
+    assert not _hits_mistake(q, r * 1.03) or not _hits_mistake(q, r * 0.965), q.id
+    if r.ndim:
+        c, s = np.cos(0.7), np.sin(0.7)
+        turned = np.array([[c, -s], [s, c]]) @ r
+        assert _check(q, 1.37 * r).status == "magnitude"
+        assert _check(q, turned).status == "direction"
+        assert _check(q, 1.37 * turned).status == "wrong"
+    else:
+        assert _check(q, r * 1.57 + 0.0123 * abs(r)).status == "wrong"
 
 
-def test_specific_messages():
-    """The feedback names the slip in words a student understands."""
-    lam = QUESTIONS["hw1.q3"]
-    r = float(reference("hw1.q3"))
-    assert "sign is wrong" in str(homework.check("hw1.q3", -r))
-    assert "λ₂ − λ₁" in homework.check("hw1.q3", -r).message
-    assert "twice" in homework.check("hw1.q3", 2 * r).message
-    assert "half" in homework.check("hw1.q3", r / 2).message
-    f = float(reference("hw3.q9"))
-    msg = homework.check("hw3.q9", 2 * np.pi * f).message
-    assert "2π" in msg and "Hz" in msg and "rad/s" in msg
-    v = float(reference("hw3.q7"))
-    assert "centimetres" in homework.check("hw3.q7", 100 * v).message
-    t = float(reference("hw3.q8"))
-    assert "minutes" in homework.check("hw3.q8", t / 60).message
-    ph = float(reference("hw2.q2"))
-    assert "degrees" in homework.check("hw2.q2", np.degrees(ph)).message
-    assert "Close" in homework.check("hw3.q7", v * 1.01).message
-    assert homework.check("hw3.q7", v * 1.01).status == "close"
-    assert lam.how.rtol <= 1e-3
-
-
-def test_known_traps():
-    """Misprints of the paper and classic misconceptions get their own explanation."""
-    assert "misprint" in homework.check("hw2.q3", 0.16).message           # the paper's 0.16 (E10)
-    assert "E1" in homework.check("hw1.q2", float(reference("hw1.q1"))).message  # M2 = M + mu1
-    assert "6" in homework.check("hw3.q7", float(reference("hw3.q7")) * 6 / (2 * np.pi)).message
-    assert homework.check("hw3.q3", 2.0).status == "trap"
-    assert homework.check("hw3.q3", 2.9962).correct                         # a fitted exponent
-    assert homework.check("hw3.q5", -1.5).status == "trap"                 # -omega: body frame
-    for q in QUESTIONS.values():
-        for trap in q.traps:
-            value = trap.value(q.params)
-            fb = homework.check(q.id, value if np.ndim(value) else float(value))
-            if q.kind == "function":
-                continue
-            assert fb.status == "trap" and fb.message == trap.message, (q.id, fb)
-
-
-def test_no_feedback_reveals_the_reference():
+def test_pass_tolerance_is_the_stated_one():
+    """Inside rtol passes; beyond 4/3 rtol (the grid's slack) never does."""
     for q in NUMERIC:
         r = _ref(q)
-        refs = set().union(*(_fmt(v) for v in np.ravel(r) if v != 0))
-        for _, wrong in _slips(q):
-            msg = homework.check(q.id, wrong if q.kind == "vector" else float(wrong)).message
-            for s in refs:
-                assert s not in msg, (q.id, s, msg)
+        for f in (1 - 0.9 * q.rtol, 1 + 0.9 * q.rtol):
+            assert _check(q, r * f).correct, (q.id, f)
+        for f in (1 - 1.4 * q.rtol, 1 + 1.4 * q.rtol):
+            assert not _check(q, r * f).correct, (q.id, f)
+
+
+# ---------------------------------------------------------------------------------------
+# The faults of the issue
+# ---------------------------------------------------------------------------------------
+def test_wrong_bessel_order_is_not_called_a_factor_pi():
+    """J2 instead of J1 in hw2.q1 (J2/J1 is within 0.5% of 1/π at φ̂ = 1.2)."""
+    from scipy import special
+
+    p = QUESTIONS["hw2.q1"].params
+    lam = se.Robot.from_lambdas(2 / 9, 1 / 9).Lambda
+    psi, ph = 0.3, 1.2
+    assert float(_questions.num(p["phi_hat"])) == ph
+    v = lam * special.jv(2, ph) * np.array([np.sin(psi), np.cos(psi)])
+    assert abs(special.jv(2, ph) / special.j1(ph) * np.pi - 1) < 5e-3   # the coincidence
+    fb = homework.check("hw2.q1", v)
+    assert fb.status == "bessel" and "wrong order" in fb.message, fb
+    assert "π" not in fb.message
+
+
+def test_a_percentage_is_not_called_centimetres():
+    r = float(reference("hw3.q2"))
+    fb = homework.check("hw3.q2", 100 * r)
+    assert "percentage" in fb.message and "centimetre" not in fb.message, fb
+    # and a relative error is never diagnosed with a length unit, whatever the factor
+    for f in (100, 1000, 0.01):
+        assert "metre" not in homework.check("hw3.q2", f * r).message
+
+
+def test_degrees_inside_vectors_are_recognised():
+    R = se.Robot(**_questions._data.ROBOT_HW1)
+    xi, eta, phi = 0.4, 0.3, 0.5
+
+    def x0(angle):
+        c, s = np.cos(angle), np.sin(angle)
+        return -np.array([c * R.lambda2 * xi - s * R.lambda1 * eta, s * R.lambda2 * xi + c * R.lambda1 * eta])
+
+    fb = homework.check("hw1.q8", x0(np.degrees(phi)))          # 28.6 fed to cos and sin
+    assert fb.status == "units" and "degrees" in fb.message, fb
+    fb = homework.check("hw1.q8", x0(np.radians(phi)))          # a calculator in degree mode
+    assert "degrees" in fb.message and "body axes" in fb.message, fb   # both explain it: both named
+    assert fb.status == "ambiguous"
+    lam = se.Robot.from_lambdas(2 / 9, 1 / 9).Lambda
+    from scipy import special
+
+    for psi in (np.degrees(0.3), np.radians(0.3)):
+        v = lam * special.j1(1.2) * np.array([np.sin(psi), np.cos(psi)])
+        fb = homework.check("hw2.q1", v)
+        assert fb.status == "units" and "degrees" in fb.message, fb
+
+
+def test_no_message_states_a_formula_or_a_number():
+    """Slips and hint ladders name the kind of slip and point to the paper: no formula (no
+    '=', '≈', '∝'), no decimal number."""
+    for q in QUESTIONS.values():
+        for text in _all_texts(q):
+            assert not re.search(r"[=≈∝]", text), (q.id, text)
+            assert not re.search(r"\d\.\d", text), (q.id, text)
+
+
+def test_exponent_trap_does_not_give_the_exponent_away():
+    """hw3.q3: no message for a wrong exponent contains the answer, in digits or in words."""
+    p = int(reference("hw3.q3"))
+    q = QUESTIONS["hw3.q3"]
+    words = {1: "one", 2: "two", 3: "three", 4: "four"}
+    texts = _all_texts(q) + [_check(q, x).message for x in (1.0, 2.0, -p, 2.5, p + 1.0)]
+    for text in texts:
+        assert not re.search(rf"(?<![\d⁻]){p}(?!\d)", text.replace("10⁻", "")), text
+        assert words[p] not in text.lower(), text
+
+
+def test_known_misprints_and_misconceptions():
+    assert homework.check("hw2.q3", 0.16).status == "misprint"                    # E10
+    assert "E1" in homework.check("hw1.q2", float(reference("hw1.q1"))).message   # M2 = M + mu1
+    assert "E14" in homework.check("hw3.q7", float(reference("hw3.q7")) * 6 / (2 * np.pi)).message
+    assert homework.check("hw3.q3", 2.0).status == "trap"
+    assert homework.check("hw3.q3", 2.9962).correct                                  # a fitted exponent
+    assert homework.check("hw3.q5", -1.5).status == "frame"                          # -omega: body frame
+    assert homework.check("hw1.q3", 0.0).status == "misprint"                        # Λ = 0 with E1
+
+
+def test_two_slips_that_explain_one_answer_are_both_named():
+    """|Λ| for Λ and a plain sign error give the same vector: both are named, neither alone."""
+    r = reference("hw2.q1")
+    fb = homework.check("hw2.q1", -r)
+    assert "|Λ|" in fb.message and "sign is wrong" in fb.message, fb
+    # hw1.q7: the reciprocal aspect ratio is also what dropping Λ's sign gives
+    assert "reciprocal" in homework.check("hw1.q7", 1 / float(reference("hw1.q7"))).message
+
+
+def test_hint_ladder():
+    q = QUESTIONS["hw2.q3"]
+    r = float(reference("hw2.q3"))
+    first = homework.check("hw2.q3", 3.0 * r)
+    assert q.ladder.concept not in first.message
+    again = homework.check("hw2.q3", 3.0 * r)                    # the same answer: no new rung
+    assert q.ladder.concept not in again.message
+    second = homework.check("hw2.q3", 3.1 * r)
+    assert q.ladder.concept in second.message and q.ladder.equation not in second.message
+    third = homework.check("hw2.q3", 3.2 * r)
+    assert q.ladder.equation in third.message and q.ladder.step not in third.message
+    fourth = homework.check("hw2.q3", 3.3 * r)
+    assert q.ladder.step in fourth.message
+    assert homework.check("hw2.q3", r).message == "Correct."
+    for s in _fmt(r):
+        assert s not in fourth.message
+    homework.reset("hw2.q3")
+    assert q.ladder.concept not in homework.check("hw2.q3", 3.3 * r).message
+
+
+def test_search_loops_are_slowed(monkeypatch):
+    slept = []
+    monkeypatch.setattr(homework.time, "sleep", slept.append)
+    for k in range(homework.THROTTLE_AFTER + 3):
+        homework.check("hw1.q1", 10.0 + k)
+    assert len(slept) == 3 and all(s == homework.THROTTLE_SECONDS for s in slept)
 
 
 def test_function_question():
     assert homework.check("hw1.q5", se.examples.ellipse_Lambda).correct
+    homework.reset()
     assert homework.check("hw1.q5", lambda g, h: -se.examples.ellipse_Lambda(g, h)).status == "sign"
     assert homework.check("hw1.q5", lambda g, h: g * (1 - h) / (1 + h)).status == "trap"
     assert homework.check("hw1.q5", lambda g, h: 2 * se.examples.ellipse_Lambda(g, h)).status == "factor"
@@ -210,16 +328,19 @@ def test_odd_input_never_raises(answer, status):
 
 def test_unknown_question_and_report(capsys):
     assert homework.check("hw9.q1", 1.0).status == "invalid"
-    out = homework.report("hw1", {"answer_q1": float(reference("hw1.q1")), "answer_q3": 0.0})
+    assert homework.check(["hw1.q1"], 1.0).status == "invalid"
+    out = homework.report("hw1", {"answer_q1": float(reference("hw1.q1")), "answer_q3": 0.5})
     assert [fb.status for fb in out][:3] == ["correct", "unanswered", "wrong"]
     assert "1 of 8 correct" in capsys.readouterr().out
+    assert homework._tries == {}, "report() does not count as a try"
 
 
 def test_feedback_renders():
     fb = homework.check("hw1.q1", None)
     assert fb.question in fb._repr_html_() and 'data-status="unanswered"' in fb._repr_html_()
     assert str(fb).startswith("⏳")
-    assert set(_feedback.STATUSES) >= {fb.status, "correct", "sign", "factor", "units", "close"}
+    assert set(_feedback.STATUSES) >= {s.status for q in QUESTIONS.values() for s in q.slips.values()}
+    assert set(_feedback.STATUSES) >= {s.status for s in _feedback.STANDARD.values()}
 
 
 def test_checker_does_not_need_widgets_or_plots():
@@ -287,7 +408,8 @@ def test_instructor_version_passes_every_check(name):
 def test_reference_values_are_not_stored_in_plain_text():
     files = sorted((ROOT / "homework" / "student").glob("*.ipynb")) + sorted(CHECKER_DIR.glob("*"))
     files = [f for f in files if f.is_file() and f.suffix in (".ipynb", ".py", ".json", ".txt")]
-    assert len(files) >= 6
+    files.append(ROOT / "docs" / "teaching.md")          # the lecturer's guide prints no answer
+    assert len(files) >= 7
     texts = {f: f.read_text(encoding="utf-8") for f in files}
     values = list(_plain_values())
     assert len(values) >= 20
@@ -303,10 +425,31 @@ def test_the_plain_text_search_would_find_a_leak(tmp_path):
     assert any(s in leak for s in _fmt(v))
 
 
-def test_encoded_values_round_trip():
-    from saucer_edu.homework import _codec, _data
+def test_no_one_liner_of_the_package_prints_an_answer():
+    """The installed checker has no reference function, no decoder, and imports nothing that
+    computes references; the maintainer script is not part of the package."""
+    import saucer_edu.homework as h
 
-    for qid, blob in _data.ENCODED.items():
-        assert _codec.encode(qid, _codec.decode(qid, blob)) == blob
-        assert str(_codec.decode(qid, blob)) not in blob
-    assert _questions.stored("hw3.q3") == reference("hw3.q3")
+    for mod in (h, _questions, _feedback):
+        for name in ("reference", "stored", "decode", "answers"):
+            assert not hasattr(mod, name), (mod.__name__, name)
+    assert not (CHECKER_DIR / "_codec.py").exists()
+    assert not (CHECKER_DIR / "answers.py").exists()
+    for f in CHECKER_DIR.glob("*.py"):
+        text = f.read_text(encoding="utf-8")
+        assert "import answers" not in text and "homework/answers" not in text.replace(
+            "``homework/answers.py``", ""), f
+    # the table holds hashes and labels only: no float other than the tolerances
+    from saucer_edu.homework import _table
+
+    floats = {v for lv in _table.LEVELS.values() for v in lv}      # tolerances: one digit each
+    assert all(0 < v <= _feedback.CLOSE_RTOL and float(f"{v:.0e}") == v for v in floats), floats
+    for entries in _table.TABLE.values():
+        for k, labels in entries.items():
+            assert re.fullmatch(r"[0-9a-f]{12}", k) and all(isinstance(x, str) for x in labels)
+
+
+def test_the_hash_depends_on_the_question_and_the_salt():
+    a = _feedback.digest("hw1.q1", 1e-3, 0, (5, 1))
+    assert a != _feedback.digest("hw1.q2", 1e-3, 0, (5, 1)) != _feedback.digest("hw1.q1", 1e-3, 0, (6, 1))
+    assert len(a) == 12

@@ -216,7 +216,7 @@ STANDARD: dict[str, Slip] = {
     "deg": Slip("units", "This looks like an angle in degrees where radians belong (or the "
                 "reverse): numpy's trigonometric and Bessel functions take radians."),
     "cm": Slip("units", "Off by a factor of 100: centimetres where metres are asked for?"),
-    "kmh": Slip("units", "Off by a factor of 3.6: km/h where m/s is asked for?"),
+    "kmh": Slip("units", "Off by the factor between km/h and m/s: km/h where m/s is asked for?"),
     "minutes": Slip("units", "Off by a factor of 60: minutes where seconds are asked for?"),
     "per_minute": Slip("units", "Off by a factor of 60: per minute where per second (Hz) is "
                        "asked for?"),
