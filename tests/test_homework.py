@@ -140,12 +140,12 @@ def test_each_modelled_slip_is_named(q):
 @pytest.mark.parametrize("q", NUMERIC, ids=[q.id for q in NUMERIC])
 def test_close_and_wrong(q):
     r = _ref(q)
-    fb = _check(q, r * (1 + 0.03))
-    if not _hits_mistake(q, r * 1.03):
-        assert fb.status == "close" and "Close" in fb.message, fb
-    if not _hits_mistake(q, r * 0.965):
-        assert _check(q, r * 0.965).status == "close"
-    assert not _hits_mistake(q, r * 1.03) or not _hits_mistake(q, r * 0.965), q.id
+    free = [f for f in (1.03, 0.965, 1.015, 0.988, 1.045)
+            if abs(f - 1) > 1.4 * q.rtol and not _hits_mistake(q, r * f)]
+    assert free, q.id
+    for f in free:
+        fb = _check(q, r * f)
+        assert fb.status == "close" and "Close" in fb.message, (f, fb)
     if r.ndim:
         c, s = np.cos(0.7), np.sin(0.7)
         turned = np.array([[c, -s], [s, c]]) @ r
