@@ -453,3 +453,12 @@ def test_the_hash_depends_on_the_question_and_the_salt():
     a = _feedback.digest("hw1.q1", 1e-3, 0, (5, 1))
     assert a != _feedback.digest("hw1.q2", 1e-3, 0, (5, 1)) != _feedback.digest("hw1.q1", 1e-3, 0, (6, 1))
     assert len(a) == 12
+
+
+def test_teaching_guide_lists_the_slips_each_question_recognises():
+    text = (ROOT / "docs" / "teaching.md").read_text(encoding="utf-8")
+    for q in GRADED:
+        row = re.search(rf"^\| `{re.escape(q.id)}` \| (.*) \|$", text, re.M)
+        assert row, q.id
+        labels = {answers._label_of(x).partition("+")[0] for x in answers.compute(q.id).mistakes}
+        assert set(row.group(1).split(", ")) == labels, q.id
