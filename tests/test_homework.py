@@ -137,6 +137,19 @@ def test_each_modelled_slip_is_named(q):
             assert fb.status == own.status, (q.id, label, fb)
 
 
+@pytest.mark.parametrize("q", GRADED, ids=[q.id for q in GRADED])
+def test_no_feedback_reveals_the_reference(q):
+    """Not after any modelled slip, and not at the top of the hint ladder."""
+    refs = set().union(*(_fmt(v) for v in np.ravel(_ref(q)) if v != 0 and not float(v).is_integer()))
+    homework.reset()
+    for target in answers.compute(q.id).mistakes.values():   # no reset: the ladder climbs
+        msg = homework.check(q.id, _answer(q, target.value)).message
+        for s in refs:
+            assert s not in msg, (q.id, s, msg)
+    if len(answers.compute(q.id).mistakes) >= homework.LADDER_AFTER[-1]:
+        assert q.ladder.step in msg
+
+
 @pytest.mark.parametrize("q", NUMERIC, ids=[q.id for q in NUMERIC])
 def test_close_and_wrong(q):
     r = _ref(q)
