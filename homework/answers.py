@@ -144,6 +144,10 @@ def _hw1_q4(p: dict) -> Answers:
 def _ellipse_mistakes(a: Answers, g: np.ndarray, h: np.ndarray) -> None:
     a.standard()
     a.add("mass_share", g * (1 - h) / (1 + h))        # g where m/(M + m) belongs
+    # virtual masses written without their π (rho beta^2, rho alpha^2), the area with it:
+    # in units of rho beta^2, M + m = pi h, mu1 = 1, mu2 = h^2
+    share = g / (1 + g)
+    a.add("pi", share * (np.pi / (np.pi + h) - np.pi * h / (np.pi * h + 1)))
 
 
 @_answers("hw1.q5")

@@ -475,3 +475,13 @@ def test_teaching_guide_lists_the_slips_each_question_recognises():
         assert row, q.id
         labels = {answers._label_of(x).partition("+")[0] for x in answers.compute(q.id).mistakes}
         assert set(row.group(1).split(", ")) == labels, q.id
+
+
+def test_a_lost_pi_in_the_ellipse_derivation():
+    """hw1.q5: virtual masses written without their π (the area with it) is named, not 'wrong'."""
+    def lost_pi(g, h):
+        share = g / (1 + g)
+        return share * (np.pi / (np.pi + h) - np.pi * h / (np.pi * h + 1))
+
+    fb = homework.check("hw1.q5", lost_pi)
+    assert fb.status == "factor" and "π" in fb.message, fb

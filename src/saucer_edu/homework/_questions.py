@@ -96,6 +96,8 @@ def _q(*args, **kwargs) -> Question:
 
 S = Slip
 _NO_FLUID = S("trap", "You left out the fluid: the body's effective mass includes a virtual mass.")
+_PI = S("factor", "A π lost on the way: the ellipse's area and both of its virtual masses carry "
+        "a factor π.")
 _MASS_SHARE = S("trap", "The prefactor is not the mass ratio g itself: which share of the total "
                 "mass does the actuator carry?")
 
@@ -146,13 +148,13 @@ _ELLIPSE = Ladder(
 _q("hw1.q5", "Λ(g, h) of a neutrally buoyant ellipse", "function", "", _ELLIPSE,
    slips={"sign": S("sign", "The size is right but the sign is wrong: check which virtual mass "
                     "goes with which axis, and the order of the difference."),
-          "mass_share": _MASS_SHARE},
+          "mass_share": _MASS_SHARE, "pi": _PI},
    samples=tuple((g, h) for g in (0.2, 0.5, 1.0, 2.5) for h in (0.4, 1.5, 2.0, 3.5, 6.0)))
 
 _q("hw1.q6", "Λ for g = 3/10, h = 3", "number", "", _ELLIPSE,
    slips={"sign": S("sign", "The size is right but the sign is wrong: check which virtual mass "
                     "goes with which axis, and the order of the difference."),
-          "mass_share": _MASS_SHARE})
+          "mass_share": _MASS_SHARE, "pi": _PI})
 
 _q("hw1.q7", "the aspect ratio h for Λ = −1/10, g = 1/2", "number", "",
    Ladder("Invert your Λ(g, h): for Λ < 0 the body is longer along ξ.",
