@@ -485,3 +485,23 @@ def test_a_lost_pi_in_the_ellipse_derivation():
 
     fb = homework.check("hw1.q5", lost_pi)
     assert fb.status == "factor" and "π" in fb.message, fb
+
+
+@pytest.mark.parametrize("tol", [1e-3, 1e-2, 5e-2])
+def test_rounding_grid_holds_every_answer_within_the_tolerance(tol):
+    """Cells stored for a target cover every answer within tol (ln magnitude and angle), for
+    numbers of either sign and for vectors in every direction, across the ±π seam too."""
+    rng = np.random.default_rng(7)
+    for _ in range(300):
+        mag, ang = math.exp(rng.uniform(-8, 8)), rng.uniform(-math.pi, math.pi)
+        if rng.random() < 0.1:
+            ang = math.pi - rng.uniform(0, tol)                  # next to the seam
+        target = np.array([mag * math.cos(ang), mag * math.sin(ang)])
+        stored = set(_feedback.cells_near(target, tol))
+        dm, da = rng.uniform(-0.99, 0.99, 2) * tol
+        answer = mag * math.exp(dm) * np.array([math.cos(ang + da), math.sin(ang + da)])
+        assert _feedback.cell(answer, tol) in stored
+        x = np.asarray(rng.choice([-1, 1]) * mag)
+        assert _feedback.cell(x * math.exp(dm), tol) in set(_feedback.cells_near(x, tol))
+        assert _feedback.cell(-x, tol) not in set(_feedback.cells_near(x, tol))
+    assert _feedback.cell(np.asarray(0.0), tol) == ("0",) == _feedback.cells_near(np.zeros(2), tol)[0]
