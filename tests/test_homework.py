@@ -505,3 +505,17 @@ def test_rounding_grid_holds_every_answer_within_the_tolerance(tol):
         assert _feedback.cell(x * math.exp(dm), tol) in set(_feedback.cells_near(x, tol))
         assert _feedback.cell(-x, tol) not in set(_feedback.cells_near(x, tol))
     assert _feedback.cell(np.asarray(0.0), tol) == ("0",) == _feedback.cells_near(np.zeros(2), tol)[0]
+
+
+def test_numbers_in_the_guide_are_the_checkers():
+    text = " ".join((ROOT / "docs" / "teaching.md").read_text(encoding="utf-8").split())
+    assert f"After {homework.THROTTLE_AFTER} different answers" in text
+    assert f"waits {homework.THROTTLE_SECONDS:g} s" in text
+    assert homework.LADDER_AFTER == (2, 3, 4) and "the 2nd, 3rd and 4th *different* wrong" in text
+    assert f"within {_feedback.CLOSE_RTOL:.0%}" in text
+    assert "relative tolerance 0.1% unless stated" in text
+    assert {q.rtol for q in QUESTIONS.values()} >= {1e-3}
+    course = _load("nbgrader_course")
+    assert (course.AUTO_POINTS, course.DESIGN_POINTS, course.MANUAL_POINTS) == (1, 2, 2)
+    assert "Each numeric question is one autograded point" in text
+    assert "each design question two points" in text and "each written derivation two points" in text
