@@ -293,6 +293,8 @@ def test_search_loops_are_slowed(monkeypatch):
     for k in range(homework.THROTTLE_AFTER + 3):
         homework.check("hw1.q1", 10.0 + k)
     assert len(slept) == 3 and all(s == homework.THROTTLE_SECONDS for s in slept)
+    homework.report("hw1", {"answer_q1": 99.0})                 # report() is throttled as well
+    assert len(slept) == 4
 
 
 def test_function_question():

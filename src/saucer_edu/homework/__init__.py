@@ -124,7 +124,12 @@ def check(question: str, answer: object) -> Feedback:
     Displaying the result in a notebook shows a coloured verdict; ``bool(feedback)`` is True
     for a correct answer. ``None`` (the stub in a student notebook) gives "not answered yet".
     A question id that is not a string, or unknown, gives an "invalid" verdict, never an error.
+    A new wrong answer counts as a try: the hint ladder climbs with the tries.
     """
+    return _check(question, answer, count=True)
+
+
+def _check(question: str, answer: object, count: bool) -> Feedback:
     q = QUESTIONS.get(question) if isinstance(question, str) else None
     if q is None:
         hw = str(question).split(".")[0]
@@ -145,6 +150,8 @@ def check(question: str, answer: object) -> Feedback:
     seen.add(fp)
     if len(seen) > THROTTLE_AFTER:
         time.sleep(THROTTLE_SECONDS)
+    if not count:
+        return Feedback(question, status, message)
     tries = _tries.setdefault(question, set())
     tries.add(fp)
     rungs = sum(len(tries) >= n for n in LADDER_AFTER)
@@ -159,17 +166,13 @@ def report(homework: str, namespace: Mapping[str, object]) -> list[Feedback]:
     """Check every answer of ``homework`` found in ``namespace`` (pass ``globals()``).
 
     Question ``"hw2.q3"`` is read from the variable ``answer_q3``. Prints one line per
-    question and a score; returns the feedback list. Checking here does not count as a try.
+    question and a score; returns the feedback list. Checking here does not climb the hint
+    ladder (it still counts towards the throttle of a search loop).
     """
     out = []
     for qid in questions(homework):
         name = "answer_" + qid.split(".", 1)[1]
-        saved = {k: set(v) for k, v in _tries.items()}, {k: set(v) for k, v in _seen.items()}
-        out.append(check(qid, namespace.get(name)))
-        _tries.clear()
-        _tries.update(saved[0])
-        _seen.clear()
-        _seen.update(saved[1])
+        out.append(_check(qid, namespace.get(name), count=False))
     for fb in out:
         print(fb)
     n_ok = sum(fb.correct for fb in out)
