@@ -71,16 +71,16 @@ def graded(tmp_path_factory):
     course = tmp_path_factory.mktemp("course")
     course_mod.write_course(course)
     out, maximum = {}, {}
+    _nbgrader(course, "generate_assignment", "*")            # every set in one run
     for hw in SETS:
-        _nbgrader(course, "generate_assignment", hw)
         release = nbformat.read(course / "release" / hw / f"{hw}.ipynb", as_version=4)
         source = nbformat.read(course / "source" / hw / f"{hw}.ipynb", as_version=4)
         for kind in ("right", "slip", "blank"):
             path = course / "submitted" / f"{kind}_student" / hw / f"{hw}.ipynb"
             path.parent.mkdir(parents=True)
             nbformat.write(_submission(release, source, kind, hw), path)
-        _nbgrader(course, "autograde", hw)
         maximum[hw] = course_mod.points(hw)
+    _nbgrader(course, "autograde", "*")                      # nine submissions in one run
     from nbgrader.api import Gradebook
 
     with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gb:
