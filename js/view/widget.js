@@ -1,0 +1,313 @@
+// saucer_edu.view -- client-side animation of a swimming saucer (the anywidget entry).
+//
+// The kernel sends the sampled trajectory once per parameter change (trait `frames`, a
+// float64 little-endian row-major buffer of shape (fields.length, n_samples)). Everything
+// else happens here: interpolation, seamless looping over whole periods (each loop is the
+// first one moved by the rigid motion the body made during it), the camera, drawing on a
+// <canvas>, and the playback controls. No message is sent to the kernel during playback.
+//
+// This file wires the parts: the state of playback (simulated time s, playing, speed,
+// follow, legend), the frame loop and the model's listeners. The maths is in
+// trajectory.js, looping.js, camera.js and playback.js (no DOM), the picture in draw.js
+// and overlays.js, the buttons in controls.js.
+
+import { el } from "../shared/dom.js";
+import { Camera } from "./camera.js";
+import { createControls, keyAction } from "./controls.js";
+import { drawFrame } from "./draw.js";
+import { locate, stateAt, stepTime } from "./looping.js";
+import { clampSpeed, nearestSpeed, simPerWallSecond, timeText } from "./playback.js";
+import { DATA_TRAITS, GEOMETRY_TRAITS, PICTURE_TRAITS, readData, readScene } from "./scene.js";
+import { buildTrajectory } from "./trajectory.js";
+
+const CANVAS_LABEL =
+  "Animation of the saucer swimming. Keys: space play or pause, right and left arrows step, Home reset.";
+
+function render({ model, el: host }) {
+  // ---- state ------------------------------------------------------------------------
+  let D = { ok: false, error: "" };
+  let dataDirty = true;
+  let dataVersion = 0; // trajectories received (tests: which one is on screen)
+  let s = 0; // simulated time since t0 (may exceed the sampled span: looping)
+  let playing = false;
+  let speed = 1;
+  let follow = !!model.get("follow");
+  let showLegend = true;
+  let lastNow = null;
+  let rafId = 0;
+  let draws = 0;
+  let cssW = 0;
+  let cssH = 0;
+  let dpr = 1;
+  let destroyed = false;
+  const camera = new Camera();
+  const fpsTimes = [];
+
+  // ---- actions (buttons, keys and the kernel's traits all come here) ------------------
+  const actions = {
+    togglePlay: () => setPlaying(!playing),
+    stepForward: () => step(+1),
+    stepBack: () => step(-1),
+    reset: () => jumpTo(0),
+    toggleFollow: () => setFollow(!follow),
+    toggleLegend: () => {
+      showLegend = !showLegend;
+      controls.showLegend(showLegend);
+      requestDraw();
+    },
+    // PNG of the view, made in the browser from the canvas (no kernel round trip)
+    snapshot: () => {
+      const a = document.createElement("a");
+      a.download = "saucer_view.png";
+      a.href = canvas.toDataURL("image/png");
+      a.className = "saucer-snapshot-link";
+      document.body.append(a);
+      a.click();
+      a.remove();
+    },
+    setSpeed: (v) => setSpeed(v),
+    scrubTo: (i) => {
+      if (!D.ok) return;
+      const j = Math.min(D.m - 1, Math.max(0, i));
+      jumpTo(D.t[j] - D.t0);
+    },
+  };
+
+  // ---- DOM --------------------------------------------------------------------------
+  const root = el("div", { class: "saucer-view", "data-frame": "0", "data-draws": "0" });
+  const stage = el("div", { class: "saucer-stage" });
+  const canvas = el("canvas", {
+    class: "saucer-canvas",
+    tabindex: "0",
+    role: "img",
+    "aria-label": CANVAS_LABEL,
+  });
+  const banner = el("div", { class: "saucer-banner", role: "alert" });
+  banner.hidden = true;
+  stage.append(canvas, banner);
+  const controls = createControls(actions);
+  root.append(stage, controls.element);
+  host.append(root);
+  const ctx = canvas.getContext("2d");
+  canvas.addEventListener("keydown", (ev) => {
+    const action = keyAction(ev.key);
+    if (!action) return;
+    actions[action]();
+    ev.preventDefault();
+  });
+  countKernelMessages(model, root);
+
+  // ---- sizing -----------------------------------------------------------------------
+  function resize() {
+    const w = Math.max(200, Math.floor(stage.clientWidth || root.clientWidth || 640));
+    const h = Math.max(160, model.get("height") | 0 || 420);
+    const r = window.devicePixelRatio || 1;
+    if (w === cssW && h === cssH && r === dpr) return false;
+    cssW = w;
+    cssH = h;
+    dpr = r;
+    canvas.style.width = `${w}px`;
+    canvas.style.height = `${h}px`;
+    canvas.width = Math.round(w * r);
+    canvas.height = Math.round(h * r);
+    camera.reset();
+    return true;
+  }
+  const ro =
+    typeof ResizeObserver !== "undefined"
+      ? new ResizeObserver(() => {
+          if (resize()) requestDraw();
+        })
+      : null;
+  if (ro) ro.observe(stage);
+
+  // ---- frame loop -------------------------------------------------------------------
+  function requestDraw() {
+    if (!rafId && !destroyed) rafId = requestAnimationFrame(frame);
+  }
+
+  function frame(now) {
+    rafId = 0;
+    if (destroyed) return;
+    const dtWall = lastNow == null ? 0 : Math.min(0.1, Math.max(0, (now - lastNow) / 1000));
+    lastNow = now;
+    if (dataDirty) rebuild();
+    if (playing && D.ok && D.L > 0) {
+      s += dtWall * speed * simPerWallSecond(model.get("period"), model.get("seconds_per_period"), D.L);
+    }
+    resize();
+    const moving = draw(dtWall);
+    draws++;
+    root.dataset.drawnVersion = String(dataVersion);
+    root.dataset.draws = String(draws);
+    if (playing) {
+      fpsTimes.push(now);
+      while (fpsTimes.length && now - fpsTimes[0] > 1000) fpsTimes.shift();
+      root.dataset.fps = String(fpsTimes.length);
+    }
+    if (playing || moving) requestDraw();
+    else lastNow = null;
+  }
+
+  function rebuild() {
+    dataDirty = false;
+    const oldL = D.ok ? D.L : 0;
+    D = buildTrajectory(readData(model));
+    camera.forgetSizes();
+    if (D.ok) {
+      if (oldL > 0 && D.L > 0) s = (s / oldL) * D.L; // keep the time fraction
+      if (!(D.L > 0)) s = 0;
+      controls.setFrameCount(D.m);
+      root.dataset.nSamples = String(D.n);
+    } else {
+      s = 0;
+      controls.setFrameCount(0);
+      root.dataset.nSamples = "0";
+    }
+    // new data: glide the camera only for a big change of view; a slider step snaps, so
+    // the picture settles on the first frame after the data arrives
+    camera.retarget("data");
+    updateBanner();
+  }
+
+  function draw(dtWall) {
+    const scene = readScene(model);
+    const st = D.ok ? stateAt(D, s) : null;
+    const { S, moving } = camera.update(D, scene, st, follow, cssW, cssH, dtWall);
+    drawFrame(ctx, D, scene, st, camera, S, cssW, cssH, { follow, showLegend, dpr });
+    const frameIdx = st ? st.j : 0;
+    root.dataset.frame = String(frameIdx);
+    root.dataset.simTime = st ? String(s) : "0";
+    root.dataset.loop = st ? String(st.k) : "0";
+    controls.showFrame(frameIdx, timeText(D, scene, st));
+    return moving;
+  }
+
+  function updateBanner() {
+    const msg = model.get("message") || (D.ok ? "" : D.error || "");
+    banner.textContent = msg;
+    banner.hidden = !msg;
+    root.classList.toggle("saucer-has-message", !!msg);
+  }
+
+  // ---- playback (client-side only) ----------------------------------------------------
+  function setPlaying(on) {
+    playing = !!on;
+    controls.showPlaying(playing);
+    root.dataset.playing = playing ? "true" : "false";
+    lastNow = null;
+    fpsTimes.length = 0;
+    requestDraw();
+  }
+
+  function jumpTo(newS) {
+    s = Math.max(0, newS);
+    camera.retarget();
+    if (D.ok) {
+      // publish the new position right away; the drawing follows on the next frame
+      const { k, j } = locate(D, s);
+      root.dataset.frame = String(j);
+      root.dataset.simTime = String(s);
+      root.dataset.loop = String(k);
+    }
+    requestDraw();
+  }
+
+  function step(dir) {
+    const target = stepTime(D, s, dir);
+    if (target === null) return;
+    setPlaying(false);
+    jumpTo(target);
+  }
+
+  function setSpeed(v) {
+    speed = clampSpeed(v);
+    controls.showSpeed(nearestSpeed(v));
+    root.dataset.speed = String(speed);
+    lastNow = null;
+  }
+
+  function setFollow(on) {
+    follow = !!on;
+    controls.showFollow(follow);
+    camera.retarget();
+    requestDraw();
+  }
+
+  // ---- model listeners --------------------------------------------------------------
+  const listeners = [];
+  const on = (name, cb) => {
+    model.on(`change:${name}`, cb);
+    listeners.push([`change:${name}`, cb]);
+  };
+  const markData = () => {
+    dataDirty = true;
+    dataVersion++;
+    root.dataset.dataVersion = String(dataVersion);
+    requestDraw();
+  };
+  for (const name of DATA_TRAITS) on(name, markData);
+  on("playing", () => setPlaying(model.get("playing")));
+  on("speed", () => setSpeed(model.get("speed")));
+  on("follow", () => setFollow(model.get("follow")));
+  on("message", () => {
+    updateBanner();
+    requestDraw();
+  });
+  on("projector", () => {
+    root.classList.toggle("saucer-projector", !!model.get("projector"));
+    requestDraw();
+  });
+  for (const name of PICTURE_TRAITS) {
+    on(name, () => {
+      if (GEOMETRY_TRAITS.includes(name)) {
+        camera.retarget();
+        camera.forgetSizes();
+      }
+      requestDraw();
+    });
+  }
+
+  // test/debug hook: lab-frame state at simulated time s (null without data)
+  root.saucerStateAt = (sim) => (D.ok ? { ...stateAt(D, sim), L: D.L, m: D.m } : null);
+
+  // ---- start --------------------------------------------------------------------------
+  root.classList.toggle("saucer-projector", !!model.get("projector"));
+  setSpeed(model.get("speed") || 1);
+  setFollow(follow);
+  resize();
+  if (model.get("playing")) setPlaying(true);
+  requestDraw();
+
+  return () => {
+    destroyed = true;
+    if (rafId) cancelAnimationFrame(rafId);
+    rafId = 0;
+    if (ro) ro.disconnect();
+    for (const [ev, cb] of listeners) model.off(ev, cb);
+  };
+}
+
+/**
+ * Test hook: count every model.save_changes call made through this model in
+ * root.dataset.kernelMsgs (it stays 0 during playback: the view never writes to the kernel).
+ */
+function countKernelMessages(model, root) {
+  let kernelMsgs = 0;
+  try {
+    if (typeof model.save_changes === "function") {
+      const orig = model.save_changes.bind(model);
+      model.save_changes = (...args) => {
+        kernelMsgs++;
+        root.dataset.kernelMsgs = String(kernelMsgs);
+        return orig(...args);
+      };
+      root.dataset.kernelMsgsHooked = "true";
+    }
+  } catch (_e) {
+    /* frozen model proxy: nothing in this view calls save_changes anyway */
+  }
+  root.dataset.kernelMsgs = "0";
+}
+
+export default { render };
