@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -100,7 +101,9 @@ def test_trait_validation():
 
 def test_static_assets_ship_with_the_module():
     view = SaucerView()
-    assert "export default" in view._esm and "requestAnimationFrame" in view._esm
+    # an ES module with a default export (esbuild writes it as `export { x as default }`)
+    assert re.search(r"export default|export \{[^}]*\bas default\b", view._esm)
+    assert "requestAnimationFrame" in view._esm
     assert ".saucer-view" in view._css
     # playback never writes to the kernel: the ESM has no model.set / save_changes calls
     assert "model.set(" not in view._esm
