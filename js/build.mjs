@@ -3,6 +3,7 @@
 //   node js/build.mjs              write the bundles (commit them: pip and Binder need no Node)
 //   node js/build.mjs --check      exit 1 if a committed bundle differs from a fresh build
 //   node js/build.mjs --outdir D   write the bundles into D instead (same file names)
+//   node js/build.mjs --list       print BUNDLES as JSON (tests/test_js.py reads it)
 //
 // The bundles are ES modules, not minified, so a reader of the installed package can read
 // them. Add a new panel to BUNDLES (entry module -> static file name).
@@ -53,6 +54,10 @@ export async function buildAll() {
 }
 
 async function main(argv) {
+  if (argv.includes("--list")) {
+    console.log(JSON.stringify(BUNDLES));
+    return;
+  }
   const check = argv.includes("--check");
   const i = argv.indexOf("--outdir");
   const outdir = i >= 0 ? resolve(argv[i + 1]) : STATIC;

@@ -8,6 +8,7 @@ tests fail instead of skipping). The pinned tools of package-lock.json are insta
 
 from __future__ import annotations
 
+import json
 import os
 import re
 import shutil
@@ -18,7 +19,6 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 STATIC = ROOT / "src" / "saucer_edu" / "static"
-BUNDLES = {"view.js": "js/view/widget.js"}  # as BUNDLES in js/build.mjs
 LINTED = ["js", "src/saucer_edu/static/view.css", "biome.json", "package.json"]  # as "lint" in package.json
 TIMEOUT_S = 600
 
@@ -46,9 +46,13 @@ def node() -> str:
 
 
 def test_committed_bundle_is_up_to_date(node, tmp_path):
+    listed = _run([node, "js/build.mjs", "--list"])
+    assert listed.returncode == 0, listed.stderr
+    bundles = json.loads(listed.stdout)  # entry module -> file in src/saucer_edu/static/
+    assert bundles.get("js/view/widget.js") == "view.js"
     r = _run([node, "js/build.mjs", "--outdir", str(tmp_path)])
     assert r.returncode == 0, r.stderr
-    for name, entry in BUNDLES.items():
+    for entry, name in bundles.items():
         fresh = (tmp_path / name).read_bytes()
         committed = (STATIC / name).read_bytes()
         assert fresh == committed, (
