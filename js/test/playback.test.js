@@ -2,7 +2,7 @@ import assert from "node:assert/strict";
 import { test } from "node:test";
 import { decimalsFor, fmt, fmtSig, niceStep } from "../shared/format.js";
 import { KEYS, keyAction } from "../view/controls.js";
-import { clampSpeed, nearestSpeed, SPEEDS, simPerWallSecond, timeText } from "../view/playback.js";
+import { clampSpeed, nearestSpeed, Playback, SPEEDS, simPerWallSecond, timeText } from "../view/playback.js";
 import { buildTrajectory } from "../view/trajectory.js";
 import { data, scene, swimFns } from "./helpers.js";
 
@@ -54,4 +54,27 @@ test("keyboard map: each key names one action", () => {
   const all = KEYS.flatMap((k) => k.keys);
   assert.equal(new Set(all).size, all.length);
   for (const k of KEYS) assert.ok(k.help.length > 0);
+});
+
+test("playback state: advance only while playing, keep the loop fraction on new data", () => {
+  const D = buildTrajectory(data(swimFns, { span: 4, n: 41, period: 2 }));
+  const p = new Playback();
+  p.advance(D, 0.5, 2, 4);
+  assert.equal(p.s, 0); // paused
+  p.playing = true;
+  assert.equal(p.setSpeed(2.2), 2); // the menu shows 2x, the rate is 2.2x
+  assert.equal(p.speed, 2.2);
+  p.setSpeed(2);
+  p.advance(D, 0.5, 2, 4); // 0.5 s wall x 2x x (2 / 4) sim per wall second
+  assert.equal(p.s, 0.5);
+  p.advance({ ok: false }, 0.5, 2, 4);
+  assert.equal(p.s, 0.5); // nothing to loop
+  const D2 = buildTrajectory(data(swimFns, { span: 8, n: 81, period: 2 }));
+  p.newData(D.L, D2);
+  assert.equal(p.s, 1); // a quarter of the loop, as before
+  p.jump(-3);
+  assert.equal(p.s, 0);
+  p.jump(2.5);
+  p.newData(D2.L, { ok: false, error: "bad" });
+  assert.equal(p.s, 0);
 });

@@ -41,3 +41,44 @@ export function timeText(D, scene, st) {
   const per = P > 0 ? `  (${fmt(st.s / P, 2)} T)` : "";
   return `t = ${fmt(t, 2)}${timeUnit(scene)}${per}`;
 }
+
+/**
+ * Playback state: simulated time s since t0 (it runs on past the samples: looping), whether
+ * it plays, and the rate. The widget's buttons, keys and traits change it; the frame loop
+ * advances it.
+ */
+export class Playback {
+  constructor() {
+    this.s = 0;
+    this.playing = false;
+    this.speed = 1;
+  }
+
+  /** Set the rate from a requested speed; returns the menu choice to show. */
+  setSpeed(v) {
+    this.speed = clampSpeed(v);
+    return nearestSpeed(v);
+  }
+
+  /** Go to simulated time s (never before t0). */
+  jump(s) {
+    this.s = Math.max(0, s);
+  }
+
+  /** Advance by dtWall [s of wall clock] if playing and there is something to loop. */
+  advance(D, dtWall, period, secondsPerPeriod) {
+    if (this.playing && D.ok && D.L > 0) {
+      this.s += dtWall * this.speed * simPerWallSecond(period, secondsPerPeriod, D.L);
+    }
+  }
+
+  /** A new trajectory D replaced one of looped span oldL: keep the fraction of the loop. */
+  newData(oldL, D) {
+    if (!D.ok) {
+      this.s = 0;
+      return;
+    }
+    if (oldL > 0 && D.L > 0) this.s = (this.s / oldL) * D.L;
+    if (!(D.L > 0)) this.s = 0;
+  }
+}

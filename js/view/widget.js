@@ -16,7 +16,7 @@ import { Camera } from "./camera.js";
 import { createControls, keyAction } from "./controls.js";
 import { drawFrame } from "./draw.js";
 import { locate, stateAt, stepTime } from "./looping.js";
-import { clampSpeed, nearestSpeed, simPerWallSecond, timeText } from "./playback.js";
+import { Playback, timeText } from "./playback.js";
 import { DATA_TRAITS, GEOMETRY_TRAITS, PICTURE_TRAITS, readData, readScene } from "./scene.js";
 import { buildTrajectory } from "./trajectory.js";
 
@@ -28,9 +28,7 @@ function render({ model, el: host }) {
   let D = { ok: false, error: "" };
   let dataDirty = true;
   let dataVersion = 0; // trajectories received (tests: which one is on screen)
-  let s = 0; // simulated time since t0 (may exceed the sampled span: looping)
-  let playing = false;
-  let speed = 1;
+  const play = new Playback(); // simulated time s, playing, speed
   let follow = !!model.get("follow");
   let showLegend = true;
   let lastNow = null;
@@ -45,7 +43,7 @@ function render({ model, el: host }) {
 
   // ---- actions (buttons, keys and the kernel's traits all come here) ------------------
   const actions = {
-    togglePlay: () => setPlaying(!playing),
+    togglePlay: () => setPlaying(!play.playing),
     stepForward: () => step(+1),
     stepBack: () => step(-1),
     reset: () => jumpTo(0),
@@ -132,20 +130,18 @@ function render({ model, el: host }) {
     const dtWall = lastNow == null ? 0 : Math.min(0.1, Math.max(0, (now - lastNow) / 1000));
     lastNow = now;
     if (dataDirty) rebuild();
-    if (playing && D.ok && D.L > 0) {
-      s += dtWall * speed * simPerWallSecond(model.get("period"), model.get("seconds_per_period"), D.L);
-    }
+    play.advance(D, dtWall, model.get("period"), model.get("seconds_per_period"));
     resize();
     const moving = draw(dtWall);
     draws++;
     root.dataset.drawnVersion = String(dataVersion);
     root.dataset.draws = String(draws);
-    if (playing) {
+    if (play.playing) {
       fpsTimes.push(now);
       while (fpsTimes.length && now - fpsTimes[0] > 1000) fpsTimes.shift();
       root.dataset.fps = String(fpsTimes.length);
     }
-    if (playing || moving) requestDraw();
+    if (play.playing || moving) requestDraw();
     else lastNow = null;
   }
 
@@ -154,13 +150,11 @@ function render({ model, el: host }) {
     const oldL = D.ok ? D.L : 0;
     D = buildTrajectory(readData(model));
     camera.forgetSizes();
+    play.newData(oldL, D); // keep the time fraction
     if (D.ok) {
-      if (oldL > 0 && D.L > 0) s = (s / oldL) * D.L; // keep the time fraction
-      if (!(D.L > 0)) s = 0;
       controls.setFrameCount(D.m);
       root.dataset.nSamples = String(D.n);
     } else {
-      s = 0;
       controls.setFrameCount(0);
       root.dataset.nSamples = "0";
     }
@@ -172,12 +166,12 @@ function render({ model, el: host }) {
 
   function draw(dtWall) {
     const scene = readScene(model);
-    const st = D.ok ? stateAt(D, s) : null;
+    const st = D.ok ? stateAt(D, play.s) : null;
     const { S, moving } = camera.update(D, scene, st, follow, cssW, cssH, dtWall);
     drawFrame(ctx, D, scene, st, camera, S, cssW, cssH, { follow, showLegend, dpr });
     const frameIdx = st ? st.j : 0;
     root.dataset.frame = String(frameIdx);
-    root.dataset.simTime = st ? String(s) : "0";
+    root.dataset.simTime = st ? String(play.s) : "0";
     root.dataset.loop = st ? String(st.k) : "0";
     controls.showFrame(frameIdx, timeText(D, scene, st));
     return moving;
@@ -192,38 +186,37 @@ function render({ model, el: host }) {
 
   // ---- playback (client-side only) ----------------------------------------------------
   function setPlaying(on) {
-    playing = !!on;
-    controls.showPlaying(playing);
-    root.dataset.playing = playing ? "true" : "false";
+    play.playing = !!on;
+    controls.showPlaying(play.playing);
+    root.dataset.playing = play.playing ? "true" : "false";
     lastNow = null;
     fpsTimes.length = 0;
     requestDraw();
   }
 
   function jumpTo(newS) {
-    s = Math.max(0, newS);
+    play.jump(newS);
     camera.retarget();
     if (D.ok) {
       // publish the new position right away; the drawing follows on the next frame
-      const { k, j } = locate(D, s);
+      const { k, j } = locate(D, play.s);
       root.dataset.frame = String(j);
-      root.dataset.simTime = String(s);
+      root.dataset.simTime = String(play.s);
       root.dataset.loop = String(k);
     }
     requestDraw();
   }
 
   function step(dir) {
-    const target = stepTime(D, s, dir);
+    const target = stepTime(D, play.s, dir);
     if (target === null) return;
     setPlaying(false);
     jumpTo(target);
   }
 
   function setSpeed(v) {
-    speed = clampSpeed(v);
-    controls.showSpeed(nearestSpeed(v));
-    root.dataset.speed = String(speed);
+    controls.showSpeed(play.setSpeed(v));
+    root.dataset.speed = String(play.speed);
     lastNow = null;
   }
 

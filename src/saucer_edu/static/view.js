@@ -479,6 +479,37 @@ function timeText(D, scene, st) {
   const per = P > 0 ? `  (${fmt(st.s / P, 2)} T)` : "";
   return `t = ${fmt(t, 2)}${timeUnit(scene)}${per}`;
 }
+var Playback = class {
+  constructor() {
+    this.s = 0;
+    this.playing = false;
+    this.speed = 1;
+  }
+  /** Set the rate from a requested speed; returns the menu choice to show. */
+  setSpeed(v) {
+    this.speed = clampSpeed(v);
+    return nearestSpeed(v);
+  }
+  /** Go to simulated time s (never before t0). */
+  jump(s) {
+    this.s = Math.max(0, s);
+  }
+  /** Advance by dtWall [s of wall clock] if playing and there is something to loop. */
+  advance(D, dtWall, period, secondsPerPeriod) {
+    if (this.playing && D.ok && D.L > 0) {
+      this.s += dtWall * this.speed * simPerWallSecond(period, secondsPerPeriod, D.L);
+    }
+  }
+  /** A new trajectory D replaced one of looped span oldL: keep the fraction of the loop. */
+  newData(oldL, D) {
+    if (!D.ok) {
+      this.s = 0;
+      return;
+    }
+    if (oldL > 0 && D.L > 0) this.s = this.s / oldL * D.L;
+    if (!(D.L > 0)) this.s = 0;
+  }
+};
 
 // js/view/controls.js
 var ICONS = {
@@ -1336,9 +1367,7 @@ function render({ model, el: host }) {
   let D = { ok: false, error: "" };
   let dataDirty = true;
   let dataVersion = 0;
-  let s = 0;
-  let playing = false;
-  let speed = 1;
+  const play = new Playback();
   let follow = !!model.get("follow");
   let showLegend = true;
   let lastNow = null;
@@ -1351,7 +1380,7 @@ function render({ model, el: host }) {
   const camera = new Camera();
   const fpsTimes = [];
   const actions = {
-    togglePlay: () => setPlaying(!playing),
+    togglePlay: () => setPlaying(!play.playing),
     stepForward: () => step(1),
     stepBack: () => step(-1),
     reset: () => jumpTo(0),
@@ -1428,20 +1457,18 @@ function render({ model, el: host }) {
     const dtWall = lastNow == null ? 0 : Math.min(0.1, Math.max(0, (now - lastNow) / 1e3));
     lastNow = now;
     if (dataDirty) rebuild();
-    if (playing && D.ok && D.L > 0) {
-      s += dtWall * speed * simPerWallSecond(model.get("period"), model.get("seconds_per_period"), D.L);
-    }
+    play.advance(D, dtWall, model.get("period"), model.get("seconds_per_period"));
     resize();
     const moving = draw(dtWall);
     draws++;
     root.dataset.drawnVersion = String(dataVersion);
     root.dataset.draws = String(draws);
-    if (playing) {
+    if (play.playing) {
       fpsTimes.push(now);
       while (fpsTimes.length && now - fpsTimes[0] > 1e3) fpsTimes.shift();
       root.dataset.fps = String(fpsTimes.length);
     }
-    if (playing || moving) requestDraw();
+    if (play.playing || moving) requestDraw();
     else lastNow = null;
   }
   function rebuild() {
@@ -1449,13 +1476,11 @@ function render({ model, el: host }) {
     const oldL = D.ok ? D.L : 0;
     D = buildTrajectory(readData(model));
     camera.forgetSizes();
+    play.newData(oldL, D);
     if (D.ok) {
-      if (oldL > 0 && D.L > 0) s = s / oldL * D.L;
-      if (!(D.L > 0)) s = 0;
       controls.setFrameCount(D.m);
       root.dataset.nSamples = String(D.n);
     } else {
-      s = 0;
       controls.setFrameCount(0);
       root.dataset.nSamples = "0";
     }
@@ -1464,12 +1489,12 @@ function render({ model, el: host }) {
   }
   function draw(dtWall) {
     const scene = readScene(model);
-    const st = D.ok ? stateAt(D, s) : null;
+    const st = D.ok ? stateAt(D, play.s) : null;
     const { S, moving } = camera.update(D, scene, st, follow, cssW, cssH, dtWall);
     drawFrame(ctx, D, scene, st, camera, S, cssW, cssH, { follow, showLegend, dpr });
     const frameIdx = st ? st.j : 0;
     root.dataset.frame = String(frameIdx);
-    root.dataset.simTime = st ? String(s) : "0";
+    root.dataset.simTime = st ? String(play.s) : "0";
     root.dataset.loop = st ? String(st.k) : "0";
     controls.showFrame(frameIdx, timeText(D, scene, st));
     return moving;
@@ -1481,34 +1506,33 @@ function render({ model, el: host }) {
     root.classList.toggle("saucer-has-message", !!msg);
   }
   function setPlaying(on2) {
-    playing = !!on2;
-    controls.showPlaying(playing);
-    root.dataset.playing = playing ? "true" : "false";
+    play.playing = !!on2;
+    controls.showPlaying(play.playing);
+    root.dataset.playing = play.playing ? "true" : "false";
     lastNow = null;
     fpsTimes.length = 0;
     requestDraw();
   }
   function jumpTo(newS) {
-    s = Math.max(0, newS);
+    play.jump(newS);
     camera.retarget();
     if (D.ok) {
-      const { k, j } = locate(D, s);
+      const { k, j } = locate(D, play.s);
       root.dataset.frame = String(j);
-      root.dataset.simTime = String(s);
+      root.dataset.simTime = String(play.s);
       root.dataset.loop = String(k);
     }
     requestDraw();
   }
   function step(dir) {
-    const target = stepTime(D, s, dir);
+    const target = stepTime(D, play.s, dir);
     if (target === null) return;
     setPlaying(false);
     jumpTo(target);
   }
   function setSpeed(v) {
-    speed = clampSpeed(v);
-    controls.showSpeed(nearestSpeed(v));
-    root.dataset.speed = String(speed);
+    controls.showSpeed(play.setSpeed(v));
+    root.dataset.speed = String(play.speed);
     lastNow = null;
   }
   function setFollow(on2) {
