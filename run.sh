@@ -84,20 +84,19 @@ app() {
   PORT="$PORT" exec "$VENV/bin/saucer-edu" app --port="$PORT" "$@"
 }
 
-need_proxy() {
-  # JupyterHub's proxy for tests/serving/test_hub.py, from the npm registry, kept in build/
-  if [ -x build/node/node_modules/.bin/configurable-http-proxy ]; then return 0; fi
-  if command -v npm >/dev/null 2>&1; then
-    echo "Installing configurable-http-proxy (npm) into build/node ..."
-    npm install --silent --prefix build/node configurable-http-proxy@5 --no-audit --no-fund
-  fi
+need_node() {
+  # the JavaScript tools of the tests, exactly as package-lock.json pins them: esbuild (the view's
+  # bundle), Biome (lint), configurable-http-proxy (JupyterHub's proxy, tests/serving/test_hub.py)
+  npm ci --silent --no-audit --no-fund
 }
 
 tests() {
   setup
   need_debs
-  need_proxy
+  need_node
   "$VENV/bin/ruff" check src tests benchmarks deploy
+  npm run --silent check-bundle   # the shipped static/view.js is the bundle of js/
+  npm run --silent lint
   if [ "$#" -gt 0 ]; then
     "$VENV/bin/python" -m pytest "$@"
   else

@@ -1,10 +1,9 @@
 """The app behind JupyterHub (deploy/jupyterhub_config.py): two students log in, each opens
 ``/user/<name>/voila/render/apps/saucer.ipynb`` and gets a working app of their own.
 
-Needs ``jupyterhub`` (PyPI) and ``configurable-http-proxy`` (npm; found on PATH, at
-``$SAUCER_CHP`` or in ``build/node``, where ``npm install --prefix build/node
-configurable-http-proxy@5`` puts it). Without them the test is skipped -- unless ``CI`` is
-set, where it fails.
+Needs ``jupyterhub`` (PyPI) and ``configurable-http-proxy`` (npm, pinned in package-lock.json;
+found on PATH, at ``$SAUCER_CHP`` or in ``node_modules``, where ``npm ci`` puts it). Without them
+the test is skipped -- unless ``CI`` is set, where it fails.
 """
 
 from __future__ import annotations
@@ -32,7 +31,7 @@ APP = "voila/render/apps/saucer.ipynb"
 
 def _chp() -> str | None:
     for cand in (os.environ.get("SAUCER_CHP"), shutil.which("configurable-http-proxy"),
-                 str(ROOT / "build" / "node" / "node_modules" / ".bin" / "configurable-http-proxy")):
+                 str(ROOT / "node_modules" / ".bin" / "configurable-http-proxy")):
         if cand and Path(cand).exists():
             return cand
     return None
@@ -44,8 +43,7 @@ def hub(tmp_path_factory):
         unavailable("jupyterhub is not installed (pip install jupyterhub)")
     chp = _chp()
     if chp is None:
-        unavailable("configurable-http-proxy not found (npm install --prefix build/node "
-                    "configurable-http-proxy@5)")
+        unavailable("configurable-http-proxy not found (run `npm ci` in the repository)")
     if shutil.which("node") is None:
         unavailable("Node.js is not installed (configurable-http-proxy needs it)")
     state = tmp_path_factory.mktemp("hub")
