@@ -50,7 +50,8 @@ upgrade() {
   cp uv.lock build/uv.lock.before
   cp binder/requirements.txt build/requirements.txt.before
   lock --upgrade
-  if setup && tests; then
+  # the tests in a process of their own: `set -e` holds there (it does not inside an `if`)
+  if setup && bash ./run.sh test; then
     echo "uv.lock upgraded and tested: review 'git diff uv.lock binder/requirements.txt' and commit"
   else
     echo "tests failed with the upgraded lock: the previous lock is restored" >&2
