@@ -136,7 +136,10 @@ def kinetic_energy(
         robot, gait.xi(t), gait.eta(t), w * gait.xi_tau(t), w * gait.eta_tau(t),
         gait.sigma(robot, t, w),
     )
-    parts["total"] = sum(parts.values())
+    total = np.zeros(np.shape(t))
+    for part in parts.values():
+        total = total + part
+    parts["total"] = total
     return parts
 
 

@@ -523,8 +523,8 @@ def shape_space_field(
 
     (x0, x1), (y0, y1) = _span(loop.phi), _span(loop.zeta)
     hx, hy = (x1 - x0) / nx, (y1 - y0) / ny
-    phi = x0 + hx * (np.arange(nx) + 0.5)
-    zeta = y0 + hy * (np.arange(ny) + 0.5)
+    phi = np.asarray(x0 + hx * (np.arange(nx) + 0.5), dtype=np.float64)
+    zeta = np.asarray(y0 + hy * (np.arange(ny) + 0.5), dtype=np.float64)
     w = _winding_grid(loop.phi[:-1], loop.zeta[:-1], phi, zeta)
     field = robot.Lambda * _unit_field(g.psi, phi)
     return ShapeField(phi=phi, zeta=zeta, winding=w, field=field, cell_area=hx * hy)
