@@ -117,7 +117,7 @@ def most_efficient_coefficients(
     ph = v.finite("phi_hat", phi_hat)
     N = _terms(terms)
     if N is None:
-        raise ValueError("terms must be a positive integer, got None")
+        raise ValueError(f"terms must be a positive integer, got {terms!r}")
     if ph == 0.0:
         raise ValueError(
             "phi_hat must be non-zero: with a body that does not turn (phi = 0) no zigzag swims,"
