@@ -129,7 +129,8 @@ def test_installed_console_command_serves_the_app_from_any_folder(installed, tmp
                    if any(os.path.basename(a).startswith("kernel-") for a in k.cmdline())]
         assert kernels and all(k.cmdline()[0].startswith(str(installed)) for k in kernels)
         pg.screenshot(path=str(output_dir / "installed-app.png"))
-    assert "Traceback" not in log.read_text(errors="replace")
+        # no error while serving (what the kernels print while the server shuts down is not the app's)
+        assert "Traceback" not in log.read_text(errors="replace")
 
 
 def test_plain_voila_from_the_repository_serves_a_working_app(page_factory, output_dir, tmp_path):
