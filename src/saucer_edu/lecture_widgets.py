@@ -1,0 +1,460 @@
+r"""Small focused widgets, one idea per lecture notebook.
+
+Each widget is a few sliders, one picture and one line of numbers, built from the library's
+pieces: the numbers come from :mod:`saucer_edu.core` (closed forms and, where the lecture's
+point is the agreement, :func:`saucer_edu.simulate`), the picture from matplotlib. The
+callbacks only read the sliders, call one ``compute`` function and show its result; the
+``compute`` functions are plain functions of the slider values, so a test can call them
+directly and compare with what the widget shows.
+
+======================  ==========  ================================================
+widget                  notebook    the idea
+======================  ==========  ================================================
+:func:`added_mass`      01          :math:`\Lambda = \lambda_2 - \lambda_1` comes from
+                                    the asymmetry of the added masses
+:func:`tumbling`        02          the heading is :math:`(\eta_0, \xi_0)`, not the
+                                    actuator's direction
+:func:`rail`            03          the rail slope :math:`\psi` alone steers
+:func:`bessel`          04          speed :math:`\propto J_1(\hat\varphi)`: an optimum and
+                                    a reversal
+:func:`epsilon`         05          small :math:`\hat\varphi = b_1 = \varepsilon`: speed
+                                    :math:`\propto\varepsilon^2`
+:func:`engineering`     06          speed :math:`= 2\pi f|\Lambda|A` and whether the
+                                    actuator fits in the body
+:func:`smooth_start_k`  07          the sign :math:`(-1)^{(k-1)/2}` of erratum E11
+======================  ==========  ================================================
+
+Values arriving from a browser are untrusted: the sliders refuse (not clamp) values out of
+range and say so in the widget's message line; the widget keeps working.
+"""
+
+from __future__ import annotations
+
+import html
+import io
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import ipywidgets as W
+import numpy as np
+from matplotlib.figure import Figure
+from scipy import special
+
+from . import core, plots
+from .dashboards import GuardedFloatSlider
+
+__all__ = [
+    "LectureWidget", "Slider", "added_mass", "bessel", "engineering", "epsilon", "rail",
+    "smooth_start_k", "tumbling",
+]
+
+
+@dataclass(frozen=True)
+class Slider:
+    """One control of a lecture widget.
+
+    Parameters
+    ----------
+    name : str
+        Keyword of the widget's ``compute`` function; the slider's CSS class is
+        ``saucer-lw-<name>``.
+    label : str
+        Text beside the slider (symbol and unit).
+    min, max, step, value : float
+        Range, step and start value, in the parameter's unit.
+    """
+
+    name: str
+    label: str
+    min: float
+    max: float
+    step: float
+    value: float
+
+
+class LectureWidget(W.VBox):
+    """Sliders, a picture and a readout, wired to one ``compute`` function.
+
+    Parameters
+    ----------
+    title : str
+        The idea, one line.
+    sliders : sequence of Slider
+    compute : callable
+        ``compute(**values) -> dict``; the physics, all from :mod:`saucer_edu.core`.
+    draw : callable
+        ``draw(result, fig)``: draws ``result`` on a new matplotlib figure.
+    readout : callable
+        ``readout(result) -> str``: plain text, one or two lines.
+    """
+
+    def __init__(self, title: str, sliders: list[Slider], compute: Callable[..., dict],
+                 draw: Callable[[dict, Figure], None], readout: Callable[[dict], str],
+                 figsize: tuple[float, float] = (6.4, 3.6)) -> None:
+        self._compute, self._draw, self._readout, self._figsize = compute, draw, readout, figsize
+        self.message = W.HTML(value="")
+        self.message.add_class("saucer-lw-message")
+        self.sliders: dict[str, GuardedFloatSlider] = {}
+        for s in sliders:
+            w = GuardedFloatSlider(value=s.value, min=s.min, max=s.max, step=s.step,
+                                   description=s.label, continuous_update=False,
+                                   style={"description_width": "initial"},
+                                   layout=W.Layout(width="340px"), on_reject=self._reject,
+                                   label=s.label)
+            w.add_class(f"saucer-lw-{s.name}")
+            w.observe(self._changed, names="value")
+            self.sliders[s.name] = w
+        self.image = W.Image(format="png", layout=W.Layout(max_width="100%"))
+        self.image.add_class("saucer-lw-figure")
+        self.text = W.HTML()
+        self.text.add_class("saucer-lw-readout")
+        self.result: dict[str, Any] = {}
+        self._good: dict[str, float] = {}
+        head = W.HTML(f"<b>{html.escape(title)}</b>")
+        super().__init__([head, W.HBox(list(self.sliders.values()),
+                                       layout=W.Layout(flex_flow="row wrap")),
+                          self.image, self.text, self.message])
+        self.add_class("saucer-lecture-widget")
+        self.update()
+
+    def values(self) -> dict[str, float]:
+        """The sliders' current values, by name."""
+        return {k: float(w.value) for k, w in self.sliders.items()}
+
+    def set(self, **values: float) -> None:
+        """Set several sliders at once and update once (a class question's setting)."""
+        unknown = set(values) - set(self.sliders)
+        if unknown:
+            raise ValueError(f"no slider named {sorted(unknown)}; sliders: {sorted(self.sliders)}")
+        with self.hold_trait_notifications():
+            for k, x in values.items():
+                w = self.sliders[k]
+                w.unobserve(self._changed, names="value")
+                try:
+                    w.value = x
+                finally:
+                    w.observe(self._changed, names="value")
+        self.update()
+
+    def _reject(self, text: str) -> None:
+        self.message.value = f"<span style='color:#b00'>{html.escape(text)}</span>"
+
+    def _changed(self, _change=None) -> None:
+        self.update()
+
+    def _restore(self) -> None:
+        """Put every slider back to the last values that computed (browser input refused)."""
+        for k, w in self.sliders.items():
+            if k in self._good and w.value != self._good[k]:
+                w.unobserve(self._changed, names="value")
+                try:
+                    w.value = self._good[k]
+                finally:
+                    w.observe(self._changed, names="value")
+
+    def update(self) -> None:
+        """Recompute from the sliders and redraw; an error is shown, not raised.
+
+        Every value is checked against its slider's range here too (a value that arrives
+        from the browser is untrusted); a refused value puts the sliders back.
+        """
+        values = self.values()
+        for k, x in values.items():
+            w = self.sliders[k]
+            if not (math.isfinite(x) and w.min <= x <= w.max):
+                self._reject(f"{w.description} must be between {w.min:g} and {w.max:g}; got {x!r}")
+                self._restore()
+                return
+        try:
+            result = self._compute(**values)
+        except ValueError as exc:
+            self._reject(str(exc))
+            self._restore()
+            return
+        self.message.value = ""
+        self._good = values
+        self.result = result
+        fig = Figure(figsize=self._figsize, dpi=100, layout="constrained")
+        self._draw(result, fig)
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png")
+        self.image.value = buf.getvalue()
+        self.text.value = "<br>".join(html.escape(line) for line in self._readout(result).split("\n"))
+
+    @property
+    def readout(self) -> str:
+        """The readout as plain text (what the student reads under the picture)."""
+        return self._readout(self.result)
+
+
+# ---------------------------------------------------------------------------------------
+# compute functions: plain functions of the slider values, all physics from core
+# ---------------------------------------------------------------------------------------
+def compute_added_mass(mu1: float, mu2: float, M: float = 1.0, m: float = 0.5) -> dict:
+    """λ1, λ2, Λ of a robot with added masses ``mu1``, ``mu2`` [kg/m]."""
+    robot = core.Robot(M=M, m=m, mu1=mu1, mu2=mu2, J_body=0.25, J_fluid=0.1, j=0.02)
+    return {"robot": robot, "lambda1": robot.lambda1, "lambda2": robot.lambda2,
+            "Lambda": robot.Lambda}
+
+
+def compute_tumbling(xi0: float, eta0: float, omega: float = 1.0) -> dict:
+    """Mean velocity of tumbling (eq. ``V-tumbl``) and a path of 6 periods."""
+    robot = core.examples.default_robot()
+    gait = core.Tumbling(xi0=xi0, eta0=eta0)
+    path = core.exact_trajectory(robot, gait, omega=omega, periods=6, samples=600)
+    return {"robot": robot, "gait": gait, "V": gait.mean_velocity(robot, omega), "path": path}
+
+
+def compute_rail(psi_deg: float, phi_hat: float = 1.2, b1: float = 1.0, omega: float = 1.0) -> dict:
+    """Mean velocity of the simplest zigzag on a rail at ``psi_deg`` [deg], closed form and simulated."""
+    robot = core.examples.default_robot()
+    gait = core.examples.simplest_zigzag(math.radians(psi_deg), phi_hat, b1)
+    V = gait.mean_velocity(robot, omega)
+    V_sim = core.simulate(robot, gait, omega=omega, periods=1, samples=257).mean_velocity()
+    return {"robot": robot, "gait": gait, "V": V, "V_sim": V_sim}
+
+
+def compute_bessel(phi_hat: float, b1: float = 1.0, psi: float = 0.3, omega: float = 1.0) -> dict:
+    """Speed and energy ratio of the simplest zigzag at ``phi_hat`` [rad] (eq. ``V-sin``)."""
+    robot = core.examples.default_robot()
+    gait = core.examples.simplest_zigzag(psi, phi_hat, b1)
+    V = gait.mean_velocity(robot, omega)
+    # the signed speed along the rail's swimming direction (sin psi, cos psi)
+    along = float(V @ np.array([math.sin(psi), math.cos(psi)]))
+    return {"robot": robot, "gait": gait, "V": V, "along": along,
+            "speed": float(np.hypot(*V)), "energy_ratio": gait.energy_ratio(robot),
+            "optimum": core.examples.simplest_optimum(), "omega": omega, "b1": b1}
+
+
+def compute_epsilon(log10_eps: float, psi: float = 0.3, omega: float = 1.0) -> dict:
+    """Example 5: φ̂ = b1 = ε; simulated speed and the linear law ½ω|Λ|ε²."""
+    eps = 10.0 ** log10_eps
+    robot = core.examples.default_robot()
+    gait = core.examples.simplest_zigzag(psi, eps, eps)
+    sim = float(np.hypot(*core.simulate(robot, gait, omega=omega, periods=1,
+                                        samples=257).mean_velocity()))
+    lin = float(np.hypot(*core.examples.linear_mean_velocity(robot.Lambda, omega, psi, eps, eps)))
+    return {"robot": robot, "eps": eps, "speed_sim": sim, "speed_linear": lin,
+            "exact": float(np.hypot(*gait.mean_velocity(robot, omega)))}
+
+
+def compute_engineering(frequency_hz: float, amplitude_cm: float, length_m: float = 1.0) -> dict:
+    """Tumbling speed of the neutrally buoyant 1:2 ellipse in water, and whether its actuator fits.
+
+    The actuator is the default disc of :meth:`Robot.from_ellipse` (radius a third of the
+    half-width); on a tumbling orbit of radius ``A`` it passes the narrow direction of the body,
+    so its disc stays inside only if ``A + r <= beta``.
+    """
+    robot = core.Robot.from_ellipse(mass_ratio=0.5, aspect=2.0, alpha=length_m / 2)
+    alpha, beta = robot.semi_axes
+    r = math.sqrt(2.0 * robot.j / robot.m)             # the actuator disc: j = m r^2 / 2
+    A = amplitude_cm / 100.0
+    omega = 2 * math.pi * frequency_hz
+    gait = core.Tumbling(xi0=0.0, eta0=A)
+    V = gait.mean_velocity(robot, omega)
+    return {"robot": robot, "omega": omega, "A": A, "r": r, "alpha": alpha, "beta": beta,
+            "speed": float(np.hypot(*V)), "fits": A + r <= beta,
+            "tip_speed": omega * alpha}                # the body turns at -omega: tips at omega*alpha
+
+
+def compute_smooth_start_k(k: float, phi_hat: float = 2.0, zeta_hat: float = 0.5,
+                           psi: float = 0.4) -> dict:
+    """Example 3's smooth start with odd ``k``: corrected and printed ``WJ``, and simulation."""
+    kk = int(round(k))
+    if kk != k or kk < 3 or kk % 2 == 0:
+        raise ValueError(f"k must be an odd integer >= 3, got {k!r}")
+    robot = core.examples.default_robot()
+    gait = core.SmoothStart(psi=psi, phi_hat=phi_hat, zeta_hat=zeta_hat, k=kk)
+    direction = np.array([math.sin(psi), math.cos(psi)])
+    corrected = float(gait.mean_velocity(robot) @ direction)
+    printed = robot.Lambda * zeta_hat * float(special.j1(phi_hat) - special.jv(kk, phi_hat))
+    sim = float(core.simulate(robot, gait, periods=1, samples=257).mean_velocity() @ direction)
+    return {"k": kk, "corrected": corrected, "printed": printed, "simulated": sim}
+
+
+# ---------------------------------------------------------------------------------------
+# the widgets
+# ---------------------------------------------------------------------------------------
+def _arrow(ax, v, color, label):
+    ax.annotate("", xy=v, xytext=(0, 0), arrowprops=dict(arrowstyle="-|>", color=color, lw=2.5))
+    ax.plot([], [], color=color, lw=2.5, label=label)
+
+
+def added_mass(mu1: float = 0.5, mu2: float = 2.0) -> LectureWidget:
+    """Notebook 1: the added masses set Λ; equal added masses (a circle) give Λ = 0."""
+
+    def draw(res, fig):
+        plots.robot_diagram(res["robot"].set(semi_axes=(1.0, 0.5)), ax=fig.add_subplot())
+
+    def readout(res):
+        return (f"λ1 = {res['lambda1']:.4f}, λ2 = {res['lambda2']:.4f}, "
+                f"Λ = λ2 − λ1 = {res['Lambda']:+.4f}"
+                + ("  (no swimming: Λ = 0)" if res["Lambda"] == 0 else ""))
+
+    return LectureWidget("Λ is the asymmetry of the added mass (M = 1, m = 0.5)",
+                         [Slider("mu1", "μ₁ (along ξ)", 0.0, 3.0, 0.05, mu1),
+                          Slider("mu2", "μ₂ (along η)", 0.0, 3.0, 0.05, mu2)],
+                         compute_added_mass, draw, readout, figsize=(6.0, 3.8))
+
+
+def tumbling(xi0: float = 0.4, eta0: float = -0.25) -> LectureWidget:
+    """Notebook 2: tumbling swims along ωΛ(η0, ξ0)."""
+
+    def draw(res, fig):
+        ax = fig.add_subplot()
+        p = res["path"]
+        ax.plot(p.X, p.Y, color=plots.PALETTE["trail"], lw=1.5, label="path, 6 periods")
+        _arrow(ax, 30 * res["V"], plots.PALETTE["mean"], "30 × V̄* = 30 ωΛ(η₀, ξ₀)")
+        g = res["gait"]
+        _arrow(ax, (g.xi0, g.eta0), plots.PALETTE["actuator"], "(ξ₀, η₀)")
+        ax.plot([0], [0], "ko", ms=4)
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.set(xlabel="X", ylabel="Y")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="upper left")
+
+    def readout(res):
+        V = res["V"]
+        return (f"V̄* = ({V[0]:+.4f}, {V[1]:+.4f}), heading {math.degrees(math.atan2(V[1], V[0])):.0f}°, "
+                f"speed {np.hypot(*V):.4f} (Λ = {res['robot'].Lambda:.4f}, ω = 1)")
+
+    return LectureWidget("Tumbling: the heading follows (η₀, ξ₀), times Λ < 0",
+                         [Slider("xi0", "ξ₀", -1.0, 1.0, 0.05, xi0),
+                          Slider("eta0", "η₀", -1.0, 1.0, 0.05, eta0)],
+                         compute_tumbling, draw, readout)
+
+
+def rail(psi_deg: float = 30.0) -> LectureWidget:
+    """Notebook 3: with sine terms only, the rail slope ψ alone sets the direction."""
+
+    def draw(res, fig):
+        ax = fig.add_subplot()
+        psi = res["gait"].psi
+        ax.plot([-math.cos(psi), math.cos(psi)], [-math.sin(psi), math.sin(psi)],
+                color=plots.PALETTE["trail"], lw=5, alpha=0.6, label="rail (body at φ = 0)")
+        _arrow(ax, 10 * res["V"], plots.PALETTE["mean"], "10 × V̄* (closed form)")
+        ax.plot(*(10 * res["V_sim"]), "o", color=plots.PALETTE["actuator"], label="10 × V̄ simulated")
+        ax.set(aspect="equal", xlim=(-1.2, 1.2), ylim=(-1.2, 1.2), xlabel="X", ylabel="Y")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="lower left")
+
+    def readout(res):
+        V, Vs = res["V"], res["V_sim"]
+        return (f"ψ = {math.degrees(res['gait'].psi):.0f}°: V̄* = ({V[0]:+.5f}, {V[1]:+.5f}), heading "
+                f"{math.degrees(math.atan2(V[1], V[0])):.1f}°; simulated ({Vs[0]:+.5f}, {Vs[1]:+.5f})")
+
+    return LectureWidget("The rail steers: ζ_τ = sin τ, φ = 1.2 sin τ, rail at slope ψ",
+                         [Slider("psi_deg", "ψ [deg]", -180.0, 180.0, 5.0, psi_deg)],
+                         compute_rail, draw, readout, figsize=(4.6, 4.0))
+
+
+def bessel(phi_hat: float = 1.0) -> LectureWidget:
+    """Notebook 4: the simplest zigzag's speed ω|Λ|b1 J1(φ̂), its optimum and its reversal."""
+
+    def draw(res, fig):
+        ax = fig.add_subplot()
+        ph = np.linspace(0, 6.0, 400)
+        k = res["omega"] * abs(res["robot"].Lambda) * res["b1"]
+        ax.plot(ph, k * special.j1(ph), color=plots.PALETTE["body"], lw=2,
+                label="ω|Λ|b₁ J₁(φ̂)")
+        opt = res["optimum"]
+        ax.axvline(opt.phi_hat, color="k", ls=":", lw=1, label=f"optimum φ̂* = {opt.phi_hat:.4f}")
+        ax.plot([res["gait"].phi_hat], [-res["along"] if res["robot"].Lambda < 0 else res["along"]],
+                "o", color=plots.PALETTE["actuator"], ms=9, label="this gait")
+        ax.axhline(0, color="#999", lw=0.8)
+        ax.set(xlabel="φ̂ [rad]", ylabel="signed mean speed")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="upper right")
+
+    def readout(res):
+        backwards = res["along"] * res["robot"].Lambda < 0
+        return (f"φ̂ = {res['gait'].phi_hat:.3f} rad (body swings ±{math.degrees(res['gait'].phi_hat):.0f}°): "
+                f"speed {res['speed']:.5f}{' — reversed' if backwards else ''}, "
+                f"energy ratio {res['energy_ratio']:.4g}")
+
+    return LectureWidget("Example 2: speed ∝ J₁(φ̂) — an optimum, then a reversal",
+                         [Slider("phi_hat", "φ̂ [rad]", 0.0, 6.0, 0.01, phi_hat)],
+                         compute_bessel, draw, readout)
+
+
+def epsilon(log10_eps: float = -1.0) -> LectureWidget:
+    """Notebook 5: φ̂ = b1 = ε; the simulated speed on the ε² line."""
+
+    def draw(res, fig):
+        ax = fig.add_subplot()
+        e = np.logspace(-3, 0, 50)
+        k = 0.5 * abs(res["robot"].Lambda)
+        ax.loglog(e, k * e**2, color=plots.PALETTE["body"], lw=2, label="½ω|Λ|ε² (linear law)")
+        ax.loglog([res["eps"]], [res["speed_sim"]], "o", color=plots.PALETTE["actuator"], ms=9,
+                  label="simulated")
+        ax.set(xlabel="ε = φ̂ = b₁", ylabel="mean speed")
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=8, loc="upper left")
+
+    def readout(res):
+        return (f"ε = {res['eps']:.4g}: simulated {res['speed_sim']:.4e}, ½ω|Λ|ε² = "
+                f"{res['speed_linear']:.4e} (ratio {res['speed_sim'] / res['speed_linear']:.4f})")
+
+    return LectureWidget("Example 5: halve ε, the speed quarters",
+                         [Slider("log10_eps", "log₁₀ ε", -3.0, 0.0, 0.05, log10_eps)],
+                         compute_epsilon, draw, readout)
+
+
+def engineering(frequency_hz: float = 1.0, amplitude_cm: float = 10.0) -> LectureWidget:
+    """Notebook 6: a 1 m tumbling robot in water: speed, and does the actuator fit?"""
+
+    def draw(res, fig):
+        from matplotlib.patches import Circle, Ellipse
+
+        ax = fig.add_subplot()
+        a, b, A, r = res["alpha"], res["beta"], res["A"], res["r"]
+        ax.add_patch(Ellipse((0, 0), 2 * a, 2 * b, fc="#e8f1f8", ec=plots.PALETTE["body"], lw=2))
+        ax.add_patch(Circle((0, 0), A, fill=False, ls="--", ec=plots.PALETTE["actuator"]))
+        ax.add_patch(Circle((0, A), r, fc=plots.PALETTE["actuator"], alpha=0.8))
+        ax.set(aspect="equal", xlim=(-0.6, 0.6), ylim=(-0.4, 0.4), xlabel="ξ [m]", ylabel="η [m]")
+        ax.set_title("in the body: orbit (dashed) and actuator disc", fontsize=9)
+        ax.grid(alpha=0.3)
+
+    def readout(res):
+        fit = ("fits" if res["fits"] else
+               f"does NOT fit: disc edge at {100 * (res['A'] + res['r']):.1f} cm > β = "
+               f"{100 * res['beta']:.1f} cm")
+        return (f"speed {100 * res['speed']:.1f} cm/s; actuator disc (r = {100 * res['r']:.1f} cm) "
+                f"{fit}\nbody tips move at {res['tip_speed']:.2f} m/s "
+                f"({res['tip_speed'] / res['speed']:.0f}× the swimming speed)")
+
+    return LectureWidget("Example 6: a 1 m × 0.5 m robot tumbling in water",
+                         [Slider("frequency_hz", "f [Hz]", 0.1, 5.0, 0.1, frequency_hz),
+                          Slider("amplitude_cm", "A [cm]", 1.0, 30.0, 0.5, amplitude_cm)],
+                         compute_engineering, draw, readout, figsize=(5.2, 3.6))
+
+
+def smooth_start_k(k: float = 3) -> LectureWidget:
+    """Notebook 7: erratum E11 — printed J1 − Jk against the corrected J1 − (−1)^((k−1)/2) Jk."""
+
+    def draw(res, fig):
+        ax = fig.add_subplot()
+        names = ["simulated", "corrected WJ", "printed WJ"]
+        vals = [res["simulated"], res["corrected"], res["printed"]]
+        ax.bar(names, vals, color=[plots.PALETTE["trail"], plots.PALETTE["body"],
+                                   plots.PALETTE["actuator"]])
+        ax.axhline(0, color="#999", lw=0.8)
+        ax.set(ylabel="mean velocity along (sin ψ, cos ψ)", title=f"k = {res['k']}")
+        ax.grid(alpha=0.3, axis="y")
+
+    def readout(res):
+        ok = abs(res["printed"] - res["simulated"]) <= 1e-8 * max(1.0, abs(res["simulated"]))
+        return (f"k = {res['k']}: simulated {res['simulated']:+.6f}, corrected {res['corrected']:+.6f}, "
+                f"printed {res['printed']:+.6f} — the print is {'right' if ok else 'wrong'} for this k")
+
+    return LectureWidget("Erratum E11: for which k is the printed WJ right?",
+                         [Slider("k", "k (odd)", 3, 11, 2, k)],
+                         compute_smooth_start_k, draw, readout, figsize=(5.2, 3.4))
+
+
+#: The widget of each lecture notebook, by notebook number.
+BY_LECTURE: Mapping[int, Callable[..., LectureWidget]] = {
+    1: added_mass, 2: tumbling, 3: rail, 4: bessel, 5: epsilon, 6: engineering, 7: smooth_start_k,
+}

@@ -1,0 +1,133 @@
+"""The focused lecture widgets show what the library computes, and survive bad input.
+
+Each test sets the sliders in code (as a student would drag them), then compares the
+widget's numbers and readout with ``saucer_edu.core`` called directly.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import saucer_edu as se
+from saucer_edu import lecture_widgets as lw
+
+
+def _number_after(text: str, key: str) -> float:
+    tail = text.split(key, 1)[1].strip()
+    token = tail.split()[0].strip(",;():°")
+    return float(token)
+
+
+def test_added_mass_widget_gives_the_robots_lambdas():
+    w = lw.added_mass()
+    w.set(mu1=0.4, mu2=1.6)
+    r = se.Robot(M=1.0, m=0.5, mu1=0.4, mu2=1.6, J_body=0.25, J_fluid=0.1, j=0.02)
+    assert w.result["Lambda"] == pytest.approx(r.Lambda, rel=1e-14)
+    assert _number_after(w.readout, "Λ = λ2 − λ1 =") == pytest.approx(r.Lambda, abs=1e-4)
+    w.set(mu2=0.4)                                  # a circle: equal added masses
+    assert w.result["Lambda"] == 0.0 and "no swimming" in w.readout
+    assert w.image.value[:4] == b"\x89PNG"
+
+
+@pytest.mark.parametrize("xi0, eta0", [(0.4, -0.25), (0.0, 0.8), (-0.6, 0.1)])
+def test_tumbling_widget_heading_is_lambda_eta0_xi0(xi0, eta0):
+    w = lw.tumbling()
+    w.set(xi0=xi0, eta0=eta0)
+    R = se.examples.default_robot()
+    V = se.Tumbling(xi0=xi0, eta0=eta0).mean_velocity(R)
+    assert np.allclose(w.result["V"], R.Lambda * np.array([eta0, xi0]), rtol=1e-13)
+    assert _number_after(w.readout, "heading") == pytest.approx(math.degrees(math.atan2(V[1], V[0])), abs=0.5)
+    # the path drawn is the library's exact trajectory: its mean velocity is V
+    assert np.allclose(w.result["path"].mean_velocity(), V, atol=1e-12)
+
+
+@pytest.mark.parametrize("psi_deg", [0.0, 45.0, -120.0])
+def test_rail_widget_closed_form_equals_simulation(psi_deg):
+    w = lw.rail()
+    w.set(psi_deg=psi_deg)
+    g = se.examples.simplest_zigzag(math.radians(psi_deg), 1.2, 1.0)
+    R = se.examples.default_robot()
+    V_sim = se.simulate(R, g, periods=1).mean_velocity()
+    assert np.allclose(w.result["V"], V_sim, atol=1e-12)
+    assert np.allclose(w.result["V_sim"], V_sim, atol=1e-12)
+
+
+def test_bessel_widget_optimum_and_reversal():
+    w = lw.bessel()
+    opt = se.examples.simplest_optimum()
+    w.set(phi_hat=round(opt.phi_hat, 2))
+    R = se.examples.default_robot()
+    g = se.examples.simplest_zigzag(0.3, round(opt.phi_hat, 2), 1.0)
+    assert w.result["speed"] == pytest.approx(np.hypot(*g.mean_velocity(R)), rel=1e-14)
+    assert _number_after(w.readout, "energy ratio") == pytest.approx(g.energy_ratio(), rel=1e-3)
+    assert "reversed" not in w.readout
+    w.set(phi_hat=4.5)                              # beyond the first zero of J1 (3.8317)
+    assert "reversed" in w.readout
+    assert _number_after(w.readout, "swings ±") == pytest.approx(math.degrees(4.5), abs=0.5)
+
+
+def test_epsilon_widget_quarter_speed_when_eps_halves():
+    w = lw.epsilon()
+    w.set(log10_eps=math.log10(0.02))
+    s1 = w.result["speed_sim"]
+    w.set(log10_eps=math.log10(0.01))
+    s2 = w.result["speed_sim"]
+    assert s1 / s2 == pytest.approx(4.0, rel=1e-3)
+    g = se.examples.simplest_zigzag(0.3, 0.01, 0.01)
+    assert s2 == pytest.approx(np.hypot(*g.mean_velocity(se.examples.default_robot())), rel=1e-9)
+
+
+def test_engineering_widget_speed_and_fit():
+    w = lw.engineering()
+    w.set(frequency_hz=1.0, amplitude_cm=20.0)
+    robot = se.Robot.from_ellipse(mass_ratio=0.5, aspect=2.0, alpha=0.5)
+    V = se.Tumbling(xi0=0.0, eta0=0.2).mean_velocity(robot, 2 * math.pi)
+    assert w.result["speed"] == pytest.approx(np.hypot(*V), rel=1e-14)
+    assert not w.result["fits"] and "does NOT fit" in w.readout     # 20 cm + 8.3 cm > 25 cm
+    # the disc radius is the robot's own: j = m r^2 / 2, r = beta / 3 by default
+    assert w.result["r"] == pytest.approx(robot.semi_axes[1] / 3, rel=1e-12)
+    w.set(amplitude_cm=16.0)
+    assert w.result["fits"]
+    assert w.result["tip_speed"] == pytest.approx(2 * math.pi * 0.5)
+
+
+@pytest.mark.parametrize("k, right", [(3, False), (5, True), (7, False), (9, True)])
+def test_smooth_start_widget_says_when_the_print_is_right(k, right):
+    w = lw.smooth_start_k()
+    w.set(k=k)
+    assert w.result["corrected"] == pytest.approx(w.result["simulated"], abs=1e-12)
+    assert ("is right" in w.readout) is right
+
+
+def test_browser_values_are_untrusted():
+    w = lw.bessel()
+    before = dict(w.values()), w.readout
+    w.sliders["phi_hat"].set_state({"value": "not a number"})
+    assert "not a number" in w.message.value
+    w.sliders["phi_hat"].set_state({"value": 1e9})
+    assert "between" in w.message.value
+    w.sliders["phi_hat"].set_state({"value": -0.5})
+    assert "between" in w.message.value
+    assert (w.values(), w.readout) == before            # nothing changed, still working
+    w.set(phi_hat=2.0)
+    assert w.message.value == "" and w.result["gait"].phi_hat == 2.0
+    with pytest.raises(ValueError, match="no slider named"):
+        w.set(omega=3.0)
+    k = lw.smooth_start_k()
+    k.sliders["k"].set_state({"value": 4.0})          # in range but not odd: the library refuses
+    assert "k must be an odd integer" in k.message.value and k.values() == {"k": 3.0}
+
+
+def test_every_lecture_has_its_widget_and_notebook_uses_it():
+    from pathlib import Path
+
+    import nbformat
+
+    LECTURES = sorted((Path(__file__).resolve().parents[1] / "notebooks").glob("*.ipynb"))
+    assert len(LECTURES) == len(lw.BY_LECTURE)
+    for n, path in enumerate(LECTURES, start=1):
+        code = "\n".join(c.source for c in nbformat.read(path, as_version=4).cells if c.cell_type == "code")
+        assert f"lecture_widgets.{lw.BY_LECTURE[n].__name__}(" in code, path.name
