@@ -94,7 +94,7 @@ def test_engineering_widget_speed_and_fit():
     assert w.result["tip_speed"] == pytest.approx(2 * math.pi * 0.5)
 
 
-@pytest.mark.parametrize("k, right", [(3, False), (5, True), (7, False), (9, True)])
+@pytest.mark.parametrize("k, right", [(3, False), (5, True), (7, False), (9, True), (11, False)])
 def test_smooth_start_widget_says_when_the_print_is_right(k, right):
     w = lw.smooth_start_k()
     w.set(k=k)

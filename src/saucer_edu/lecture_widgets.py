@@ -445,9 +445,12 @@ def smooth_start_k(k: float = 3) -> LectureWidget:
         ax.grid(alpha=0.3, axis="y")
 
     def readout(res):
-        ok = abs(res["printed"] - res["simulated"]) <= 1e-8 * max(1.0, abs(res["simulated"]))
+        # the simulation agrees with the corrected form to ~1e-16; 1e-12 separates right from wrong
+        miss = res["printed"] - res["simulated"]
+        ok = abs(miss) <= 1e-12
         return (f"k = {res['k']}: simulated {res['simulated']:+.6f}, corrected {res['corrected']:+.6f}, "
-                f"printed {res['printed']:+.6f} — the print is {'right' if ok else 'wrong'} for this k")
+                f"printed {res['printed']:+.6f} (off by {miss:+.1e}) — the print is "
+                f"{'right' if ok else 'wrong'} for this k")
 
     return LectureWidget("Erratum E11: for which k is the printed WJ right?",
                          [Slider("k", "k (odd)", 3, 11, 2, k)],

@@ -1,0 +1,330 @@
+# ruff: noqa: E501  (a table of claims: one claim a line reads best)
+"""Every number a student reads in prose is checked here, against the library.
+
+Numbers printed by a code cell are checked by the notebook run itself. The numbers written in
+*prose* (markdown cells of ``notebooks/``, ``docs/teaching.md``, ``README.md``) are listed below,
+each with the file it appears in, the exact text that states it, and how to compute it with
+``saucer_edu``. A claim fails if the text is no longer in the file (the list is stale: update it
+with the text) or if the library no longer gives the number (the text is stale: fix it).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import nbformat
+import numpy as np
+import pytest
+from scipy import special
+
+import saucer_edu as se
+
+ROOT = Path(__file__).resolve().parents[1]
+R = se.examples.default_robot()
+
+
+def _prose(rel: str) -> str:
+    path = ROOT / rel
+    if path.suffix == ".ipynb":
+        nb = nbformat.read(path, as_version=4)
+        return "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
+    return path.read_text(encoding="utf-8")
+
+
+def _squash(text: str) -> str:
+    return re.sub(r"\s+", " ", text)
+
+
+@dataclass(frozen=True)
+class Claim:
+    where: str          #: file, relative to the repository root
+    text: str           #: the words that state the number (whitespace-insensitive)
+    value: Callable[[], float]   #: the library's number
+    expected: float     #: the number as written
+    tol: float          #: absolute tolerance the written rounding allows
+
+
+# --- helpers computing the library's numbers -------------------------------------------
+def _opt():
+    return se.examples.simplest_optimum()
+
+
+def _simplest_speed_coefficient() -> float:
+    g = se.examples.simplest_zigzag(0.3, _opt().phi_hat, 1.0)
+    return float(np.hypot(*se.simulate(R, g, periods=1).mean_velocity())) / abs(R.Lambda)
+
+
+def _linear_overestimate(phi_hat: float) -> float:
+    g = se.examples.simplest_zigzag(0.3, phi_hat, 1.0)
+    exact = np.hypot(*se.simulate(R, g, periods=1).mean_velocity())
+    lin = np.hypot(*se.examples.linear_mean_velocity(R.Lambda, 1.0, 0.3, phi_hat, 1.0))
+    return float(lin / exact - 1)
+
+
+def _robot_1m() -> se.Robot:
+    return se.Robot.from_ellipse(mass_ratio=0.5, aspect=2.0, alpha=0.5)
+
+
+def _disc(robot: se.Robot) -> float:
+    return math.sqrt(2 * robot.j / robot.m)
+
+
+def _fit_orbit_1m() -> float:
+    r = _robot_1m()
+    return r.semi_axes[1] - _disc(r)
+
+
+def _tumbling_speed(robot: se.Robot, A: float, f: float) -> float:
+    return float(np.hypot(*se.simulate(robot, se.Tumbling(xi0=0.0, eta0=A), omega=2 * math.pi * f,
+                                       periods=1).mean_velocity()))
+
+
+def _tip_ratio_1m() -> float:
+    A = _fit_orbit_1m()
+    return 2 * math.pi * 0.5 / _tumbling_speed(_robot_1m(), A, 1.0)
+
+
+def _tumbling_energy_over_mean() -> float:
+    g = se.Tumbling(xi0=0.4, eta0=-0.25)
+    tr = se.simulate(R, g, periods=1, samples=2001)
+    u, v = se.kinematics.rotate(-tr.phi, tr.U, tr.V)
+    xr, yr = tr.xi_t - tr.eta * tr.Omega, tr.eta_t + tr.xi * tr.Omega
+    ke = (0.5 * R.M * (tr.U**2 + tr.V**2) + 0.5 * (R.J_body + R.J_fluid) * tr.Omega**2
+          + 0.5 * (R.mu1 * u**2 + R.mu2 * v**2) + 0.5 * R.m * ((u + xr) ** 2 + (v + yr) ** 2)
+          + 0.5 * R.j * (tr.sigma + tr.Omega) ** 2)
+    Vb = tr.mean_velocity()
+    return float(np.trapezoid(ke, tr.t) / tr.duration / (0.5 * (R.M + R.m) * (Vb @ Vb)))
+
+
+def _bessel_error_6_terms() -> float:
+    tau = np.linspace(0, 2 * np.pi, 401)
+    s = 2 * sum(special.jv(2 * n - 1, 1.6) * np.sin((2 * n - 1) * tau) for n in range(1, 7))
+    return float(np.log10(np.max(np.abs(s - np.sin(1.6 * np.sin(tau))))))
+
+
+def _example6_min_beta() -> float:
+    # beta with (1 m orbit) + (disc radius beta/3) = beta
+    big = se.Robot.from_ellipse(mass_ratio=0.5, aspect=2.0, alpha=3.0)
+    assert 1.0 + _disc(big) <= big.semi_axes[1] + 1e-12
+    small = se.Robot.from_ellipse(mass_ratio=0.5, aspect=2.0, alpha=2.9)
+    assert 1.0 + _disc(small) > small.semi_axes[1]
+    return big.semi_axes[1]
+
+
+CLAIMS = [
+    # notebook 1
+    Claim("notebooks/01_equations_of_motion.ipynb", "which has $\\mu_1 = 0.75M$",
+          lambda: (r := se.Robot.from_ellipse(0.5, 2.0)).mu1 / r.M, 0.75, 1e-12),
+    Claim("notebooks/01_equations_of_motion.ipynb", "and $\\mu_2 = 3M$",
+          lambda: (r := se.Robot.from_ellipse(0.5, 2.0)).mu2 / r.M, 3.0, 1e-12),
+    Claim("notebooks/01_equations_of_motion.ipynb", "Can it reach $m/(M + m) = 1/3$?",
+          lambda: 0.5 / 1.5, 1 / 3, 1e-12),
+    # notebook 2
+    Claim("notebooks/02_tumbling.ipynb", "$\\lambda_1 = 2/9$", lambda: R.lambda1, 2 / 9, 1e-12),
+    Claim("notebooks/02_tumbling.ipynb", "$\\lambda_2 = 1/9$", lambda: R.lambda2, 1 / 9, 1e-12),
+    Claim("notebooks/02_tumbling.ipynb", "actuator a third of the total mass",
+          lambda: (r := se.Robot.from_ellipse(0.5, 2.0)).m / (r.M + r.m), 1 / 3, 1e-12),
+    Claim("notebooks/02_tumbling.ipynb", "the whole is some $10^5$ times the kinetic energy of the mean motion",
+          lambda: math.floor(math.log10(_tumbling_energy_over_mean())), 5, 0),
+    Claim("notebooks/02_tumbling.ipynb", "(here $\\omega = 1$, $\\Lambda = -1/9$)", lambda: R.Lambda, -1 / 9, 1e-12),
+    # notebook 3
+    Claim("notebooks/03_zigzag.ipynb", "the gait below swings the body by $\\pm 92°$",
+          lambda: math.degrees(1.6), 92, 0.5),
+    Claim("notebooks/03_zigzag.ipynb", "the fastest one-term gait of notebook 4 by $\\pm 105°$",
+          lambda: math.degrees(_opt().phi_hat), 105, 0.5),
+    Claim("notebooks/03_zigzag.ipynb", "six terms are accurate to about $10^{-11}$",
+          _bessel_error_6_terms, -11, 0.5),
+    Claim("notebooks/03_zigzag.ipynb", "first zero of $J_1$ (about 3.8317)",
+          lambda: float(special.jn_zeros(1, 1)[0]), 3.8317, 5e-5),
+    # notebook 4
+    Claim("notebooks/04_examples_1_to_3.ipynb", "oscillation along it propels along the other",
+          lambda: float(abs(se.Zigzag(psi=0.0, phi_hat=1.2, b={1: 1.0}).mean_velocity(R)[0])), 0.0, 1e-15),
+    Claim("notebooks/04_examples_1_to_3.ipynb", "$\\hat\\varphi^* = 1.8412$", lambda: _opt().phi_hat, 1.8412, 5e-5),
+    Claim("notebooks/04_examples_1_to_3.ipynb", "$|\\overline{\\mathbf V}_*| = 0.5819\\,\\omega|\\Lambda b_1|$",
+          _simplest_speed_coefficient, 0.5819, 5e-5),
+    Claim("notebooks/04_examples_1_to_3.ipynb", "amplitude the body swings by $\\pm 105°$",
+          lambda: math.degrees(_opt().phi_hat), 105, 0.5),
+    Claim("notebooks/04_examples_1_to_3.ipynb", "is **0.4768** at the optimum",
+          lambda: se.simulate(R, se.examples.simplest_zigzag(0.3, _opt().phi_hat, 1.0), periods=1,
+                              samples=2049).energy_ratio(), 0.4768, 5e-5),
+    Claim("notebooks/04_examples_1_to_3.ipynb", "with energy ratio $0.4768$",
+          lambda: _opt().energy_ratio, 0.4768, 5e-5),
+    Claim("notebooks/04_examples_1_to_3.ipynb", "What happens at $\\hat\\varphi = 3.83$?",
+          lambda: float(special.jn_zeros(1, 1)[0]), 3.83, 5e-3),
+    # notebook 5
+    Claim("notebooks/05_small_amplitudes.ipynb", "At $\\hat\\varphi = 0.3$ the linear law is about 1% too fast",
+          lambda: 100 * _linear_overestimate(0.3), 1.0, 0.5),
+    Claim("notebooks/05_small_amplitudes.ipynb", "it would overestimate the speed by 58%",
+          lambda: 100 * _linear_overestimate(_opt().phi_hat), 58, 0.5),
+    Claim("notebooks/05_small_amplitudes.ipynb", "relative error is $1 - J_1(\\hat\\varphi)/(\\hat\\varphi/2) \\approx \\hat\\varphi^2/8$",
+          lambda: (1 - special.j1(0.01) / 0.005) / (0.01**2 / 8), 1.0, 1e-3),
+    Claim("notebooks/05_small_amplitudes.ipynb", "$b_1 = 1$ cm, $\\hat\\varphi = 0.01$ rad ($0.6°$)",
+          lambda: math.degrees(0.01), 0.6, 0.05),
+    # notebook 6
+    Claim("notebooks/06_engineering_estimates.ipynb", "For $g = 1/2$, $h = 2$: $\\Lambda = -1/9$",
+          lambda: se.Robot.from_ellipse(0.5, 2.0).Lambda, -1 / 9, 1e-12),
+    Claim("notebooks/06_engineering_estimates.ipynb", "$C = J_1(1.8412) = 0.58$", lambda: _opt().J1, 0.58, 5e-3),
+    Claim("notebooks/06_engineering_estimates.ipynb", "$\\omega = 2\\pi f = 6.283$ rad/s", lambda: 2 * math.pi, 6.283, 5e-4),
+    Claim("notebooks/06_engineering_estimates.ipynb", "about 0.7 m/s tumbling",
+          lambda: se.examples.example6().speed_tumbling, 0.7, 0.05),
+    Claim("notebooks/06_engineering_estimates.ipynb", "and 0.4 m/s zigzagging",
+          lambda: se.examples.example6().speed_zigzag_max, 0.4, 0.05),
+    Claim("notebooks/06_engineering_estimates.ipynb", "$\\beta \\ge 1.5$ m: take a 6 m × 3 m ellipse",
+          _example6_min_beta, 1.5, 1e-12),
+    Claim("notebooks/06_engineering_estimates.ipynb", "$\\beta/3 \\approx 8.3$ cm",
+          lambda: 100 * _disc(_robot_1m()), 8.3, 0.05),
+    Claim("notebooks/06_engineering_estimates.ipynb", "$A = \\beta - r \\approx 17$ cm",
+          lambda: 100 * _fit_orbit_1m(), 17, 0.5),
+    Claim("notebooks/06_engineering_estimates.ipynb", "the speed at 1 Hz is then about 12 cm/s",
+          lambda: 100 * _tumbling_speed(_robot_1m(), _fit_orbit_1m(), 1.0), 12, 0.5),
+    Claim("notebooks/06_engineering_estimates.ipynb", "about 12 cm/s for a 1 m robot at 1 Hz",
+          lambda: 100 * _tumbling_speed(_robot_1m(), _fit_orbit_1m(), 1.0), 12, 0.5),
+    Claim("notebooks/06_engineering_estimates.ipynb", "its tips moving about 27 times faster than it swims",
+          _tip_ratio_1m, 27, 0.5),
+    Claim("notebooks/06_engineering_estimates.ipynb", "$Re \\sim 10^5$",
+          lambda: math.floor(math.log10(_tumbling_speed(_robot_1m(), _fit_orbit_1m(), 1.0) * 1.0 / 1e-6)),
+          5, 0),
+    Claim("notebooks/06_engineering_estimates.ipynb", "0.7 m/s (tumbling) and 0.4 m/s (zigzag) at 1 Hz",
+          lambda: se.examples.example6().speed_tumbling + se.examples.example6().speed_zigzag_max, 1.1, 0.05),
+    # notebook 7
+    Claim("notebooks/07_validation_and_errata.ipynb", "masses of thousands of kg/m",
+          lambda: math.floor(math.log10(se.examples.presets()["ex6-engineering"].robot.M)), 3, 0),
+    Claim("notebooks/07_validation_and_errata.ipynb", "$C = 1$ gives 0.698 m/s",
+          lambda: se.examples.example6().speed_tumbling, 0.698, 5e-4),
+    # README
+    Claim("README.md", "# Example 6: Λ = -1/9", lambda: se.Robot.from_ellipse(0.5, 2.0).Lambda, -1 / 9, 1e-12),
+    # the lecturer's guide (its own sections; the homework sections are checked by the homework tests)
+    Claim("docs/teaching.md", "at its optimum $\\hat\\varphi^* = 1.8412$", lambda: _opt().phi_hat, 1.8412, 5e-5),
+    Claim("docs/teaching.md", "past the zero of $J_1$ at 3.83",
+          lambda: float(special.jn_zeros(1, 1)[0]), 3.83, 5e-3),
+    Claim("docs/teaching.md", "a robot in water at 1 Hz, SI units: 0.7 m/s",
+          lambda: se.examples.presets()["ex6-engineering"].gait.mean_velocity(
+              se.examples.presets()["ex6-engineering"].robot, se.examples.presets()["ex6-engineering"].omega)
+          @ np.array([-1.0, 0.0]), 0.7, 0.05),
+    Claim("docs/teaching.md", "point at the energy ratio (0.477, not the paper's 0.16)",
+          lambda: _opt().energy_ratio, 0.477, 5e-4),
+]
+
+
+@pytest.mark.parametrize("claim", CLAIMS, ids=[f"{c.where.split('/')[-1]}:{c.text[:40]}" for c in CLAIMS])
+def test_claim(claim: Claim):
+    assert _squash(claim.text) in _squash(_prose(claim.where)), (
+        f"the text is no longer in {claim.where}; update tests/test_claims.py with the new wording")
+    assert claim.value() == pytest.approx(claim.expected, abs=claim.tol)
+
+
+def test_readme_library_snippet_runs_and_agrees():
+    """The README's code block runs, and its comment 'agrees to ~1e-15' is true."""
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    block = text.split("## Use it as a library", 1)[1].split("```python", 1)[1].split("```", 1)[0]
+    ns: dict = {}
+    exec(compile(block, "README.md", "exec"), ns)      # noqa: S102 - our own README
+    closed = ns["gait"].mean_velocity(ns["robot"], omega=ns["omega"])
+    assert np.max(np.abs(closed - ns["traj"].mean_velocity())) < 1e-14
+    assert "agrees to ~1e-15" in block
+
+
+def test_claims_cover_every_lecture():
+    where = {c.where for c in CLAIMS}
+    for nb in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        assert f"notebooks/{nb.name}" in where, nb.name
+
+
+# --- the lecturer's answers to the class questions (docs/teaching.md) ---------------------
+def _w(factory, **setting):
+    from saucer_edu import lecture_widgets as lw
+
+    w = getattr(lw, factory)()
+    w.set(**setting)
+    return w
+
+
+ANSWERS = [
+    # (the answer's words in docs/teaching.md, widget, setting, the library's number, as written, tolerance)
+    ("$\\lambda_1 = \\lambda_2 = 0.25$", "added_mass", {"mu1": 0.5, "mu2": 0.5}, lambda w: w.result["lambda1"], 0.25, 1e-12),
+    ("$-0.1071 \\to +0.1071$", "added_mass", {"mu1": 2.0, "mu2": 0.5}, lambda w: w.result["Lambda"], 0.1071, 5e-5),
+    ("$-0.1071 \\to +0.1071$", "added_mass", {"mu1": 0.5, "mu2": 2.0}, lambda w: w.result["Lambda"], -0.1071, 5e-5),
+    ("so $\\lvert\\Lambda\\rvert = 0.2222$", "added_mass", {"mu1": 0.0, "mu2": 3.0}, lambda w: w.result["Lambda"], -0.2222, 5e-5),
+    ("$\\overline{\\mathbf V}_* = \\omega\\Lambda(0, 0.4) = (0, -0.0444)$", "tumbling", {"xi0": 0.4, "eta0": 0.0},
+     lambda w: w.result["V"][1], -0.0444, 5e-5),
+    ("straight down, heading −90°", "tumbling", {"xi0": 0.4, "eta0": 0.0},
+     lambda w: math.degrees(math.atan2(w.result["V"][1], w.result["V"][0])), -90, 0.5),
+    ("the speed doubles (0.0524 → 0.1048)", "tumbling", {"xi0": 0.8, "eta0": -0.5},
+     lambda w: float(np.hypot(*w.result["V"])), 0.1048, 5e-5),
+    ("the speed doubles (0.0524 → 0.1048)", "tumbling", {"xi0": 0.4, "eta0": -0.25},
+     lambda w: float(np.hypot(*w.result["V"])), 0.0524, 5e-5),
+    ("the heading (−58°) does not change", "tumbling", {"xi0": 0.8, "eta0": -0.5},
+     lambda w: math.degrees(math.atan2(w.result["V"][1], w.result["V"][0])), -58, 0.5),
+    ("| −135°: $(\\eta_0, \\xi_0)$ points at 45°", "tumbling", {"xi0": 0.3, "eta0": 0.3},
+     lambda w: math.degrees(math.atan2(w.result["V"][1], w.result["V"][0])), -135, 0.5),
+    ("| −90°: the robot swims perpendicular to its rail", "rail", {"psi_deg": 0.0},
+     lambda w: math.degrees(math.atan2(w.result["V_sim"][1], w.result["V_sim"][0])), -90, 0.5),
+    ("| −180° (along $-X$)", "rail", {"psi_deg": 90.0},
+     lambda w: abs(math.degrees(math.atan2(w.result["V_sim"][1], w.result["V_sim"][0]))), 180, 0.5),
+    ("−90°, −135°, −180°", "rail", {"psi_deg": 45.0},
+     lambda w: math.degrees(math.atan2(w.result["V_sim"][1], w.result["V_sim"][0])), -135, 0.5),
+    ("$\\hat\\varphi^* = 1.8412$; the body swings by ±105°", "bessel", {"phi_hat": 1.84},
+     lambda w: math.degrees(w.result["optimum"].phi_hat), 105, 0.6),
+    ("the energy ratio explodes (about $10^6$)", "bessel", {"phi_hat": 3.83},
+     lambda w: round(math.log10(w.result["energy_ratio"])), 6, 0),
+    ("3.8317 is the first zero of $J_1$", "bessel", {"phi_hat": 3.83},
+     lambda w: float(special.jn_zeros(1, 1)[0]), 3.8317, 5e-5),
+    ("it swims *backwards*: $J_1(4.5) < 0$", "bessel", {"phi_hat": 4.5},
+     lambda w: float("reversed" in w.readout and special.j1(4.5) < 0), 1.0, 0),
+    ("| 0.4768 — the formula", "bessel", {"phi_hat": 1.84},
+     lambda w: w.result["optimum"].energy_ratio, 0.4768, 5e-5),
+    ("(5.549e-4 → 1.395e-4;", "epsilon", {"log10_eps": -1.0}, lambda w: w.result["speed_sim"], 5.549e-4, 5e-8),
+    ("(5.549e-4 → 1.395e-4;", "epsilon", {"log10_eps": -1.3}, lambda w: w.result["speed_sim"], 1.395e-4, 5e-8),
+    ("too fast, by 14%", "epsilon", {"log10_eps": 0.0},
+     lambda w: 100 * (w.result["speed_linear"] / w.result["speed_sim"] - 1), 14, 0.5),
+    ("the simulated speed is 0.880 of", "epsilon", {"log10_eps": 0.0},
+     lambda w: w.result["speed_sim"] / w.result["speed_linear"], 0.880, 5e-4),
+    ("because $J_1(1) = 0.440 < 1/2$", "epsilon", {"log10_eps": 0.0}, lambda w: float(special.j1(1.0)), 0.440, 5e-4),
+    ("| 5.556e-8, on the line", "epsilon", {"log10_eps": -3.0}, lambda w: w.result["speed_sim"], 5.556e-8, 5e-12),
+    ("the disc (radius 8.3 cm) reaches 28.3 cm", "engineering", {"frequency_hz": 1.0, "amplitude_cm": 20.0},
+     lambda w: 100 * (w.result["A"] + w.result["r"]) * (not w.result["fits"]), 28.3, 0.05),
+    ("$A = \\beta - r = 16.7$ cm", "engineering", {"amplitude_cm": 16.5},
+     lambda w: 100 * (w.result["beta"] - w.result["r"]), 16.7, 0.05),
+    ("at 16.5 cm the speed is 11.5 cm/s", "engineering", {"frequency_hz": 1.0, "amplitude_cm": 16.5},
+     lambda w: 100 * w.result["speed"] * w.result["fits"], 11.5, 0.05),
+    ("the speed doubles to 23.0 cm/s", "engineering", {"frequency_hz": 2.0, "amplitude_cm": 16.5},
+     lambda w: 100 * w.result["speed"], 23.0, 0.05),
+    ("the tips' speed doubles to 6.28 m/s", "engineering", {"frequency_hz": 2.0, "amplitude_cm": 16.5},
+     lambda w: w.result["tip_speed"], 6.28, 5e-3),
+    ("the ratio stays 27", "engineering", {"frequency_hz": 2.0, "amplitude_cm": 16.5},
+     lambda w: w.result["tip_speed"] / w.result["speed"], 27, 0.5),
+    ("about 27 times faster than the robot swims", "engineering", {"frequency_hz": 1.0, "amplitude_cm": 16.5},
+     lambda w: _tip_ratio_1m(), 27, 0.5),
+    ("printed −0.0249, simulated −0.0392", "smooth_start_k", {"k": 3}, lambda w: w.result["printed"], -0.0249, 5e-5),
+    ("printed −0.0249, simulated −0.0392", "smooth_start_k", {"k": 3}, lambda w: w.result["simulated"], -0.0392, 5e-5),
+    ("$k = 5$ and $9$ only", "smooth_start_k", {"k": 5}, lambda w: float("is right" in w.readout), 1.0, 0),
+    ("$k = 5$ and $9$ only", "smooth_start_k", {"k": 9}, lambda w: float("is right" in w.readout), 1.0, 0),
+    ("$k = 5$ and $9$ only", "smooth_start_k", {"k": 11}, lambda w: float("is wrong" in w.readout), 1.0, 0),
+    ("(1.9e-5 for $k = 7$", "smooth_start_k", {"k": 7}, lambda w: w.result["printed"] - w.result["simulated"], 1.9e-5, 5e-7),
+    ("3e-9 for 11", "smooth_start_k", {"k": 11}, lambda w: w.result["printed"] - w.result["simulated"], 3e-9, 5e-10),
+]
+
+
+@pytest.mark.parametrize("answer", ANSWERS, ids=[f"{a[1]}:{a[0][:30]}" for a in ANSWERS])
+def test_class_answer(answer):
+    text, factory, setting, value, expected, tol = answer
+    assert _squash(text) in _squash(_prose("docs/teaching.md")), text
+    assert value(_w(factory, **setting)) == pytest.approx(expected, abs=tol)
+
+
+def test_every_lecture_has_three_class_questions():
+    """Each notebook's widget section asks at least three questions; the guide answers each."""
+    guide = _prose("docs/teaching.md")
+    for i, nb in enumerate(sorted((ROOT / "notebooks").glob("*.ipynb")), start=1):
+        md = _prose(f"notebooks/{nb.name}")
+        section = md.split("## One idea, one widget", 1)[1].split("## Try this", 1)[0]
+        asked = re.findall(r"^\d\. ", section, flags=re.M)
+        assert len(asked) >= 3, nb.name
+        answers = guide.split(f"### Notebook {i} ", 1)[1].split("###", 1)[0]
+        rows = [line for line in answers.splitlines() if line.startswith("| ") and "---" not in line][1:]
+        assert len(rows) >= len(asked) - 1 and len(rows) >= 3, nb.name
+        assert "answer" not in _squash(section).lower().replace("answers in the lecturer's guide", "")
