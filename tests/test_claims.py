@@ -155,6 +155,22 @@ CLAIMS = [
           lambda: _opt().energy_ratio, 0.4768, 5e-5),
     Claim("notebooks/04_examples_1_to_3.ipynb", "What happens at $\\hat\\varphi = 3.83$?",
           lambda: float(special.jn_zeros(1, 1)[0]), 3.83, 5e-3),
+    Claim("notebooks/04_examples_1_to_3.ipynb", "the actuator's spin holds more than 99% of the kinetic energy for every gait family",
+          lambda: min(se.energy_budget(R, g).fractions()["actuator_spin"] for g in (
+              se.Tumbling(xi0=0.4, eta0=-0.25), se.examples.simplest_zigzag(0.3, _opt().phi_hat, 1.0),
+              se.Zigzag.most_efficient(psi=0.3, phi_hat=1.9), se.examples.smooth_start(0.3, 1.2, 0.5, 3))),
+          0.995, 0.005),
+    Claim("notebooks/04_examples_1_to_3.ipynb", "The most efficient zigzag beats the simplest one only slightly",
+          lambda: float(np.hypot(*se.Zigzag.most_efficient(psi=0.3, phi_hat=1.9).mean_velocity(R))
+                        / np.hypot(*se.examples.simplest_zigzag(0.3, 1.9, 1.0).mean_velocity(R))), 1.02, 0.01),
+    Claim("notebooks/03_zigzag.ipynb", "(for the simplest gait $A = \\pi\\hat\\varphi b_1$)",
+          lambda: se.enclosed_area(se.examples.simplest_zigzag(0.5, 1.3, 0.7)) / (math.pi * 1.3 * 0.7), 1.0, 1e-12),
+    Claim("notebooks/03_zigzag.ipynb", "the in-phase stroke of E8 is a line segment — area zero, no motion",
+          lambda: abs(se.enclosed_area(se.Zigzag(psi=0.5, phi_hat=1.6, a={1: 1.0}))), 0.0, 1e-14),
+    Claim("notebooks/03_zigzag.ipynb", "adding $a_1$ shears the loop but leaves the displacement unchanged",
+          lambda: float(np.max(np.abs(se.displacement_line_integral(R, se.Zigzag(psi=0.5, phi_hat=1.6, a={2: 0.4, 1: 0.5}, b={1: 0.8, 3: 0.2}))
+                                      - se.displacement_line_integral(R, se.Zigzag(psi=0.5, phi_hat=1.6, a={2: 0.4}, b={1: 0.8, 3: 0.2}))))),
+          0.0, 1e-14),
     # notebook 5
     Claim("notebooks/05_small_amplitudes.ipynb", "At $\\hat\\varphi = 0.3$ the linear law is about 1% too fast",
           lambda: 100 * _linear_overestimate(0.3), 1.0, 0.5),
