@@ -2,6 +2,7 @@
 # saucer_edu developer entry point.
 #   bash run.sh app    set up (first time) and serve the Voila app on localhost
 #   bash run.sh test   set up (first time) and run the whole test suite
+#   bash run.sh site   set up (first time) and build the course site into build/site/html
 #   bash run.sh setup  only create .venv and install the package with its extras
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -20,7 +21,7 @@ setup() {
     build/uv/bin/python -m pip install --quiet "uv==$UV_VERSION"
   fi
   UV_PYTHON_DOWNLOADS=never UV_PROJECT_ENVIRONMENT="$VENV" \
-    build/uv/bin/uv sync --quiet --frozen --extra app --extra test --python "$PYTHON"
+    build/uv/bin/uv sync --quiet --frozen --extra app --extra test --extra site --python "$PYTHON"
 }
 
 need_debs() {
@@ -78,9 +79,18 @@ tests() {
   fi
 }
 
+site() {
+  # the lectures as a static site with executed outputs (Sphinx + MyST-NB, docs/site/);
+  # notebook runs are cached by content in build/site/jupyter_cache
+  setup
+  "$VENV/bin/python" docs/site/build.py "$@"
+  echo "Course site built: build/site/html/index.html"
+}
+
 case "${1:-}" in
   app) shift; app "$@" ;;
   test) shift; tests "$@" ;;
+  site) shift; site "$@" ;;
   setup) setup ;;
-  *) echo "usage: bash run.sh {app|test|setup}" >&2; exit 2 ;;
+  *) echo "usage: bash run.sh {app|test|site|setup}" >&2; exit 2 ;;
 esac

@@ -131,3 +131,14 @@ def test_every_lecture_has_its_widget_and_notebook_uses_it():
     for n, path in enumerate(LECTURES, start=1):
         code = "\n".join(c.source for c in nbformat.read(path, as_version=4).cells if c.cell_type == "code")
         assert f"lecture_widgets.{lw.BY_LECTURE[n].__name__}(" in code, path.name
+
+
+def test_static_snapshot_for_pages_without_a_kernel():
+    """Beside the live view, a widget offers its state as HTML (the course site shows it)."""
+    w = lw.bessel()
+    w.set(phi_hat=2.5)
+    bundle = w._repr_mimebundle_()
+    assert "application/vnd.jupyter.widget-view+json" in bundle
+    html = bundle["text/html"]
+    assert "φ̂ [rad] = 2.5" in html and "data:image/png;base64," in html
+    assert "energy ratio" in html and "static snapshot" in html

@@ -183,6 +183,26 @@ class LectureWidget(W.VBox):
         self.image.value = buf.getvalue()
         self.text.value = "<br>".join(html.escape(line) for line in self._readout(result).split("\n"))
 
+    def snapshot_html(self) -> str:
+        """The widget's current state as static HTML: title, slider values, picture, readout.
+
+        Offered beside the live widget view, so that a page without a kernel (the course
+        site, a notebook viewer) still shows what the widget starts with.
+        """
+        import base64
+
+        values = ", ".join(f"{html.escape(w.description)} = {w.value:g}" for w in self.sliders.values())
+        img = base64.b64encode(self.image.value).decode("ascii")
+        return (f"<div class='saucer-lecture-widget-static'>{self.children[0].value}"
+                f"<div><i>{values}</i> (static snapshot: run the notebook to move the sliders)</div>"
+                f"<img src='data:image/png;base64,{img}' alt='{html.escape(self.readout)}' "
+                f"style='max-width:100%;height:auto'><div>{self.text.value}</div></div>")
+
+    def _repr_mimebundle_(self, **kwargs):
+        data = super()._repr_mimebundle_(**kwargs) or {}
+        data["text/html"] = self.snapshot_html()
+        return data
+
     @property
     def readout(self) -> str:
         """The readout as plain text (what the student reads under the picture)."""

@@ -1,0 +1,62 @@
+"""Build the course site: stage the sources and run Sphinx (``bash run.sh site``).
+
+    python docs/site/build.py [OUTDIR]      # default build/site/html
+
+Stages ``docs/site/*.md``, ``docs/site/conf.py``, the lecture notebooks and ``docs/img`` into
+``build/site/src`` and builds HTML there with MyST-NB executing the notebooks. Execution is
+cached in ``build/site/jupyter_cache-<hash of the library's code>`` by notebook content, so a
+rebuild after a text change to one lecture re-runs only that lecture, and a change to the
+library re-runs them all. Warnings fail the build (``-W``): a broken reference or a
+missing image is an error.
+"""
+
+from __future__ import annotations
+
+import shutil
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+SITE = ROOT / "build" / "site"
+
+
+def stage() -> Path:
+    src = SITE / "src"
+    if src.exists():
+        shutil.rmtree(src)
+    src.mkdir(parents=True)
+    for f in (ROOT / "docs" / "site").glob("*"):
+        if f.suffix in (".md", ".py") and f.name != "build.py":
+            shutil.copy2(f, src / f.name)
+    for nb in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        shutil.copy2(nb, src / nb.name)
+    shutil.copytree(ROOT / "docs" / "img", src / "img")
+    # MathJax 2 from the locked environment (jupyter-server-mathjax), so that math renders
+    # without a CDN; conf.py points mathjax_path at it
+    import jupyter_server_mathjax
+
+    mj = Path(jupyter_server_mathjax.__file__).parent / "static"
+    shutil.copytree(mj, src / "_mathjax" / "mathjax")
+    return src
+
+
+def main(argv: list[str]) -> int:
+    from sphinx.cmd.build import build_main
+
+    out = Path(argv[0]) if argv else SITE / "html"
+    src = stage()
+    # the cache is keyed by notebook content; key it by the library's code too, so that a
+    # change to saucer_edu re-runs the lectures instead of showing stale outputs
+    import hashlib
+    import os
+
+    h = hashlib.sha256()
+    for f in sorted((ROOT / "src" / "saucer_edu").rglob("*")):
+        if f.is_file() and f.suffix in (".py", ".js", ".css", ".json", ".svg"):
+            h.update(f.relative_to(ROOT).as_posix().encode() + b"\0" + f.read_bytes())
+    os.environ.setdefault("SAUCER_SITE_CACHE", str(SITE / f"jupyter_cache-{h.hexdigest()[:12]}"))
+    return build_main(["-b", "html", "-W", "--keep-going", "-q", str(src), str(out)])
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))

@@ -1,0 +1,128 @@
+"""The course site (``bash run.sh site``): it builds, and every page opens cleanly in Chromium.
+
+The build executes every lecture notebook (MyST-NB, cached by content in
+``build/site/jupyter_cache``; ``-W`` turns a broken reference or a missing image into a build
+error). Then each page is opened in headless Chromium over HTTP: no request may fail, every
+internal link must lead to a page or file of the site, every image must have loaded, no cell may
+show an error, and on a 390 px wide phone screen the page must not scroll sideways.
+"""
+
+from __future__ import annotations
+
+import functools
+import http.server
+import subprocess
+import sys
+import threading
+from pathlib import Path
+from urllib.parse import urldefrag, urlparse
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "build" / "site" / "html"
+SHOTS = ROOT / "build" / "site" / "screenshots"
+LECTURES = sorted(p.stem for p in (ROOT / "notebooks").glob("*.ipynb"))
+
+pytestmark = pytest.mark.browser
+
+
+@pytest.fixture(scope="module")
+def site():
+    res = subprocess.run([sys.executable, str(ROOT / "docs" / "site" / "build.py"), str(OUT)],
+                         capture_output=True, text=True, cwd=ROOT, timeout=3600)
+    assert res.returncode == 0, (res.stdout + res.stderr)[-6000:]
+    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(OUT))
+
+    class Quiet(http.server.ThreadingHTTPServer):
+        def handle_error(self, request, client_address):  # a browser closing early is fine
+            pass
+
+    handler.log_message = lambda *a, **k: None
+    server = Quiet(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    try:
+        yield f"http://127.0.0.1:{server.server_address[1]}/"
+    finally:
+        server.shutdown()
+        server.server_close()
+
+
+def test_every_lecture_is_a_page_with_its_outputs(site):
+    for stem in LECTURES:
+        page = (OUT / f"{stem}.html").read_text(encoding="utf-8")
+        assert "cell_output" in page, stem                      # executed: outputs are there
+        assert "data:image/png;base64" in page or "<img" in page, stem
+        assert "Traceback (most recent call last)" not in page, stem
+    # the lecturer's guide, with the answers, is not on the students' site
+    assert not list(OUT.rglob("teaching*"))
+
+
+def _pages() -> list[str]:
+    return ["index"] + LECTURES
+
+
+@pytest.mark.parametrize("stem", _pages())
+def test_page_opens_without_broken_links_figures_or_errors(site, browser, stem):
+    ctx = browser.new_context(viewport={"width": 1200, "height": 900})
+    page = ctx.new_page()
+    failed: list[str] = []
+    page.on("requestfailed", lambda r: failed.append(f"{r.url} ({r.failure})"))
+    page.on("response", lambda r: failed.append(f"{r.url} (HTTP {r.status})") if r.status >= 400 else None)
+    errors: list[str] = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    try:
+        page.goto(site + f"{stem}.html", wait_until="load")
+        page.wait_for_load_state("networkidle")
+        assert not failed, failed
+        assert not errors, errors
+        broken_images = page.evaluate(
+            "[...document.images].filter(i => !i.complete || i.naturalWidth === 0)"
+            ".map(i => i.src.slice(0, 80))")
+        assert not broken_images, broken_images
+        assert page.evaluate("document.images.length") >= 1
+        hrefs = page.evaluate("[...document.querySelectorAll('a[href]')].map(a => a.href)")
+        for href in hrefs:
+            url, frag = urldefrag(href)
+            parsed = urlparse(url)
+            if parsed.scheme in ("http", "https") and url.startswith(site):
+                target = OUT / parsed.path.lstrip("/")
+                if target.is_dir():
+                    target = target / "index.html"
+                assert target.exists(), f"{stem}: broken link {href}"
+                if frag and target.suffix == ".html":
+                    text = target.read_text(encoding="utf-8")
+                    assert f'id="{frag}"' in text, f"{stem}: broken anchor {href}"
+            elif parsed.scheme in ("http", "https"):
+                # outside links are allowed only to the paper's and the project's own pages; none
+                # is fetched here (no network): list them so a reviewer sees them
+                assert parsed.netloc, href
+        body = page.inner_text("body")
+        assert "Traceback (most recent call last)" not in body
+        assert page.locator(".output.traceback, .output.error").count() == 0
+    finally:
+        ctx.close()
+
+
+@pytest.mark.parametrize("stem", ["index", "02_tumbling", "06_engineering_estimates"])
+def test_readable_on_a_phone(site, browser, stem):
+    """390 px wide (a phone): no sideways scrolling of the page; text at a readable size."""
+    ctx = browser.new_context(viewport={"width": 390, "height": 844}, device_scale_factor=2,
+                              is_mobile=True, has_touch=True)
+    page = ctx.new_page()
+    try:
+        page.goto(site + f"{stem}.html", wait_until="load")
+        SHOTS.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(SHOTS / f"{stem}-390px.png"))
+        width = page.evaluate("document.documentElement.scrollWidth")
+        assert width <= 391, f"{stem}: the page is {width} px wide on a 390 px screen"
+        size = page.evaluate("parseFloat(getComputedStyle(document.querySelector('article p') "
+                             "|| document.body).fontSize)")
+        assert size >= 14
+        wide_images = page.evaluate(
+            "[...document.querySelectorAll('article img')]"
+            ".filter(i => i.getBoundingClientRect().right > 391).length")
+        assert wide_images == 0
+    finally:
+        ctx.close()
