@@ -68,6 +68,7 @@ tests() {
   setup
   need_debs
   need_proxy
+  need_mathjax   # tests/test_site.py builds the course site
   "$VENV/bin/ruff" check src tests benchmarks deploy
   if [ "$#" -gt 0 ]; then
     "$VENV/bin/python" -m pytest "$@"
@@ -79,10 +80,18 @@ tests() {
   fi
 }
 
+need_mathjax() {
+  # MathJax for the course site, from the npm registry, kept in build/ (the site loads no CDN)
+  if [ -f build/node/node_modules/mathjax/es5/tex-chtml.js ]; then return 0; fi
+  echo "Installing mathjax (npm) into build/node ..."
+  npm install --silent --prefix build/node mathjax@3.2.2 --no-audit --no-fund
+}
+
 site() {
   # the lectures as a static site with executed outputs (Sphinx + MyST-NB, docs/site/);
-  # notebook runs are cached by content in build/site/jupyter_cache
+  # notebook runs are cached by content in build/site/jupyter_cache-*
   setup
+  need_mathjax
   "$VENV/bin/python" docs/site/build.py "$@"
   echo "Course site built: build/site/html/index.html"
 }

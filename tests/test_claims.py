@@ -115,6 +115,8 @@ def _example6_min_beta() -> float:
     return big.semi_axes[1]
 
 
+_G, _H = np.meshgrid(np.logspace(-3, 3, 120), np.logspace(-3, 3, 120))   # mass ratios, aspect ratios
+
 CLAIMS = [
     # notebook 1
     Claim("notebooks/01_equations_of_motion.ipynb", "which has $\\mu_1 = 0.75M$",
@@ -183,6 +185,8 @@ CLAIMS = [
     # notebook 6
     Claim("notebooks/06_engineering_estimates.ipynb", "For $g = 1/2$, $h = 2$: $\\Lambda = -1/9$",
           lambda: se.Robot.from_ellipse(0.5, 2.0).Lambda, -1 / 9, 1e-12),
+    Claim("notebooks/06_engineering_estimates.ipynb", "but $|\\Lambda| < g/(1 + g) < 1$ always",
+          lambda: float(np.all(np.abs(se.examples.ellipse_Lambda(_G, _H)) < _G / (1 + _G))), 1.0, 0),
     Claim("notebooks/06_engineering_estimates.ipynb", "$C = J_1(1.8412) = 0.58$", lambda: _opt().J1, 0.58, 5e-3),
     Claim("notebooks/06_engineering_estimates.ipynb", "$\\omega = 2\\pi f = 6.283$ rad/s", lambda: 2 * math.pi, 6.283, 5e-4),
     Claim("notebooks/06_engineering_estimates.ipynb", "about 0.7 m/s tumbling",
@@ -214,6 +218,25 @@ CLAIMS = [
     # README
     Claim("README.md", "# Example 6: Λ = -1/9", lambda: se.Robot.from_ellipse(0.5, 2.0).Lambda, -1 / 9, 1e-12),
     # the lecturer's guide (its own sections; the homework sections are checked by the homework tests)
+    Claim("docs/teaching.md", "$|\\Lambda|$ by a factor 1.5625",
+          lambda: (r := se.Robot(M=1.0, m=0.4, mu1=0.4, mu2=1.6, J_body=0.25, J_fluid=0.3, j=0.04)).set(m=1.0).Lambda
+          / r.Lambda, 1.5625, 1e-12),
+    Claim("docs/teaching.md", "the body then turns at about $-0.96\\,\\omega$ on average",
+          lambda: (lambda g, tr: (tr.phi[-1] - tr.phi[0]) / tr.duration)(
+              None, se.simulate(R, se.Controls(xi=se.Tumbling(xi0=0.4, eta0=-0.25).xi, eta=se.Tumbling(xi0=0.4, eta0=-0.25).eta,
+                                                 sigma=lambda t: R.J / R.j + 0 * t, phi0=0), periods=3)), -0.96, 0.005),
+    Claim("docs/teaching.md", "$\\hat\\varphi \\approx 0.87$",
+          lambda: __import__("scipy.optimize", fromlist=["brentq"]).brentq(lambda p: (p / 2) / special.j1(p) - 1.1, 0.1, 1.5),
+          0.87, 0.005),
+    Claim("docs/teaching.md", "$h = 13/7 \\approx 1.86$",
+          lambda: __import__("scipy.optimize", fromlist=["brentq"]).brentq(
+              lambda h: abs(se.examples.ellipse_Lambda(1.0, h)) - 0.15, 1.01, 10), 13 / 7, 1e-9),
+    Claim("docs/teaching.md", "= 1/6$ for $h = 2$", lambda: abs(se.examples.ellipse_Lambda(1.0, 2.0)), 1 / 6, 1e-12),
+    Claim("docs/teaching.md", "the mean of $\\dot\\varphi$ is zero to round-off for these controls",
+          lambda: (lambda tr: (tr.phi[-1] - tr.phi[0]) / tr.duration)(se.simulate(
+              se.Robot(M=1.0, m=0.4, mu1=0.4, mu2=1.6, J_body=0.25, J_fluid=0.3, j=0.04),
+              se.Controls(xi=lambda t: -0.5 * np.cos(t), eta=lambda t: 0.25 * np.sin(2 * t + 0.4),
+                          sigma=lambda t: -12.0 * np.cos(t)), periods=6)), 0.0, 1e-12),
     Claim("docs/teaching.md", "at its optimum $\\hat\\varphi^* = 1.8412$", lambda: _opt().phi_hat, 1.8412, 5e-5),
     Claim("docs/teaching.md", "past the zero of $J_1$ at 3.83",
           lambda: float(special.jn_zeros(1, 1)[0]), 3.83, 5e-3),

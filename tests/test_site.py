@@ -32,14 +32,15 @@ def site():
     res = subprocess.run([sys.executable, str(ROOT / "docs" / "site" / "build.py"), str(OUT)],
                          capture_output=True, text=True, cwd=ROOT, timeout=3600)
     assert res.returncode == 0, (res.stdout + res.stderr)[-6000:]
-    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(OUT))
+    class Handler(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args):  # quiet
+            pass
 
     class Quiet(http.server.ThreadingHTTPServer):
         def handle_error(self, request, client_address):  # a browser closing early is fine
             pass
 
-    handler.log_message = lambda *a, **k: None
-    server = Quiet(("127.0.0.1", 0), handler)
+    server = Quiet(("127.0.0.1", 0), functools.partial(Handler, directory=str(OUT)))
     thread = threading.Thread(target=server.serve_forever, daemon=True)
     thread.start()
     try:
@@ -59,6 +60,18 @@ def test_every_lecture_is_a_page_with_its_outputs(site):
     assert not list(OUT.rglob("teaching*"))
 
 
+def _wait_for_math(page) -> None:
+    """MathJax (served by the site itself) has typeset every formula: no raw TeX is left."""
+    if page.locator(".math").count() == 0:
+        return
+    page.wait_for_function("() => window.MathJax && MathJax.startup && MathJax.startup.promise "
+                           "&& document.querySelectorAll('mjx-container').length > 0", timeout=120_000)
+    page.evaluate("MathJax.startup.promise.then(() => true)")
+    raw = page.evaluate("[...document.querySelectorAll('article p, article li')]"
+                        ".filter(e => /\\\\\\(|\\\\\\[/.test(e.innerText)).length")
+    assert raw == 0, f"{raw} paragraphs still show raw TeX"
+
+
 def _pages() -> list[str]:
     return ["index"] + LECTURES
 
@@ -72,11 +85,16 @@ def test_page_opens_without_broken_links_figures_or_errors(site, browser, stem):
     page.on("response", lambda r: failed.append(f"{r.url} (HTTP {r.status})") if r.status >= 400 else None)
     errors: list[str] = []
     page.on("pageerror", lambda e: errors.append(str(e)))
+    outside: list[str] = []     # the site loads nothing from elsewhere (no CDN): it works offline
+    page.on("request", lambda r: outside.append(r.url)
+            if not (r.url.startswith(site) or r.url.startswith("data:")) else None)
     try:
         page.goto(site + f"{stem}.html", wait_until="load")
         page.wait_for_load_state("networkidle")
+        _wait_for_math(page)
         assert not failed, failed
         assert not errors, errors
+        assert not outside, outside
         broken_images = page.evaluate(
             "[...document.images].filter(i => !i.complete || i.naturalWidth === 0)"
             ".map(i => i.src.slice(0, 80))")
@@ -113,6 +131,7 @@ def test_readable_on_a_phone(site, browser, stem):
     page = ctx.new_page()
     try:
         page.goto(site + f"{stem}.html", wait_until="load")
+        _wait_for_math(page)
         SHOTS.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(SHOTS / f"{stem}-390px.png"))
         width = page.evaluate("document.documentElement.scrollWidth")

@@ -18,6 +18,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 SITE = ROOT / "build" / "site"
+MATHJAX = "3.2.2"   #: the npm version run.sh installs
 
 
 def stage() -> Path:
@@ -31,11 +32,12 @@ def stage() -> Path:
     for nb in sorted((ROOT / "notebooks").glob("*.ipynb")):
         shutil.copy2(nb, src / nb.name)
     shutil.copytree(ROOT / "docs" / "img", src / "img")
-    # MathJax 2 from the locked environment (jupyter-server-mathjax), so that math renders
-    # without a CDN; conf.py points mathjax_path at it
-    import jupyter_server_mathjax
-
-    mj = Path(jupyter_server_mathjax.__file__).parent / "static"
+    # MathJax 3 from the npm registry (bash run.sh site installs it into build/node), so that
+    # math renders without a CDN; conf.py points mathjax_path at it
+    mj = ROOT / "build" / "node" / "node_modules" / "mathjax" / "es5"
+    if not (mj / "tex-chtml.js").exists():
+        raise SystemExit(f"MathJax not found in {mj}: run 'bash run.sh site' (it installs "
+                         f"mathjax@{MATHJAX} from the npm registry)")
     shutil.copytree(mj, src / "_mathjax" / "mathjax")
     return src
 

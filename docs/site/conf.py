@@ -5,7 +5,8 @@ MyST-NB (one more dependency and config format for nothing we need), and Jupyter
 the Node-based MyST engine. Sphinx + MyST-NB installs from PyPI into the project's locked
 environment, builds offline, executes the notebooks with a content-hashed cache
 (jupyter-cache: an unchanged notebook is not re-run) and fails the build on any error output.
-The Furo theme is responsive (readable on a 390 px phone screen) and needs no CDN.
+The Furo theme is responsive (readable on a 390 px phone screen) and needs no CDN; MathJax is
+served by the site itself.
 
 The sources are staged by ``docs/site/build.py``: the lecture notebooks and this folder's
 pages. The lecturer's guide (``docs/teaching.md``) holds the answers to the class questions and
@@ -23,16 +24,14 @@ copyright = "saucer_edu developers, BSD-3-Clause"
 extensions = ["myst_nb"]
 html_theme = "furo"
 html_title = "Flying/swimming saucers: the lectures"
-html_static_path = ["_mathjax"]              # staged by build.py: MathJax 2, no CDN
+html_static_path = ["_mathjax"]              # staged by build.py: MathJax 3, no CDN
 html_show_sourcelink = False
 exclude_patterns = ["_build", "**.ipynb_checkpoints", "jupyter_execute", "_mathjax"]
 myst_enable_extensions = ["dollarmath", "amsmath"]
 suppress_warnings = ["mystnb.unknown_mime_type"]
-mathjax_path = "mathjax/MathJax.js?config=TeX-AMS-MML_HTMLorMML"
-mathjax2_config = {"tex2jax": {"inlineMath": [["\\(", "\\)"]], "displayMath": [["\\[", "\\]"]],
-                               "processEscapes": True},
-                   "HTML-CSS": {"linebreaks": {"automatic": True}},
-                   "CommonHTML": {"linebreaks": {"automatic": True}}}
+# MathJax 3 from the npm registry (run.sh installs it into build/node; build.py stages it), so
+# that math renders without a CDN
+mathjax_path = "mathjax/tex-chtml.js"
 
 # --- execution: every notebook is run, cached by content, and any error fails the build ---
 nb_execution_mode = "cache"
