@@ -13,6 +13,7 @@ import pytest
 
 import saucer_edu as se
 from saucer_edu import lecture_widgets as lw
+from widget_support import from_browser
 
 
 def _number_after(text: str, key: str) -> float:
@@ -105,19 +106,23 @@ def test_smooth_start_widget_says_when_the_print_is_right(k, right):
 def test_browser_values_are_untrusted():
     w = lw.bessel()
     before = dict(w.values()), w.readout
-    w.sliders["phi_hat"].set_state({"value": "not a number"})
+    from_browser(w.sliders["phi_hat"], {"value": "not a number"})
     assert "not a number" in w.message.value
-    w.sliders["phi_hat"].set_state({"value": 1e9})
+    from_browser(w.sliders["phi_hat"], {"value": 1e9})
     assert "between" in w.message.value
-    w.sliders["phi_hat"].set_state({"value": -0.5})
+    from_browser(w.sliders["phi_hat"], {"value": -0.5})
     assert "between" in w.message.value
+    from_browser(w.sliders["phi_hat"], {"max": 1e9})              # only a slider's value may change
+    assert "not allowed" in w.message.value and w.sliders["phi_hat"].max == 6.0
+    from_browser(w.image, {"value": b"x"})                        # nor anything else of the widget
+    assert "not allowed" in w.message.value
     assert (w.values(), w.readout) == before            # nothing changed, still working
     w.set(phi_hat=2.0)
     assert w.message.value == "" and w.result["gait"].phi_hat == 2.0
     with pytest.raises(ValueError, match="no slider named"):
         w.set(omega=3.0)
     k = lw.smooth_start_k()
-    k.sliders["k"].set_state({"value": 4.0})          # in range but not odd: the library refuses
+    from_browser(k.sliders["k"], {"value": 4.0})      # in range but not odd: the library refuses
     assert "k must be an odd integer" in k.message.value and k.values() == {"k": 3.0}
 
 

@@ -275,3 +275,45 @@ def test_winding_numbers_grid_points_and_angle_sum_agree(seed):
     np.testing.assert_array_equal(ss._winding_grid(x, y, gx, gy), brute)
     if seed == 0:
         assert brute.max() == 2
+
+
+@pytest.mark.parametrize("name", ["zigzag-design", "smooth-k3", "tumbling", "controls"])
+def test_displacement_per_period_for_every_gait_family(name):
+    robot, omega = ROBOTS["design-doc"], 1.4
+    gait = (se.Controls(xi=lambda t: 0.3 * np.cos(t), eta=lambda t: 0.2 * np.sin(2 * t),
+                        sigma=lambda t: 0.4 * np.cos(t)) if name == "controls" else GAITS[name])
+    d = se.displacement_per_period(robot, gait, omega)
+    tr = se.simulate(robot, gait, omega=omega, periods=1, samples=33, method="ivp")
+    np.testing.assert_allclose(d, [tr.X[-1], tr.Y[-1]], rtol=0, atol=1e-9)
+    assert np.hypot(*d) > 1e-4
+    if name == "tumbling":
+        np.testing.assert_allclose(d, 2 * np.pi * robot.Lambda * np.array([gait.eta0, gait.xi0]),
+                                   atol=1e-15)
+    with pytest.raises(ValueError, match="omega must be positive"):
+        se.displacement_per_period(robot, gait, 0.0)
+
+
+def test_large_amplitudes_converge_or_are_refused():
+    robot = ROBOTS["lambdas"]
+    g = se.Zigzag(psi=0.2, phi_hat=100.0, a={2: 0.1, 64: 0.02}, b={1: 0.3, 63: -0.05})
+    line = se.displacement_line_integral(robot, g)
+    closed = g.mean_velocity(robot, 1.0) * 2 * np.pi
+    s = _scale(robot, g)
+    assert np.max(np.abs(line - closed)) <= TOL * s
+    assert np.max(np.abs(se.displacement_area_integral(robot, g, base=(-100.0, 1.0)) - line)) <= TOL * s
+    with pytest.raises(ValueError, match="phi_hat must be at most 100 rad in size"):
+        se.enclosed_area(se.Zigzag(psi=0.0, phi_hat=-100.5, b={1: 1.0}))
+    with pytest.raises(ValueError, match=r"base\[0\] must be at most 100 rad"):
+        se.displacement_area_integral(robot, g, base=(101.0, 0.0))
+
+
+@pytest.mark.parametrize("k", [3, 5, 7])
+def test_smooth_start_area_and_its_small_amplitude_speed(k):
+    """phi = phi_hat cos tau, zeta_tau = zeta_hat (cos tau - cos k tau): A = pi phi_hat zeta_hat,
+    so at small amplitude V = omega Lambda zeta_hat phi_hat / 2 (sin psi, cos psi), the first
+    term of eq. WJ (J_1 ~ phi_hat / 2)."""
+    g = se.SmoothStart(psi=0.4, phi_hat=0.02, zeta_hat=0.03, k=k)
+    assert se.enclosed_area(g) == pytest.approx(np.pi * 0.02 * 0.03, rel=1e-13)
+    robot = ROBOTS["lambdas"]
+    law = se.area_law_displacement(robot, g) / (2 * np.pi)
+    np.testing.assert_allclose(law, g.mean_velocity(robot, 1.0), rtol=1e-3)

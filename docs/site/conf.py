@@ -29,8 +29,8 @@ html_show_sourcelink = False
 exclude_patterns = ["_build", "**.ipynb_checkpoints", "jupyter_execute", "_mathjax"]
 myst_enable_extensions = ["dollarmath", "amsmath"]
 suppress_warnings = ["mystnb.unknown_mime_type"]
-# MathJax 3 from the npm registry (run.sh installs it into build/node; build.py stages it), so
-# that math renders without a CDN
+# MathJax 3 pinned in package-lock.json (npm ci; build.py stages it), so that math renders
+# without a CDN
 mathjax_path = "mathjax/tex-chtml.js"
 
 # --- execution: every notebook is run, cached by content, and any error fails the build ---

@@ -26,6 +26,7 @@ from .core import (
     best_phi_hat,
     displacement_area_integral,
     displacement_line_integral,
+    displacement_per_period,
     enclosed_area,
     energy,
     energy_budget,
@@ -47,14 +48,25 @@ from .core import (
     zigzag_mean_velocity,
 )
 
-__version__ = "0.1.0"
+
+def _version() -> str:
+    """The installed distribution's version: ``pyproject.toml`` is the one place it is written."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("saucer_edu")
+    except PackageNotFoundError:  # a source tree that was never installed
+        return "0+unknown"
+
+
+__version__ = _version()
 
 __all__ = [
     "Controls",
+    "ENERGY_PARTS",
     "EnergyBudget",
     "ExactGait",
     "Gait",
-    "ENERGY_PARTS",
     "Robot",
     "ShapeField",
     "ShapeLoop",
@@ -67,6 +79,7 @@ __all__ = [
     "best_phi_hat",
     "displacement_area_integral",
     "displacement_line_integral",
+    "displacement_per_period",
     "enclosed_area",
     "energy",
     "energy_budget",

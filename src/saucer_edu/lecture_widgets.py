@@ -43,7 +43,7 @@ from matplotlib.figure import Figure
 from scipy import special
 
 from . import core, plots
-from .dashboards import GuardedFloatSlider
+from .dashboards import BrowserGuard
 
 __all__ = [
     "LectureWidget", "Slider", "added_mass", "bessel", "engineering", "epsilon", "rail",
@@ -96,27 +96,31 @@ class LectureWidget(W.VBox):
         self._compute, self._draw, self._readout, self._figsize = compute, draw, readout, figsize
         self.message = W.HTML(value="")
         self.message.add_class("saucer-lw-message")
-        self.sliders: dict[str, GuardedFloatSlider] = {}
-        for s in sliders:
-            w = GuardedFloatSlider(value=s.value, min=s.min, max=s.max, step=s.step,
-                                   description=s.label, continuous_update=False,
-                                   style={"description_width": "initial"},
-                                   layout=W.Layout(width="340px"), on_reject=self._reject,
-                                   label=s.label)
-            w.add_class(f"saucer-lw-{s.name}")
-            w.observe(self._changed, names="value")
-            self.sliders[s.name] = w
-        self.image = W.Image(format="png", layout=W.Layout(max_width="100%"))
-        self.image.add_class("saucer-lw-figure")
-        self.text = W.HTML()
-        self.text.add_class("saucer-lw-readout")
-        self.result: dict[str, Any] = {}
-        self._good: dict[str, float] = {}
-        head = W.HTML(f"<b>{html.escape(title)}</b>")
-        super().__init__([head, W.HBox(list(self.sliders.values()),
-                                       layout=W.Layout(flex_flow="row wrap")),
-                          self.image, self.text, self.message])
-        self.add_class("saucer-lecture-widget")
+        # every model of this widget is guarded: the browser may only move a slider, to a JSON
+        # number within its range (saucer_edu.dashboards.guard); anything else is refused here
+        self.guard = BrowserGuard(self._reject)
+        self.sliders: dict[str, W.FloatSlider] = {}
+        with self.guard.owning():
+            for s in sliders:
+                w = W.FloatSlider(value=s.value, min=s.min, max=s.max, step=s.step,
+                                  description=s.label, continuous_update=False,
+                                  style={"description_width": "initial"},
+                                  layout=W.Layout(width="340px"))
+                w.add_class(f"saucer-lw-{s.name}")
+                w.observe(self._changed, names="value")
+                self.sliders[s.name] = w
+            self.image = W.Image(format="png", layout=W.Layout(max_width="100%"))
+            self.image.add_class("saucer-lw-figure")
+            self.text = W.HTML()
+            self.text.add_class("saucer-lw-readout")
+            self.result: dict[str, Any] = {}
+            self._good: dict[str, float] = {}
+            head = W.HTML(f"<b>{html.escape(title)}</b>")
+            super().__init__([head, W.HBox(list(self.sliders.values()),
+                                           layout=W.Layout(flex_flow="row wrap")),
+                              self.image, self.text, self.message])
+            self.add_class("saucer-lecture-widget")
+            self.guard.add_root(self)
         self.update()
 
     def values(self) -> dict[str, float]:

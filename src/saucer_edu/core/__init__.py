@@ -5,6 +5,7 @@ for rectilinear locomotion*. Nothing here imports a plotting or widget library.
 """
 
 from . import energy, examples, kinematics, optimal, shape_space
+from .controls import Controls
 from .energy import (
     ENERGY_PARTS,
     EnergyBudget,
@@ -13,7 +14,6 @@ from .energy import (
     kinetic_energy_parts,
 )
 from .gaits import (
-    Controls,
     ExactGait,
     Gait,
     SmoothStart,
@@ -35,21 +35,22 @@ from .shape_space import (
     area_law_displacement,
     displacement_area_integral,
     displacement_line_integral,
+    displacement_per_period,
     enclosed_area,
     loop_moment,
     shape_loop,
     shape_space_field,
     winding_number,
 )
-from .simulate import Trajectory, simulate
-from .trajectory import exact_trajectory, periodic_integral
+from .simulate import simulate
+from .trajectory import Trajectory, exact_trajectory, periodic_integral
 
 __all__ = [
     "Controls",
+    "ENERGY_PARTS",
     "EnergyBudget",
     "ExactGait",
     "Gait",
-    "ENERGY_PARTS",
     "Robot",
     "ShapeField",
     "ShapeLoop",
@@ -62,6 +63,7 @@ __all__ = [
     "best_phi_hat",
     "displacement_area_integral",
     "displacement_line_integral",
+    "displacement_per_period",
     "enclosed_area",
     "energy",
     "energy_budget",

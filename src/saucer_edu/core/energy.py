@@ -38,6 +38,7 @@ their centre); smaller is better. Energies are per unit span [J/m] for a robot i
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -135,7 +136,10 @@ def kinetic_energy(
         robot, gait.xi(t), gait.eta(t), w * gait.xi_tau(t), w * gait.eta_tau(t),
         gait.sigma(robot, t, w),
     )
-    parts["total"] = sum(parts.values())
+    total = np.zeros(np.shape(t))
+    for part in parts.values():
+        total = total + part
+    parts["total"] = total
     return parts
 
 
@@ -202,24 +206,37 @@ fluid_added_inertia, actuator_translation, actuator_spin : float
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(24)
 
 
-def _mean(f, t_end: float, rel: float = 1e-13, n0: int = 8, n_max: int = 1 << 14) -> Array:
+def _mean(
+    f: Callable[[Array], ArrayLike], t_end: float, rel: float = 1e-13, n0: int = 8,
+    n_max: int = 1 << 14,
+) -> Array:
     """Mean over [0, t_end] of f(t) (shape (k, N)) by composite 24-point Gauss--Legendre,
-    panels doubled until two estimates agree to ``rel`` of the largest mean value."""
+    panels doubled until two estimates agree to ``rel`` of the integrand's largest value."""
 
-    def est(n: int) -> Array:
+    def est(n: int) -> tuple[Array, float]:
         h = t_end / n
         t = (np.arange(n)[:, None] + (_GL_X[None, :] + 1.0) / 2.0) * h
         vals = np.atleast_2d(f(t.ravel()))
-        return vals.reshape(vals.shape[0], n, -1) @ _GL_W / 2.0 @ np.ones(n) / n
+        mean = vals.reshape(vals.shape[0], n, -1) @ _GL_W / 2.0 @ np.ones(n) / n
+        return mean, float(np.max(np.abs(vals)))
 
     n = n0
-    prev = est(n)
+    prev, _ = est(n)
     while True:
         n *= 2
-        cur = est(n)
-        scale = max(float(np.max(np.abs(cur))), 1e-300)
-        if np.max(np.abs(cur - prev)) <= rel * scale or n >= n_max:
+        cur, peak = est(n)
+        # relative to the integrand's size, so that a mean which cancels to zero converges
+        scale = max(peak, 1e-300)
+        change = float(np.max(np.abs(cur - prev)))
+        if change <= rel * scale:
             return cur
+        if n >= n_max:
+            if change <= 1e-8 * scale:  # converging, only slowly (a control with a kink)
+                return cur
+            raise ValueError(
+                f"the energy means did not converge on {n} quadrature panels (relative change "
+                f"{change / scale:.1e}): the controls must be smooth, slowly varying functions of tau"
+            )
         prev = cur
 
 

@@ -53,6 +53,7 @@ Units: :math:`\zeta` [m], :math:`\varphi` [rad], areas [m rad], displacements [m
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import NamedTuple
 
 import numpy as np
@@ -61,11 +62,16 @@ from numpy.typing import ArrayLike, NDArray
 from . import _validate as v
 from .gaits import Gait, Tumbling, Zigzag
 from .robot import Robot
+from .simulate import simulate
 
 Array = NDArray[np.float64]
 
 _N0 = 64
 _N_MAX = 1 << 15
+
+#: Largest body-angle amplitude [rad] the quadratures here are built for (16 turns each way);
+#: larger ones raise ValueError rather than return an unconverged number.
+MAX_PHI_HAT = 100.0
 
 
 class ShapeLoop(NamedTuple):
@@ -126,10 +132,15 @@ def _rail_gait(gait: Gait) -> Zigzag:
             f"gait must be a rail gait (Zigzag or SmoothStart) with a closed-form body angle, "
             f"got {gait!r}"
         )
+    if abs(gait.phi_hat) > MAX_PHI_HAT:
+        raise ValueError(
+            f"phi_hat must be at most {MAX_PHI_HAT:g} rad in size for the shape-space "
+            f"quadratures, got {gait.phi_hat!r}"
+        )
     return gait
 
 
-def _periodic_mean(f, scale: float) -> Array:
+def _periodic_mean(f: Callable[[Array], ArrayLike], scale: float) -> Array:
     """Mean over one period of a smooth :math:`2\\pi`-periodic ``f(tau)`` (shape (k, N)),
     by the trapezoidal rule on a grid doubled until two grids agree to round-off."""
     n = _N0
@@ -139,8 +150,10 @@ def _periodic_mean(f, scale: float) -> Array:
         n *= 2
         grid = 2.0 * np.pi * np.arange(n) / n
         cur = np.mean(np.atleast_2d(f(grid)), axis=-1)
-        if np.max(np.abs(cur - prev)) <= 1e-15 * max(scale, 1e-300) or n >= _N_MAX:
+        if np.max(np.abs(cur - prev)) <= 1e-15 * max(scale, 1e-300):
             return cur
+        if n >= _N_MAX:  # pragma: no cover - MAX_PHI_HAT and MAX_FOURIER_INDEX prevent it
+            raise RuntimeError(f"periodic quadrature did not converge on {n} points")
         prev = cur
 
 
@@ -261,9 +274,11 @@ def displacement_area_integral(
         except (TypeError, ValueError):
             raise ValueError(f"base must be a pair (phi0, zeta0), got {base!r}") from None
         p0 = (v.finite("base[0]", b0), v.finite("base[1]", b1))
+        if abs(p0[0]) > MAX_PHI_HAT:
+            raise ValueError(f"base[0] must be at most {MAX_PHI_HAT:g} rad in size, got {b0!r}")
     tau = np.linspace(0.0, 2.0 * np.pi, 65)
     reach = float(np.max(np.abs(g.phi(tau) - p0[0])))
-    s, ws = _gauss(int(min(200, 24 + 2 * math.ceil(reach))))
+    s, ws = _gauss(24 + 2 * math.ceil(reach))  # reach <= 200: the phase varies by 200 rad
     psi = g.psi
 
     def integrand(t: Array) -> Array:
@@ -340,6 +355,41 @@ def area_law_displacement(robot: Robot, gait: Gait) -> Array:
     """
     g = _rail_gait(gait)
     return robot.Lambda * enclosed_area(g) * np.array([math.sin(g.psi), math.cos(g.psi)])
+
+
+def displacement_per_period(robot: Robot, gait: Gait, omega: float = 1.0) -> Array:
+    r"""Displacement of the centroid over one period, for any gait [m].
+
+    Rail gaits: :func:`displacement_line_integral` (independent of :math:`\omega`).
+    Tumbling: :math:`2\pi\overline{\mathbf V}_*/\omega = 2\pi\Lambda(\eta_0, \xi_0)`
+    (eq. ``V-tumbl``; independent of :math:`\omega` too). Controls: by integrating the
+    equations of motion over :math:`0 \le t \le 2\pi/\omega` (:func:`~saucer_edu.simulate`;
+    the spin is prescribed in rad/s, so :math:`\omega` matters).
+
+    The magnitude is ``numpy.hypot(*d)`` and the direction, counter-clockwise from the lab
+    :math:`X` axis, ``numpy.degrees(numpy.arctan2(d[1], d[0]))``.
+
+    Parameters
+    ----------
+    robot : Robot
+    gait : Gait
+    omega : float
+        Frequency [rad/s].
+
+    Returns
+    -------
+    ndarray
+        :math:`(\Delta X, \Delta Y)`, shape (2,) [m].
+    """
+    w = v.positive("omega", omega)
+    if isinstance(gait, Zigzag):
+        return displacement_line_integral(robot, gait)
+    if isinstance(gait, Tumbling):
+        return gait.mean_velocity(robot, w) * (2.0 * np.pi / w)
+    if not isinstance(gait, Gait):
+        raise ValueError(f"gait must be a saucer_edu gait (Zigzag, Tumbling, ...), got {gait!r}")
+    tr = simulate(robot, gait, omega=w, periods=1, samples=3)
+    return np.array([tr.X[-1] - tr.X[0], tr.Y[-1] - tr.Y[0]])
 
 
 def winding_number(
@@ -473,8 +523,8 @@ def shape_space_field(
 
     (x0, x1), (y0, y1) = _span(loop.phi), _span(loop.zeta)
     hx, hy = (x1 - x0) / nx, (y1 - y0) / ny
-    phi = x0 + hx * (np.arange(nx) + 0.5)
-    zeta = y0 + hy * (np.arange(ny) + 0.5)
+    phi = np.asarray(x0 + hx * (np.arange(nx) + 0.5), dtype=np.float64)
+    zeta = np.asarray(y0 + hy * (np.arange(ny) + 0.5), dtype=np.float64)
     w = _winding_grid(loop.phi[:-1], loop.zeta[:-1], phi, zeta)
     field = robot.Lambda * _unit_field(g.psi, phi)
     return ShapeField(phi=phi, zeta=zeta, winding=w, field=field, cell_area=hx * hy)

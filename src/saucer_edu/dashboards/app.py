@@ -1,0 +1,506 @@
+"""The app: controls wired to :mod:`saucer_edu.state` and to the browser view.
+
+No physics here: a callback reads the widget values into an
+:class:`~saucer_edu.state.AppState` (which validates them), calls
+:func:`saucer_edu.state.evaluate` once, and pushes the result to the view, the readouts
+and the plots (drawn with matplotlib only while the plots panel is open, so a served
+session that never opens it never imports matplotlib).
+
+Which parameters are shown where comes from the registry (:data:`saucer_edu.state.PARAMS`,
+their ``groups``); what the browser may send is decided by one
+:class:`~saucer_edu.dashboards.guard.BrowserGuard` for every model of the app. Serving
+concerns (tracebacks of callbacks, the page's query string under Voila) are wired by the
+app notebook, not here.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import dataclasses
+import functools
+import html
+import io
+import math
+from collections.abc import Callable
+
+import ipywidgets as W
+
+from .. import state as st
+from ..view import SaucerView
+from . import exports as ex
+from .guard import BrowserGuard
+from .widgets import ParamControl, app_css, box, button, name_for_messages, shared
+from .widgets import html as html_widget
+
+__all__ = ["Dashboard"]
+
+
+def _owning(method):
+    """Run a public method inside the app's guard: widgets it builds are guarded too."""
+
+    @functools.wraps(method)
+    def wrapper(self, *args, **kwargs):
+        with self.guard.owning():
+            return method(self, *args, **kwargs)
+
+    return wrapper
+
+
+class Dashboard(W.VBox):
+    """The whole saucer app: presets, robot and gait controls, animated view, readouts,
+    plots, share link and export.
+
+    Parameters
+    ----------
+    preset : str, optional
+        Name of one of :func:`saucer_edu.core.examples.presets`.
+    query : str, optional
+        A URL query string (``gait=zigzag&lambda1=0.3&...``), applied after ``preset``.
+    plots : bool
+        Open the plots panel (speed vs φ̂, energy split, σ(τ)) at start. Closed, it costs
+        nothing: matplotlib is imported and the figure drawn only once a student opens it.
+    **params
+        Any :class:`~saucer_edu.state.AppState` field, e.g. ``phi_hat=1.2``.
+    """
+
+    def __init__(self, preset: str | None = None, query: str = "", plots: bool = False,
+                 **params: object) -> None:
+        self._state = st.AppState()
+        self._summary: st.Summary | None = None
+        self._plot_handle: asyncio.TimerHandle | None = None
+        self._show_plots = plots
+        self._mute = False
+        #: the one allow-list of what the browser may change, for every model of the app
+        self.guard = BrowserGuard(self._error)
+        self.exporter = ex.Exporter(self._deliver_export, self._error)
+        with self.guard.owning():
+            self._build_widgets()
+            self.guard.add_root(self)
+            self._start(preset, query, params)
+
+    def _start(self, preset: str | None, query: str, params: dict) -> None:
+        startup_error = ""
+        try:
+            s = st.preset_state(preset) if preset else st.AppState()
+            if params:
+                s = s.replace(**params)
+            self._state = s
+        except ValueError as e:
+            startup_error = str(e)
+        self._load_state(self._state)
+        self.update()
+        if startup_error:
+            self._error(startup_error)
+        self.apply_query(query)
+
+    # ------------------------------------------------------------------ widgets
+    def _build_widgets(self) -> None:
+        s = self._state
+        self.controls = _LazyControls(self)
+        for name in (*st.params_in(f"robot:{s.robot}"), *st.params_in("common"),
+                     *st.params_in(f"gait:{s.gait}")):
+            self.controls[name]  # noqa: B018 - create what is on screen at start
+        self.robot_mode = W.ToggleButtons(
+            options=[("λ₁, λ₂", "lambdas"), ("ellipse (SI)", "ellipse"), ("masses", "physical")],
+            value=s.robot, style=shared("toggles_style"))
+        self.robot_mode.add_class("saucer-robot")
+        self.gait_mode = W.ToggleButtons(
+            options=[("zigzag", "zigzag"), ("tumbling", "tumbling"), ("smooth start", "smooth")],
+            value=s.gait, style=shared("toggles_style"))
+        self.gait_mode.add_class("saucer-gait")
+        self.k = W.Dropdown(options=list(st.K_CHOICES), value=s.k, description="k",
+                            layout=W.Layout(width="150px"))
+        self.k.add_class("saucer-k")
+        self.units = W.ToggleButtons(options=[("dimensionless", "dimensionless"), ("SI", "SI")],
+                                     value=s.units, style={"button_width": "100px"})
+        self.units.add_class("saucer-units")
+        self.projector = W.Checkbox(value=s.projector, description="projector mode", indent=False)
+        for w, text in ((self.robot_mode, "robot"), (self.gait_mode, "gait"), (self.k, "k"),
+                        (self.units, "units"), (self.projector, "projector mode")):
+            name_for_messages(w, text)
+        self.projector.add_class("saucer-projector-toggle")
+        for w in (self.robot_mode, self.gait_mode, self.k, self.units):
+            w.observe(lambda c: self._changed(), "value")
+        self.robot_mode.observe(lambda c: self._relayout(), "value")
+        self.gait_mode.observe(lambda c: self._relayout(), "value")
+        self.projector.observe(self._projector, "value")
+
+        presets = st.preset_names()
+        from ..core import examples
+
+        info = examples.presets()
+        self.preset_buttons = []
+        for name in presets:
+            b = button(f"saucer-preset-{name}", "auto", description=name,
+                        tooltip=info[name].title)
+            b.on_click(lambda _b, n=name: self.apply_preset(n))
+            self.preset_buttons.append(b)
+        self.caption = html_widget(cls="saucer-caption")
+
+        self.view = SaucerView(height=440)
+        self.view.add_class("saucer-view-widget")
+        self.readouts = html_widget(cls="saucer-readouts")
+        self.message = html_widget(cls="saucer-message")
+        self.note = html_widget(cls="saucer-note")
+        self.share = html_widget(cls="saucer-share")
+        self.exports = html_widget(cls="saucer-exports")
+        self.csv_button = button("saucer-export-csv", description="CSV", icon="table",
+                                  tooltip="trajectory as CSV")
+        self.gif_button = button("saucer-export-gif", description="GIF", icon="film",
+                                  tooltip="animated GIF of one period")
+        self.png_button = button("saucer-export-png", description="path PNG", icon="image",
+                                  tooltip="figure of the path over 4 periods")
+        for b, kind in ((self.csv_button, "csv"), (self.gif_button, "gif"), (self.png_button, "png")):
+            b.on_click(lambda _b, k=kind: self._click_export(k))
+        self.plot_image = W.Image(format="png", layout=W.Layout(width="100%", max_width="980px"))
+        self.plot_image.add_class("saucer-plots")
+        self.plots_toggle = name_for_messages(W.ToggleButton(
+            value=self._show_plots, icon="line-chart",
+            description="Plots: speed vs φ̂, energy split, σ(τ)",
+            tooltip="show or hide the plots (drawn in the kernel with matplotlib)",
+            layout=W.Layout(width="auto", align_self="flex-start")), "plots")
+        self.plots_toggle.add_class("saucer-plots-toggle")
+        self.plots_toggle.observe(self._toggle_plots, "value")
+        self.plots_box = box(W.VBox, [self.plots_toggle])
+
+        self.robot_box = box(W.VBox)
+        self.gait_box = box(W.VBox)
+        self._fourier_title = html_widget("Fourier coefficients of ζ_τ = Σ aₙ cos nτ + bₙ sin nτ")
+        self._fourier_box: W.Tab | None = None
+        left = box(W.VBox, [
+            html_widget("<b>Robot</b>"), self.robot_mode, self.robot_box,
+            *(self.controls[n] for n in st.params_in("common")),
+            html_widget("<b>Gait</b>"), self.gait_mode, self.gait_box,
+        ], layout=W.Layout(width="350px"))
+        left.add_class("saucer-box")
+        right = box(W.VBox, [
+            html_widget("<b>Readouts</b>"), self.readouts, self.note, self.units, self.projector,
+            html_widget("<b>Share and export</b>"), self.share,
+            box(W.HBox, [self.csv_button, self.gif_button, self.png_button]), self.exports,
+        ], layout=W.Layout(width="300px"))
+        right.add_class("saucer-box")
+        centre = W.VBox([self.view, self.message], layout=W.Layout(flex="1 1 480px",
+                                                                   min_width="420px"))
+        header = box(W.VBox, [
+            html_widget(app_css() + '<div class="saucer-title">Flying/swimming saucer — '
+                   'locomotion with zero momentum</div>'),
+            box(W.HBox, self.preset_buttons, layout=W.Layout(flex_flow="row wrap")),
+            self.caption,
+        ])
+        body = W.HBox([left, centre, right], layout=W.Layout(flex_flow="row wrap",
+                                                             align_items="flex-start"))
+        if self._show_plots:
+            self.plots_box.children = [self.plots_toggle, self.plot_image]
+        super().__init__([header, body, self.plots_box])
+        self.add_class("saucer-app")
+        self._relayout()
+
+    @property
+    def fourier_box(self) -> W.Tab:
+        """Tabs with the Fourier coefficients a_n, b_n (built when first shown; the
+        controls of a tab when it is first selected)."""
+        if self._fourier_box is None:
+            pages = [box(W.VBox), box(W.VBox)]
+            tab = name_for_messages(W.Tab(children=pages, titles=("aₙ  (cos nτ)", "bₙ  (sin nτ)"),
+                                          selected_index=0, layout=shared("plain")), "Fourier tabs")
+            tab.add_class("saucer-fourier")
+
+            def fill(change=None) -> None:
+                i = tab.selected_index
+                if i in (0, 1) and not pages[i].children:
+                    pages[i].children = [self.controls[n] for n in st.params_in("fourier")
+                                         if n[0] == "ab"[i]]
+
+            tab.observe(fill, "selected_index")
+            fill()
+            self._fourier_box = tab
+        return self._fourier_box
+
+    def _relayout(self) -> None:
+        self.robot_box.children = [self.controls[n]
+                                   for n in st.params_in(f"robot:{self.robot_mode.value}")]
+        g = self.gait_mode.value
+        kids: list[W.Widget] = [self.controls[n] for n in st.params_in(f"gait:{g}")]
+        if g == "zigzag" and st.params_in("fourier"):
+            kids += [self._fourier_title, self.fourier_box]
+        elif g == "smooth":
+            kids.append(self.k)
+        self.gait_box.children = kids
+
+    # ------------------------------------------------------------------ state
+    @property
+    def state(self) -> st.AppState:
+        """The current (last good) state."""
+        return self._state
+
+    @property
+    def summary(self) -> st.Summary | None:
+        """What is on screen: the last successful :func:`~saucer_edu.state.evaluate`."""
+        return self._summary
+
+    def read_widgets(self) -> st.AppState:
+        """Collect the widget values into a validated state (``ValueError`` if bad)."""
+        vals: dict[str, object] = {n: c.value for n, c in self.controls.items()}  # built ones
+        vals.update(gait=self.gait_mode.value, robot=self.robot_mode.value, k=self.k.value,
+                    units=self.units.value, projector=self.projector.value)
+        return self._state.replace(**vals)
+
+    def _load_state(self, s: st.AppState) -> None:
+        self._mute = True
+        try:
+            for name, c in self.controls.items():
+                c.set(getattr(s, name))
+            self.robot_mode.value = s.robot
+            self.gait_mode.value = s.gait
+            self.k.value = s.k
+            self.units.value = s.units
+            self.projector.value = s.projector
+        finally:
+            self._mute = False
+        self._relayout()
+        from ..core import examples
+
+        p = examples.presets().get(s.preset)
+        self.caption.value = (f"<b>{html.escape(p.title)}.</b> {html.escape(p.description)}"
+                              if p else "")
+
+    @_owning
+    def apply_preset(self, name: str) -> None:
+        """Load one of the paper's presets (one click in the app)."""
+        self._apply(lambda: st.preset_state(name))
+
+    @_owning
+    def apply_query(self, query: str) -> None:
+        """Apply a URL query string (``preset=...`` and/or parameters); bad links show a
+        message and leave the app as it is."""
+        if query:
+            self._apply(lambda: st.AppState.from_query(query, base=self._state),
+                        "Link not applied: ")
+
+    @_owning
+    def set(self, **params: object) -> None:
+        """Change parameters from code, e.g. ``dash.set(phi_hat=1.2)`` (validated)."""
+        self._apply(lambda: self._state.replace(**params))
+
+    def _apply(self, make: Callable[[], st.AppState], prefix: str = "") -> None:
+        """Switch to the state ``make()`` builds, or show why it cannot be built."""
+        try:
+            s = make()
+        except ValueError as e:
+            self._error(f"{prefix}{e}")
+            return
+        self._state = s
+        self._load_state(s)
+        self.update()
+
+    # ------------------------------------------------------------------ updates
+    def _changed(self) -> None:
+        if self._mute:
+            return
+        # Synchronous: a burst of slider steps does not queue up here, because the browser's
+        # widget manager sends at most one update while the kernel is busy and merges the
+        # rest into it.
+        self._flush()
+
+    def _flush(self) -> None:
+        try:
+            s = self.read_widgets()
+        except ValueError as e:
+            self._error(str(e))
+            return
+        self._state = _keep_preset(s, self._state)
+        self.update()
+
+    @_owning
+    def update(self) -> None:
+        """Recompute from the current state and push to the view, readouts and plots."""
+        try:
+            summary = st.evaluate(self._state)
+        except ValueError as e:
+            self._error(str(e))
+            return
+        except Exception as e:  # noqa: BLE001 - the app must keep working
+            self._error(f"Could not compute this state ({type(e).__name__}). "
+                        "Try other values.")
+            return
+        self._summary = summary
+        self.message.value = ""
+        self._push_view(summary)
+        self._push_readouts(summary)
+        self.share.value = self._share_html()
+        self._schedule_plots()
+
+    def show_error(self, text: str) -> None:
+        """Show one plain sentence in the app's message area (e.g. from
+        :func:`saucer_edu.serving.kernel.report_callback_errors`, wired by the app notebook)."""
+        self._error(text)
+
+    def _error(self, text: str) -> None:
+        self.message.value = f"⚠ {html.escape(text)}"
+        self.view.message = ""  # the banner under the view carries the message
+
+    def _push_view(self, s: st.Summary) -> None:
+        tr = s.trajectory
+        axes = list(s.robot.semi_axes) if s.robot.semi_axes else ex._axes_guess(s)
+        rail = None if isinstance(s.gait, st.core.Tumbling) else float(s.gait.psi)
+        Ttot = tr.duration
+        self.view.set_trajectory(
+            tr.t, tr.X, tr.Y, tr.phi, tr.xi, tr.eta, tr.spin, tr.X0, tr.Y0, tr.U_star,
+            tr.V_star, period=2 * math.pi / s.state.omega,
+            semi_axes=axes, rail_angle=rail, mean_velocity=[float(x) for x in s.mean_velocity],
+            inertial_radius=s.inertial_radius, trail_time=2 * Ttot,
+            actuator_radius=min(axes) / 5, units=s.length_unit, message="",
+        )
+
+    def _push_readouts(self, s: st.Summary) -> None:
+        cells = []
+        for key, label, text, unit in st.readouts(s):  # the text: formatted in state, once
+            after = unit if unit in ("°",) else f" {unit}" if unit else ""
+            cells.append(f"<tr><td>{html.escape(label)}</td><td class='v'><span "
+                         f'class="saucer-{html.escape(key)}">{html.escape(text)}</span>'
+                         f"{html.escape(after)}</td></tr>")
+        self.readouts.value = f"<table>{''.join(cells)}</table>"
+        self.note.value = html.escape(s.note)
+
+    def _share_html(self) -> str:
+        q = html.escape(self._state.to_query(), quote=True)
+        return (f'<a class="saucer-share-link" href="?{q}" target="_blank" '
+                f'rel="noopener">Link to this state</a><br>'
+                f'<code class="saucer-share-query" style="font-size:0.8em;word-break:break-all">'
+                f"?{q}</code>")
+
+    def _projector(self, change) -> None:
+        if change["new"]:
+            self.add_class("saucer-projector")
+        else:
+            self.remove_class("saucer-projector")
+        self.view.projector = bool(change["new"])
+        self._changed()
+
+    # ------------------------------------------------------------------ plots
+    def _toggle_plots(self, change) -> None:
+        self._show_plots = bool(change["new"])
+        if self._show_plots:
+            self.render_plots()  # at once: the student asked for them
+            self.plots_box.children = [self.plots_toggle, self.plot_image]
+        else:
+            if self._plot_handle is not None:
+                self._plot_handle.cancel()
+                self._plot_handle = None
+            self.plots_box.children = [self.plots_toggle]
+
+    def _schedule_plots(self) -> None:
+        if not self._show_plots:
+            return
+        loop = _kernel_loop()
+        if loop is None:
+            self.render_plots()
+            return
+        if self._plot_handle is not None:
+            self._plot_handle.cancel()
+        self._plot_handle = loop.call_later(0.3, self.render_plots)  # after the burst ends
+
+    @_owning
+    def render_plots(self) -> None:
+        """Draw speed vs φ̂, the energy split and σ(τ) for the current state."""
+        s = self._summary
+        if s is None or not self._show_plots:
+            return
+        from matplotlib.figure import Figure
+
+        from .. import plots
+
+        big = s.state.projector
+        # fixed margins: matplotlib's constrained layout took ~40 % of a redraw's CPU, and a
+        # served kernel redraws after every pause of a student who keeps the panel open
+        fig = Figure(figsize=(12, 3.4), dpi=80 if not big else 100)
+        fig.subplots_adjust(left=0.06, right=0.99, bottom=0.17, top=0.9, wspace=0.28)
+        a1, a2, a3 = fig.subplots(1, 3, width_ratios=[1.4, 0.9, 1.2])
+        if isinstance(s.gait, st.core.Zigzag) and not isinstance(s.gait, st.core.SmoothStart):
+            plots.speed_vs_phi_hat(s.robot, s.gait, s.state.omega, ax=a1)
+            a1.set_title("mean speed vs φ̂ (eq. V-final)")
+        else:
+            from ..core import exact_trajectory
+
+            path = exact_trajectory(s.robot, s.gait, s.state.omega, periods=4, samples=801)
+            plots.trajectory(path, ax=a1, bodies=3, units=s.length_unit)
+            a1.set_title("path over 4 periods")
+        plots.energy_split(s.trajectory, ax=a2)
+        plots.sigma_of_tau(s.robot, s.gait, s.state.omega, ax=a3)
+        a3.set_title("actuator spin σ(τ) the gait needs")
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png")
+        self.plot_image.value = buf.getvalue()
+
+    # ------------------------------------------------------------------ export
+    @_owning
+    def export(self, kind: str) -> str:
+        """Make a download link for the trajectory ("csv"), one period ("gif") or a PNG,
+        now (notebook code); "" when there is nothing to export or the click is dropped
+        (see :class:`~saucer_edu.dashboards.exports.Exporter`)."""
+        s = self._summary
+        if s is None:
+            return ""
+        try:
+            data = self.exporter.run(s, kind)
+        except ValueError as e:
+            self._error(str(e))
+            return ""
+        except Exception as e:  # noqa: BLE001 - the app must keep working
+            self._error(f"Export failed ({type(e).__name__}).")
+            return ""
+        if data is None:
+            return ""
+        self.exports.value = ex.download_link(kind, data)
+        return ex.KINDS[kind][1]
+
+    def _click_export(self, kind: str) -> None:
+        """A click on an export button: the file is made in a worker thread, the kernel
+        keeps answering and later clicks are dropped while it runs."""
+        s = self._summary
+        if s is not None and self.exporter.start(s, kind, _kernel_loop()):
+            self.exports.value = f"making {html.escape(ex.KINDS[kind][1])} …"
+
+    def _deliver_export(self, kind: str, data: bytes, error: str) -> None:
+        if error:
+            self.exports.value = ""
+            self._error(error)
+        else:
+            self.exports.value = ex.download_link(kind, data)
+
+
+def _kernel_loop() -> asyncio.AbstractEventLoop | None:
+    """The running event loop when inside a Jupyter kernel, else None (scripts and tests
+    update synchronously, even if some other library runs a loop in this thread)."""
+    try:
+        from ipykernel.kernelapp import IPKernelApp
+    except ImportError:  # pragma: no cover
+        return None
+    if not IPKernelApp.initialized():
+        return None
+    try:
+        return asyncio.get_running_loop()
+    except RuntimeError:
+        return None
+
+
+class _LazyControls(dict):
+    """``{name: ParamControl}``, building a control the first time it is needed."""
+
+    def __init__(self, dash: Dashboard) -> None:
+        super().__init__()
+        self._dash = dash
+
+    def __missing__(self, name: str) -> ParamControl:
+        if name not in st.PARAMS:
+            raise KeyError(name)
+        d = self._dash
+        c = ParamControl(name, getattr(d.state, name), d._changed, d._error)
+        self[name] = c
+        return c
+
+
+def _keep_preset(new: st.AppState, old: st.AppState) -> st.AppState:
+    """Keep the preset caption only while the parameters still equal the preset."""
+    keep = old.preset if old.preset and new == st.preset_state(old.preset) else ""
+    return dataclasses.replace(new, preset=keep)
