@@ -89,15 +89,9 @@ def _tip_ratio_1m() -> float:
 
 
 def _tumbling_energy_over_mean() -> float:
-    g = se.Tumbling(xi0=0.4, eta0=-0.25)
-    tr = se.simulate(R, g, periods=1, samples=2001)
-    u, v = se.kinematics.rotate(-tr.phi, tr.U, tr.V)
-    xr, yr = tr.xi_t - tr.eta * tr.Omega, tr.eta_t + tr.xi * tr.Omega
-    ke = (0.5 * R.M * (tr.U**2 + tr.V**2) + 0.5 * (R.J_body + R.J_fluid) * tr.Omega**2
-          + 0.5 * (R.mu1 * u**2 + R.mu2 * v**2) + 0.5 * R.m * ((u + xr) ** 2 + (v + yr) ** 2)
-          + 0.5 * R.j * (tr.sigma + tr.Omega) ** 2)
-    Vb = tr.mean_velocity()
-    return float(np.trapezoid(ke, tr.t) / tr.duration / (0.5 * (R.M + R.m) * (Vb @ Vb)))
+    # <T> / (1/2 (M+m) |V|^2): the cost of transport of se.energy_budget, which tests/test_energy.py
+    # checks against the kinetic energy along simulate trajectories
+    return se.energy_budget(R, se.Tumbling(xi0=0.4, eta0=-0.25)).cost_of_transport
 
 
 def _bessel_error_6_terms() -> float:
