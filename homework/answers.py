@@ -241,32 +241,100 @@ def _phi_star() -> float:
     return _first_root(lambda x: special.jvp(1, x), 0.5, 3.0)
 
 
+# hw2 q2-q3: the smooth start of Example 3 with k = 5 (eqs. solution-form1, WJ). The lectures
+# solve Example 2's optimum (J1 alone) and print the k = 3 smooth start; k = 5 is left to the
+# homework. phi = phi_hat cos tau, zeta_tau = zeta_hat (cos tau - cos k tau):
+#   <zeta_tau sin phi> = zeta_hat (J1 - (-1)^((k-1)/2) Jk)   (sin(z cos t) = 2 sum (-1)^m J_2m+1 cos(2m+1)t)
+#   <zeta_tau cos phi> = 0                                    (cos(z cos t) has even harmonics only)
+#   <zeta_tau^2> = zeta_hat^2 (1/2 + 1/2)                     (Parseval)
+# so |mean velocity| = omega |Lambda zeta_hat S(phi_hat)| and the energy ratio is 1/S^2 - 1.
+def _smooth_speed_factor(phi_hat: float, k: int, sign: float | None = None) -> float:
+    """S(φ̂) = J₁(φ̂) − sign·J_k(φ̂); sign defaults to the true (−1)^((k−1)/2) (erratum E11)."""
+    s = (-1.0) ** ((k - 1) // 2) if sign is None else sign
+    return float(special.j1(phi_hat) - s * special.jv(k, phi_hat))
+
+
+def _smooth_argmax(k: int, sign: float | None = None) -> float:
+    """First maximum of S(φ̂) > 0: the first root of S′ (Jₙ′ from scipy.special.jvp)."""
+    s = (-1.0) ** ((k - 1) // 2) if sign is None else sign
+    return _first_root(lambda x: special.jvp(1, x) - s * special.jvp(k, x), 0.5, 3.5)
+
+
+def _smooth_gait(p: dict, phi_hat: float) -> core.SmoothStart:
+    return examples.smooth_start(num(p["psi"]), phi_hat, num(p["zeta_hat"]), int(p["k"]))
+
+
+def _smooth_phi_star(p: dict) -> float:
+    """φ̂ of the fastest smooth start, checked against the simulated mean speed.
+
+    The closed form S(φ̂) of eq. WJ (corrected, E11) is compared with :func:`simulate` at the
+    maximum, and the vertex of a parabola through simulated speeds at φ̂* and φ̂* ± h must
+    lie at φ̂*: the equations of motion, not the closed form, decide where the maximum is.
+    """
+    k, r, w = int(p["k"]), robot_of(p), num(p["omega"])
+    ref = _smooth_argmax(k)
+    h = 0.05
+    s = [speed(r, _smooth_gait(p, ref + d), w) for d in (-h, 0.0, h)]
+    closed = w * abs(r.Lambda * num(p["zeta_hat"]) * _smooth_speed_factor(ref, k))
+    assert abs(s[1] - closed) <= 1e-8 * closed, (s[1], closed)
+    vertex = ref + h * (s[0] - s[2]) / (2 * (s[0] - 2 * s[1] + s[2]))
+    assert abs(vertex - ref) < 1e-3 * h, (vertex, ref)     # O(h^2) of the cubic term
+    return ref
+
+
 @_answers("hw2.q2")
 def _hw2_q2(p: dict) -> Answers:
-    ref = _phi_star()
-    assert abs(ref - examples.simplest_optimum().phi_hat) < 1e-9
+    k = int(p["k"])
+    ref = _smooth_phi_star(p)
+    wrong = -((-1.0) ** ((k - 1) // 2))
     a = Answers(np.asarray(ref))
     a.standard(sign=False)
     a.add("deg", math.degrees(ref))
-    a.add("zero_not_max", _first_root(special.j1, 1.0, 5.0))
-    a.add("bessel_order", _first_root(lambda x: special.jvp(2, x), 1.0, 5.0))
-    a.add("derivative_rule", _first_root(special.j0, 1.0, 5.0))
     a.add("in_pi", ref / math.pi)
+    a.add("value_not_argument", _smooth_speed_factor(ref, k))      # S(φ̂*) for φ̂*
+    # J for J': where the combination vanishes instead of where it peaks
+    a.add("zero_not_max", _first_root(lambda x: _smooth_speed_factor(x, k), 1.0, 6.0))
+    # the sign in front of J_k (the paper's print is right for k = 5; E11 applied where it is not)
+    a.add("sign_Jk", _smooth_argmax(k, wrong))
+    a.add("dropped_term", _phi_star())                              # J1 alone: Example 2's optimum
+    # wrong orders: the k = 3 smooth start (printed and corrected signs), k - 1
+    a.add("bessel_order_3p", _smooth_argmax(3, -1.0))
+    a.add("bessel_order_3m", _smooth_argmax(3, 1.0))
+    a.add("bessel_order_4", _smooth_argmax(4, 1.0))
+    # Jn' taken as J(n-1) alone: J0 - (-1)^((k-1)/2) J(k-1) = 0
+    s = (-1.0) ** ((k - 1) // 2)
+    a.add("derivative_rule", _first_root(lambda x: special.j0(x) - s * special.jv(k - 1, x), 0.5, 4.0))
     return a
 
 
 @_answers("hw2.q3")
 def _hw2_q3(p: dict) -> Answers:
-    ph = _phi_star()
-    tr = core.simulate(core.Robot.from_lambdas(2 / 9, 1 / 9), examples.simplest_zigzag(0.0, ph, 1.0),
-                       periods=1, samples=2049)
-    j1 = float(special.j1(ph))
-    a = Answers(np.asarray(tr.energy_ratio()))
+    k, r, w = int(p["k"]), robot_of(p), num(p["omega"])
+    ph = _smooth_phi_star(p)
+    tr = core.simulate(r, _smooth_gait(p, ph), omega=w, periods=1, samples=2049)
+    ref = float(tr.energy_ratio())
+    S = _smooth_speed_factor(ph, k)
+    assert abs(ref - (1 / S**2 - 1)) < 1e-9 * ref, (ref, 1 / S**2 - 1)   # Parseval, closed form
+    a = Answers(np.asarray(ref))
     a.standard(sign=False)
-    a.add("misprint", 0.16)                              # the paper's number (E10)
-    a.add("no_parseval_half", 1 / j1**2 - 1)
-    a.add("total", 1 / (2 * j1**2))
-    a.add("inverse", 1 / float(tr.energy_ratio()))
+    a.add("no_parseval_half", 2 / S**2 - 1)           # <cos^2> taken as 1
+    a.add("one_harmonic", 1 / (2 * S**2) - 1)         # <zeta_tau^2> of one harmonic (Example 2's)
+    a.add("total", 1 / S**2)
+    a.add("inverse", 1 / ref)
+    # eq. energy as printed (E4): omega^2 Lambda^2 multiplies only the first term
+    lam2 = (w * r.Lambda) ** 2
+    a.add("misprint", (lam2 * num(p["zeta_hat"]) ** 2 - (num(p["zeta_hat"]) * S) ** 2)
+          / (lam2 * (num(p["zeta_hat"]) * S) ** 2))
+    wrong = -((-1.0) ** ((k - 1) // 2))
+    a.add("sign_Jk", 1 / _smooth_speed_factor(_smooth_argmax(k, wrong), k, wrong) ** 2 - 1)
+    p1 = _phi_star()
+    a.add("dropped_term", 1 / float(special.j1(p1)) ** 2 - 1)
+    a.add("simplest_phi", 1 / _smooth_speed_factor(p1, k) ** 2 - 1)   # Example 2's φ̂ reused
+    a.add("example2", 1 / (2 * float(special.j1(p1)) ** 2) - 1)       # Example 2's ratio copied
+    x3 = _smooth_argmax(3, -1.0)
+    a.add("bessel_order_3", 1 / _smooth_speed_factor(x3, 3, -1.0) ** 2 - 1)
+    x4 = _smooth_argmax(4, 1.0)
+    a.add("bessel_order_4", 1 / _smooth_speed_factor(x4, 4, 1.0) ** 2 - 1)
     return a
 
 

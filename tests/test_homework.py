@@ -249,7 +249,9 @@ def test_exponent_trap_does_not_give_the_exponent_away():
 
 
 def test_known_misprints_and_misconceptions():
-    assert homework.check("hw2.q3", 0.16).status == "misprint"                    # E10
+    assert homework.check("hw2.q2", 1.8412).status == "trap"                       # Example 2's optimum
+    assert "Example 2" in homework.check("hw2.q3", 0.4768).message                  # Example 2's ratio
+    assert homework.check("hw2.q3", 2.0).status == "close"                          # a round guess fails
     assert "E1" in homework.check("hw1.q2", float(reference("hw1.q1"))).message   # M2 = M + mu1
     assert "E14" in homework.check("hw3.q7", float(reference("hw3.q7")) * 6 / (2 * np.pi)).message
     assert homework.check("hw3.q3", 2.0).status == "trap"
@@ -328,6 +330,11 @@ def test_design_questions():
     s = 0.99 / np.max(np.abs(g.zeta(np.linspace(0, 2 * np.pi, 4096))))
     efficient = se.Zigzag(psi=0.0, phi_hat=1.9, b={n: s * c for n, c in b.items()})
     assert homework.check("hw2.q8", efficient).correct
+    # exercise 8 says the simplest zigzag, even at its fastest, has an energy ratio above 0.45
+    best = se.examples.simplest_optimum()
+    ratio = se.simulate(R, se.examples.simplest_zigzag(0.0, best.phi_hat, 1.0), periods=1,
+                        samples=2049).energy_ratio()
+    assert ratio > _questions.num(QUESTIONS["hw2.q8"].params["max_energy_ratio"]) == 0.45
 
 
 @pytest.mark.parametrize("answer, status", [
@@ -423,8 +430,10 @@ def test_instructor_version_passes_every_check(name):
 def test_reference_values_are_not_stored_in_plain_text():
     files = sorted((ROOT / "homework" / "student").glob("*.ipynb")) + sorted(CHECKER_DIR.glob("*"))
     files = [f for f in files if f.is_file() and f.suffix in (".ipynb", ".py", ".json", ".txt")]
-    files.append(ROOT / "docs" / "teaching.md")          # the lecturer's guide prints no answer
-    assert len(files) >= 7
+    # the lecturer's guide, the lecture notebooks and every other document print no answer
+    files += sorted((ROOT / "notebooks").glob("*.ipynb")) + sorted((ROOT / "docs").glob("*.md"))
+    files += [ROOT / "README.md", ROOT / "homework" / "README.md"]
+    assert ROOT / "docs" / "teaching.md" in files and len(files) >= 20
     texts = {f: f.read_text(encoding="utf-8") for f in files}
     values = list(_plain_values())
     assert len(values) >= 20
@@ -432,6 +441,58 @@ def test_reference_values_are_not_stored_in_plain_text():
         for s in _fmt(v):
             for f, text in texts.items():
                 assert s not in text, f"{qid}: reference {s} appears in {f.relative_to(ROOT)}"
+
+
+def test_smooth_start_answers_are_not_what_the_lectures_compute():
+    """hw2 q2-q3 ask about the smooth start with k = 5. The lectures and docs compute (and print
+    when run) Example 2's optimum, its energy ratio and the k = 3 smooth start: none of those may
+    pass, and each is named as the slip it is."""
+    from scipy import optimize, special
+
+    best = se.examples.simplest_optimum().phi_hat
+    R = se.Robot.from_lambdas(2 / 9, 1 / 9)
+    simplest = se.simulate(R, se.examples.simplest_zigzag(0.0, best, 1.0), periods=1,
+                           samples=2049).energy_ratio()
+    x3 = optimize.brentq(lambda x: special.jvp(1, x) + special.jvp(3, x), 1.0, 3.0)
+    k3 = se.simulate(R, se.SmoothStart(psi=0.0, phi_hat=x3, zeta_hat=0.5, k=3), periods=1,
+                     samples=2049).energy_ratio()
+    for qid, lecture in (("hw2.q2", best), ("hw2.q2", x3), ("hw2.q3", simplest), ("hw2.q3", k3)):
+        r = float(reference(qid))
+        assert abs(lecture - r) > 4 * QUESTIONS[qid].rtol * r, (qid, lecture)
+        fb = homework.check(qid, lecture)
+        assert not fb.correct and fb.status in ("trap", "bessel", "ambiguous"), (qid, fb)
+
+
+def test_smooth_start_closed_forms_against_simulation():
+    """The closed forms behind hw2 q2-q3 (k = 5): mean velocity ωΛζ̂(J₁ − J₅)(sin ψ, cos ψ) and
+    energy ratio 1/(J₁ − J₅)² − 1, against the equations of motion at several φ̂ and ψ; the
+    reference φ̂ is where the simulated speed peaks."""
+    from scipy import special
+
+    R = se.Robot.from_lambdas(2 / 9, 1 / 9)
+    for ph, psi, zh, w in ((0.7, 0.4, 0.5, 1.0), (1.813, -1.1, 0.3, 2.0), (2.6, 2.5, 1.0, 0.5)):
+        s = special.j1(ph) - special.jv(5, ph)
+        tr = se.simulate(R, se.SmoothStart(psi=psi, phi_hat=ph, zeta_hat=zh, k=5), omega=w,
+                         periods=1, samples=2049)
+        v = w * R.Lambda * zh * s * np.array([np.sin(psi), np.cos(psi)])
+        assert np.allclose(tr.mean_velocity(), v, rtol=1e-8, atol=1e-12), (ph, psi)
+        assert tr.energy_ratio() == pytest.approx(1 / s**2 - 1, rel=1e-8)
+    star = float(reference("hw2.q2"))
+
+    def simulated_speed(ph):
+        g = se.SmoothStart(psi=0.0, phi_hat=ph, zeta_hat=0.5, k=5)
+        return np.hypot(*se.simulate(R, g, periods=1, samples=513).mean_velocity())
+
+    peak = simulated_speed(star)
+    assert all(simulated_speed(star + d) < peak for d in (-0.02, -0.005, 0.005, 0.02))
+    assert float(reference("hw2.q3")) == pytest.approx(1 / (special.j1(star) - special.jv(5, star))**2 - 1,
+                                                        rel=1e-9)
+
+
+def test_stated_tolerances_are_the_checkers():
+    """A question with its own tolerance says so in the notebook, with the checker's number."""
+    text = " ".join(c.source for c in nbformat.read(ROOT / "homework" / "source" / "hw2.ipynb", 4).cells)
+    assert QUESTIONS["hw2.q3"].rtol == 2e-4 and "tolerance of 0.02%" in text
 
 
 def test_the_plain_text_search_would_find_a_leak(tmp_path):

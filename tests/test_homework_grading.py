@@ -25,7 +25,7 @@ SETS = ("hw1", "hw2", "hw3")
 #: One typical slip per set: (solution cell id, line appended to it, question that loses points)
 SLIPS = {
     "hw1": ("hw1-12", "answer_q3 = lam1 - lam2", "hw1.q3"),              # the order in Λ
-    "hw2": ("hw2-10", "answer_q3 = 0.16", "hw2.q3"),                     # the paper's misprint
+    "hw2": ("hw2-10", "answer_q3 = 1 / (2 * S_max**2) - 1", "hw2.q3"),   # <ζ_τ²> of one harmonic
     "hw3": ("hw3-26", "answer_q7 = 1.5 * abs(robot.Lambda) * 0.2", "hw3.q7"),  # Hz as rad/s
 }
 

@@ -32,8 +32,9 @@ PARAMS: dict[str, dict] = {
     # ---- hw2: zigzag ------------------------------------------------------------------
     "hw2.q1": {"lambdas": LAMBDAS_HW23, "psi": "3/10", "phi_hat": "6/5", "b": {"1": "1"},
                "omega": "1"},
-    "hw2.q2": {},
-    "hw2.q3": {},
+    # hw2 q2-q3: the smooth start of Example 3 with k = 5 (the answers depend only on k)
+    "hw2.q2": {"lambdas": LAMBDAS_HW23, "omega": "1", "psi": "0", "zeta_hat": "1/2", "k": 5},
+    "hw2.q3": {"lambdas": LAMBDAS_HW23, "omega": "1", "psi": "0", "zeta_hat": "1/2", "k": 5},
     "hw2.q4": {"psi": "3/5", "phi_hat": "2", "a": {"1": "3/10", "2": "1/2"},
                "b": {"1": "1", "2": "1/5", "3": "3/10"}},
     "hw2.q5": {"psi": "3/5", "phi_hat": "2", "a": {"1": "3/10", "2": "1/2"},

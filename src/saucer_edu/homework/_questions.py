@@ -190,30 +190,53 @@ _q("hw2.q1", "mean velocity of the simplest zigzag (two components)", "vector", 
           "swapped": S("swapped", "Both components are right but in the wrong order: which of "
                        "sin ψ and cos ψ goes with X?")})
 
-_q("hw2.q2", "the φ̂ of the fastest simplest zigzag", "number", "rad",
-   Ladder("The speed is proportional to one Bessel function of φ̂: find its first maximum.",
-          "Eq. V-sin and the Bessel functions of eq. Bessel.",
-          "A maximum is where the derivative vanishes: find that root numerically "
-          "(scipy.special.jvp with scipy.optimize.brentq), bracketing the first one."),
-   slips={"zero_not_max": S("bessel", "J and J′ mixed up: you found where the Bessel function "
-                            "vanishes, not where it is largest."),
-          "bessel_order": S("bessel", "The maximum of a Bessel function of the wrong order."),
-          "derivative_rule": S("bessel", "A wrong derivative: J₁′ is not J₀ alone (see the "
-                               "recurrence relations of scipy.special.jvp)."),
+_SIGN_JK = S("bessel", "The sign in front of the second Bessel term is wrong for this k: expand "
+             "sin(φ̂ cos τ) term by term and keep the sign each odd harmonic carries (erratum E11 "
+             "is about this sign).")
+_DROPPED = S("trap", "That is Example 2's simplest zigzag: the cos kτ part of this gait's "
+             "velocity contributes to the mean as well.")
+_ORDER = S("bessel", "A Bessel function of the wrong order: this gait has k equal to five, "
+           "and the order of the second term is k.")
+_q("hw2.q2", "the φ̂ of the fastest smooth start with k = 5", "number", "rad",
+   Ladder("The mean speed of the smooth start is proportional to a combination of two Bessel "
+          "functions of φ̂: find its first maximum.",
+          "Eq. WJ (Example 3) and erratum E11; it follows from the averages of eq. V-final with "
+          "the series of eq. Bessel.",
+          "Differentiate the combination (scipy.special.jvp gives the derivative of each Jₙ) and "
+          "find the first root of the derivative with scipy.optimize.brentq, bracketed where the "
+          "speed still rises and where it falls."),
+   slips={"zero_not_max": S("bessel", "J and J′ mixed up: you found where the Bessel "
+                            "combination vanishes, not where it is largest."),
+          "sign_Jk": _SIGN_JK, "dropped_term": _DROPPED, "bessel_order": _ORDER,
+          "derivative_rule": S("bessel", "A wrong derivative: Jₙ′ is not Jₙ₋₁ alone (see the "
+                               "recurrence relations behind scipy.special.jvp)."),
+          "value_not_argument": S("trap", "That looks like the largest value of the speed's "
+                                  "Bessel factor; the question asks for the φ̂ at which it is "
+                                  "reached."),
           "in_pi": S("units", "This looks like φ̂ in units of π: give it in radians.")})
 
-_q("hw2.q3", "energy ratio of the fastest simplest zigzag", "number", "",
-   Ladder("The energy ratio compares the oscillating part of the velocity with the mean part.",
-          "Eq. energy, with Parseval's equality (Example 2; erratum E10).",
-          "Average the square of the velocity over a period with Parseval, subtract the square "
-          "of the mean, and divide by the square of the mean."),
-   slips={"misprint": S("misprint", "That is the number printed in the paper, and it is a "
-                        "misprint (erratum E10): evaluate the ratio yourself."),
-          "no_parseval_half": S("trap", "Parseval: the mean of a squared sine over a period is "
-                                "not 1."),
+_q("hw2.q3", "energy ratio of the fastest smooth start with k = 5", "number", "",
+   Ladder("The energy ratio compares the oscillating part of the velocity with the mean part; "
+          "every harmonic of ζ̃_τ counts in its mean square.",
+          "Eq. energy with Parseval's equality (erratum E4 on its bracket), and eq. WJ for the "
+          "mean.",
+          "Average the square of ζ̃_τ over a period with Parseval, subtract the square of the "
+          "mean, divide by the square of the mean, and evaluate it at the φ̂ of exercise 2."),
+   rtol=2e-4,
+   slips={"no_parseval_half": S("trap", "Parseval: the mean of a squared cosine over a period "
+                                "is not 1."),
+          "one_harmonic": S("trap", "Your mean square of ζ̃_τ counts one harmonic only, as for "
+                            "Example 2's gait: Parseval adds every harmonic of ζ̃_τ."),
           "total": S("trap", "That is the total mean square over the mean square; the question "
                      "asks for the oscillating part only."),
-          "inverse": S("trap", "The ratio upside down: the oscillating part goes on top.")})
+          "inverse": S("trap", "The ratio upside down: the oscillating part goes on top."),
+          "misprint": S("misprint", "The paper's eq. energy misses a bracket (erratum E4): the "
+                        "factor in front multiplies the whole difference."),
+          "sign_Jk": _SIGN_JK, "dropped_term": _DROPPED, "bessel_order": _ORDER,
+          "simplest_phi": S("trap", "Evaluated at the optimum of Example 2's simplest zigzag: "
+                            "this gait is fastest at its own φ̂ (exercise 2)."),
+          "example2": S("trap", "That is the energy ratio of Example 2's simplest zigzag; this "
+                        "gait has its own.")})
 
 _G_LADDER = Ladder(
     "Average the actuator's velocity against the rocking: most Fourier terms average out.",
