@@ -242,8 +242,8 @@ def _phi_star() -> float:
 
 
 # hw2 q2-q3: the smooth start of Example 3 with k = 5 (eqs. solution-form1, WJ). The lectures
-# solve Example 2's optimum (J1 alone) and print the k = 3 smooth start; k = 5 is left to the
-# homework. phi = phi_hat cos tau, zeta_tau = zeta_hat (cos tau - cos k tau):
+# solve Example 2's optimum (J1 alone) and docs/geometry.md tabulates the k = 3 smooth start at
+# its optimum; k = 5 is left to the homework. phi = phi_hat cos tau, zeta_tau = zeta_hat (cos tau - cos k tau):
 #   <zeta_tau sin phi> = zeta_hat (J1 - (-1)^((k-1)/2) Jk)   (sin(z cos t) = 2 sum (-1)^m J_2m+1 cos(2m+1)t)
 #   <zeta_tau cos phi> = 0                                    (cos(z cos t) has even harmonics only)
 #   <zeta_tau^2> = zeta_hat^2 (1/2 + 1/2)                     (Parseval)
