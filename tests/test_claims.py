@@ -240,6 +240,11 @@ CLAIMS = [
           @ np.array([-1.0, 0.0]), 0.7, 0.05),
     Claim("docs/teaching.md", "point at the energy ratio (0.477, not the paper's 0.16)",
           lambda: _opt().energy_ratio, 0.477, 5e-4),
+    # homework 3 (exercises 7 and 9): the 0.15 m orbit of the 1 m robot keeps its disc inside
+    Claim("homework/source/hw3.ipynb", "disc, of radius 1/12 m, to stay inside the hull",
+          lambda: _disc(_robot_1m()), 1 / 12, 1e-12),
+    Claim("homework/source/hw3.ipynb", "an actuator orbit of radius 0.15 m (small enough",
+          lambda: min(0.15, _fit_orbit_1m()), 0.15, 1e-12),
 ]
 
 

@@ -137,3 +137,14 @@ def test_example2_optimum_is_the_first_zero_of_J1_prime_to_round_off():
         optimize.brentq(lambda z: special.jvp(1, z), 1.0, 3.0, xtol=1e-15), rel=1e-15)
     assert abs(special.jvp(1, opt.phi_hat)) < 1e-15
     assert opt.J1 == pytest.approx(0.5818652, abs=1e-7)
+
+
+def test_example6_orbit_centre_fits_but_the_disc_does_not():
+    """As the docstring of ``example6`` and the ``ex6-engineering`` caption say: the paper's
+    1 m orbit keeps the actuator's centre inside the 5 m x 2.5 m hull, not its disc."""
+    est = se.examples.example6()
+    alpha, beta = est.robot.semi_axes
+    disc = math.sqrt(2 * est.robot.j / est.robot.m)  # a uniform disc: j = m r^2 / 2
+    assert disc == pytest.approx(alpha / 6, rel=1e-12)
+    assert est.amplitude < beta < est.amplitude + disc
+    assert "disc would reach outside the hull" in se.examples.presets()["ex6-engineering"].description

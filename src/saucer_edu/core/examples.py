@@ -237,8 +237,11 @@ def example6(frequency_hz: float = 1.0, amplitude: float = 1.0, alpha: float = 2
     amplitude : float
         Actuator amplitude :math:`\max(|\xi|, |\eta|)` [m].
     alpha : float
-        Semi-axis of the body along :math:`\xi` [m]; the smaller semi-axis ``alpha / 2``
-        must exceed the amplitude for a tumbling orbit to stay inside (default 2.5 m).
+        Semi-axis of the body along :math:`\xi` [m] (default 2.5 m). A tumbling orbit keeps the
+        actuator's *centre* inside when the smaller semi-axis ``alpha / 2`` exceeds the
+        amplitude; its disc (radius ``alpha / 6`` for the default actuator of
+        :meth:`Robot.from_ellipse`) stays inside only when ``amplitude + alpha / 6 <= alpha / 2``
+        -- not for the paper's 1 m orbit with the default 2.5 m.
     """
     f = v.positive("frequency_hz", frequency_hz)
     A = v.positive("amplitude", amplitude)
@@ -307,7 +310,8 @@ def _presets() -> dict[str, Preset]:
                "φ̂, b1 ≪ 1: speed ∝ ε², spin σ ≈ σ̂ cos τ.", r,
                simplest_zigzag(0.3, 0.2, 0.2), 1.0),
         Preset("ex6-engineering", "Example 6: a robot in water, 1 Hz, 1 m",
-               "Ellipse 5 m × 2.5 m, g = 1/2, tumbling with a 1 m actuator orbit at 1 Hz: "
+               "Ellipse 5 m × 2.5 m, g = 1/2, tumbling with the paper's 1 m actuator orbit at 1 Hz "
+               "(the orbit's centre fits; the actuator's disc would reach outside the hull): "
                f"{est.speed_tumbling:.2f} m/s.", est.robot, Tumbling(xi0=0.0, eta0=1.0),
                est.omega, "SI"),
         Preset("tumbling", "Tumbling locomotion",

@@ -53,10 +53,10 @@ PARAMS: dict[str, dict] = {
     "hw3.q4": {"lambdas": LAMBDAS_HW23, "xi0": "3/10", "eta0": "2/5", "omega": "3/2"},
     "hw3.q5": {"xi0": "3/10", "eta0": "2/5", "omega": "3/2"},
     "hw3.q6": {"lambdas": LAMBDAS_HW23, "xi0": "3/10", "eta0": "2/5", "omega": "3/2"},
-    "hw3.q7": {"mass_ratio": "1/2", "aspect": "2", "alpha": "1/2", "radius": "1/5",
+    "hw3.q7": {"mass_ratio": "1/2", "aspect": "2", "alpha": "1/2", "radius": "3/20",
                "frequency_hz": "3/2"},
     "hw3.q8": {"mass_ratio": "1/2", "aspect": "2", "alpha": "1/2", "b1": "1/5",
                "frequency_hz": "3/2", "distance": "10"},
-    "hw3.q9": {"mass_ratio": "1/2", "aspect": "2", "alpha": "1/2", "radius": "1/5",
+    "hw3.q9": {"mass_ratio": "1/2", "aspect": "2", "alpha": "1/2", "radius": "3/20",
                "speed": "1/2"},
 }
