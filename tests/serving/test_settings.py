@@ -35,7 +35,8 @@ def test_voila_json_holds_the_hardened_settings():
     assert vc["allow_template_override"] == "NO" and vc["allow_theme_override"] == "NO"
     # only the JupyterLab extensions the app needs load in the page (not whatever else the
     # environment has installed, e.g. nbgrader's)
-    assert vc["extension_allowlist"] == ["@jupyter-widgets/jupyterlab-manager", "anywidget"]
+    assert vc["extension_allowlist"] == ["@voila-dashboards/widgets-manager8",
+                                         "@jupyter-widgets/jupyterlab-manager", "anywidget"]
     assert vc["multi_kernel_manager_class"] == "saucer_edu.serving.server.CappedKernelManager"
     assert cfg["Voila"]["ip"] == "127.0.0.1"
     assert cfg["Voila"]["kernel_websocket_connection_class"] == \
