@@ -3,6 +3,7 @@ single-user servers run with, and the websocket frame guard."""
 
 from __future__ import annotations
 
+import json
 import os
 import struct
 
@@ -15,6 +16,7 @@ from saucer_edu.serving.server import (
     CappedKernelManager,
     GuardedWebsocketConnection,
     LeanKernelManager,
+    XsrfCookieIdentityProvider,
     frame_is_sane,
     lean_kernel_cmd,
 )
@@ -37,7 +39,9 @@ def test_voila_json_holds_the_hardened_settings():
     assert cfg["Voila"]["ip"] == "127.0.0.1"
     assert cfg["Voila"]["kernel_websocket_connection_class"] == \
         "saucer_edu.serving.server.GuardedWebsocketConnection"
-    assert cfg["Voila"]["tornado_settings"] == {"disable_check_xsrf": True}  # unload beacon
+    # XSRF checking on: no switch turns it off, and the pages get the cookie the beacon needs
+    assert "disable_check_xsrf" not in json.dumps(cfg)
+    assert cfg["Voila"]["identity_provider_class"] == "saucer_edu.serving.server.XsrfCookieIdentityProvider"
     assert km["allow_tracebacks"] is False
     assert km["cull_idle_timeout"] > 0 and km["cull_interval"] > 0 and km["cull_connected"] is True
     assert cfg["CappedKernelManager"]["max_kernels"] > 0
@@ -48,6 +52,7 @@ def test_voila_json_holds_the_hardened_settings():
     assert import_item(vc["multi_kernel_manager_class"]) is CappedKernelManager
     assert import_item(cfg["Voila"]["kernel_websocket_connection_class"]) is GuardedWebsocketConnection
     assert import_item(cfg["CappedKernelManager"]["kernel_manager_class"]) is LeanKernelManager
+    assert import_item(cfg["Voila"]["identity_provider_class"]) is XsrfCookieIdentityProvider
 
 
 def test_the_app_command_serves_the_packaged_settings_and_template():
@@ -69,6 +74,7 @@ def test_single_user_settings_for_jupyterhub():
                    "cull_idle_timeout", 'template = "saucer"', "show_tracebacks = False",
                    "/voila/render/apps/saucer.ipynb"):
         assert needle in text, needle
+    assert "disable_check_xsrf" not in text and "xsrf" not in text.lower()  # XSRF checking on
 
 
 @pytest.mark.parametrize("v1", [True, False], ids=["v1", "legacy"])

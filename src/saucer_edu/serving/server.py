@@ -25,6 +25,17 @@ Named in ``voila.json`` at the repository root, so ``bash run.sh app`` uses both
     * ``stderr`` output of the kernel (where Python writes tracebacks of widget callbacks)
       and ``execute_input`` (cell sources) are not sent to the browser when
       ``MappingKernelManager.allow_tracebacks`` is false; they go to the server log.
+
+``XsrfCookieIdentityProvider``
+    Jupyter Server's identity provider (anonymous users when the server has no token) that
+    also gives every app page the ``_xsrf`` cookie. Voila 0.5's preheated pages are rendered
+    before anyone asks for them, so nothing in the request reads the XSRF token and Tornado
+    never sets the cookie; the page's unload beacon (``POST voila/api/shutdown/<kernel>``,
+    which sends the cookie's value as the form field ``_xsrf``) was then refused with 403 and
+    every closed tab kept its kernel. With this provider XSRF checking stays on for the whole
+    server (no ``disable_check_xsrf``): a POST, PUT, PATCH or DELETE whose ``_xsrf`` field,
+    query argument or ``X-XSRFToken`` header does not equal the ``_xsrf`` cookie is refused,
+    as is one from a foreign ``Origin``. Set as ``Voila.identity_provider_class``.
 """
 
 from __future__ import annotations
@@ -35,14 +46,15 @@ import time
 import weakref
 from functools import partial
 
+from jupyter_server.auth.identity import PasswordIdentityProvider, User
 from jupyter_server.services.kernels.connection.channels import ZMQChannelsWebsocketConnection
 from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager, ServerKernelManager
 from tornado import web
 from tornado.websocket import WebSocketHandler
 from traitlets import Bool, Float, Integer
 
-__all__ = ["CappedKernelManager", "GuardedWebsocketConnection", "LeanKernelManager", "frame_is_sane",
-           "lean_kernel_cmd"]
+__all__ = ["CappedKernelManager", "GuardedWebsocketConnection", "LeanKernelManager",
+           "XsrfCookieIdentityProvider", "frame_is_sane", "lean_kernel_cmd"]
 
 LAUNCHER = "ipykernel_launcher"
 LEAN_LAUNCHER = "saucer_edu.serving.lean_kernel"
@@ -65,6 +77,36 @@ def lean_kernel_cmd(cmd: list[str]) -> list[str]:
     if cmd[1:3] == ["-m", LAUNCHER]:
         return [cmd[0], "-m", LEAN_LAUNCHER, *cmd[3:], "--HistoryManager.enabled=False"]
     return list(cmd)
+
+
+class XsrfCookieIdentityProvider(PasswordIdentityProvider):
+    """The default identity provider of Voila, plus the ``_xsrf`` cookie on every app page.
+
+    Tornado sets the cookie (a random token, not ``HttpOnly``, so the page's script can read
+    it) only when the request has none and only when the handler reads its token; this
+    provider reads it for ``GET`` requests of the page handler (never for static files, whose
+    responses are cached). Everything else -- who the user is, the login cookie -- is
+    :class:`jupyter_server.auth.identity.PasswordIdentityProvider`'s.
+    """
+
+    async def get_user(self, handler: web.RequestHandler) -> User | None:  # type: ignore[override]
+        user = super().get_user(handler)
+        if not isinstance(user, User) and user is not None:
+            user = await user
+        if handler.request.method == "GET" and _is_page_handler(handler):
+            handler.current_user = user  # as Jupyter Server's prepare() sets it right after this
+            handler.xsrf_token  # noqa: B018 - the property sets the cookie when it is missing
+        return user
+
+
+def _is_page_handler(handler: web.RequestHandler) -> bool:
+    """Whether ``handler`` serves a Voila notebook page (standalone or server extension)."""
+    try:
+        from voila.handler import VoilaHandler
+    except ImportError:  # pragma: no cover - Voila is a dependency of the app
+        return False
+    return isinstance(handler, VoilaHandler)
+
 
 V1 = "v1.kernel.websocket.jupyter.org"
 MAX_PARTS = 64  #: most parts (header, content, buffers ...) of one websocket frame
