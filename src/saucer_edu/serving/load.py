@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 
 from .client import WidgetSession, expected_readouts, parse_readouts
 
-__all__ = ["SessionResult", "LoadResult", "run_load", "percentile", "phi_hat_values"]
+__all__ = ["SessionResult", "LoadResult", "run_load", "one_change", "percentile", "phi_hat_values"]
 
 CHECKED = ("mean-speed", "mean-velocity", "energy-ratio", "Lambda")
 
@@ -46,6 +46,26 @@ def phi_hat_values(n: int, seed: int) -> list[float]:
             out.append(v)
             last = v
     return out
+
+
+async def one_change(s: WidgetSession, slider: str, readouts: str, value: float,
+                     want: dict[str, str], timeout: float) -> tuple[float, str]:
+    """Move the slider ``slider`` of session ``s`` to ``value`` and wait for the readouts
+    (model ``readouts``) it causes.
+
+    Returns the latency from sending the change to the readouts' arrival [ms] and ``""``, or a
+    description of the readouts that differ from ``want`` (see :func:`expected_readouts`).
+    Raises ``TimeoutError`` (no readouts within ``timeout`` [s]) or ``ConnectionError``.
+    """
+    n = s.count
+    t = time.monotonic()
+    await s.update(slider, {"value": value})
+    m = await s.wait_for(
+        lambda m: m.msg_type == "comm_msg" and m.content.get("comm_id") == readouts
+        and "value" in m.content.get("data", {}).get("state", {}), timeout, since=n)
+    got = parse_readouts(m.content["data"]["state"]["value"])
+    bad = [f"{k}: {got.get(k)!r} != {want[k]!r}" for k in CHECKED if got.get(k) != want[k]]
+    return 1000 * (m.t - t), (f"φ̂={value}: " + "; ".join(bad)) if bad else ""
 
 
 @dataclass
@@ -114,24 +134,16 @@ async def _session(i: int, url: str, values: list[float], expected: dict[float, 
         slider = s.find("saucer-phi_hat")
         readouts = s.find("saucer-readouts")
         for v in values:
-            n = s.count
-            t = time.monotonic()
-            await s.update(slider, {"value": v})
             try:
-                m = await s.wait_for(
-                    lambda m: m.msg_type == "comm_msg" and m.content.get("comm_id") == readouts
-                    and "value" in m.content.get("data", {}).get("state", {}), timeout, since=n)
+                ms, bad = await one_change(s, slider, readouts, v, expected[v], timeout)
             except (TimeoutError, ConnectionError) as e:
                 r.errors.append(f"φ̂={v}: {type(e).__name__}: {e}")
                 if isinstance(e, ConnectionError):
                     break
                 continue
-            r.latencies_ms.append(1000 * (m.t - t))
-            got = parse_readouts(m.content["data"]["state"]["value"])
-            want = expected[v]
-            bad = [f"{k}: {got.get(k)!r} != {want[k]!r}" for k in CHECKED if got.get(k) != want[k]]
+            r.latencies_ms.append(ms)
             if bad:
-                r.wrong.append(f"φ̂={v}: " + "; ".join(bad))
+                r.wrong.append(bad)
             if pause_s > 0:
                 await asyncio.sleep(rng.uniform(0, 2 * pause_s))
         r.tracebacks = s.tracebacks()
