@@ -160,6 +160,11 @@ def test_two_students_get_independent_working_apps_through_jupyterhub(hub, brows
         for k in running:
             with contextlib.suppress(psutil.Error):
                 assert "saucer_edu.serving.lean_kernel" in k.cmdline(), k.cmdline()
+        # XSRF checking is on (no disable_check_xsrf in deploy/jupyter_server_config.py): the
+        # single-user server gives each student the _xsrf cookie the unload beacon sends back
+        for u, ctx in zip(USERS, contexts, strict=True):
+            xsrf = [c for c in ctx.cookies() if c["name"] == "_xsrf"]
+            assert xsrf and any(c["path"].startswith(f"/user/{u}") for c in xsrf), ctx.cookies()
         # closed tabs give their kernels back here too
         for landing, page in opened.values():
             landing.close(run_before_unload=True)
