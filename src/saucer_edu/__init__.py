@@ -9,37 +9,94 @@ The physics lives in :mod:`saucer_edu.core` and is re-exported here::
 """
 
 from .core import (
+    ENERGY_PARTS,
     Controls,
+    EnergyBudget,
     ExactGait,
     Gait,
     Robot,
+    ShapeField,
+    ShapeLoop,
     SmoothStart,
     Trajectory,
     Tumbling,
     Zigzag,
+    area_law_displacement,
+    bessel_sums,
+    best_phi_hat,
+    displacement_area_integral,
+    displacement_line_integral,
+    displacement_per_period,
+    enclosed_area,
+    energy,
+    energy_budget,
     exact_trajectory,
     examples,
     inverse_sigma,
     kinematics,
+    kinetic_energy,
+    kinetic_energy_parts,
+    least_energy_ratio,
+    loop_moment,
+    most_efficient_coefficients,
+    optimal,
+    shape_loop,
+    shape_space,
+    shape_space_field,
     simulate,
+    winding_number,
     zigzag_mean_velocity,
 )
 
-__version__ = "0.1.0"
+
+def _version() -> str:
+    """The installed distribution's version: ``pyproject.toml`` is the one place it is written."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("saucer_edu")
+    except PackageNotFoundError:  # a source tree that was never installed
+        return "0+unknown"
+
+
+__version__ = _version()
 
 __all__ = [
     "Controls",
+    "ENERGY_PARTS",
+    "EnergyBudget",
     "ExactGait",
     "Gait",
     "Robot",
+    "ShapeField",
+    "ShapeLoop",
     "SmoothStart",
     "Trajectory",
     "Tumbling",
     "Zigzag",
-    "examples",
+    "area_law_displacement",
+    "bessel_sums",
+    "best_phi_hat",
+    "displacement_area_integral",
+    "displacement_line_integral",
+    "displacement_per_period",
+    "enclosed_area",
+    "energy",
+    "energy_budget",
     "exact_trajectory",
+    "examples",
     "inverse_sigma",
     "kinematics",
+    "kinetic_energy",
+    "kinetic_energy_parts",
+    "least_energy_ratio",
+    "loop_moment",
+    "most_efficient_coefficients",
+    "optimal",
+    "shape_loop",
+    "shape_space",
+    "shape_space_field",
     "simulate",
+    "winding_number",
     "zigzag_mean_velocity",
 ]
