@@ -413,8 +413,7 @@ class AppSession:
         else:
             try:
                 app_state = st.AppState.from_query(html.unescape(m.group(1)))
-                want = expected_readouts(**{f.name: getattr(app_state, f.name)
-                                            for f in dataclasses.fields(app_state) if f.name != "preset"})
+                want = st.readout_texts(st.evaluate(app_state))
             except ValueError as e:
                 problems.append(f"the share link names no valid state: {m.group(1)[:200]!r} ({e})")
             else:
