@@ -30,6 +30,8 @@ import shutil
 import sys
 from pathlib import Path
 
+from saucer_edu import app as saucer_app  # the hub runs from the environment the app is installed in
+
 c = get_config()  # noqa: F821 - provided by traitlets when the file is loaded
 
 REPO = Path(__file__).resolve().parents[1]
@@ -69,9 +71,9 @@ if os.geteuid() == 0:  # a CI container: the simple spawner runs the servers as 
     c.Spawner.args.append("--ServerApp.allow_root=True")
 c.Spawner.default_url = "/voila/render/apps/saucer.ipynb"
 c.Spawner.environment = {
-    # the app's Voila template, when the package is used from a source checkout
-    "JUPYTER_PATH": os.pathsep.join(p for p in (str(REPO / "share" / "jupyter"),
-                                                os.environ.get("JUPYTER_PATH", "")) if p),
+    # the app's Voila template from the installed package (also an editable install of a
+    # source checkout, where nothing is copied to <prefix>/share/jupyter)
+    "JUPYTER_PATH": saucer_app.jupyter_path(os.environ.get("JUPYTER_PATH")),
     "PYTHONPATH": os.pathsep.join(p for p in (str(REPO / "src"), os.environ.get("PYTHONPATH", "")) if p),
 }
 c.Spawner.mem_limit = os.environ.get("SAUCER_MEM_LIMIT") or None
