@@ -58,7 +58,7 @@ def _states():
 
 @settings(max_examples=60, deadline=None)
 @given(_states())
-def test_a_link_reproduces_the_state_to_its_printed_digits(s):
+def test_a_link_reproduces_the_state_exactly(s):
     back = st.AppState.from_query(s.to_query())
     assert (back.gait, back.robot, back.k, back.units, back.projector) == (
         s.gait,
@@ -72,7 +72,16 @@ def test_a_link_reproduces_the_state_to_its_printed_digits(s):
         if math.isclose(x, p.default, rel_tol=1e-9, abs_tol=1e-12):  # left out of links
             assert getattr(back, n) == p.default, n
         else:
-            assert p.format(getattr(back, n)) == p.format(x), n
+            assert getattr(back, n) == x, n  # exactly: what the student saw, not 6 digits of it
+
+
+def test_a_link_keeps_a_value_that_six_digits_would_change():
+    """lambda1 typed as 0.1111111111111111 equals lambda2 (a circle: Lambda = 0, no swimming);
+    six digits in the link would make Lambda = 1.1e-7 and a robot that swims."""
+    s = st.AppState().replace(lambda1=0.1111111111111111, lambda2=0.1111111111111111)
+    back = st.AppState.from_query(s.to_query())
+    assert back == s
+    assert st.evaluate(back).speed == st.evaluate(s).speed == 0.0
 
 
 def test_states_are_values():

@@ -365,7 +365,7 @@ class AppState:
         for p in PARAMS.values():
             val = getattr(self, p.name)
             if not _same(val, p.default):
-                items.append((p.key, p.format(val)))
+                items.append((p.key, _exact(val)))
         for name in ("k", "units", "projector"):
             val = getattr(self, name)
             if val != getattr(d, name):
@@ -405,6 +405,11 @@ def _same(x: object, y: object) -> bool:
     if isinstance(x, float) and isinstance(y, float):
         return math.isclose(x, y, rel_tol=1e-9, abs_tol=1e-12)
     return x == y
+
+
+def _exact(x: float) -> str:
+    """The shortest text that reads back as exactly ``x`` (a link reproduces what is shown)."""
+    return repr(float(x) + 0.0)  # + 0.0: no "-0.0"
 
 
 def _fmt(x: object) -> str:
