@@ -26,5 +26,15 @@ repos:
         additional_dependencies: ["nbstripout==0.9.1"]
         entry: nbstripout
         types: [jupyter]
-      # - id: js-css-format   <- slot for the JavaScript/CSS formatter and linter of js/
-      #   (added with the view's ES modules)
+      - id: biome
+        name: biome (format and lint js/ and the CSS; pinned in package-lock.json, `npm ci` first)
+        language: system
+        entry: node_modules/.bin/biome check --write --no-errors-on-unmatched
+        files: ^(js/.*\.(js|mjs)|src/saucer_edu/static/.*\.css|biome\.json|package\.json)$
+        exclude: ^js/README\.md$
+      - id: view-bundle
+        name: the shipped static/view.js is the bundle of js/ (rebuilt when js/ changes)
+        language: system
+        entry: npm run --silent build
+        pass_filenames: false
+        files: ^js/

@@ -24,6 +24,11 @@ def test_pre_commit_hooks_pin_the_locked_ruff_and_strip_notebooks():
     assert {"ruff", "ruff-format", "nbstripout"} <= set(hooks)
     for hid in ("ruff", "ruff-format"):
         assert hooks[hid]["additional_dependencies"] == [f"ruff=={_locked('ruff')}"], hid
+    # the JS/CSS formatter is the Biome of package-lock.json, and the bundle follows js/
+    assert hooks["biome"]["entry"].startswith("node_modules/.bin/biome check --write")
+    assert re.search(hooks["biome"]["files"], "js/view/widget.js")
+    assert re.search(hooks["biome"]["files"], "src/saucer_edu/static/view.css")
+    assert hooks["view-bundle"]["entry"] == "npm run --silent build"
 
 
 def test_notebooks_are_committed_without_outputs():
