@@ -21,6 +21,7 @@ import psutil
 import pytest
 from test_app import READY
 
+from saucer_edu import app
 from saucer_edu.serving import launch
 from saucer_edu.serving.client import expected_readouts
 
@@ -97,7 +98,19 @@ def test_console_command_and_module_answer(installed, tmp_path):
     assert res.returncode == 2 and "--port must be between 1 and 65535, got 0" in res.stderr
 
 
-def _check_app(page_factory, url: str):
+#: JupyterLab extensions the app itself loads; with Voila's defaults (a plain ``voila``) every
+#: extension installed in the environment loads too, e.g. nbgrader's of the test environment,
+#: which logs errors of its own in Voila's page without touching the app.
+APP_EXTENSIONS = tuple(app.settings()["VoilaConfiguration"]["extension_allowlist"])
+
+
+def _foreign_extension_errors(pg) -> list[str]:
+    """The page's errors that come from a JupyterLab extension the app does not load."""
+    return [e for e in pg.console_errors if "/voila/labextensions/" in e
+            and not any(f"/voila/labextensions/{name}/" in e for name in APP_EXTENSIONS)]
+
+
+def _check_app(page_factory, url: str, foreign_extensions_allowed: bool = False):
     pg = page_factory(viewport={"width": 1400, "height": 1000})
     pg.goto(url)
     pg.wait_for_function(READY, timeout=90_000)
@@ -105,6 +118,9 @@ def _check_app(page_factory, url: str):
     for name in ("mean-speed", "mean-velocity", "energy-ratio", "Lambda"):
         assert pg.inner_text(f".saucer-{name}") == want[name], name
     assert int(pg.get_attribute(".saucer-view", "data-draws")) > 0
+    if foreign_extensions_allowed:
+        for e in _foreign_extension_errors(pg):
+            pg.console_errors.remove(e)
     pg.assert_no_console_errors()
     return pg
 
@@ -134,11 +150,12 @@ def test_installed_console_command_serves_the_app_from_any_folder(installed, tmp
 
 
 def test_plain_voila_from_the_repository_serves_a_working_app(page_factory, output_dir, tmp_path):
-    """Without the project's settings (no voila.json in the repository) Voila's defaults apply;
-    the app itself works the same."""
+    """Without the project's settings (no voila.json in the repository) Voila's defaults apply:
+    the app itself works the same (errors that other installed JupyterLab extensions log in the
+    page are theirs; ``saucer-edu app`` loads only the app's, ``extension_allowlist``)."""
     env = _clean_env(tmp_path)
     env["PYTHONPATH"] = str(ROOT / "src")
     log = output_dir / "plain-voila.log"
     with launch.voila_server(command=[sys.executable, "-m", "voila", "apps/saucer.ipynb", "--no-browser",
                                       "--Voila.ip=127.0.0.1"], cwd=ROOT, env=env, log=log) as url:
-        _check_app(page_factory, url)
+        _check_app(page_factory, url, foreign_extensions_allowed=True)
