@@ -20,6 +20,7 @@ const STATIC = join(ROOT, "src", "saucer_edu", "static");
 /** Entry module (relative to the repository root) -> file in src/saucer_edu/static/. */
 export const BUNDLES = {
   "js/view/widget.js": "view.js",
+  "js/slider/widget.js": "slider.js",
 };
 
 function banner(entry) {

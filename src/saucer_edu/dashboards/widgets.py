@@ -14,6 +14,7 @@ from pathlib import Path
 import ipywidgets as W
 
 from .. import state as st
+from .slider import ParamSlider
 
 __all__ = ["ParamControl", "app_css", "box", "button", "html", "shared"]
 
@@ -88,17 +89,21 @@ class ParamControl(W.HBox):
         slo, shi = p.slider_range
         self.name = name
         self.param = p
-        self.slider = W.FloatSlider(value=min(max(value, slo), shi), min=slo, max=shi,
-                                    step=p.step, readout=False, continuous_update=True,
-                                    layout=shared("slider"), style=shared("slider_style"))
+        spoken = p.label.split(" [")[0]
+        self.slider = ParamSlider(value=min(max(value, slo), shi), min=slo, max=shi,
+                                  step=p.step, label=spoken, unit=p.unit,
+                                  layout=shared("slider"))
         self.slider.add_class(f"saucer-{name}")
         name_for_messages(self.slider, p.label)
+        # the description names the box for screen readers (a <label for>); the CSS hides it
+        # visually, since the row's label shows the same name
         self.text = W.Text(value=p.format(value), continuous_update=False, layout=shared("text"),
-                           style=shared("text_style"))
+                           style=shared("text_style"), description=f"{spoken}, typed value")
         self.text.add_class(f"saucer-{name}-text")
         name_for_messages(self.text, p.label)
         label = W.Label(p.label, layout=shared("label"), style=shared("label_style"))
         super().__init__([label, self.slider, self.text], layout=shared("row"))
+        self.add_class("saucer-param")
         self._value = float(value)
         self._mute = False
         self._on_change, self._on_error = on_change, on_error
@@ -123,7 +128,7 @@ class ParamControl(W.HBox):
     def _slid(self, change) -> None:
         if self._mute:
             return
-        if abs(float(change["new"]) - self._value) < 0.5 * (self.slider.step or 0.0):
+        if abs(float(change["new"]) - self._value) < 0.05 * (self.slider.step or 0.0):
             # the browser snapped a value set from code (a preset, a link) to the slider's
             # step grid: not a student's move, keep the exact value
             return
