@@ -19,7 +19,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 STATIC = ROOT / "src" / "saucer_edu" / "static"
-LINTED = ["js", "src/saucer_edu/static/view.css", "src/saucer_edu/static/slider.css", "biome.json", "package.json"]  # as "lint" in package.json
+LINTED = ["js", "src/saucer_edu/static/view.css",  # as "lint" in package.json
+          "src/saucer_edu/static/slider.css", "biome.json", "package.json"]
 TIMEOUT_S = 600
 
 

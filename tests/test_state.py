@@ -142,3 +142,14 @@ def test_register_refuses_bad_entries(new_param):
         st.register(st.Param("tilt3", "x", 5.0, (0.0, 1.0)))
     with pytest.raises(ValueError, match="built-in"):
         st.unregister("phi_hat")
+
+
+def test_every_preset_has_a_plain_name_and_a_one_line_tooltip():
+    names = st.preset_names()
+    assert set(st.PRESET_LABELS) == set(names)
+    for n in names:
+        label, tip = st.preset_label(n), st.preset_tooltip(n)
+        assert label != n and "-" not in label  # not the URL identifier
+        assert len(label) <= 32 and "\n" not in tip and len(tip) <= 80
+    assert st.preset_label("ex2-simplest") == "Ex. 2 · simplest zigzag"
+    assert len(set(map(st.preset_label, names))) == len(names)

@@ -420,6 +420,32 @@ def preset_names() -> list[str]:
     return list(examples.presets())
 
 
+#: What the preset buttons say: the names a lecturer uses for the paper's examples.
+PRESET_LABELS: dict[str, str] = {
+    "ex1-rail-xi": "Ex. 1 · rail along ξ",
+    "ex1-rail-eta": "Ex. 1 · rail along η",
+    "ex1-sine": "Ex. 1 · sine terms only",
+    "ex1-cosine": "Ex. 1 · cosine terms only",
+    "ex2-simplest": "Ex. 2 · simplest zigzag",
+    "ex3-smooth": "Ex. 3 · smooth start",
+    "ex4-small-angle": "Ex. 4 · small body angle",
+    "ex5-small-all": "Ex. 5 · small angle and stroke",
+    "ex6-engineering": "Ex. 6 · robot in water",
+    "tumbling": "Tumbling",
+}
+
+
+def preset_label(name: str) -> str:
+    """The button text of a preset (:data:`PRESET_LABELS`; its URL name if it has none)."""
+    return PRESET_LABELS.get(name, name)
+
+
+def preset_tooltip(name: str) -> str:
+    """One line shown on hover over a preset button: the example's full title."""
+    p = examples.presets().get(name)
+    return p.title if p else name
+
+
 def preset_state(name: str) -> AppState:
     """The state of one of :func:`saucer_edu.core.examples.presets`."""
     ps = examples.presets()

@@ -126,13 +126,10 @@ class Dashboard(W.VBox):
         self.projector.observe(self._projector, "value")
 
         presets = st.preset_names()
-        from ..core import examples
-
-        info = examples.presets()
         self.preset_buttons = []
         for name in presets:
-            b = button(f"saucer-preset-{name}", "auto", description=name,
-                        tooltip=info[name].title)
+            b = button(f"saucer-preset-{name}", "auto", description=st.preset_label(name),
+                        tooltip=st.preset_tooltip(name))
             b.on_click(lambda _b, n=name: self.apply_preset(n))
             self.preset_buttons.append(b)
         self.caption = html_widget(cls="saucer-caption")
