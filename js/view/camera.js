@@ -93,6 +93,7 @@ export class Camera {
     this.lastFitK = null;
     this.fit = { k: null, box: null, D: null };
     this.half = { D: null, value: 0 };
+    this.instant = false; // prefers-reduced-motion: jump to every new target, never glide
   }
 
   /** The canvas changed size: start again from the target. */
@@ -173,7 +174,7 @@ export class Camera {
       off.y += prevFit.y - tgt.y;
       off.logS += prevFit.logS - tgt.logS;
     }
-    const decay = Math.exp(-dtWall / EASE_SECONDS);
+    const decay = this.instant ? 0 : Math.exp(-dtWall / EASE_SECONDS);
     off.x *= decay;
     off.y *= decay;
     off.logS *= decay;

@@ -25,6 +25,7 @@ export const KEYS = [
   { keys: ["Home", "0"], action: "reset", help: "back to t = 0" },
   { keys: ["f"], action: "toggleFollow", help: "camera follows the saucer or shows the whole path" },
   { keys: ["l"], action: "toggleLegend", help: "show or hide the legend" },
+  { keys: ["?"], action: "help", help: "show this list of keys" },
 ];
 
 /** Name of the action bound to a KeyboardEvent.key, or null. */
@@ -35,7 +36,7 @@ export function keyAction(key) {
 
 /**
  * Build the playback bar. `actions` holds the widget's callbacks: togglePlay, stepForward,
- * stepBack, reset, toggleFollow, toggleLegend, snapshot, setSpeed(v), scrubTo(i).
+ * stepBack, reset, toggleFollow, toggleLegend, snapshot, help, setSpeed(v), scrubTo(i).
  * Returns the element and the methods that show the widget's state on it.
  */
 export function createControls(actions) {
@@ -123,6 +124,17 @@ export function createControls(actions) {
     },
     "<span>PNG</span>",
   );
+  const btnHelp = el(
+    "button",
+    {
+      type: "button",
+      class: "saucer-btn saucer-help-button",
+      title: "Keyboard help (?)",
+      "aria-label": "Keyboard help",
+      "aria-haspopup": "dialog",
+    },
+    "<span>?</span>",
+  );
   bar.append(
     btnReset,
     btnBack,
@@ -134,6 +146,7 @@ export function createControls(actions) {
     btnFollow,
     btnLegend,
     btnSnapshot,
+    btnHelp,
   );
 
   btnPlay.addEventListener("click", () => actions.togglePlay());
@@ -143,6 +156,7 @@ export function createControls(actions) {
   btnFollow.addEventListener("click", () => actions.toggleFollow());
   btnLegend.addEventListener("click", () => actions.toggleLegend());
   btnSnapshot.addEventListener("click", () => actions.snapshot());
+  btnHelp.addEventListener("click", () => actions.help());
   speedSel.addEventListener("change", () => actions.setSpeed(parseFloat(speedSel.value)));
   scrubber.addEventListener("input", () => actions.scrubTo(parseInt(scrubber.value, 10) || 0));
   let scrubbing = false; // the pointer holds the scrubber: the frame loop must not move it

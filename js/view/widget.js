@@ -12,16 +12,27 @@
 // and overlays.js, the buttons in controls.js.
 
 import { el } from "../shared/dom.js";
+import { createHelpDialog, createLiveRegion } from "./a11y.js";
 import { Camera } from "./camera.js";
 import { createControls, keyAction } from "./controls.js";
+import { describe } from "./describe.js";
 import { drawFrame } from "./draw.js";
 import { locate, stateAt, stepTime } from "./looping.js";
 import { Playback, timeText } from "./playback.js";
 import { DATA_TRAITS, GEOMETRY_TRAITS, PICTURE_TRAITS, readData, readScene } from "./scene.js";
 import { buildTrajectory } from "./trajectory.js";
 
-const CANVAS_LABEL =
-  "Animation of the saucer swimming. Keys: space play or pause, right and left arrows step, Home reset.";
+const CANVAS_LABEL = "Animation of the saucer swimming.";
+const KEYS_HINT = "Keys: space plays or pauses, arrows step, question mark lists all keys.";
+
+/** prefers-reduced-motion: reduce (nothing plays by itself, the camera does not glide). */
+function reducedMotion() {
+  try {
+    return !!window.matchMedia && window.matchMedia("(prefers-reduced-motion: reduce)").matches;
+  } catch (_e) {
+    return false;
+  }
+}
 
 function render({ model, el: host }) {
   // ---- state ------------------------------------------------------------------------
@@ -39,6 +50,8 @@ function render({ model, el: host }) {
   let dpr = 1;
   let destroyed = false;
   const camera = new Camera();
+  const motionQuery = window.matchMedia ? window.matchMedia("(prefers-reduced-motion: reduce)") : null;
+  camera.instant = reducedMotion();
   const fpsTimes = [];
 
   // ---- actions (buttons, keys and the kernel's traits all come here) ------------------
@@ -63,6 +76,7 @@ function render({ model, el: host }) {
       a.click();
       a.remove();
     },
+    help: () => help.open(document.activeElement),
     setSpeed: (v) => setSpeed(v),
     scrubTo: (i) => {
       if (!D.ok) return;
@@ -74,17 +88,23 @@ function render({ model, el: host }) {
   // ---- DOM --------------------------------------------------------------------------
   const root = el("div", { class: "saucer-view", "data-frame": "0", "data-draws": "0" });
   const stage = el("div", { class: "saucer-stage" });
+  const hintId = `saucer-keys-${Math.random().toString(36).slice(2, 9)}`;
   const canvas = el("canvas", {
     class: "saucer-canvas",
     tabindex: "0",
     role: "img",
     "aria-label": CANVAS_LABEL,
+    "aria-describedby": hintId,
   });
+  const hint = el("p", { id: hintId, class: "saucer-sr-only" });
+  hint.textContent = KEYS_HINT;
   const banner = el("div", { class: "saucer-banner", role: "alert" });
   banner.hidden = true;
   stage.append(canvas, banner);
   const controls = createControls(actions);
-  root.append(stage, controls.element);
+  const live = createLiveRegion();
+  const help = createHelpDialog();
+  root.append(stage, controls.element, hint, live.element, help.element);
   host.append(root);
   const ctx = canvas.getContext("2d");
   canvas.addEventListener("keydown", (ev) => {
@@ -162,6 +182,14 @@ function render({ model, el: host }) {
     // the picture settles on the first frame after the data arrives
     camera.retarget("data");
     updateBanner();
+    describeView();
+  }
+
+  // the canvas's text alternative follows the state (new data), not the frames
+  function describeView() {
+    const words = describe(D, readScene(model)).text;
+    canvas.setAttribute("aria-label", `${CANVAS_LABEL} ${words}`);
+    root.dataset.description = words;
   }
 
   function draw(dtWall) {
@@ -240,7 +268,16 @@ function render({ model, el: host }) {
     requestDraw();
   };
   for (const name of DATA_TRAITS) on(name, markData);
-  on("playing", () => setPlaying(model.get("playing")));
+  on("playing", () => setPlaying(model.get("playing") && !reducedMotion()));
+  on("announce", () => live.say(model.get("announce") || ""));
+  on("mean_velocity", () => {
+    if (!dataDirty) describeView();
+  });
+  const onMotionPref = () => {
+    camera.instant = reducedMotion();
+    if (camera.instant && play.playing) setPlaying(false);
+  };
+  if (motionQuery?.addEventListener) motionQuery.addEventListener("change", onMotionPref);
   on("speed", () => setSpeed(model.get("speed")));
   on("follow", () => setFollow(model.get("follow")));
   on("message", () => {
@@ -269,7 +306,9 @@ function render({ model, el: host }) {
   setSpeed(model.get("speed") || 1);
   setFollow(follow);
   resize();
-  if (model.get("playing")) setPlaying(true);
+  if (model.get("playing") && !reducedMotion()) setPlaying(true);
+  root.dataset.reducedMotion = reducedMotion() ? "true" : "false";
+  if (model.get("announce")) live.say(model.get("announce"));
   requestDraw();
 
   return () => {
@@ -277,6 +316,8 @@ function render({ model, el: host }) {
     if (rafId) cancelAnimationFrame(rafId);
     rafId = 0;
     if (ro) ro.disconnect();
+    live.destroy();
+    motionQuery?.removeEventListener?.("change", onMotionPref);
     for (const [ev, cb] of listeners) model.off(ev, cb);
   };
 }

@@ -124,6 +124,9 @@ class SaucerView(anywidget.AnyWidget):
     projector = traitlets.Bool(False, help="large type and thick lines").tag(sync=True)
     units = traitlets.Unicode("", help='length unit for labels, e.g. "m" ("" = none)').tag(sync=True)
     message = traitlets.Unicode("", help="if non-empty, shown as a banner over the canvas").tag(sync=True)
+    announce = traitlets.Unicode(
+        "", help="readouts in words, read by screen readers once they settle (polite live region)"
+    ).tag(sync=True)
     height = traitlets.Int(420, help="canvas height in CSS pixels").tag(sync=True)
 
     # --- validation ----------------------------------------------------------------------

@@ -351,12 +351,15 @@ class Dashboard(W.VBox):
 
     def _push_readouts(self, s: st.Summary) -> None:
         cells = []
+        spoken = []
         for key, label, text, unit in st.readouts(s):  # the text: formatted in state, once
             after = unit if unit in ("°",) else f" {unit}" if unit else ""
+            spoken.append(f"{label} {text}{after}".replace("-", "\u2212"))
             cells.append(f"<tr><td>{html.escape(label)}</td><td class='v'><span "
                          f'class="saucer-{html.escape(key)}">{html.escape(text)}</span>'
                          f"{html.escape(after)}</td></tr>")
         self.readouts.value = f"<table>{''.join(cells)}</table>"
+        self.view.announce = "; ".join(spoken) + "."
         self.note.value = html.escape(s.note)
 
     def _share_html(self) -> str:

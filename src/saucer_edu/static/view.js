@@ -9,6 +9,350 @@ function el(tag, attrs = {}, html = "") {
   return e;
 }
 
+// js/slider/keys.js
+var FINE = 10;
+var PAGE = 10;
+
+// js/shared/format.js
+function niceStep(raw) {
+  if (!(raw > 0) || !Number.isFinite(raw)) return 1;
+  const p = 10 ** Math.floor(Math.log10(raw));
+  const f = raw / p;
+  return (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * p;
+}
+function decimalsFor(step) {
+  return Math.max(0, Math.min(8, -Math.floor(Math.log10(step) + 1e-9)));
+}
+function fmt(x, decimals) {
+  const s = x.toFixed(decimals);
+  return /^-0(\.0*)?$/.test(s) ? s.slice(1) : s.replace("-", "−");
+}
+function fmtSig(x, sig = 3) {
+  if (x === 0) return "0";
+  const d = Math.max(0, sig - 1 - Math.floor(Math.log10(Math.abs(x))));
+  return fmt(x, Math.min(d, 8));
+}
+
+// js/view/playback.js
+var SPEEDS = [0.25, 0.5, 1, 2, 4];
+function clampSpeed(v) {
+  return Number.isFinite(v) && v > 0 ? Math.min(4, Math.max(0.25, v)) : 1;
+}
+function nearestSpeed(v) {
+  let best = SPEEDS[0];
+  for (const c of SPEEDS) if (Math.abs(Math.log(c / v)) < Math.abs(Math.log(best / v))) best = c;
+  return best;
+}
+function simPerWallSecond(period, secondsPerPeriod, L) {
+  const spp = secondsPerPeriod || 4;
+  const ref = period > 0 ? period : L || 1;
+  return ref / spp;
+}
+function timeUnit(scene) {
+  return scene.units ? " s" : "";
+}
+function timeText(D, scene, st) {
+  if (!st) return "t = –";
+  const P = scene.period;
+  const t = D.t0 + st.s;
+  const per = P > 0 ? `  (${fmt(st.s / P, 2)} T)` : "";
+  return `t = ${fmt(t, 2)}${timeUnit(scene)}${per}`;
+}
+var Playback = class {
+  constructor() {
+    this.s = 0;
+    this.playing = false;
+    this.speed = 1;
+  }
+  /** Set the rate from a requested speed; returns the menu choice to show. */
+  setSpeed(v) {
+    this.speed = clampSpeed(v);
+    return nearestSpeed(v);
+  }
+  /** Go to simulated time s (never before t0). */
+  jump(s) {
+    this.s = Math.max(0, s);
+  }
+  /** Advance by dtWall [s of wall clock] if playing and there is something to loop. */
+  advance(D, dtWall, period, secondsPerPeriod) {
+    if (this.playing && D.ok && D.L > 0) {
+      this.s += dtWall * this.speed * simPerWallSecond(period, secondsPerPeriod, D.L);
+    }
+  }
+  /** A new trajectory D replaced one of looped span oldL: keep the fraction of the loop. */
+  newData(oldL, D) {
+    if (!D.ok) {
+      this.s = 0;
+      return;
+    }
+    if (oldL > 0 && D.L > 0) this.s = this.s / oldL * D.L;
+    if (!(D.L > 0)) this.s = 0;
+  }
+};
+
+// js/view/controls.js
+var ICONS = {
+  play: '<svg viewBox="0 0 16 16" aria-hidden="true"><path d="M4 2.5v11l9-5.5z"/></svg>',
+  pause: '<svg viewBox="0 0 16 16" aria-hidden="true"><path d="M3.5 2.5h3v11h-3zM9.5 2.5h3v11h-3z"/></svg>',
+  step: '<svg viewBox="0 0 16 16" aria-hidden="true"><path d="M3 2.5v11l7-5.5z"/><path d="M11 2.5h2.5v11H11z"/></svg>',
+  back: '<svg viewBox="0 0 16 16" aria-hidden="true"><path d="M13 2.5v11L6 8z"/><path d="M2.5 2.5H5v11H2.5z"/></svg>',
+  reset: '<svg viewBox="0 0 16 16" aria-hidden="true"><path d="M2.5 2.5H5v11H2.5z"/><path d="M14 2.5v11L6 8z"/></svg>'
+};
+var KEYS = [
+  { keys: [" ", "k"], action: "togglePlay", help: "play or pause" },
+  { keys: ["ArrowRight", "."], action: "stepForward", help: "step forward one frame" },
+  { keys: ["ArrowLeft", ","], action: "stepBack", help: "step back one frame" },
+  { keys: ["Home", "0"], action: "reset", help: "back to t = 0" },
+  { keys: ["f"], action: "toggleFollow", help: "camera follows the saucer or shows the whole path" },
+  { keys: ["l"], action: "toggleLegend", help: "show or hide the legend" },
+  { keys: ["?"], action: "help", help: "show this list of keys" }
+];
+function keyAction(key) {
+  for (const k of KEYS) if (k.keys.includes(key)) return k.action;
+  return null;
+}
+function createControls(actions) {
+  const bar = el("div", { class: "saucer-controls", role: "group", "aria-label": "Playback" });
+  const btnReset = el(
+    "button",
+    { type: "button", class: "saucer-btn saucer-reset", title: "Back to t = 0 (Home)" },
+    `${ICONS.reset}<span>Reset</span>`
+  );
+  const btnBack = el(
+    "button",
+    {
+      type: "button",
+      class: "saucer-btn saucer-step-back",
+      title: "Step back one frame (←)",
+      "aria-label": "Step back one frame"
+    },
+    ICONS.back
+  );
+  const btnPlay = el(
+    "button",
+    {
+      type: "button",
+      class: "saucer-btn saucer-play saucer-primary",
+      "aria-pressed": "false",
+      title: "Play / pause (space)"
+    },
+    `${ICONS.play}<span>Play</span>`
+  );
+  const btnStep = el(
+    "button",
+    {
+      type: "button",
+      class: "saucer-btn saucer-step",
+      title: "Step forward one frame (→)",
+      "aria-label": "Step forward one frame"
+    },
+    ICONS.step
+  );
+  const speedLabel = el("label", { class: "saucer-speed-label" });
+  const speedText = el("span", {}, "Speed");
+  const speedSel = el("select", { class: "saucer-speed", "aria-label": "Playback speed" });
+  for (const v of SPEEDS) {
+    const o = el("option", { value: String(v) });
+    o.textContent = `${v}×`;
+    speedSel.append(o);
+  }
+  speedLabel.append(speedText, speedSel);
+  const scrubber = el("input", {
+    type: "range",
+    class: "saucer-scrubber",
+    min: "0",
+    max: "0",
+    step: "1",
+    value: "0",
+    "aria-label": "Time"
+  });
+  const timeOut = el("output", { class: "saucer-time", "aria-live": "off" });
+  const btnFollow = el(
+    "button",
+    {
+      type: "button",
+      class: "saucer-btn saucer-toggle saucer-follow",
+      "aria-pressed": "true",
+      title: "On: the camera follows the saucer. Off: the whole path is shown (f)"
+    },
+    "<span>Follow</span>"
+  );
+  const btnLegend = el(
+    "button",
+    {
+      type: "button",
+      class: "saucer-btn saucer-toggle saucer-legend-toggle",
+      "aria-pressed": "true",
+      title: "Show or hide the legend (l)"
+    },
+    "<span>Legend</span>"
+  );
+  const btnSnapshot = el(
+    "button",
+    {
+      type: "button",
+      class: "saucer-btn saucer-snapshot",
+      title: "Save the picture as a PNG file"
+    },
+    "<span>PNG</span>"
+  );
+  const btnHelp = el(
+    "button",
+    {
+      type: "button",
+      class: "saucer-btn saucer-help-button",
+      title: "Keyboard help (?)",
+      "aria-label": "Keyboard help",
+      "aria-haspopup": "dialog"
+    },
+    "<span>?</span>"
+  );
+  bar.append(
+    btnReset,
+    btnBack,
+    btnPlay,
+    btnStep,
+    speedLabel,
+    scrubber,
+    timeOut,
+    btnFollow,
+    btnLegend,
+    btnSnapshot,
+    btnHelp
+  );
+  btnPlay.addEventListener("click", () => actions.togglePlay());
+  btnStep.addEventListener("click", () => actions.stepForward());
+  btnBack.addEventListener("click", () => actions.stepBack());
+  btnReset.addEventListener("click", () => actions.reset());
+  btnFollow.addEventListener("click", () => actions.toggleFollow());
+  btnLegend.addEventListener("click", () => actions.toggleLegend());
+  btnSnapshot.addEventListener("click", () => actions.snapshot());
+  btnHelp.addEventListener("click", () => actions.help());
+  speedSel.addEventListener("change", () => actions.setSpeed(parseFloat(speedSel.value)));
+  scrubber.addEventListener("input", () => actions.scrubTo(parseInt(scrubber.value, 10) || 0));
+  let scrubbing = false;
+  scrubber.addEventListener("pointerdown", () => {
+    scrubbing = true;
+  });
+  const endScrub = () => {
+    scrubbing = false;
+  };
+  scrubber.addEventListener("pointerup", endScrub);
+  scrubber.addEventListener("pointercancel", endScrub);
+  scrubber.addEventListener("blur", endScrub);
+  let lastTimeText = "";
+  return {
+    element: bar,
+    showPlaying(playing) {
+      btnPlay.setAttribute("aria-pressed", playing ? "true" : "false");
+      btnPlay.innerHTML = playing ? `${ICONS.pause}<span>Pause</span>` : `${ICONS.play}<span>Play</span>`;
+    },
+    showSpeed(choice) {
+      speedSel.value = String(choice);
+    },
+    showFollow(follow) {
+      btnFollow.setAttribute("aria-pressed", follow ? "true" : "false");
+    },
+    showLegend(shown) {
+      btnLegend.setAttribute("aria-pressed", shown ? "true" : "false");
+    },
+    /** Number of frames the scrubber spans (its max is count - 1). */
+    setFrameCount(count) {
+      scrubber.max = String(Math.max(0, count - 1));
+    },
+    /** Frame index and time readout of what is drawn. */
+    showFrame(index, text) {
+      if (!scrubbing && String(index) !== scrubber.value) scrubber.value = String(index);
+      if (text !== lastTimeText) {
+        timeOut.textContent = text;
+        lastTimeText = text;
+      }
+    }
+  };
+}
+
+// js/view/a11y.js
+var SETTLE_MS = 900;
+var KEY_NAMES = {
+  " ": "Space",
+  ArrowRight: "Right arrow",
+  ArrowLeft: "Left arrow",
+  "?": "?"
+};
+function createLiveRegion() {
+  const node = el("div", { class: "saucer-live saucer-sr-only", role: "status", "aria-live": "polite" });
+  let timer = 0;
+  let last = "";
+  return {
+    element: node,
+    /** Announce `text` after SETTLE_MS without a newer call (same text: nothing). */
+    say(text) {
+      if (timer) clearTimeout(timer);
+      timer = setTimeout(() => {
+        timer = 0;
+        if (text && text !== last) {
+          node.textContent = text;
+          last = text;
+        }
+      }, SETTLE_MS);
+    },
+    destroy() {
+      if (timer) clearTimeout(timer);
+    }
+  };
+}
+function createHelpDialog() {
+  const dlg = el("dialog", { class: "saucer-help", "aria-labelledby": "" });
+  const id = `saucer-help-title-${Math.random().toString(36).slice(2, 9)}`;
+  dlg.setAttribute("aria-labelledby", id);
+  const title = el("h2", { id, class: "saucer-help-title" });
+  title.textContent = "Keyboard";
+  const intro = el("p");
+  intro.textContent = "Tab moves between controls. With the animation focused:";
+  const list = el("dl", { class: "saucer-help-keys" });
+  const add = (keys, help) => {
+    const dt = el("dt");
+    dt.textContent = keys.join(" or ");
+    const dd = el("dd");
+    dd.textContent = help;
+    list.append(dt, dd);
+  };
+  for (const k of KEYS)
+    add(
+      k.keys.map((x) => KEY_NAMES[x] || x),
+      k.help
+    );
+  const p2 = el("p");
+  p2.textContent = "On a slider:";
+  const list2 = el("dl", { class: "saucer-help-keys" });
+  const add2 = (keys, help) => {
+    const dt = el("dt");
+    dt.textContent = keys;
+    const dd = el("dd");
+    dd.textContent = help;
+    list2.append(dt, dd);
+  };
+  add2("Left or Right arrow", "one step");
+  add2("Shift + arrow", `a fine step (1/${FINE} of a step)`);
+  add2("Page Up or Page Down", `${PAGE} steps`);
+  add2("Home or End", "the smallest or largest value");
+  const close = el("button", { type: "button", class: "saucer-btn saucer-help-close" }, "<span>Close</span>");
+  close.addEventListener("click", () => dlg.close());
+  dlg.append(title, intro, list, p2, list2, close);
+  let opener = null;
+  dlg.addEventListener("close", () => {
+    if (opener?.isConnected) opener.focus();
+  });
+  return {
+    element: dlg,
+    open(from) {
+      opener = from || document.activeElement;
+      if (!dlg.open) dlg.showModal();
+      close.focus();
+    }
+  };
+}
+
 // js/shared/buffers.js
 var LITTLE_ENDIAN = new Uint8Array(new Uint16Array([1]).buffer)[0] === 1;
 function asFloat64(value) {
@@ -349,6 +693,7 @@ var Camera = class {
     this.lastFitK = null;
     this.fit = { k: null, box: null, D: null };
     this.half = { D: null, value: 0 };
+    this.instant = false;
   }
   /** The canvas changed size: start again from the target. */
   reset() {
@@ -421,7 +766,7 @@ var Camera = class {
       off.y += prevFit.y - tgt.y;
       off.logS += prevFit.logS - tgt.logS;
     }
-    const decay = Math.exp(-dtWall / EASE_SECONDS);
+    const decay = this.instant ? 0 : Math.exp(-dtWall / EASE_SECONDS);
     off.x *= decay;
     off.y *= decay;
     off.logS *= decay;
@@ -434,248 +779,79 @@ var Camera = class {
   }
 };
 
-// js/shared/format.js
-function niceStep(raw) {
-  if (!(raw > 0) || !Number.isFinite(raw)) return 1;
-  const p = 10 ** Math.floor(Math.log10(raw));
-  const f = raw / p;
-  return (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * p;
-}
-function decimalsFor(step) {
-  return Math.max(0, Math.min(8, -Math.floor(Math.log10(step) + 1e-9)));
-}
-function fmt(x, decimals) {
-  const s = x.toFixed(decimals);
-  return /^-0(\.0*)?$/.test(s) ? s.slice(1) : s.replace("-", "−");
-}
-function fmtSig(x, sig = 3) {
-  if (x === 0) return "0";
-  const d = Math.max(0, sig - 1 - Math.floor(Math.log10(Math.abs(x))));
-  return fmt(x, Math.min(d, 8));
-}
-
-// js/view/playback.js
-var SPEEDS = [0.25, 0.5, 1, 2, 4];
-function clampSpeed(v) {
-  return Number.isFinite(v) && v > 0 ? Math.min(4, Math.max(0.25, v)) : 1;
-}
-function nearestSpeed(v) {
-  let best = SPEEDS[0];
-  for (const c of SPEEDS) if (Math.abs(Math.log(c / v)) < Math.abs(Math.log(best / v))) best = c;
-  return best;
-}
-function simPerWallSecond(period, secondsPerPeriod, L) {
-  const spp = secondsPerPeriod || 4;
-  const ref = period > 0 ? period : L || 1;
-  return ref / spp;
-}
-function timeUnit(scene) {
-  return scene.units ? " s" : "";
-}
-function timeText(D, scene, st) {
-  if (!st) return "t = –";
-  const P = scene.period;
-  const t = D.t0 + st.s;
-  const per = P > 0 ? `  (${fmt(st.s / P, 2)} T)` : "";
-  return `t = ${fmt(t, 2)}${timeUnit(scene)}${per}`;
-}
-var Playback = class {
-  constructor() {
-    this.s = 0;
-    this.playing = false;
-    this.speed = 1;
-  }
-  /** Set the rate from a requested speed; returns the menu choice to show. */
-  setSpeed(v) {
-    this.speed = clampSpeed(v);
-    return nearestSpeed(v);
-  }
-  /** Go to simulated time s (never before t0). */
-  jump(s) {
-    this.s = Math.max(0, s);
-  }
-  /** Advance by dtWall [s of wall clock] if playing and there is something to loop. */
-  advance(D, dtWall, period, secondsPerPeriod) {
-    if (this.playing && D.ok && D.L > 0) {
-      this.s += dtWall * this.speed * simPerWallSecond(period, secondsPerPeriod, D.L);
-    }
-  }
-  /** A new trajectory D replaced one of looped span oldL: keep the fraction of the loop. */
-  newData(oldL, D) {
-    if (!D.ok) {
-      this.s = 0;
-      return;
-    }
-    if (oldL > 0 && D.L > 0) this.s = this.s / oldL * D.L;
-    if (!(D.L > 0)) this.s = 0;
-  }
-};
-
-// js/view/controls.js
-var ICONS = {
-  play: '<svg viewBox="0 0 16 16" aria-hidden="true"><path d="M4 2.5v11l9-5.5z"/></svg>',
-  pause: '<svg viewBox="0 0 16 16" aria-hidden="true"><path d="M3.5 2.5h3v11h-3zM9.5 2.5h3v11h-3z"/></svg>',
-  step: '<svg viewBox="0 0 16 16" aria-hidden="true"><path d="M3 2.5v11l7-5.5z"/><path d="M11 2.5h2.5v11H11z"/></svg>',
-  back: '<svg viewBox="0 0 16 16" aria-hidden="true"><path d="M13 2.5v11L6 8z"/><path d="M2.5 2.5H5v11H2.5z"/></svg>',
-  reset: '<svg viewBox="0 0 16 16" aria-hidden="true"><path d="M2.5 2.5H5v11H2.5z"/><path d="M14 2.5v11L6 8z"/></svg>'
-};
-var KEYS = [
-  { keys: [" ", "k"], action: "togglePlay", help: "play or pause" },
-  { keys: ["ArrowRight", "."], action: "stepForward", help: "step forward one frame" },
-  { keys: ["ArrowLeft", ","], action: "stepBack", help: "step back one frame" },
-  { keys: ["Home", "0"], action: "reset", help: "back to t = 0" },
-  { keys: ["f"], action: "toggleFollow", help: "camera follows the saucer or shows the whole path" },
-  { keys: ["l"], action: "toggleLegend", help: "show or hide the legend" }
+// js/view/describe.js
+var DIRECTIONS = [
+  "right",
+  "up and right",
+  "up",
+  "up and left",
+  "left",
+  "down and left",
+  "down",
+  "down and right"
 ];
-function keyAction(key) {
-  for (const k of KEYS) if (k.keys.includes(key)) return k.action;
-  return null;
+function directionWords(angle) {
+  const k = Math.round((angle % (2 * Math.PI) + 2 * Math.PI) % (2 * Math.PI) / (Math.PI / 4)) % 8;
+  return DIRECTIONS[k];
 }
-function createControls(actions) {
-  const bar = el("div", { class: "saucer-controls", role: "group", "aria-label": "Playback" });
-  const btnReset = el(
-    "button",
-    { type: "button", class: "saucer-btn saucer-reset", title: "Back to t = 0 (Home)" },
-    `${ICONS.reset}<span>Reset</span>`
-  );
-  const btnBack = el(
-    "button",
-    {
-      type: "button",
-      class: "saucer-btn saucer-step-back",
-      title: "Step back one frame (←)",
-      "aria-label": "Step back one frame"
-    },
-    ICONS.back
-  );
-  const btnPlay = el(
-    "button",
-    {
-      type: "button",
-      class: "saucer-btn saucer-play saucer-primary",
-      "aria-pressed": "false",
-      title: "Play / pause (space)"
-    },
-    `${ICONS.play}<span>Play</span>`
-  );
-  const btnStep = el(
-    "button",
-    {
-      type: "button",
-      class: "saucer-btn saucer-step",
-      title: "Step forward one frame (→)",
-      "aria-label": "Step forward one frame"
-    },
-    ICONS.step
-  );
-  const speedLabel = el("label", { class: "saucer-speed-label" });
-  const speedText = el("span", {}, "Speed");
-  const speedSel = el("select", { class: "saucer-speed", "aria-label": "Playback speed" });
-  for (const v of SPEEDS) {
-    const o = el("option", { value: String(v) });
-    o.textContent = `${v}×`;
-    speedSel.append(o);
+var deg = (rad) => rad * 180 / Math.PI;
+function range(a, i0, i1) {
+  let lo = Infinity;
+  let hi = -Infinity;
+  for (let i = i0; i < i1; i++) {
+    if (a[i] < lo) lo = a[i];
+    if (a[i] > hi) hi = a[i];
   }
-  speedLabel.append(speedText, speedSel);
-  const scrubber = el("input", {
-    type: "range",
-    class: "saucer-scrubber",
-    min: "0",
-    max: "0",
-    step: "1",
-    value: "0",
-    "aria-label": "Time"
-  });
-  const timeOut = el("output", { class: "saucer-time", "aria-live": "off" });
-  const btnFollow = el(
-    "button",
-    {
-      type: "button",
-      class: "saucer-btn saucer-toggle saucer-follow",
-      "aria-pressed": "true",
-      title: "On: the camera follows the saucer. Off: the whole path is shown (f)"
-    },
-    "<span>Follow</span>"
-  );
-  const btnLegend = el(
-    "button",
-    {
-      type: "button",
-      class: "saucer-btn saucer-toggle saucer-legend-toggle",
-      "aria-pressed": "true",
-      title: "Show or hide the legend (l)"
-    },
-    "<span>Legend</span>"
-  );
-  const btnSnapshot = el(
-    "button",
-    {
-      type: "button",
-      class: "saucer-btn saucer-snapshot",
-      title: "Save the picture as a PNG file"
-    },
-    "<span>PNG</span>"
-  );
-  bar.append(
-    btnReset,
-    btnBack,
-    btnPlay,
-    btnStep,
-    speedLabel,
-    scrubber,
-    timeOut,
-    btnFollow,
-    btnLegend,
-    btnSnapshot
-  );
-  btnPlay.addEventListener("click", () => actions.togglePlay());
-  btnStep.addEventListener("click", () => actions.stepForward());
-  btnBack.addEventListener("click", () => actions.stepBack());
-  btnReset.addEventListener("click", () => actions.reset());
-  btnFollow.addEventListener("click", () => actions.toggleFollow());
-  btnLegend.addEventListener("click", () => actions.toggleLegend());
-  btnSnapshot.addEventListener("click", () => actions.snapshot());
-  speedSel.addEventListener("change", () => actions.setSpeed(parseFloat(speedSel.value)));
-  scrubber.addEventListener("input", () => actions.scrubTo(parseInt(scrubber.value, 10) || 0));
-  let scrubbing = false;
-  scrubber.addEventListener("pointerdown", () => {
-    scrubbing = true;
-  });
-  const endScrub = () => {
-    scrubbing = false;
-  };
-  scrubber.addEventListener("pointerup", endScrub);
-  scrubber.addEventListener("pointercancel", endScrub);
-  scrubber.addEventListener("blur", endScrub);
-  let lastTimeText = "";
-  return {
-    element: bar,
-    showPlaying(playing) {
-      btnPlay.setAttribute("aria-pressed", playing ? "true" : "false");
-      btnPlay.innerHTML = playing ? `${ICONS.pause}<span>Pause</span>` : `${ICONS.play}<span>Play</span>`;
-    },
-    showSpeed(choice) {
-      speedSel.value = String(choice);
-    },
-    showFollow(follow) {
-      btnFollow.setAttribute("aria-pressed", follow ? "true" : "false");
-    },
-    showLegend(shown) {
-      btnLegend.setAttribute("aria-pressed", shown ? "true" : "false");
-    },
-    /** Number of frames the scrubber spans (its max is count - 1). */
-    setFrameCount(count) {
-      scrubber.max = String(Math.max(0, count - 1));
-    },
-    /** Frame index and time readout of what is drawn. */
-    showFrame(index, text) {
-      if (!scrubbing && String(index) !== scrubber.value) scrubber.value = String(index);
-      if (text !== lastTimeText) {
-        timeOut.textContent = text;
-        lastTimeText = text;
-      }
+  return [lo, hi];
+}
+function firstPeriod(D) {
+  if (!(D.periods >= 1) || !(D.L > 0)) return [0, D.n];
+  const T = D.L / D.periods;
+  let i1 = 0;
+  while (i1 < D.n && D.t[i1] - D.t[0] <= T * (1 + 1e-9)) i1++;
+  return [0, Math.max(2, i1)];
+}
+function describe(D, scene) {
+  if (!D?.ok) {
+    const none = "No motion to show yet.";
+    return { travel: none, swing: "", actuator: "", text: none };
+  }
+  const u = scene.units || "";
+  const lenUnit = u ? ` ${u}` : " length units";
+  const speedUnit = u ? ` ${u}/s` : " length units per unit time";
+  const [Vx, Vy] = scene.meanVelocity || [0, 0];
+  const speed = Math.hypot(Vx, Vy);
+  let travel;
+  if (!(speed > 0) || !Number.isFinite(speed)) {
+    travel = "The saucer swings in place and does not travel on average.";
+  } else {
+    travel = `The saucer travels ${directionWords(Math.atan2(Vy, Vx))} at a mean speed of ${fmtSig(speed, 3)}${speedUnit}.`;
+  }
+  const [i0, i1] = firstPeriod(D);
+  const net = D.phi[i1 - 1] - D.phi[i0];
+  const [plo, phi] = range(D.phi, i0, i1);
+  let swing;
+  if (Math.abs(net) > Math.PI) {
+    const turns = Math.abs(net) / (2 * Math.PI);
+    swing = `The body turns ${net < 0 ? "clockwise" : "anticlockwise"}, ${fmtSig(turns, 2)} turn${Math.abs(turns - 1) < 0.05 ? "" : "s"} per period.`;
+  } else {
+    const amp = (phi - plo) / 2;
+    swing = `The body swings ${fmtSig(deg(amp), 2)}° either way.`;
+  }
+  let actuator = "";
+  if (D.hasActuator) {
+    let zmax = 0;
+    for (let i = i0; i < i1; i++) zmax = Math.max(zmax, Math.hypot(D.xi[i], D.eta[i]));
+    const [slo, shi] = range(D.spin, i0, i1);
+    const spinWords = shi - slo > 1e-9 ? `, and its disc turns through ${fmtSig(deg(shi - slo), 2)}° relative to the body` : "";
+    if (scene.railAngle === null || scene.railAngle === void 0) {
+      actuator = `The actuator circles inside the body at up to ${fmtSig(zmax, 2)}${lenUnit} from its centre${spinWords}.`;
+    } else {
+      actuator = `The actuator slides along its rail, up to ${fmtSig(zmax, 2)}${lenUnit} from the centre${spinWords}.`;
     }
-  };
+  }
+  const text = [travel, swing, actuator].filter(Boolean).join(" ");
+  return { travel, swing, actuator, text };
 }
 
 // js/shared/theme.js
@@ -1362,7 +1538,15 @@ function readData(model) {
 }
 
 // js/view/widget.js
-var CANVAS_LABEL = "Animation of the saucer swimming. Keys: space play or pause, right and left arrows step, Home reset.";
+var CANVAS_LABEL = "Animation of the saucer swimming.";
+var KEYS_HINT = "Keys: space plays or pauses, arrows step, question mark lists all keys.";
+function reducedMotion() {
+  try {
+    return !!window.matchMedia && window.matchMedia("(prefers-reduced-motion: reduce)").matches;
+  } catch (_e) {
+    return false;
+  }
+}
 function render({ model, el: host }) {
   let D = { ok: false, error: "" };
   let dataDirty = true;
@@ -1378,6 +1562,8 @@ function render({ model, el: host }) {
   let dpr = 1;
   let destroyed = false;
   const camera = new Camera();
+  const motionQuery = window.matchMedia ? window.matchMedia("(prefers-reduced-motion: reduce)") : null;
+  camera.instant = reducedMotion();
   const fpsTimes = [];
   const actions = {
     togglePlay: () => setPlaying(!play.playing),
@@ -1400,6 +1586,7 @@ function render({ model, el: host }) {
       a.click();
       a.remove();
     },
+    help: () => help.open(document.activeElement),
     setSpeed: (v) => setSpeed(v),
     scrubTo: (i) => {
       if (!D.ok) return;
@@ -1409,17 +1596,23 @@ function render({ model, el: host }) {
   };
   const root = el("div", { class: "saucer-view", "data-frame": "0", "data-draws": "0" });
   const stage = el("div", { class: "saucer-stage" });
+  const hintId = `saucer-keys-${Math.random().toString(36).slice(2, 9)}`;
   const canvas = el("canvas", {
     class: "saucer-canvas",
     tabindex: "0",
     role: "img",
-    "aria-label": CANVAS_LABEL
+    "aria-label": CANVAS_LABEL,
+    "aria-describedby": hintId
   });
+  const hint = el("p", { id: hintId, class: "saucer-sr-only" });
+  hint.textContent = KEYS_HINT;
   const banner = el("div", { class: "saucer-banner", role: "alert" });
   banner.hidden = true;
   stage.append(canvas, banner);
   const controls = createControls(actions);
-  root.append(stage, controls.element);
+  const live = createLiveRegion();
+  const help = createHelpDialog();
+  root.append(stage, controls.element, hint, live.element, help.element);
   host.append(root);
   const ctx = canvas.getContext("2d");
   canvas.addEventListener("keydown", (ev) => {
@@ -1486,6 +1679,12 @@ function render({ model, el: host }) {
     }
     camera.retarget("data");
     updateBanner();
+    describeView();
+  }
+  function describeView() {
+    const words = describe(D, readScene(model)).text;
+    canvas.setAttribute("aria-label", `${CANVAS_LABEL} ${words}`);
+    root.dataset.description = words;
   }
   function draw(dtWall) {
     const scene = readScene(model);
@@ -1553,7 +1752,16 @@ function render({ model, el: host }) {
     requestDraw();
   };
   for (const name of DATA_TRAITS) on(name, markData);
-  on("playing", () => setPlaying(model.get("playing")));
+  on("playing", () => setPlaying(model.get("playing") && !reducedMotion()));
+  on("announce", () => live.say(model.get("announce") || ""));
+  on("mean_velocity", () => {
+    if (!dataDirty) describeView();
+  });
+  const onMotionPref = () => {
+    camera.instant = reducedMotion();
+    if (camera.instant && play.playing) setPlaying(false);
+  };
+  if (motionQuery?.addEventListener) motionQuery.addEventListener("change", onMotionPref);
   on("speed", () => setSpeed(model.get("speed")));
   on("follow", () => setFollow(model.get("follow")));
   on("message", () => {
@@ -1578,13 +1786,17 @@ function render({ model, el: host }) {
   setSpeed(model.get("speed") || 1);
   setFollow(follow);
   resize();
-  if (model.get("playing")) setPlaying(true);
+  if (model.get("playing") && !reducedMotion()) setPlaying(true);
+  root.dataset.reducedMotion = reducedMotion() ? "true" : "false";
+  if (model.get("announce")) live.say(model.get("announce"));
   requestDraw();
   return () => {
     destroyed = true;
     if (rafId) cancelAnimationFrame(rafId);
     rafId = 0;
     if (ro) ro.disconnect();
+    live.destroy();
+    motionQuery?.removeEventListener?.("change", onMotionPref);
     for (const [ev, cb] of listeners) model.off(ev, cb);
   };
 }
