@@ -24,6 +24,7 @@ import math
 from collections.abc import Callable
 
 import ipywidgets as W
+import traitlets
 
 from .. import state as st
 from ..view import SaucerView
@@ -112,7 +113,9 @@ class Dashboard(W.VBox):
                             layout=W.Layout(width="150px"))
         self.k.add_class("saucer-k")
         self.units = W.ToggleButtons(options=[("dimensionless", "dimensionless"), ("SI", "SI")],
-                                     value=s.units, style={"button_width": "100px"})
+                                     value=s.units, style={"button_width": "auto"},
+                                     tooltips=["lengths and times in the paper's units",
+                                               "metres, seconds and kilograms"])
         self.units.add_class("saucer-units")
         self.projector = W.Checkbox(value=s.projector, description="projector mode", indent=False)
         for w, text in ((self.robot_mode, "robot"), (self.gait_mode, "gait"), (self.k, "k"),
@@ -137,19 +140,25 @@ class Dashboard(W.VBox):
         self.view = SaucerView(height=440)
         self.view.add_class("saucer-view-widget")
         self.readouts = html_widget(cls="saucer-readouts")
+        #: the main readouts in one line under the view (shown on phones and tablets)
+        self.readout_strip = html_widget(cls="saucer-readout-strip")
         self.message = html_widget(cls="saucer-message")
         self.note = html_widget(cls="saucer-note")
         self.share = html_widget(cls="saucer-share")
         self.exports = html_widget(cls="saucer-exports")
-        self.csv_button = button("saucer-export-csv", description="CSV", icon="table",
+        self.csv_button = button("saucer-export-csv", "auto", description="CSV", icon="table",
                                   tooltip="trajectory as CSV")
-        self.gif_button = button("saucer-export-gif", description="GIF", icon="film",
+        self.gif_button = button("saucer-export-gif", "auto", description="GIF", icon="film",
                                   tooltip="animated GIF of one period")
-        self.png_button = button("saucer-export-png", description="path PNG", icon="image",
+        self.png_button = button("saucer-export-png", "auto", description="path PNG", icon="image",
                                   tooltip="figure of the path over 4 periods")
         for b, kind in ((self.csv_button, "csv"), (self.gif_button, "gif"), (self.png_button, "png")):
             b.on_click(lambda _b, k=kind: self._click_export(k))
         self.plot_image = W.Image(format="png", layout=W.Layout(width="100%", max_width="980px"))
+        # the picture's text alternative is its title (the tooltip); ipywidgets 8's view reads
+        # `description` before setting a title, which Image lacks: give it an empty one
+        self.plot_image.add_traits(description=traitlets.Unicode("").tag(sync=True))
+        self.plot_image.tooltip = "Three plots of the current state"
         self.plot_image.add_class("saucer-plots")
         self.plots_toggle = name_for_messages(W.ToggleButton(
             value=self._show_plots, icon="line-chart",
@@ -173,22 +182,28 @@ class Dashboard(W.VBox):
         right = box(W.VBox, [
             html_widget("<b>Readouts</b>"), self.readouts, self.note, self.units, self.projector,
             html_widget("<b>Share and export</b>"), self.share,
-            box(W.HBox, [self.csv_button, self.gif_button, self.png_button]), self.exports,
-        ], layout=W.Layout(width="300px"))
+            box(W.HBox, [self.csv_button, self.gif_button, self.png_button],
+                layout=W.Layout(flex_flow="row wrap")), self.exports,
+        ], layout=W.Layout(width="330px"))
         right.add_class("saucer-box")
-        centre = W.VBox([self.view, self.message], layout=W.Layout(flex="1 1 480px",
-                                                                   min_width="420px"))
-        header = box(W.VBox, [
-            html_widget(app_css() + '<div class="saucer-title">Flying/swimming saucer — '
-                   'locomotion with zero momentum</div>'),
-            box(W.HBox, self.preset_buttons, layout=W.Layout(flex_flow="row wrap")),
-            self.caption,
-        ])
+        right.add_class("saucer-right")
+        left.add_class("saucer-left")
+        centre = W.VBox([self.view, self.readout_strip, self.message],
+                        layout=W.Layout(flex="1 1 480px", min_width="420px"))
+        centre.add_class("saucer-centre")
+        title = html_widget(app_css() + '<h1 class="saucer-title">Flying/swimming saucer — '
+                            'locomotion with zero momentum</h1>', cls="saucer-title-box")
+        presets_row = box(W.HBox, self.preset_buttons, layout=W.Layout(flex_flow="row wrap"))
+        presets_row.add_class("saucer-presets")
+        header = box(W.VBox, [presets_row, self.caption])
+        header.add_class("saucer-header")
         body = W.HBox([left, centre, right], layout=W.Layout(flex_flow="row wrap",
                                                              align_items="flex-start"))
+        body.add_class("saucer-body")
+        self.plots_box.add_class("saucer-plots-box")
         if self._show_plots:
             self.plots_box.children = [self.plots_toggle, self.plot_image]
-        super().__init__([header, body, self.plots_box])
+        super().__init__([title, header, body, self.plots_box])
         self.add_class("saucer-app")
         self._relayout()
 
@@ -359,6 +374,9 @@ class Dashboard(W.VBox):
                          f'class="saucer-{html.escape(key)}">{html.escape(text)}</span>'
                          f"{html.escape(after)}</td></tr>")
         self.readouts.value = f"<table>{''.join(cells)}</table>"
+        strip = [f"<span>{html.escape(label)} <b>{html.escape(text)}{html.escape(after)}</b></span>"
+                 for key, label, text, after in _strip_rows(s)]
+        self.readout_strip.value = " · ".join(strip)
         self.view.announce = "; ".join(spoken) + "."
         self.note.value = html.escape(s.note)
 
@@ -430,6 +448,9 @@ class Dashboard(W.VBox):
         a3.set_title("actuator spin σ(τ) the gait needs")
         buf = io.BytesIO()
         fig.savefig(buf, format="png")
+        # the text alternative of the picture (its title attribute): what the three plots show
+        self.plot_image.tooltip = (f"Three plots: {a1.get_title()}; the energy split; "
+                                   f"{a3.get_title()}.")
         self.plot_image.value = buf.getvalue()
 
     # ------------------------------------------------------------------ export
@@ -498,6 +519,18 @@ class _LazyControls(dict):
         c = ParamControl(name, getattr(d.state, name), d._changed, d._error)
         self[name] = c
         return c
+
+
+#: readouts shown in the compact strip under the view on phones and tablets
+_STRIP_KEYS = ("mean-speed", "mean-direction", "energy-ratio")
+
+
+def _strip_rows(s: st.Summary) -> list[tuple[str, str, str, str]]:
+    rows = []
+    for key, label, text, unit in st.readouts(s):
+        if key in _STRIP_KEYS:
+            rows.append((key, label, text, unit if unit in ("°",) else f" {unit}" if unit else ""))
+    return rows
 
 
 def _keep_preset(new: st.AppState, old: st.AppState) -> st.AppState:
