@@ -131,17 +131,18 @@ def test_keyboard_alone_operates_the_app(page_factory, app_url, tmp_path):
         return float(thumb.get_attribute("aria-valuenow"))
 
     v0 = now()
-    pg.keyboard.press("ArrowRight")
-    assert now() == pytest.approx(v0 + 0.01, abs=1e-9)
-    pg.keyboard.press("Shift+ArrowLeft")
-    assert now() == pytest.approx(v0 + 0.009, abs=1e-9)
-    pg.keyboard.press("PageDown")
-    assert now() == pytest.approx(v0 - 0.091, abs=1e-9)
+    pg.keyboard.press("ArrowRight")  # one step (onto the slider's grid of fine steps)
+    v1 = now()
+    assert v1 - v0 == pytest.approx(0.01, abs=0.0006)
+    pg.keyboard.press("Shift+ArrowLeft")  # a fine step
+    assert now() == pytest.approx(v1 - 0.001, abs=1e-9)
+    pg.keyboard.press("PageDown")  # ten steps
+    assert now() == pytest.approx(v1 - 0.101, abs=1e-9)
     pg.keyboard.press("PageUp")
     pg.keyboard.press("Shift+ArrowRight")
-    assert now() == pytest.approx(v0 + 0.01, abs=1e-9)
-    assert "rad" in thumb.get_attribute("aria-valuetext")
-    s = st.preset_state("ex2-simplest").replace(phi_hat=round(v0 + 0.01, 6))
+    assert now() == pytest.approx(v1, abs=1e-9)
+    assert thumb.get_attribute("aria-valuetext") == f"{v1:.3f} rad"
+    s = st.preset_state("ex2-simplest").replace(phi_hat=v1)
     wait_speed(pg, expected_speed(s), rel=1e-4)
     pg.keyboard.press("End")
     assert now() == 5.0
