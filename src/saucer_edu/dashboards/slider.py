@@ -74,8 +74,7 @@ class ParamSlider(anywidget.AnyWidget):
     def __init__(self, **kwargs) -> None:
         super().__init__(**kwargs)
         if not (math.isfinite(self.min) and math.isfinite(self.max) and self.min < self.max):
-            raise ValueError(f"min and max must be finite with min < max, got {self.min!r}, "
-                             f"{self.max!r}")
+            raise ValueError(f"min and max must be finite with min < max, got {self.min!r}, {self.max!r}")
         self.decimals = decimals_for(self.step)
 
     @traitlets.validate("value")

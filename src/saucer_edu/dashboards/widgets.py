@@ -83,22 +83,34 @@ class ParamControl(W.HBox):
     range, step and format come from ``saucer_edu.state.PARAMS[name]``.
     """
 
-    def __init__(self, name: str, value: float, on_change: Callable[[], None],
-                 on_error: Callable[[str], None]) -> None:
+    def __init__(
+        self, name: str, value: float, on_change: Callable[[], None], on_error: Callable[[str], None]
+    ) -> None:
         p = st.PARAMS[name]
         slo, shi = p.slider_range
         self.name = name
         self.param = p
         spoken = p.label.split(" [")[0]
-        self.slider = ParamSlider(value=min(max(value, slo), shi), min=slo, max=shi,
-                                  step=p.step, label=spoken, unit=p.unit,
-                                  layout=shared("slider"))
+        self.slider = ParamSlider(
+            value=min(max(value, slo), shi),
+            min=slo,
+            max=shi,
+            step=p.step,
+            label=spoken,
+            unit=p.unit,
+            layout=shared("slider"),
+        )
         self.slider.add_class(f"saucer-{name}")
         name_for_messages(self.slider, p.label)
         # the description names the box for screen readers (a <label for>); the CSS hides it
         # visually, since the row's label shows the same name
-        self.text = W.Text(value=p.format(value), continuous_update=False, layout=shared("text"),
-                           style=shared("text_style"), description=f"{spoken}, typed value")
+        self.text = W.Text(
+            value=p.format(value),
+            continuous_update=False,
+            layout=shared("text"),
+            style=shared("text_style"),
+            description=f"{spoken}, typed value",
+        )
         self.text.add_class(f"saucer-{name}-text")
         name_for_messages(self.text, p.label)
         label = W.Label(p.label, layout=shared("label"), style=shared("label_style"))
