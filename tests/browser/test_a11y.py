@@ -376,7 +376,7 @@ CONTRAST = r"""() => {
                  ['.saucer-view', 'borderTopColor']];
   for (const [sel, prop] of parts) for (const e of document.querySelectorAll(sel)) {
     if (!visible(e)) continue;
-    const r = ratio(rgb(getComputedStyle(e)[prop]), bg(e.parentElement));
+    const r = ratio(rgb(getComputedStyle(e)[prop]), bg((e.closest('.saucer-slider') || e).parentElement));
     if (r < 3) graphics.push(`${sel} ${prop} ${r.toFixed(2)}`);
   }
   const line = Math.min(...[...document.querySelectorAll('.saucer-slider-track')].filter(visible)
@@ -396,6 +396,7 @@ def test_projector_readable_from_the_back(page_factory, app_url, output_dir):
     assert m["text"] == [], "text contrast under 4.5:1"
     assert m["graphics"] == [], "graphics contrast under 3:1"
     assert m["line"] >= 6  # the slider track is a thick line
+    assert pg.evaluate(CUT) == []  # nothing cut by the bigger type
     # the canvas draws thick lines: the projector doubles the line widths (draw.js LW = 2)
     assert pg.get_attribute(".saucer-view", "class").count("saucer-projector") == 1
     pg.assert_no_console_errors()

@@ -37,18 +37,22 @@ def lab(tmp_path_factory, output_dir):
     nb = nbformat.v4.new_notebook()
     nb.cells = [nbformat.v4.new_code_cell(
         "from saucer_edu.dashboards import Dashboard\nDashboard()")]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                 "language": "python"}
     nbformat.write(nb, root / "dash.ipynb")
     port = launch.free_port()
     token = secrets.token_hex(16)
     env = dict(os.environ)
     env["PYTHONPATH"] = str(REPO / "src") + (os.pathsep + env["PYTHONPATH"]
                                              if env.get("PYTHONPATH") else "")
-    env["JUPYTER_CONFIG_DIR"] = str(root / ".jupyter")  # no user settings, no news pop-up
+    env["JUPYTER_CONFIG_DIR"] = str(root / ".jupyter")  # no user settings
+    env["JUPYTER_RUNTIME_DIR"] = str(root / ".runtime")
     log = open(output_dir / "jupyterlab.log", "w")  # noqa: SIM115 - closed below
     proc = subprocess.Popen(
         [sys.executable, "-m", "jupyterlab", "--no-browser", "--ServerApp.ip=127.0.0.1",
          f"--ServerApp.port={port}", f"--IdentityProvider.token={token}",
          f"--ServerApp.root_dir={root}", "--LabApp.news_url=", "--ServerApp.open_browser=False",
+         "--allow-root",  # CI containers run as root; the server listens on 127.0.0.1 only
          "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate"],
         cwd=root, env=env, stdout=log, stderr=subprocess.STDOUT)
     base = f"http://127.0.0.1:{port}"
@@ -80,6 +84,9 @@ def test_axe_on_the_dashboard_in_jupyterlab(page_factory, lab, output_dir):
     pg.wait_for_function("() => { const s = document.querySelector('.jp-Notebook-ExecutionIndicator,"
                          " #jp-main-statusbar'); return !!s; }", timeout=120_000)
     pg.wait_for_timeout(3000)  # the kernel starts
+    accept = pg.locator(".jp-Dialog .jp-mod-accept")  # e.g. a kernel choice: take the default
+    if accept.count():
+        accept.first.click()
     pg.click(".jp-Notebook .jp-Cell .cm-content")
     pg.keyboard.press("Shift+Enter")
     pg.wait_for_function("""() => { const v = document.querySelector('.saucer-view');
