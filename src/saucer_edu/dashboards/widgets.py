@@ -43,7 +43,7 @@ def shared(key: str) -> W.Widget:
             "auto": lambda: W.Layout(width="auto"),
             "html_style": lambda: W.widgets.widget_string.HTMLStyle(),
             "button_style": lambda: W.ButtonStyle(),
-            "toggles_style": lambda: W.ToggleButtonsStyle(button_width="95px"),
+            "toggles_style": lambda: W.ToggleButtonsStyle(button_width="auto"),
         }[key]
         _SHARED[key] = make()
     return _SHARED[key]
