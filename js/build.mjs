@@ -20,6 +20,7 @@ const STATIC = join(ROOT, "src", "saucer_edu", "static");
 /** Entry module (relative to the repository root) -> file in src/saucer_edu/static/. */
 export const BUNDLES = {
   "js/view/widget.js": "view.js",
+  "js/charts/widget.js": "charts.js",
 };
 
 function banner(entry) {

@@ -163,28 +163,31 @@ def test_exports(dash):
 
 def test_plots_panel_opens_on_request():
     d = Dashboard()
-    assert d.plots_box.children == (d.plots_toggle,) and not bytes(d.plot_image.value)
-    d.plots_toggle.value = True  # the student opens the panel: drawn at once
-    assert d.plot_image in d.plots_box.children
-    assert bytes(d.plot_image.value)[:4] == b"\x89PNG"
+    assert d.plots_box.children == (d.plots_toggle,) and not d.charts_view.spec
+    d.plots_toggle.value = True  # the student opens the panel: its arrays are sent at once
+    assert d.charts_view in d.plots_box.children
+    assert list(d.charts_view.charts()) == ["speed", "energy-split", "sigma", "energy-budget"]
     d.set(gait="tumbling")
-    first = bytes(d.plot_image.value)
+    assert list(d.charts_view.charts())[0] == "path"  # no phi_hat sweep for tumbling
     d.set(gait="zigzag")  # outside a kernel the plots follow at once
-    assert bytes(d.plot_image.value)[:4] == b"\x89PNG" and bytes(d.plot_image.value) != first
+    assert list(d.charts_view.charts())[0] == "speed"
     d.plots_toggle.value = False
     assert d.plots_box.children == (d.plots_toggle,)
-    assert bytes(Dashboard(plots=True).plot_image.value)[:4] == b"\x89PNG"
+    assert Dashboard(plots=True).charts_view.spec
 
 
-def test_a_session_that_never_opens_the_plots_imports_neither_matplotlib_nor_scipy_solvers():
+def test_a_session_with_every_panel_open_imports_neither_matplotlib_nor_scipy_solvers():
     """What a served kernel holds in memory: no matplotlib (~25 MiB) and no scipy.integrate /
-    scipy.optimize (~16 MiB) unless a student asks for plots, exports or ``simulate(method="ivp")``."""
+    scipy.optimize (~16 MiB) unless a student asks for exports or ``simulate(method="ivp")``;
+    the plots, shape-space and energy panels are drawn in the browser."""
     import subprocess
     import sys
 
     code = ("import sys\n"
             "from saucer_edu.dashboards import Dashboard\n"
             "d = Dashboard()\n"
+            "d.plots_toggle.value = True  # every panel open: drawn in the browser\n"
+            "d.apply_most_efficient()\n"
             "for p in ('ex1-sine', 'ex3-smooth', 'tumbling', 'ex6-engineering'):\n"
             "    d.apply_preset(p)\n"
             "d.set(phi_hat=1.2, psi=0.4)\n"

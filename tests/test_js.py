@@ -82,10 +82,11 @@ def test_biome_lint_and_format_clean(node):
 
 def test_pure_modules_use_no_dom():
     """Trajectory, looping, camera and playback maths run anywhere (node --test has no DOM)."""
-    pure = ["trajectory", "looping", "camera", "playback", "scene"]
+    pure = ["view/trajectory", "view/looping", "view/camera", "view/playback", "view/scene",
+            "charts/spec", "shape/model"]
     for name in pure:
-        text = (ROOT / "js" / "view" / f"{name}.js").read_text()
+        text = (ROOT / "js" / f"{name}.js").read_text()
         for word in ("document", "window", "requestAnimationFrame", "canvas.", "ctx."):
-            assert word not in text, f"js/view/{name}.js uses {word!r}: keep DOM code out of it"
+            assert word not in text, f"js/{name}.js uses {word!r}: keep DOM code out of it"
         for imp in re.findall(r'from "([^"]+)"', text):
             assert imp.endswith((".js",)) and "dom" not in imp and "controls" not in imp, (name, imp)

@@ -11,6 +11,8 @@
 // trajectory.js, looping.js, camera.js and playback.js (no DOM), the picture in draw.js
 // and overlays.js, the buttons in controls.js.
 
+import { phaseFraction } from "../shape/model.js";
+import { createShapePanel } from "../shape/panel.js";
 import { el } from "../shared/dom.js";
 import { Camera } from "./camera.js";
 import { createControls, keyAction } from "./controls.js";
@@ -84,7 +86,11 @@ function render({ model, el: host }) {
   banner.hidden = true;
   stage.append(canvas, banner);
   const controls = createControls(actions);
-  root.append(stage, controls.element);
+  // the shape-space panel beside the stage, drawn in the same frame (same clock)
+  const shape = createShapePanel();
+  const row = el("div", { class: "saucer-view-row" });
+  row.append(stage, shape.element);
+  root.append(row, controls.element);
   host.append(root);
   const ctx = canvas.getContext("2d");
   canvas.addEventListener("keydown", (ev) => {
@@ -174,6 +180,7 @@ function render({ model, el: host }) {
     root.dataset.simTime = st ? String(play.s) : "0";
     root.dataset.loop = st ? String(st.k) : "0";
     controls.showFrame(frameIdx, timeText(D, scene, st));
+    if (D.ok) shape.draw(phaseFraction(D.t0 + play.s, scene.period), scene.projector);
     return moving;
   }
 
@@ -240,6 +247,13 @@ function render({ model, el: host }) {
     requestDraw();
   };
   for (const name of DATA_TRAITS) on(name, markData);
+  const shapeChanged = () => {
+    shape.update(model.get("shape_info"), model.get("shape_frames"));
+    resize();
+    requestDraw();
+  };
+  on("shape_info", shapeChanged);
+  on("shape_frames", shapeChanged);
   on("playing", () => setPlaying(model.get("playing")));
   on("speed", () => setSpeed(model.get("speed")));
   on("follow", () => setFollow(model.get("follow")));
@@ -265,6 +279,7 @@ function render({ model, el: host }) {
   root.saucerStateAt = (sim) => (D.ok ? { ...stateAt(D, sim), L: D.L, m: D.m } : null);
 
   // ---- start --------------------------------------------------------------------------
+  shape.update(model.get("shape_info"), model.get("shape_frames"));
   root.classList.toggle("saucer-projector", !!model.get("projector"));
   setSpeed(model.get("speed") || 1);
   setFollow(follow);

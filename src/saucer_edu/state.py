@@ -463,6 +463,27 @@ class Summary:
     agreement: float  #: |closed form - simulation| / |closed form|
     inertial_radius: float  #: max |X0| over the period
     note: str = ""
+    #: displacement of the centroid over one period (:func:`core.shape_space.displacement_per_period`)
+    displacement: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(2))
+    #: the whole kinetic-energy budget (:func:`core.energy.energy_budget`); None if it failed
+    budget: core.energy.EnergyBudget | None = None
+
+    @property
+    def displacement_length(self) -> float:
+        """:math:`|\\Delta\\mathbf X|` over one period [length]."""
+        return float(np.hypot(*self.displacement))
+
+    @property
+    def displacement_deg(self) -> float:
+        """Direction of the displacement, counter-clockwise from the lab X axis [deg]
+        (0 when there is none)."""
+        d = self.displacement + 0.0  # no "-0": a displacement along -X is at 180°
+        return float(np.degrees(np.arctan2(d[1], d[0]))) if self.displacement_length > 0 else 0.0
+
+    @property
+    def cost_of_transport(self) -> float:
+        """:attr:`core.energy.EnergyBudget.cost_of_transport`, dimensionless (nan if unknown)."""
+        return self.budget.cost_of_transport if self.budget is not None else math.nan
 
     @property
     def length_unit(self) -> str:
@@ -490,11 +511,18 @@ def evaluate(state: AppState, periods: int = 1, samples: int = 501) -> Summary:
     speed = float(np.hypot(*v))
     scale = max(speed, 1e-300)
     agreement = float(np.hypot(*(vs - v))) / scale if speed > 0 else float(np.hypot(*vs))
+    try:
+        budget: core.energy.EnergyBudget | None = core.energy.energy_budget(robot, gait, w)
+    except ValueError:  # a quadrature that does not converge: the readout says "not known"
+        budget = None
     return Summary(
         state=state, robot=robot, gait=gait, trajectory=traj, mean_velocity=v, speed=speed,
         direction_deg=float(np.degrees(np.arctan2(v[1], v[0]))) if speed > 0 else 0.0,
         energy_ratio=gait.energy_ratio(robot), simulated_mean_velocity=vs, agreement=agreement,
         inertial_radius=float(np.max(np.hypot(traj.X0, traj.Y0))), note=note,
+        displacement=np.asarray(core.shape_space.displacement_per_period(robot, gait, w),
+                                dtype=float),
+        budget=budget,
     )
 
 
@@ -518,6 +546,23 @@ def _energy_text(s: Summary) -> str:
     return "∞ (no mean motion)" if not math.isfinite(s.energy_ratio) else f"{s.energy_ratio:.5g}"
 
 
+def _displacement_text(s: Summary) -> str:
+    unit = f" {s.length_unit}" if s.length_unit else ""
+    if s.speed == 0.0:  # the closed form has no mean motion; the quadrature's is round-off
+        return f"0{unit} (no mean motion)"
+    deg = s.displacement_deg + 0.0
+    return f"{s.displacement_length:.6g}{unit} at {deg:.4g}°"
+
+
+def _cot_text(s: Summary) -> str:
+    c = s.cost_of_transport
+    if s.speed == 0.0:  # the closed form has no mean motion (the quadrature's is round-off)
+        return "∞ (no mean motion)"
+    if math.isnan(c):
+        return "not known (quadrature did not converge)"
+    return "∞ (no mean motion)" if math.isinf(c) else f"{c:.5g}"
+
+
 def _velocity_text(s: Summary) -> str:
     v = s.mean_velocity + 0.0  # no "-0" on screen
     return f"({v[0]:.6g}, {v[1]:.6g})"
@@ -529,6 +574,8 @@ READOUTS: tuple[Readout, ...] = (
     Readout("mean-velocity", "mean velocity", _velocity_text, lambda s: s.velocity_unit),
     Readout("mean-direction", "direction", lambda s: f"{s.direction_deg:.5g}", lambda s: "°"),
     Readout("energy-ratio", "energy ratio ⟨|Ṽ*|²⟩/|V̄*|²", _energy_text),
+    Readout("displacement", "displacement per period", _displacement_text),
+    Readout("cost-of-transport", "cost of transport ⟨T⟩/(½(M+m)|V̄|²)", _cot_text),
     Readout("lambda1-value", "λ₁", lambda s: f"{s.robot.lambda1:.6g}"),
     Readout("lambda2-value", "λ₂", lambda s: f"{s.robot.lambda2:.6g}"),
     Readout("Lambda", "Λ = λ₂ − λ₁", lambda s: f"{s.robot.Lambda:.6g}"),
@@ -552,3 +599,148 @@ def readouts(summary: Summary) -> list[tuple[str, str, str, str]]:
 def readout_texts(summary: Summary) -> dict[str, str]:
     """``{key: text}`` of :func:`readouts` (what a test or a client compares with)."""
     return {key: text for key, _, text, _ in readouts(summary)}
+
+
+# ---- data of the browser-drawn panels -----------------------------------------------------
+SHAPE_GRID = 64  #: cells of the shape-space panel's region along each axis
+SHAPE_SAMPLES = 257  #: vertices of the loop sent to the shape-space panel
+
+
+@dataclass(frozen=True)
+class ShapePanel:
+    """What the shape-space panel draws for one state (all from :mod:`saucer_edu.core`).
+
+    ``loop`` is one period of :func:`core.shape_space.shape_loop`, uniform in τ from 0 to 2π
+    (the panel's dot is at τ = 2π × the animation's fraction of a period); ``region`` is
+    :func:`core.shape_space.shape_space_field` on a :data:`SHAPE_GRID` grid. ``message``
+    is set instead when the gait has no loop (tumbling).
+    """
+
+    loop: core.shape_space.ShapeLoop | None
+    region: core.shape_space.ShapeField | None
+    psi: float
+    displacement: np.ndarray  #: over one period, lab axes [length]
+    displacement_text: str
+    length_unit: str
+    message: str = ""
+
+
+def shape_panel(summary: Summary) -> ShapePanel:
+    """The shape-space panel's data for ``summary`` (a message for gaits without a loop)."""
+    s = summary
+    disp = _displacement_text(s)
+    if not isinstance(s.gait, core.Zigzag):
+        return ShapePanel(None, None, 0.0, s.displacement, disp, s.length_unit, message=(
+            "Tumbling has no loop in shape space: the body angle φ = −τ winds by −2π every "
+            "period and the actuator circles instead of sliding on a rail."))
+    loop = core.shape_space.shape_loop(s.gait, SHAPE_SAMPLES)
+    region = core.shape_space.shape_space_field(s.robot, s.gait, n_phi=SHAPE_GRID,
+                                                n_zeta=SHAPE_GRID, samples=4 * SHAPE_SAMPLES)
+    return ShapePanel(loop, region, float(s.gait.psi), s.displacement, disp, s.length_unit)
+
+
+@dataclass(frozen=True)
+class Series:
+    """One series of a browser-drawn chart: ``y`` against ``x`` (bars: ``x`` unused)."""
+
+    name: str  #: legend text
+    x: np.ndarray
+    y: np.ndarray
+    style: str = "line"  #: "line", "point" or "bar"
+    color: str = "blue"  #: an Okabe-Ito colour name (js/shared/theme.js ``OI``)
+
+
+@dataclass(frozen=True)
+class Chart:
+    """One chart of the plots panel, drawn in the browser (:class:`saucer_edu.charts.ChartsView`).
+
+    ``kind`` is "xy" (lines and points), "bars" (vertical bars, one per category) or
+    "hbars" (horizontal bars, one per category, value axis logarithmic when ``log``).
+    """
+
+    key: str
+    title: str
+    xlabel: str
+    ylabel: str
+    series: tuple[Series, ...]
+    kind: str = "xy"
+    categories: tuple[str, ...] = ()
+    xticks: tuple[tuple[float, str], ...] = ()
+    equal: bool = False
+    log: bool = False
+    note: str = ""
+
+
+_TAU_TICKS = tuple((k * math.pi / 2, t) for k, t in enumerate(("0", "π/2", "π", "3π/2", "2π")))
+
+
+def _unit(u: str) -> str:
+    return f" [{u}]" if u else " (dimensionless)"
+
+
+def charts(summary: Summary, samples: int = 240) -> list[Chart]:
+    """The plots panel for ``summary``: speed vs φ̂ (zigzag; the path over 4 periods for
+    other gaits), the energy split of the active motion, σ(τ) and the whole energy budget.
+    Every number comes from :mod:`saucer_edu.core`."""
+    s = summary
+    si = s.state.units == "SI"
+    out: list[Chart] = []
+    g = s.gait
+    if isinstance(g, core.Zigzag) and not isinstance(g, core.SmoothStart):
+        ph = np.linspace(0.0, max(4.0, 1.25 * abs(g.phi_hat)), samples)
+        V = core.zigzag_mean_velocity(s.robot.Lambda, s.state.omega, g.psi, ph, g.a, g.b)
+        out.append(Chart(
+            "speed", "mean speed vs φ̂ (eq. V-final)", "φ̂ [rad]",
+            "mean speed |V̄*|" + _unit(s.velocity_unit),
+            (Series("|V̄*| (Bessel series)", ph, np.hypot(V[0], V[1])),
+             Series("this gait", np.array([abs(g.phi_hat)]), np.array([s.speed]), "point",
+                    "vermillion"))))
+    else:
+        path = core.exact_trajectory(s.robot, g, s.state.omega, periods=PATH_PERIODS,
+                                     samples=4 * samples + 1)
+        out.append(Chart(
+            "path", f"path of the centroid over {PATH_PERIODS} periods",
+            "X" + _unit(s.length_unit), "Y" + _unit(s.length_unit),
+            (Series("centroid path", path.X, path.Y, color="green"),
+             Series("start", path.X[:1], path.Y[:1], "point", "vermillion")), equal=True))
+    tr = s.trajectory
+    v = tr.mean_velocity()
+    mean2 = float(v @ v)
+    ratio = s.energy_ratio
+    osc2 = (mean2 * ratio if math.isfinite(ratio)
+            else float(np.mean(tr.U_star[:-1] ** 2 + tr.V_star[:-1] ** 2)))
+    vu = "m²/s²" if si else ""
+    out.append(Chart(
+        "energy-split", "active motion: mean and oscillating", "",
+        "|V*|² per unit mass" + _unit(vu),
+        (Series("", np.arange(2.0), np.array([mean2, osc2]), "bar", "green"),),
+        kind="bars", categories=("mean |V̄*|²", "oscillating ⟨|Ṽ*|²⟩"),
+        note=f"energy ratio {_energy_text(s)}"))
+    tau = np.linspace(0.0, 2 * math.pi, samples)
+    out.append(Chart(
+        "sigma", "actuator spin σ(τ) the gait needs", "τ = ωt [rad]",
+        "σ" + (" [rad/s]" if si else " [rad per time unit]"),
+        (Series("σ(τ)", tau, np.asarray(g.sigma(s.robot, tau, s.state.omega), dtype=float),
+                color="vermillion"),), xticks=_TAU_TICKS))
+    if s.budget is not None:
+        parts = s.budget.parts()
+        out.append(Chart(
+            "energy-budget", "whole energy budget: mean kinetic energy",
+            "mean kinetic energy" + _unit("J/m" if si else ""), "",
+            (Series("", np.arange(float(len(parts))), np.array(list(parts.values())), "bar",
+                    "blue"),),
+            kind="hbars", categories=tuple(core.energy.ENERGY_PARTS.values()), log=True,
+            note=f"cost of transport {_cot_text(s)}"))
+    return out
+
+
+PATH_PERIODS = 4  #: periods of the path chart and of the "path PNG" export
+
+
+def most_efficient_state(state: AppState) -> AppState:
+    """``state`` with the zigzag of :meth:`core.Zigzag.most_efficient` for its ψ and φ̂
+    (harmonics up to :data:`HARMONICS`, effort Σ(aₙ² + bₙ²) = 1); ``ValueError`` for φ̂ = 0."""
+    g = core.Zigzag.most_efficient(state.psi, state.phi_hat, terms=HARMONICS)
+    return dataclasses.replace(state.replace(
+        gait="zigzag", a=tuple(g.a.get(n, 0.0) for n in range(1, HARMONICS + 1)),
+        b=tuple(g.b.get(n, 0.0) for n in range(1, HARMONICS + 1))), preset="")

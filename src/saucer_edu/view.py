@@ -26,7 +26,7 @@ import anywidget
 import numpy as np
 import traitlets
 
-__all__ = ["FIELDS", "SaucerView", "pack_frames", "unpack_frames"]
+__all__ = ["FIELDS", "SaucerView", "pack_frames", "pack_shape", "unpack_frames"]
 
 _STATIC = Path(__file__).parent / "static"
 
@@ -61,6 +61,40 @@ def unpack_frames(data: bytes, fields: Sequence[str], n: int) -> dict[str, np.nd
         raise ValueError(f"frames holds {arr.size} numbers, expected {len(fields)} x {n} = {len(fields) * n}")
     arr = arr.reshape(len(fields), n)
     return {name: arr[i] for i, name in enumerate(fields)}
+
+
+def pack_shape(loop_phi, loop_zeta, grid_phi, grid_zeta, winding, field, displacement,
+               text: str = "", units: str = "", message: str = "") -> tuple[bytes, dict]:
+    """Pack the shape-space panel's data: ``(shape_frames, shape_info)``.
+
+    ``shape_frames`` is float64 LE: the loop's ``phi`` and ``zeta`` (``n_loop`` each, uniform
+    in τ over one period, both ends included), the winding numbers (``n_zeta`` rows of
+    ``n_phi``), and the field's lab components ``field[0]``, ``field[1]`` (``n_phi`` each).
+    ``grid_phi``, ``grid_zeta`` are the (uniform) cell centres; ``shape_info`` carries the
+    sizes, the grid's extent ``[phi0, phi1, zeta0, zeta1]``, the displacement per period
+    ``[dX, dY]`` and its readout ``text``. With ``message`` (a gait without a loop) the
+    arrays may be empty and the panel shows the message.
+    """
+    lp, lz = (np.asarray(a, dtype=float).ravel() for a in (loop_phi, loop_zeta))
+    gp, gz = (np.asarray(a, dtype=float).ravel() for a in (grid_phi, grid_zeta))
+    w = np.asarray(winding, dtype=float)
+    f = np.asarray(field, dtype=float).reshape(2, -1) if np.size(field) else np.zeros((2, 0))
+    if lp.size != lz.size or w.shape != (gz.size, gp.size) or f.shape[1] != gp.size:
+        raise ValueError("shape panel arrays have inconsistent sizes")
+    if not message and (lp.size < 3 or gp.size < 2 or gz.size < 2):
+        raise ValueError("shape panel needs a loop of 3 or more points and a 2 x 2 grid or more")
+    parts = [lp, lz, w.ravel(), f[0], f[1]]
+    if not all(np.all(np.isfinite(a)) for a in parts):
+        raise ValueError("shape panel arrays contain NaN or infinite values")
+    extent: list[float] = []
+    if gp.size >= 2 and gz.size >= 2:
+        hx, hy = (gp[-1] - gp[0]) / (gp.size - 1), (gz[-1] - gz[0]) / (gz.size - 1)
+        extent = [float(gp[0] - hx / 2), float(gp[-1] + hx / 2),
+                  float(gz[0] - hy / 2), float(gz[-1] + hy / 2)]
+    info = {"n_loop": int(lp.size), "n_phi": int(gp.size), "n_zeta": int(gz.size),
+            "extent": extent, "displacement": [float(x) for x in np.ravel(displacement)[:2]],
+            "text": text, "units": units, "message": message}
+    return np.concatenate(parts).astype("<f8").tobytes(), info
 
 
 class SaucerView(anywidget.AnyWidget):
@@ -125,6 +159,12 @@ class SaucerView(anywidget.AnyWidget):
     units = traitlets.Unicode("", help='length unit for labels, e.g. "m" ("" = none)').tag(sync=True)
     message = traitlets.Unicode("", help="if non-empty, shown as a banner over the canvas").tag(sync=True)
     height = traitlets.Int(420, help="canvas height in CSS pixels").tag(sync=True)
+
+    # --- shape-space panel (drawn beside the view, same clock; see pack_shape) ---------
+    shape_frames = traitlets.Bytes(b"", help="float64 LE arrays of the shape-space panel").tag(
+        sync=True)
+    shape_info = traitlets.Dict({}, help="sizes, extent, displacement, message ({} = no panel)").tag(
+        sync=True)
 
     # --- validation ----------------------------------------------------------------------
     @traitlets.validate("speed")

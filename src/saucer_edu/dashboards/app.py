@@ -3,8 +3,8 @@
 No physics here: a callback reads the widget values into an
 :class:`~saucer_edu.state.AppState` (which validates them), calls
 :func:`saucer_edu.state.evaluate` once, and pushes the result to the view, the readouts
-and the plots (drawn with matplotlib only while the plots panel is open, so a served
-session that never opens it never imports matplotlib).
+and the plots panel (arrays for charts drawn in the browser, sent only while the panel
+is open; matplotlib only makes the exports).
 
 Which parameters are shown where comes from the registry (:data:`saucer_edu.state.PARAMS`,
 their ``groups``); what the browser may send is decided by one
@@ -19,14 +19,15 @@ import asyncio
 import dataclasses
 import functools
 import html
-import io
 import math
 from collections.abc import Callable
 
 import ipywidgets as W
+import numpy as np
 
 from .. import state as st
-from ..view import SaucerView
+from ..charts import ChartsView
+from ..view import SaucerView, pack_shape
 from . import exports as ex
 from .guard import BrowserGuard
 from .widgets import ParamControl, app_css, box, button, name_for_messages, shared
@@ -67,7 +68,6 @@ class Dashboard(W.VBox):
                  **params: object) -> None:
         self._state = st.AppState()
         self._summary: st.Summary | None = None
-        self._plot_handle: asyncio.TimerHandle | None = None
         self._show_plots = plots
         self._mute = False
         #: the one allow-list of what the browser may change, for every model of the app
@@ -149,15 +149,21 @@ class Dashboard(W.VBox):
         self.gif_button = button("saucer-export-gif", description="GIF", icon="film",
                                   tooltip="animated GIF of one period")
         self.png_button = button("saucer-export-png", description="path PNG", icon="image",
-                                  tooltip="figure of the path over 4 periods")
+                                  tooltip=f"figure of the path over {ex.PNG_PERIODS} periods")
         for b, kind in ((self.csv_button, "csv"), (self.gif_button, "gif"), (self.png_button, "png")):
             b.on_click(lambda _b, k=kind: self._click_export(k))
-        self.plot_image = W.Image(format="png", layout=W.Layout(width="100%", max_width="980px"))
-        self.plot_image.add_class("saucer-plots")
+        self.best_button = button(
+            "saucer-most-efficient", "auto", description="most efficient gait", icon="bolt",
+            tooltip="set the Fourier coefficients to the zigzag that swims fastest for the "
+                    "same effort Σ(aₙ² + bₙ²) = 1 at this ψ and φ̂")
+        name_for_messages(self.best_button, "most efficient gait")
+        self.best_button.on_click(lambda _b: self.apply_most_efficient())
+        self.charts_view = ChartsView(layout=W.Layout(width="100%"))
+        self.charts_view.add_class("saucer-plots")
         self.plots_toggle = name_for_messages(W.ToggleButton(
             value=self._show_plots, icon="line-chart",
-            description="Plots: speed vs φ̂, energy split, σ(τ)",
-            tooltip="show or hide the plots (drawn in the kernel with matplotlib)",
+            description="Plots: speed vs φ̂, energy split, σ(τ), energy budget",
+            tooltip="show or hide the plots (drawn in the browser)",
             layout=W.Layout(width="auto", align_self="flex-start")), "plots")
         self.plots_toggle.add_class("saucer-plots-toggle")
         self.plots_toggle.observe(self._toggle_plots, "value")
@@ -190,7 +196,7 @@ class Dashboard(W.VBox):
         body = W.HBox([left, centre, right], layout=W.Layout(flex_flow="row wrap",
                                                              align_items="flex-start"))
         if self._show_plots:
-            self.plots_box.children = [self.plots_toggle, self.plot_image]
+            self.plots_box.children = [self.plots_toggle, self.charts_view]
         super().__init__([header, body, self.plots_box])
         self.add_class("saucer-app")
         self._relayout()
@@ -222,7 +228,7 @@ class Dashboard(W.VBox):
         g = self.gait_mode.value
         kids: list[W.Widget] = [self.controls[n] for n in st.params_in(f"gait:{g}")]
         if g == "zigzag" and st.params_in("fourier"):
-            kids += [self._fourier_title, self.fourier_box]
+            kids += [self._fourier_title, self.fourier_box, self.best_button]
         elif g == "smooth":
             kids.append(self.k)
         self.gait_box.children = kids
@@ -281,6 +287,12 @@ class Dashboard(W.VBox):
     def set(self, **params: object) -> None:
         """Change parameters from code, e.g. ``dash.set(phi_hat=1.2)`` (validated)."""
         self._apply(lambda: self._state.replace(**params))
+
+    @_owning
+    def apply_most_efficient(self) -> None:
+        """Set the Fourier coefficients to the most efficient zigzag for the current ψ, φ̂
+        (:func:`saucer_edu.state.most_efficient_state`); the link then carries them."""
+        self._apply(lambda: st.most_efficient_state(self._state), "Most efficient gait: ")
 
     def _apply(self, make: Callable[[], st.AppState], prefix: str = "") -> None:
         """Switch to the state ``make()`` builds, or show why it cannot be built."""
@@ -350,7 +362,20 @@ class Dashboard(W.VBox):
             semi_axes=axes, rail_angle=rail, mean_velocity=[float(x) for x in s.mean_velocity],
             inertial_radius=s.inertial_radius, trail_time=2 * Ttot,
             actuator_radius=min(axes) / 5, units=s.length_unit, message="",
+            **self._shape_traits(s),
         )
+
+    @staticmethod
+    def _shape_traits(s: st.Summary) -> dict:
+        p = st.shape_panel(s)
+        if p.loop is None or p.region is None:
+            frames, info = pack_shape([], [], [], [], np.zeros((0, 0)), [], p.displacement,
+                                      p.displacement_text, p.length_unit, p.message)
+        else:
+            r = p.region
+            frames, info = pack_shape(p.loop.phi, p.loop.zeta, r.phi, r.zeta, r.winding, r.field,
+                                      p.displacement, p.displacement_text, p.length_unit)
+        return {"shape_frames": frames, "shape_info": info}
 
     def _push_readouts(self, s: st.Summary) -> None:
         cells = []
@@ -382,55 +407,23 @@ class Dashboard(W.VBox):
         self._show_plots = bool(change["new"])
         if self._show_plots:
             self.render_plots()  # at once: the student asked for them
-            self.plots_box.children = [self.plots_toggle, self.plot_image]
+            self.plots_box.children = [self.plots_toggle, self.charts_view]
         else:
-            if self._plot_handle is not None:
-                self._plot_handle.cancel()
-                self._plot_handle = None
             self.plots_box.children = [self.plots_toggle]
 
     def _schedule_plots(self) -> None:
-        if not self._show_plots:
-            return
-        loop = _kernel_loop()
-        if loop is None:
-            self.render_plots()
-            return
-        if self._plot_handle is not None:
-            self._plot_handle.cancel()
-        self._plot_handle = loop.call_later(0.3, self.render_plots)  # after the burst ends
+        if self._show_plots:
+            self.render_plots()  # a few arrays: sent with the view's data, drawn in the browser
 
     @_owning
     def render_plots(self) -> None:
-        """Draw speed vs φ̂, the energy split and σ(τ) for the current state."""
+        """Send speed vs φ̂ (or the path), the energy split, σ(τ) and the energy budget of
+        the current state to the browser-drawn plots panel (:func:`saucer_edu.state.charts`)."""
         s = self._summary
         if s is None or not self._show_plots:
             return
-        from matplotlib.figure import Figure
-
-        from .. import plots
-
-        big = s.state.projector
-        # fixed margins: matplotlib's constrained layout took ~40 % of a redraw's CPU, and a
-        # served kernel redraws after every pause of a student who keeps the panel open
-        fig = Figure(figsize=(12, 3.4), dpi=80 if not big else 100)
-        fig.subplots_adjust(left=0.06, right=0.99, bottom=0.17, top=0.9, wspace=0.28)
-        a1, a2, a3 = fig.subplots(1, 3, width_ratios=[1.4, 0.9, 1.2])
-        if isinstance(s.gait, st.core.Zigzag) and not isinstance(s.gait, st.core.SmoothStart):
-            plots.speed_vs_phi_hat(s.robot, s.gait, s.state.omega, ax=a1)
-            a1.set_title("mean speed vs φ̂ (eq. V-final)")
-        else:
-            from ..core import exact_trajectory
-
-            path = exact_trajectory(s.robot, s.gait, s.state.omega, periods=4, samples=801)
-            plots.trajectory(path, ax=a1, bodies=3, units=s.length_unit)
-            a1.set_title("path over 4 periods")
-        plots.energy_split(s.trajectory, ax=a2)
-        plots.sigma_of_tau(s.robot, s.gait, s.state.omega, ax=a3)
-        a3.set_title("actuator spin σ(τ) the gait needs")
-        buf = io.BytesIO()
-        fig.savefig(buf, format="png")
-        self.plot_image.value = buf.getvalue()
+        self.charts_view.projector = s.state.projector
+        self.charts_view.set_charts(st.charts(s))
 
     # ------------------------------------------------------------------ export
     @_owning

@@ -23,10 +23,11 @@ import numpy as np
 
 from .. import state as st
 
-__all__ = ["GIF_TIME_LIMIT", "KINDS", "MIN_INTERVAL", "ExportTooSlow", "Exporter", "encode"]
+__all__ = ["GIF_TIME_LIMIT", "KINDS", "MIN_INTERVAL", "PNG_PERIODS", "ExportTooSlow", "Exporter", "encode"]
 
 MIN_INTERVAL = 1.0  #: least time between two accepted export clicks of one app [s]
 GIF_TIME_LIMIT = 20.0  #: a GIF taking longer to draw is abandoned [s]
+PNG_PERIODS = st.PATH_PERIODS  #: periods of the "path PNG" export (its button says so)
 #: kind -> (MIME type, file name)
 KINDS = {"csv": ("text/csv", "saucer_trajectory.csv"), "gif": ("image/gif", "saucer_period.gif"),
          "png": ("image/png", "saucer_path.png")}
@@ -171,10 +172,20 @@ def _csv(s: st.Summary, periods: int = 4, samples: int = 2001) -> str:
     return buf.getvalue()
 
 
-def _png(s: st.Summary) -> bytes:
+def path_figure(s: st.Summary):
+    """The figure of the "path PNG" export: the path over :data:`PNG_PERIODS` periods."""
     from .. import plots
+    from ..core import exact_trajectory
 
-    fig = plots.trajectory(s.trajectory, units=s.length_unit)
+    tr = exact_trajectory(s.robot, s.gait, s.state.omega, periods=PNG_PERIODS,
+                          samples=200 * PNG_PERIODS + 1)
+    fig = plots.trajectory(tr, units=s.length_unit)
+    fig.axes[0].set_title(f"path over {PNG_PERIODS} periods")
+    return fig
+
+
+def _png(s: st.Summary) -> bytes:
+    fig = path_figure(s)
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=120)
     return buf.getvalue()

@@ -1,0 +1,57 @@
+// The shape-space panel beside the view (DOM): a canvas with role="img" and a description.
+// The view's frame loop calls draw(frac) with the phase of its own clock, so the dot moves
+// in step with the animation and nothing is sent to the kernel.
+
+import { el } from "../shared/dom.js";
+import { drawShape, regionImage } from "./draw.js";
+import { describeShape, readShape } from "./model.js";
+
+export function createShapePanel() {
+  const element = el("div", { class: "saucer-shape-space", "data-draws": "0" });
+  const canvas = el("canvas", {
+    class: "saucer-shape-canvas",
+    role: "img",
+    "aria-label": "Shape space: no data.",
+  });
+  element.append(canvas);
+  element.hidden = true;
+  let S = { ok: false, message: "" };
+  let region = null;
+  let draws = 0;
+  let lastW = 0;
+  let lastH = 0;
+  let dpr = 1;
+  const ctx = canvas.getContext("2d");
+
+  function update(info, frames) {
+    S = readShape(info, frames);
+    region = S.ok ? regionImage(S) : null;
+    element.hidden = !S.ok && !S.message;
+    element.dataset.ok = S.ok ? "true" : "false";
+    element.dataset.displacement = S.text || "";
+    canvas.setAttribute("aria-label", describeShape(S));
+  }
+
+  function draw(frac, projector) {
+    if (element.hidden) return;
+    const w = Math.max(240, Math.floor(element.clientWidth || 340));
+    const h = projector ? 460 : 400;
+    const r = window.devicePixelRatio || 1;
+    if (w !== lastW || h !== lastH || r !== dpr) {
+      lastW = w;
+      lastH = h;
+      dpr = r;
+      canvas.style.width = `${w}px`;
+      canvas.style.height = `${h}px`;
+      canvas.width = Math.round(w * r);
+      canvas.height = Math.round(h * r);
+    }
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    drawShape(ctx, S, region, frac, w, h, { projector });
+    draws++;
+    element.dataset.draws = String(draws);
+    element.dataset.frac = String(frac);
+  }
+
+  return { element, update, draw };
+}
