@@ -1,6 +1,7 @@
 """Speed of the Voila app in headless Chromium, against a plain interact notebook.
 
-Run:  .venv/bin/python benchmarks/bench_app.py
+Run:  .venv/bin/python benchmarks/bench_app.py            (everything)
+      .venv/bin/python benchmarks/bench_app.py --panels   (every panel open vs the baseline only)
 
 Measures, in one run on this machine:
   * slider to pixels: key press on the phi_hat slider until the picture changes
@@ -8,7 +9,11 @@ Measures, in one run on this machine:
   * a burst of 30 rapid slider steps: time from the last key to the final redraw, and
     whether the final state matches the final value;
   * animation frame rate and kernel messages sent by the page during playback;
-  * navigation to first pixels of the dashboard (preheated kernels).
+  * navigation to first pixels of the dashboard (preheated kernels);
+  * with every panel open (benchmarks/app_with_plots.ipynb: the view with its shape-space
+    panel, the plots and the energy budget, all drawn in the browser): key press on the
+    phi_hat slider until the last panel has painted the new state (the charts, whose message
+    leaves the kernel after the view's), and until the view has.
 Figures go to docs/performance.md; nothing is asserted.
 """
 
@@ -37,7 +42,10 @@ PROBE = """
 ([targetSel, attr]) => {
   window.__lat = [];
   window.__keyT = null;
-  document.addEventListener('keydown', () => { window.__keyT = performance.now(); }, true);
+  if (!window.__keyHooked) {
+    document.addEventListener('keydown', () => { window.__keyT = performance.now(); }, true);
+    window.__keyHooked = true;
+  }
   const target = document.querySelector(targetSel);
   const obs = new MutationObserver(() => {
     if (window.__keyT !== null) {
@@ -53,6 +61,8 @@ PROBE = """
       }
     }
   });
+  if (window.__obs) window.__obs.disconnect();  // one probe at a time
+  window.__obs = obs;
   obs.observe(target, attr ? {attributes: true, attributeFilter: [attr]}
                            : {attributes: true, childList: true, subtree: true});
 }
@@ -197,6 +207,20 @@ def time_navigations(p, url: str, ready: str, runs: int, settle: float,
     return out
 
 
+def bench_baseline_latency(p) -> list[float]:
+    """Slider -> pixels of the plain interact notebook (the baseline), nothing else."""
+    with voila_server("benchmarks/baseline_interact.ipynb", "--template=lab",
+                      "--preheat_kernel=False") as url:
+        browser = launch(p)
+        page = browser.new_page(viewport={"width": 1400, "height": 1000})
+        page.goto(url)
+        page.wait_for_selector(".jp-OutputArea-output img", timeout=90_000)
+        page.wait_for_timeout(1500)
+        lat = slider_latency(page, ".saucer-phi_hat", ".widget-output", None)
+        browser.close()
+    return lat
+
+
 def bench_baseline(p) -> dict:
     with voila_server("benchmarks/baseline_interact.ipynb", "--template=lab",
                       "--preheat_kernel=False") as url:
@@ -214,10 +238,54 @@ def bench_baseline(p) -> dict:
     return {"baseline_latency": lat, "baseline_nav_s": nav, "baseline_nav_window_s": nav_window}
 
 
+def bench_panels(p) -> dict:
+    """Slider -> pixels with every panel open: until the charts have painted, and the view."""
+    with voila_server(ROOT / "benchmarks" / "app_with_plots.ipynb", "--pool_size=1") as url:
+        time.sleep(8)
+        browser = launch(p)
+        page = browser.new_page(viewport={"width": 1400, "height": 1000})
+        page.goto(url)
+        page.wait_for_selector(".saucer-view[data-draws]", timeout=90_000)
+        page.wait_for_selector(".saucer-charts[data-charts]", timeout=90_000)
+        page.wait_for_timeout(1500)
+        charts = slider_latency(page, ".saucer-phi_hat", ".saucer-charts", "data-draws")
+        view = slider_latency(page, ".saucer-phi_hat", ".saucer-view", "data-draws")
+        shape_draws = int(page.get_attribute(".saucer-shape-space", "data-draws") or 0)
+        browser.close()
+    return {"charts": charts, "view": view, "shape_draws": shape_draws}
+
+
+def report_panels(panels: dict, b: list[float]) -> None:
+    c, v = panels["charts"], panels["view"]
+    print(f"every panel open, slider -> pixels of the last panel (charts): median "
+          f"{statistics.median(c):.1f} ms, p90 {pct(c, 90):.1f} ms (n={len(c)}; target <= 40 ms)")
+    print(f"every panel open, slider -> pixels of the view and shape space: median "
+          f"{statistics.median(v):.1f} ms, p90 {pct(v, 90):.1f} ms (n={len(v)})")
+    print(f"every panel open, ratio to the interact baseline (median, charts): "
+          f"{statistics.median(c) / statistics.median(b):.2f} (target <= 0.3)")
+    print(f"shape-space panel drawn {panels['shape_draws']} times (with the view's frames)")
+
+
 def main() -> None:
+    import os
+
+    load0 = os.getloadavg()
+    print(f"load average before: {load0[0]:.2f} {load0[1]:.2f} {load0[2]:.2f} "
+          f"({os.cpu_count()} cores)")
+    if "--panels" in sys.argv[1:]:
+        with sync_playwright() as p:
+            panels = bench_panels(p)
+            base = bench_baseline_latency(p)
+        print(f"slider -> pixels, baseline: median {statistics.median(base):.1f} ms, "
+              f"p90 {pct(base, 90):.1f} ms (interact + %matplotlib inline)")
+        report_panels(panels, base)
+        print(f"load average after: {os.getloadavg()[0]:.2f}")
+        return
     with sync_playwright() as p:
         app = bench_app(p)
         base = bench_baseline(p)
+        panels = bench_panels(p)
+    report_panels(panels, base["baseline_latency"])
     a, b = app["app_latency"], base["baseline_latency"]
     print(f"slider -> pixels, app:      median {statistics.median(a):.1f} ms, "
           f"p90 {pct(a, 90):.1f} ms (n={len(a)}; targets 25 / 40 ms)")
@@ -248,6 +316,7 @@ def main() -> None:
           f"{_timeouts(base['baseline_nav_window_s'])}, "
           f"{_median(base['baseline_nav_s']):.2f} s with a new browser process"
           f"{_timeouts(base['baseline_nav_s'])}")
+    print(f"load average after: {os.getloadavg()[0]:.2f}")
 
 
 def _median(xs: list[float]) -> float:

@@ -53,8 +53,11 @@ BREAKDOWN = [
     ("Dashboard() built, first update (plots panel closed)", "app = saucer_edu.dashboards.Dashboard()"),
     ("10 presets applied (every gait and robot mode)",
      "for n in saucer_edu.state.preset_names(): app.apply_preset(n)"),
-    ("-- not in a session that never opens them: --", ""),
-    ("plots panel opened (imports matplotlib, draws)", "app.plots_toggle.value = True"),
+    ("plots panel opened (arrays for the browser-drawn charts)", "app.plots_toggle.value = True"),
+    ("most efficient gait, 10 presets again with every panel open",
+     "app.apply_most_efficient()\nfor n in saucer_edu.state.preset_names(): app.apply_preset(n)"),
+    ("-- not in a session that never exports: --", ""),
+    ("matplotlib (exports: PNG, GIF)", "import matplotlib.figure, saucer_edu.plots"),
     ("scipy.integrate, scipy.optimize", "import scipy.integrate, scipy.optimize"),
     ("voila.utils (what voila.utils.get_query_string would import)", "import voila.utils"),
 ]
@@ -122,7 +125,8 @@ def main() -> int:
     ap.add_argument("--changes", type=int, default=50)
     ap.add_argument("--pauses", default="0.5,2", help="mean pauses of the paced phases [s]")
     ap.add_argument("--notebook", default="apps/saucer.ipynb",
-                    help="e.g. benchmarks/app_with_plots.ipynb, to see what open plots cost")
+                    help="e.g. benchmarks/app_with_plots.ipynb: every panel open (plots, energy "
+                         "budget; the shape-space panel is always open)")
     ap.add_argument("--no-breakdown", action="store_true", help="skip the kernel memory breakdown")
     a = ap.parse_args()
     load0 = os.getloadavg()

@@ -40,10 +40,11 @@ export function drawShape(ctx, S, region, frac, W, H, opt = {}) {
   ctx.font = `600 ${fs + 1}px ${FONT}`;
   ctx.textAlign = "left";
   ctx.textBaseline = "top";
-  ctx.fillText("Shape space: one period is a loop", 8, 6, W - 16);
+  ctx.fillText(S.ok ? "Shape space: one period is a loop" : "Shape space", 8, 6, W - 16);
   if (!S.ok) {
     ctx.font = `${fs}px ${FONT}`;
-    wrap(ctx, S.message || "No shape-space data.", 8, 12 + fs * 2, W - 16, fs * 1.35);
+    const y = wrap(ctx, S.message || "No shape-space data.", 8, 12 + fs * 2, W - 16, fs * 1.35);
+    if (S.text) displacementKey(ctx, S, y + fs * 2, W, fs, opt, "");
     ctx.restore();
     return;
   }
@@ -81,6 +82,7 @@ export function drawShape(ctx, S, region, frac, W, H, opt = {}) {
   if (region) ctx.drawImage(region, box.x0, box.y0, box.x1 - box.x0, box.y1 - box.y0);
   ctx.strokeStyle = THEME.panelStroke;
   ctx.strokeRect(box.x0, box.y0, box.x1 - box.x0, box.y1 - box.y0);
+  fieldArrows(ctx, S, box, fs);
   // loop
   ctx.strokeStyle = THEME.text;
   ctx.lineWidth = opt.projector ? 3.5 : 2.5;
@@ -119,8 +121,46 @@ export function drawShape(ctx, S, region, frac, W, H, opt = {}) {
   ctx.rotate(-Math.PI / 2);
   ctx.fillText(`actuator on rail ζ${unit || " (dimensionless)"}`, 0, 0, box.y1 - box.y0);
   ctx.restore();
-  // displacement per period: an arrow in lab axes (X right, Y up) and its text
-  const yb = box.y1 + fs * 3.2;
+  displacementKey(
+    ctx,
+    S,
+    box.y1 + fs * 3.2,
+    W,
+    fs,
+    opt,
+    `τ = ${fmtSig(p.tau, 3)} rad · arrows: Λe(φ) in lab axes`,
+  );
+  ctx.restore();
+}
+
+/** The field's direction in lab axes (X right, Y up) at a few cells inside the loop. */
+function fieldArrows(ctx, S, box, fs) {
+  const cols = 7;
+  const rows = 6;
+  const cw = (box.x1 - box.x0) / S.nx;
+  const ch = (box.y1 - box.y0) / S.ny;
+  const len = Math.min((box.x1 - box.x0) / cols, (box.y1 - box.y0) / rows) * 0.38;
+  for (let a = 0; a < cols; a++) {
+    const i = Math.min(S.nx - 1, Math.floor(((a + 0.5) / cols) * S.nx));
+    for (let b = 0; b < rows; b++) {
+      const r = Math.min(S.ny - 1, Math.floor(((b + 0.5) / rows) * S.ny));
+      const w = S.winding[r * S.nx + i];
+      if (!w) continue;
+      const fx = w * S.fx[i];
+      const fy = w * S.fy[i];
+      const m = Math.hypot(fx, fy);
+      if (!(m > 0)) continue;
+      const x = box.x0 + (i + 0.5) * cw;
+      const y = box.y1 - (r + 0.5) * ch;
+      const ux = (len * fx) / m;
+      const uy = (len * fy) / m;
+      arrow(ctx, x - ux / 2, y + uy / 2, x + ux / 2, y - uy / 2, THEME.text, Math.max(1.5, fs / 9));
+    }
+  }
+}
+
+/** Displacement per period: an arrow in lab axes in a circle, its text and a note. */
+function displacementKey(ctx, S, yb, W, fs, opt, note) {
   const r = fs * 1.2;
   const cx = 10 + r;
   const cy = yb + r;
@@ -136,18 +176,15 @@ export function drawShape(ctx, S, region, frac, W, H, opt = {}) {
     const uy = (0.9 * r * d[1]) / m;
     arrow(ctx, cx - ux, cy + uy, cx + ux, cy - uy, THEME.mean, opt.projector ? 4 : 3);
   }
+  ctx.font = `${fs}px ${FONT}`;
   ctx.fillStyle = THEME.text;
   ctx.textAlign = "left";
   ctx.textBaseline = "top";
   ctx.fillText(`ΔX per period: ${S.text}`, cx + r + 8, yb, W - cx - r - 16);
-  ctx.fillStyle = THEME.muted;
-  ctx.fillText(
-    `τ = ${fmtSig(p.tau, 3)} rad · shading: direction of Λe(φ) in the lab`,
-    cx + r + 8,
-    yb + fs * 1.3,
-    W - cx - r - 16,
-  );
-  ctx.restore();
+  if (note) {
+    ctx.fillStyle = THEME.muted;
+    ctx.fillText(note, cx + r + 8, yb + fs * 1.3, W - cx - r - 16);
+  }
 }
 
 function line(ctx, x0, y0, x1, y1) {
@@ -182,4 +219,5 @@ function wrap(ctx, text, x, y, width, lh) {
     } else lineText = t;
   }
   if (lineText) ctx.fillText(lineText, x, y);
+  return y;
 }

@@ -4,7 +4,7 @@
 
 import { el } from "../shared/dom.js";
 import { drawShape, regionImage } from "./draw.js";
-import { describeShape, readShape } from "./model.js";
+import { describeShape, pointAt, readShape } from "./model.js";
 
 export function createShapePanel() {
   const element = el("div", { class: "saucer-shape-space", "data-draws": "0" });
@@ -35,7 +35,7 @@ export function createShapePanel() {
   function draw(frac, projector) {
     if (element.hidden) return;
     const w = Math.max(240, Math.floor(element.clientWidth || 340));
-    const h = projector ? 460 : 400;
+    const h = S.ok ? (projector ? 460 : 400) : projector ? 260 : 200;
     const r = window.devicePixelRatio || 1;
     if (w !== lastW || h !== lastH || r !== dpr) {
       lastW = w;
@@ -51,6 +51,13 @@ export function createShapePanel() {
     draws++;
     element.dataset.draws = String(draws);
     element.dataset.frac = String(frac);
+    if (S.ok) {
+      // the dot's place, for tests and for anyone reading the page
+      const p = pointAt(S, frac);
+      element.dataset.tau = String(p.tau);
+      element.dataset.phi = String(p.phi);
+      element.dataset.zeta = String(p.zeta);
+    }
   }
 
   return { element, update, draw };
