@@ -75,7 +75,7 @@ def test_shape_panel_sends_the_library_loop_and_region(query):
     loop = shape_space.shape_loop(gait, n)
     np.testing.assert_array_equal(arr[:n], loop.phi)
     np.testing.assert_array_equal(arr[n:2 * n], loop.zeta)
-    region = shape_space.shape_space_field(robot, gait, n_phi=nx, n_zeta=ny, samples=4 * n)
+    region = shape_space.shape_space_field(robot, gait, n_phi=nx, n_zeta=ny, samples=n)
     w = arr[2 * n:2 * n + nx * ny].reshape(ny, nx)
     np.testing.assert_array_equal(w, region.winding)
     np.testing.assert_array_equal(arr[2 * n + nx * ny:].reshape(2, nx), region.field)
@@ -171,3 +171,24 @@ def test_bad_shape_data_is_refused_by_pack_shape():
     with pytest.raises(ValueError, match="NaN"):
         pack_shape([0, np.nan, 2], [0, 1, 0], [0, 1], [0, 1], np.zeros((2, 2)), np.zeros((2, 2)),
                    [0, 0])
+
+
+def test_the_browser_can_change_nothing_in_the_panels():
+    """The guard's allow-list: the charts and the view's shape-space data are the kernel's."""
+    from widget_support import from_browser
+
+    d = Dashboard(plots=True)
+    spec, info = list(d.charts_view.spec), dict(d.view.shape_info)
+    from_browser(d.charts_view, {"spec": [{"key": "forged"}]})
+    from_browser(d.view, {"shape_info": {"message": "forged"}})
+    assert d.charts_view.spec == spec and d.view.shape_info == info
+    assert "not allowed" in d.message.value or "may not" in d.message.value, d.message.value
+
+
+def test_charts_bundle_never_writes_to_the_kernel():
+    from saucer_edu.charts import ChartsView
+
+    w = ChartsView()
+    assert re.search(r"export default|export \{[^}]*\bas default\b", w._esm)
+    assert ".saucer-charts" in w._css
+    assert "save_changes(" not in w._esm and "model.set(" not in w._esm

@@ -635,7 +635,7 @@ def shape_panel(summary: Summary) -> ShapePanel:
             "period and the actuator circles instead of sliding on a rail."))
     loop = core.shape_space.shape_loop(s.gait, SHAPE_SAMPLES)
     region = core.shape_space.shape_space_field(s.robot, s.gait, n_phi=SHAPE_GRID,
-                                                n_zeta=SHAPE_GRID, samples=4 * SHAPE_SAMPLES)
+                                                n_zeta=SHAPE_GRID, samples=SHAPE_SAMPLES)
     return ShapePanel(loop, region, float(s.gait.psi), s.displacement, disp, s.length_unit)
 
 

@@ -490,10 +490,12 @@ function render({ model, el: host }) {
       const { canvas, fig } = cells[i];
       const w = Math.max(240, Math.floor(fig.clientWidth || 320));
       const h = projector ? 380 : 300;
-      canvas.style.width = `${w}px`;
-      canvas.style.height = `${h}px`;
-      canvas.width = Math.round(w * dpr);
-      canvas.height = Math.round(h * dpr);
+      if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(h * dpr)) {
+        canvas.style.width = `${w}px`;
+        canvas.style.height = `${h}px`;
+        canvas.width = Math.round(w * dpr);
+        canvas.height = Math.round(h * dpr);
+      }
       const ctx = canvas.getContext("2d");
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       drawChart(ctx, c, w, h, { projector });
