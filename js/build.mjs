@@ -21,6 +21,7 @@ const STATIC = join(ROOT, "src", "saucer_edu", "static");
 export const BUNDLES = {
   "js/view/widget.js": "view.js",
   "js/slider/widget.js": "slider.js",
+  "js/charts/widget.js": "charts.js",
 };
 
 function banner(entry) {
