@@ -318,3 +318,29 @@ def test_fourier_tabs_build_their_controls_when_first_selected():
     b_page.children[1].text.value = "0.3"  # typing in the new tab drives the app
     assert d.state.b[:2] == (0.7, 0.3) and d.state.a[1] == 0.25
     check_against_core(d)
+
+
+def test_the_drawing_opens_with_its_description(dash):
+    from saucer_edu.dashboards import app as app_module
+
+    assert dash.drawing_box.children == (dash.drawing_toggle,)
+    dash.drawing_toggle.value = True
+    assert dash.drawing in dash.drawing_box.children
+    html = dash.drawing.value
+    for symbol in ("ξ, η", "φ", "ψ", "ζ", "σ", "μ₁", "μ₂"):
+        assert symbol in html
+    if app_module._DRAWING.is_file():  # static/robot.svg: the picture with the words as alt
+        assert 'alt="Drawing of the robot.' in html and "image/svg+xml;base64," in html
+    else:
+        assert "not installed" in html
+    dash.drawing_toggle.value = False
+    assert dash.drawing_box.children == (dash.drawing_toggle,)
+
+
+def test_readouts_are_sent_to_the_live_region_and_the_strip(dash):
+    dash.set(phi_hat=1.2)
+    s = dash.summary
+    speed = f"{s.speed:.6g}"
+    assert speed.replace("-", "\u2212") in dash.view.announce
+    assert dash.view.announce.startswith("mean speed")
+    assert speed in dash.readout_strip.value and "energy ratio" in dash.readout_strip.value

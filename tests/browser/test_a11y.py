@@ -74,9 +74,11 @@ def test_axe_every_gait_panel_and_projector(page_factory, app_url, axe_source, o
     pg.click(".saucer-plots-toggle")
     pg.wait_for_function("() => { const i = document.querySelector('img.saucer-plots');"
                          " return i && i.naturalWidth > 0; }", timeout=60_000)
+    pg.click(".saucer-drawing-toggle")  # the robot's drawing with its description
+    pg.wait_for_selector(".saucer-drawing figure, .saucer-drawing p")
     pg.click(".saucer-fourier .lm-TabBar-tab >> nth=1")  # the b_n tab
     pg.wait_for_selector(".saucer-b1")
-    assert_no_violations(pg, axe_source, "zigzag, plots open, b_n tab")
+    assert_no_violations(pg, axe_source, "zigzag, plots and drawing open, b_n tab")
     for gait, robot in (("tumbling", "ellipse (SI)"), ("smooth start", "masses")):
         pg.click(f".saucer-gait button:text-is('{gait}')")
         pg.click(f".saucer-robot button:text-is('{robot}')")

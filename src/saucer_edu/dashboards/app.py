@@ -16,12 +16,14 @@ app notebook, not here.
 from __future__ import annotations
 
 import asyncio
+import base64
 import dataclasses
 import functools
 import html
 import math
 import sys
 from collections.abc import Callable
+from pathlib import Path
 
 import ipywidgets as W
 import numpy as np
@@ -258,8 +260,22 @@ class Dashboard(W.VBox):
             cls="saucer-title-box",
         )
         presets_row = box(W.HBox, self.preset_buttons, layout=W.Layout(flex_flow="row wrap"))
+        self.drawing_toggle = name_for_messages(
+            W.ToggleButton(
+                value=False,
+                icon="question-circle",
+                description="What the picture shows",
+                tooltip="the robot's drawing: frames, rail, ζ, φ, ψ, σ and the added masses",
+                layout=shared("auto"),
+            ),
+            "drawing",
+        )
+        self.drawing_toggle.add_class("saucer-drawing-toggle")
+        self.drawing = html_widget(cls="saucer-drawing")
+        self.drawing_toggle.observe(self._toggle_drawing, "value")
         presets_row.add_class("saucer-presets")
-        header = box(W.VBox, [presets_row, self.caption])
+        self.drawing_box = box(W.VBox, [self.drawing_toggle])
+        header = box(W.VBox, [presets_row, self.caption, self.drawing_box])
         header.add_class("saucer-header")
         body = W.HBox([left, centre, right], layout=W.Layout(flex_flow="row wrap", align_items="flex-start"))
         body.add_class("saucer-body")
@@ -528,6 +544,14 @@ class Dashboard(W.VBox):
         self.view.projector = bool(change["new"])
         self._changed()
 
+    # ------------------------------------------------------------------ drawing
+    def _toggle_drawing(self, change) -> None:
+        if change["new"]:
+            self.drawing.value = _drawing_html()
+            self.drawing_box.children = [self.drawing_toggle, self.drawing]
+        else:
+            self.drawing_box.children = [self.drawing_toggle]
+
     # ------------------------------------------------------------------ plots
     def _toggle_plots(self, change) -> None:
         self._show_plots = bool(change["new"])
@@ -617,6 +641,29 @@ class _LazyControls(dict):
             c = ParamControl(name, getattr(d.state, name), d._changed, d._error)
         self[name] = c
         return c
+
+
+_DRAWING = Path(__file__).resolve().parents[1] / "static" / "robot.svg"
+_DRAWING_WORDS = (
+    "Drawing of the robot. The lab axes x, y are fixed; the body axes ξ, η turn with the "
+    "elliptic body, at angle φ to the lab axes. The rail is a straight line through the "
+    "body's centre at angle ψ to the ξ axis; the actuator disc sits on it at distance ζ from "
+    "the centre and spins at σ relative to the body. The fluid adds masses μ₁ along ξ and μ₂ "
+    "along η, and moment of inertia Jᶠ."
+)
+
+
+def _drawing_html() -> str:
+    """The robot's drawing (``static/robot.svg``) with its description in words."""
+    words = html.escape(_DRAWING_WORDS)
+    if not _DRAWING.is_file():
+        return f"<p>{words}</p><p><i>(The drawing itself is not installed.)</i></p>"
+    data = base64.b64encode(_DRAWING.read_bytes()).decode("ascii")
+    return (
+        f'<figure style="margin:0"><img src="data:image/svg+xml;base64,{data}" alt="{words}" '
+        f'style="max-width:100%;height:auto;max-height:60vh"><figcaption>{words}</figcaption>'
+        "</figure>"
+    )
 
 
 #: readouts shown in the compact strip under the view on phones and tablets
