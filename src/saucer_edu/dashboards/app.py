@@ -235,7 +235,11 @@ class Dashboard(W.VBox):
             layout=W.Layout(width="300px"),
         )
         right.add_class("saucer-box")
-        centre = W.VBox([self.view, self.message], layout=W.Layout(flex="1 1 480px", min_width="420px"))
+        # at least 420 px for the view, but never wider than a phone's screen
+        centre = W.VBox(
+            [self.view, self.message],
+            layout=W.Layout(flex="1 1 480px", min_width="min(420px, 100%)"),
+        )
         header = box(
             W.VBox,
             [
