@@ -72,8 +72,8 @@ def test_axe_every_gait_panel_and_projector(page_factory, app_url, axe_source, o
     pg = open_app(page_factory, app_url)
     assert_no_violations(pg, axe_source, "default state")
     pg.click(".saucer-plots-toggle")
-    pg.wait_for_function("() => { const i = document.querySelector('img.saucer-plots');"
-                         " return i && i.naturalWidth > 0; }", timeout=60_000)
+    pg.wait_for_function("() => { const c = document.querySelector('.saucer-charts');"
+                         " return c && Number(c.dataset.draws) > 0; }", timeout=60_000)
     pg.click(".saucer-drawing-toggle")  # the robot's drawing with its description
     pg.wait_for_selector(".saucer-drawing figure, .saucer-drawing p")
     pg.click(".saucer-fourier .lm-TabBar-tab >> nth=1")  # the b_n tab
@@ -318,9 +318,9 @@ def test_phone_and_tablet(page_factory, app_url, output_dir, width, height):
                 readouts: top('.saucer-readouts')}; }""")
     assert tops["view"] < min(tops["slider"], tops["presets"], tops["readouts"]), tops
     assert tops["view"] < tops["strip"] < tops["slider"], tops
-    view_bottom = pg.evaluate("() => document.querySelector('.saucer-view')"
-                              ".getBoundingClientRect().bottom")
-    assert view_bottom <= height  # the whole view in the first screen
+    stage_bottom = pg.evaluate("() => document.querySelector('.saucer-stage')"
+                               ".getBoundingClientRect().bottom")
+    assert stage_bottom <= height  # the animation in the first screen
     strip = pg.inner_text(".saucer-readout-strip")
     assert pg.inner_text(".saucer-mean-speed") in strip and "energy ratio" in strip
     sw = pg.evaluate("() => [document.documentElement.scrollWidth, window.innerWidth]")

@@ -249,9 +249,10 @@ class Dashboard(W.VBox):
         right.add_class("saucer-box")
         right.add_class("saucer-right")
         left.add_class("saucer-left")
+        # at least 420 px for the view, but never wider than a phone's screen
         centre = W.VBox(
             [self.view, self.readout_strip, self.message],
-            layout=W.Layout(flex="1 1 480px", min_width="420px"),
+            layout=W.Layout(flex="1 1 480px", min_width="min(420px, 100%)"),
         )
         centre.add_class("saucer-centre")
         title = html_widget(
