@@ -316,11 +316,16 @@ def test_phone_and_tablet(page_factory, app_url, output_dir, width, height):
         return {view: top('.saucer-view'), strip: top('.saucer-readout-strip'),
                 slider: top('.saucer-phi_hat'), presets: top('.saucer-presets'),
                 readouts: top('.saucer-readouts')}; }""")
-    assert tops["view"] < min(tops["slider"], tops["presets"], tops["readouts"]), tops
-    assert tops["view"] < tops["strip"] < tops["slider"], tops
+    assert max(tops["view"], tops["strip"]) < min(tops["slider"], tops["presets"],
+                                                  tops["readouts"]), tops
+    assert tops["strip"] < tops["view"] < tops["strip"] + 120, tops  # the strip just above it
     stage_bottom = pg.evaluate("() => document.querySelector('.saucer-stage')"
                                ".getBoundingClientRect().bottom")
     assert stage_bottom <= height  # the animation in the first screen
+    order = pg.evaluate("""() => ['.saucer-stage', '.saucer-controls', '.saucer-shape-space']
+        .map((s) => document.querySelector(s)).filter((e) => e && !e.hidden)
+        .map((e) => e.getBoundingClientRect().top)""")
+    assert order == sorted(order), order  # the playback bar right under the animation
     strip = pg.inner_text(".saucer-readout-strip")
     assert pg.inner_text(".saucer-mean-speed") in strip and "energy ratio" in strip
     sw = pg.evaluate("() => [document.documentElement.scrollWidth, window.innerWidth]")
