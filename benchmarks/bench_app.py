@@ -295,7 +295,7 @@ def main() -> None:
           f"(target <= 0.3)")
     from saucer_edu import state as st
 
-    want = st.evaluate(st.AppState(phi_hat=float(app["burst_values"][1]))).speed
+    want = st.evaluate(st.AppState().replace(phi_hat=float(app["burst_values"][1]))).speed
     ok = abs(float(app["burst_speed"]) - want) <= 1e-5 * want
     print(f"burst: final readout {'matches' if ok else 'DOES NOT match'} the closed form "
           f"for the final phi_hat ({want:.6g})")
