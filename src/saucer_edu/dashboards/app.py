@@ -406,9 +406,9 @@ class Dashboard(W.VBox):
         self._summary = summary
         self.message.value = ""
         self._push_view(summary)
+        self._schedule_plots()  # the pictures' messages leave the kernel before the texts'
         self._push_readouts(summary)
         self.share.value = self._share_html()
-        self._schedule_plots()
 
     def show_error(self, text: str) -> None:
         """Show one plain sentence in the app's message area (e.g. from
