@@ -248,7 +248,9 @@ def bench_panels(p) -> dict:
         page.wait_for_selector(".saucer-view[data-draws]", timeout=90_000)
         page.wait_for_selector(".saucer-charts[data-charts]", timeout=90_000)
         page.wait_for_timeout(1500)
-        charts = slider_latency(page, ".saucer-phi_hat", ".saucer-charts", "data-draws")
+        # the charts draw when their message arrives: timed at the next animation frame
+        # after their canvases changed (the composite that shows them), not at the change
+        charts = slider_latency(page, ".saucer-phi_hat", ".saucer-charts", None)
         view = slider_latency(page, ".saucer-phi_hat", ".saucer-view", "data-draws")
         shape_draws = int(page.get_attribute(".saucer-shape-space", "data-draws") or 0)
         browser.close()

@@ -66,8 +66,20 @@ function render({ model, el: host }) {
       });
   }
 
+  // new data: draw as soon as the message has been handled (one microtask joins the
+  // message's trait changes), so the charts reach the same composite as the view's frame
+  // instead of waiting for the next animation frame
+  let queued = false;
+  function drawSoon() {
+    if (queued || destroyed) return;
+    queued = true;
+    queueMicrotask(() => {
+      queued = false;
+      if (!destroyed) rebuild();
+    });
+  }
   const events = ["change:data", "change:spec", "change:projector"];
-  for (const ev of events) model.on(ev, request);
+  for (const ev of events) model.on(ev, drawSoon);
   const ro = typeof ResizeObserver !== "undefined" ? new ResizeObserver(request) : null;
   if (ro) ro.observe(root);
   request();
@@ -75,7 +87,7 @@ function render({ model, el: host }) {
     destroyed = true;
     if (rafId) cancelAnimationFrame(rafId);
     if (ro) ro.disconnect();
-    for (const ev of events) model.off(ev, request);
+    for (const ev of events) model.off(ev, drawSoon);
   };
 }
 

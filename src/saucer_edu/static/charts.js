@@ -513,8 +513,17 @@ function render({ model, el: host }) {
         if (!destroyed) rebuild();
       });
   }
+  let queued = false;
+  function drawSoon() {
+    if (queued || destroyed) return;
+    queued = true;
+    queueMicrotask(() => {
+      queued = false;
+      if (!destroyed) rebuild();
+    });
+  }
   const events = ["change:data", "change:spec", "change:projector"];
-  for (const ev of events) model.on(ev, request);
+  for (const ev of events) model.on(ev, drawSoon);
   const ro = typeof ResizeObserver !== "undefined" ? new ResizeObserver(request) : null;
   if (ro) ro.observe(root);
   request();
@@ -522,7 +531,7 @@ function render({ model, el: host }) {
     destroyed = true;
     if (rafId) cancelAnimationFrame(rafId);
     if (ro) ro.disconnect();
-    for (const ev of events) model.off(ev, request);
+    for (const ev of events) model.off(ev, drawSoon);
   };
 }
 var widget_default = { render };
