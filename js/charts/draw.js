@@ -94,7 +94,7 @@ function axisLabels(ctx, c, box, W, H, fs, xlabel, ylabel) {
 }
 
 function xy(ctx, c, W, H, top, fs, lw) {
-  const box = { x0: 18 + fs * 4.2, x1: W - 12, y0: top + 4, y1: H - fs * 3.2 };
+  const box = { x0: 18 + fs * 4.2, x1: W - 12 - fs, y0: top + 4, y1: H - fs * 3.2 };
   const xs = c.series.map((s) => s.x);
   const ys = c.series.map((s) => s.y);
   let [xl, xh] = extent(xs);
@@ -191,7 +191,7 @@ function legend(ctx, c, box, fs) {
 function bars(ctx, c, W, H, top, fs) {
   const s = c.series[0];
   const vals = s ? Array.from(s.y) : [];
-  const box = { x0: 18 + fs * 4.2, x1: W - 12, y0: top + 4, y1: H - fs * 3.2 };
+  const box = { x0: 18 + fs * 4.2, x1: W - 12 - fs, y0: top + 4, y1: H - fs * 3.2 };
   const ty = linearTicks(...extent([vals], true), 4);
   const sy = (v) => box.y1 - ((v - ty.lo) / (ty.hi - ty.lo)) * (box.y1 - box.y0);
   gridY(ctx, box, ty.ticks, sy);
@@ -219,7 +219,7 @@ function hbars(ctx, c, W, H, top, fs) {
   const vals = s ? Array.from(s.y) : [];
   ctx.font = `${fs}px ${FONT}`;
   const labelW = Math.min(W * 0.45, Math.max(0, ...c.categories.map((t) => ctx.measureText(t).width)) + 10);
-  const box = { x0: 8 + labelW, x1: W - 14, y0: top + 4, y1: H - fs * 3.2 };
+  const box = { x0: 8 + labelW, x1: W - 14 - fs, y0: top + 4, y1: H - fs * 3.2 };
   const pos = vals.filter((v) => v > 0);
   let sx;
   let ticks;

@@ -135,3 +135,21 @@ def test_panels_fit_a_phone(page_factory, app_url, output_dir):
         box = pg.locator(sel).first.bounding_box()
         assert box["x"] >= -1 and box["x"] + box["width"] <= 391, (sel, box)
     pg.locator(".saucer-shape-space").screenshot(path=str(output_dir / "panel_shape_space_phone.png"))
+
+
+def test_projector_mode_enlarges_the_panels(page_factory, app_url, output_dir):
+    pg = open_app(page_factory, app_url)
+    pg.locator(".saucer-plots-toggle").click()
+    pg.wait_for_function("() => Number(document.querySelector('.saucer-charts')?.dataset.draws) > 0",
+                         timeout=30_000)
+    h0 = pg.locator(".saucer-chart").first.bounding_box()["height"]
+    s0 = pg.locator(".saucer-shape-canvas").bounding_box()["height"]
+    pg.locator(".saucer-projector-toggle input").check()
+    pg.wait_for_function("() => document.querySelector('.saucer-charts')"
+                         ".classList.contains('saucer-projector')", timeout=20_000)
+    pg.wait_for_timeout(500)
+    assert pg.locator(".saucer-chart").first.bounding_box()["height"] > h0
+    assert pg.locator(".saucer-shape-canvas").bounding_box()["height"] > s0
+    pg.locator(".saucer-charts").screenshot(path=str(output_dir / "panel_plots_projector.png"))
+    pg.locator(".saucer-shape-space").screenshot(path=str(output_dir / "panel_shape_space_projector.png"))
+    pg.assert_no_console_errors()
