@@ -2,6 +2,7 @@
 # saucer_edu developer entry point.
 #   bash run.sh app    set up (first time) and serve the Voila app on localhost
 #   bash run.sh test   set up (first time) and run the whole test suite
+#   bash run.sh site   set up (first time) and build the course site into build/site/html
 #   bash run.sh setup  only create .venv and install exactly uv.lock (the package, every extra)
 #   bash run.sh lock   re-resolve uv.lock after a change of pyproject.toml; regenerate binder/
 #   bash run.sh upgrade  re-resolve everything to the newest versions, test, keep the lock if green
@@ -87,7 +88,8 @@ app() {
 
 need_node() {
   # the JavaScript tools of the tests, exactly as package-lock.json pins them: esbuild (the view's
-  # bundle), Biome (lint), configurable-http-proxy (JupyterHub's proxy, tests/serving/test_hub.py)
+  # bundle), Biome (lint), configurable-http-proxy (JupyterHub's proxy, tests/serving/test_hub.py),
+  # MathJax (served by the course site, tests/test_site.py)
   npm ci --silent --no-audit --no-fund
 }
 
@@ -108,11 +110,21 @@ tests() {
   fi
 }
 
+site() {
+  # the lectures as a static site with executed outputs (Sphinx + MyST-NB, docs/site/; MathJax
+  # from package-lock.json, served by the site); notebook runs are cached in build/site/
+  setup
+  need_node
+  "$VENV/bin/python" docs/site/build.py "$@"
+  echo "Course site built: build/site/html/index.html"
+}
+
 case "${1:-}" in
   app) shift; app "$@" ;;
   test) shift; tests "$@" ;;
+  site) shift; site "$@" ;;
   setup) setup ;;
   lock) shift; lock "$@" ;;
   upgrade) upgrade ;;
-  *) echo "usage: bash run.sh {app|test|setup|lock|upgrade}" >&2; exit 2 ;;
+  *) echo "usage: bash run.sh {app|test|site|setup|lock|upgrade}" >&2; exit 2 ;;
 esac
