@@ -3,8 +3,8 @@
 No physics here: a callback reads the widget values into an
 :class:`~saucer_edu.state.AppState` (which validates them), calls
 :func:`saucer_edu.state.evaluate` once, and pushes the result to the view, the readouts
-and the plots (drawn with matplotlib only while the plots panel is open, so a served
-session that never opens it never imports matplotlib).
+and the plots panel (arrays for charts drawn in the browser, sent only while the panel
+is open; matplotlib only makes the exports).
 
 Which parameters are shown where comes from the registry (:data:`saucer_edu.state.PARAMS`,
 their ``groups``); what the browser may send is decided by one
@@ -16,18 +16,21 @@ app notebook, not here.
 from __future__ import annotations
 
 import asyncio
+import base64
 import dataclasses
 import functools
 import html
-import io
 import math
 import sys
 from collections.abc import Callable
+from pathlib import Path
 
 import ipywidgets as W
+import numpy as np
 
 from .. import state as st
-from ..view import SaucerView
+from ..charts import ChartsView
+from ..view import SaucerView, pack_shape
 from . import exports as ex
 from .guard import BrowserGuard
 from .widgets import ParamControl, app_css, box, button, name_for_messages, shared
@@ -69,7 +72,6 @@ class Dashboard(W.VBox):
     ) -> None:
         self._state = st.AppState()
         self._summary: st.Summary | None = None
-        self._plot_handle: asyncio.TimerHandle | None = None
         self._show_plots = plots
         self._mute = False
         #: the one allow-list of what the browser may change, for every model of the app
@@ -124,7 +126,8 @@ class Dashboard(W.VBox):
         self.units = W.ToggleButtons(
             options=[("dimensionless", "dimensionless"), ("SI", "SI")],
             value=s.units,
-            style={"button_width": "100px"},
+            style={"button_width": "auto"},
+            tooltips=["lengths and times in the paper's units", "metres, seconds and kilograms"],
         )
         self.units.add_class("saucer-units")
         self.projector = W.Checkbox(value=s.projector, description="projector mode", indent=False)
@@ -144,12 +147,14 @@ class Dashboard(W.VBox):
         self.projector.observe(self._projector, "value")
 
         presets = st.preset_names()
-        from ..core import examples
-
-        info = examples.presets()
         self.preset_buttons = []
         for name in presets:
-            b = button(f"saucer-preset-{name}", "auto", description=name, tooltip=info[name].title)
+            b = button(
+                f"saucer-preset-{name}",
+                "auto",
+                description=st.preset_label(name),
+                tooltip=st.preset_tooltip(name),
+            )
             b.on_click(lambda _b, n=name: self.apply_preset(n))
             self.preset_buttons.append(b)
         self.caption = html_widget(cls="saucer-caption")
@@ -157,32 +162,45 @@ class Dashboard(W.VBox):
         self.view = SaucerView(height=440)
         self.view.add_class("saucer-view-widget")
         self.readouts = html_widget(cls="saucer-readouts")
+        #: the main readouts in one line under the view (shown on phones and tablets)
+        self.readout_strip = html_widget(cls="saucer-readout-strip")
         self.message = html_widget(cls="saucer-message")
         self.note = html_widget(cls="saucer-note")
         self.share = html_widget(cls="saucer-share")
         self.exports = html_widget(cls="saucer-exports")
         self.csv_button = button(
-            "saucer-export-csv", description="CSV", icon="table", tooltip="trajectory as CSV"
+            "saucer-export-csv", "auto", description="CSV", icon="table", tooltip="trajectory as CSV"
         )
         self.gif_button = button(
-            "saucer-export-gif", description="GIF", icon="film", tooltip="animated GIF of one period"
+            "saucer-export-gif", "auto", description="GIF", icon="film", tooltip="animated GIF of one period"
         )
         self.png_button = button(
             "saucer-export-png",
+            "auto",
             description="path PNG",
             icon="image",
-            tooltip="figure of the path over 4 periods",
+            tooltip=f"figure of the path over {ex.PNG_PERIODS} periods",
         )
         for b, kind in ((self.csv_button, "csv"), (self.gif_button, "gif"), (self.png_button, "png")):
             b.on_click(lambda _b, k=kind: self._click_export(k))
-        self.plot_image = W.Image(format="png", layout=W.Layout(width="100%", max_width="980px"))
-        self.plot_image.add_class("saucer-plots")
+        self.best_button = button(
+            "saucer-most-efficient",
+            "auto",
+            description="most efficient gait",
+            icon="bolt",
+            tooltip="set the Fourier coefficients to the zigzag that swims fastest for the "
+            "same effort Σ(aₙ² + bₙ²) = 1 at this ψ and φ̂",
+        )
+        name_for_messages(self.best_button, "most efficient gait")
+        self.best_button.on_click(lambda _b: self.apply_most_efficient())
+        self.charts_view = ChartsView(layout=W.Layout(width="100%"))
+        self.charts_view.add_class("saucer-plots")
         self.plots_toggle = name_for_messages(
             W.ToggleButton(
                 value=self._show_plots,
                 icon="line-chart",
-                description="Plots: speed vs φ̂, energy split, σ(τ)",
-                tooltip="show or hide the plots (drawn in the kernel with matplotlib)",
+                description="Plots: speed vs φ̂, energy split, σ(τ), energy budget",
+                tooltip="show or hide the plots (drawn in the browser)",
                 layout=W.Layout(width="auto", align_self="flex-start"),
             ),
             "plots",
@@ -219,28 +237,53 @@ class Dashboard(W.VBox):
                 self.projector,
                 html_widget("<b>Share and export</b>"),
                 self.share,
-                box(W.HBox, [self.csv_button, self.gif_button, self.png_button]),
+                box(
+                    W.HBox,
+                    [self.csv_button, self.gif_button, self.png_button],
+                    layout=W.Layout(flex_flow="row wrap"),
+                ),
                 self.exports,
             ],
-            layout=W.Layout(width="300px"),
+            layout=W.Layout(width="330px"),
         )
         right.add_class("saucer-box")
-        centre = W.VBox([self.view, self.message], layout=W.Layout(flex="1 1 480px", min_width="420px"))
-        header = box(
-            W.VBox,
-            [
-                html_widget(
-                    app_css() + '<div class="saucer-title">Flying/swimming saucer — '
-                    "locomotion with zero momentum</div>"
-                ),
-                box(W.HBox, self.preset_buttons, layout=W.Layout(flex_flow="row wrap")),
-                self.caption,
-            ],
+        right.add_class("saucer-right")
+        left.add_class("saucer-left")
+        # at least 420 px for the view, but never wider than a phone's screen
+        centre = W.VBox(
+            [self.view, self.readout_strip, self.message],
+            layout=W.Layout(flex="1 1 480px", min_width="min(420px, 100%)"),
         )
+        centre.add_class("saucer-centre")
+        title = html_widget(
+            app_css() + '<h1 class="saucer-title">Flying/swimming saucer — '
+            "locomotion with zero momentum</h1>",
+            cls="saucer-title-box",
+        )
+        presets_row = box(W.HBox, self.preset_buttons, layout=W.Layout(flex_flow="row wrap"))
+        self.drawing_toggle = name_for_messages(
+            W.ToggleButton(
+                value=False,
+                icon="question-circle",
+                description="What the picture shows",
+                tooltip="the robot's drawing: frames, rail, ζ, φ, ψ, σ and the added masses",
+                layout=shared("auto"),
+            ),
+            "drawing",
+        )
+        self.drawing_toggle.add_class("saucer-drawing-toggle")
+        self.drawing = html_widget(cls="saucer-drawing")
+        self.drawing_toggle.observe(self._toggle_drawing, "value")
+        presets_row.add_class("saucer-presets")
+        self.drawing_box = box(W.VBox, [self.drawing_toggle])
+        header = box(W.VBox, [presets_row, self.caption, self.drawing_box])
+        header.add_class("saucer-header")
         body = W.HBox([left, centre, right], layout=W.Layout(flex_flow="row wrap", align_items="flex-start"))
+        body.add_class("saucer-body")
+        self.plots_box.add_class("saucer-plots-box")
         if self._show_plots:
-            self.plots_box.children = [self.plots_toggle, self.plot_image]
-        super().__init__([header, body, self.plots_box])
+            self.plots_box.children = [self.plots_toggle, self.charts_view]
+        super().__init__([title, header, body, self.plots_box])
         self.add_class("saucer-app")
         self._relayout()
 
@@ -280,7 +323,7 @@ class Dashboard(W.VBox):
         g = self.gait_mode.value
         kids: list[W.Widget] = [self.controls[n] for n in st.params_in(f"gait:{g}")]
         if g == "zigzag" and st.params_in("fourier"):
-            kids += [self._fourier_title, self.fourier_box]
+            kids += [self._fourier_title, self.fourier_box, self.best_button]
         elif g == "smooth":
             kids.append(self.k)
         self.gait_box.children = kids
@@ -343,6 +386,12 @@ class Dashboard(W.VBox):
         """Change parameters from code, e.g. ``dash.set(phi_hat=1.2)`` (validated)."""
         self._apply(lambda: self._state.replace(**params))
 
+    @_owning
+    def apply_most_efficient(self) -> None:
+        """Set the Fourier coefficients to the most efficient zigzag for the current ψ, φ̂
+        (:func:`saucer_edu.state.most_efficient_state`); the link then carries them."""
+        self._apply(lambda: st.most_efficient_state(self._state), "Most efficient gait: ")
+
     def _apply(self, make: Callable[[], st.AppState], prefix: str = "") -> None:
         """Switch to the state ``make()`` builds, or show why it cannot be built."""
         try:
@@ -386,9 +435,9 @@ class Dashboard(W.VBox):
         self._summary = summary
         self.message.value = ""
         self._push_view(summary)
+        self._schedule_plots()  # the pictures' messages leave the kernel before the texts'
         self._push_readouts(summary)
         self.share.value = self._share_html()
-        self._schedule_plots()
 
     def show_error(self, text: str) -> None:
         """Show one plain sentence in the app's message area (e.g. from
@@ -425,18 +474,58 @@ class Dashboard(W.VBox):
             actuator_radius=min(axes) / 5,
             units=s.length_unit,
             message="",
+            **self._shape_traits(s),
         )
+
+    @staticmethod
+    def _shape_traits(s: st.Summary) -> dict:
+        p = st.shape_panel(s)
+        if p.loop is None or p.region is None:
+            frames, info = pack_shape(
+                [],
+                [],
+                [],
+                [],
+                np.zeros((0, 0)),
+                [],
+                p.displacement,
+                p.displacement_text,
+                p.length_unit,
+                p.message,
+            )
+        else:
+            r = p.region
+            frames, info = pack_shape(
+                p.loop.phi,
+                p.loop.zeta,
+                r.phi,
+                r.zeta,
+                r.winding,
+                r.field,
+                p.displacement,
+                p.displacement_text,
+                p.length_unit,
+            )
+        return {"shape_frames": frames, "shape_info": info}
 
     def _push_readouts(self, s: st.Summary) -> None:
         cells = []
+        spoken = []
         for key, label, text, unit in st.readouts(s):  # the text: formatted in state, once
             after = unit if unit in ("°",) else f" {unit}" if unit else ""
+            spoken.append(f"{label} {text}{after}".replace("-", "\u2212"))
             cells.append(
                 f"<tr><td>{html.escape(label)}</td><td class='v'><span "
                 f'class="saucer-{html.escape(key)}">{html.escape(text)}</span>'
                 f"{html.escape(after)}</td></tr>"
             )
         self.readouts.value = f"<table>{''.join(cells)}</table>"
+        strip = [
+            f"<span>{html.escape(label)} <b>{html.escape(text)}{html.escape(after)}</b></span>"
+            for key, label, text, after in _strip_rows(s)
+        ]
+        self.readout_strip.value = " · ".join(strip)
+        self.view.announce = "; ".join(spoken) + "."
         self.note.value = html.escape(s.note)
 
     def _share_html(self) -> str:
@@ -456,60 +545,36 @@ class Dashboard(W.VBox):
         self.view.projector = bool(change["new"])
         self._changed()
 
+    # ------------------------------------------------------------------ drawing
+    def _toggle_drawing(self, change) -> None:
+        if change["new"]:
+            self.drawing.value = _drawing_html()
+            self.drawing_box.children = [self.drawing_toggle, self.drawing]
+        else:
+            self.drawing_box.children = [self.drawing_toggle]
+
     # ------------------------------------------------------------------ plots
     def _toggle_plots(self, change) -> None:
         self._show_plots = bool(change["new"])
         if self._show_plots:
             self.render_plots()  # at once: the student asked for them
-            self.plots_box.children = [self.plots_toggle, self.plot_image]
+            self.plots_box.children = [self.plots_toggle, self.charts_view]
         else:
-            if self._plot_handle is not None:
-                self._plot_handle.cancel()
-                self._plot_handle = None
             self.plots_box.children = [self.plots_toggle]
 
     def _schedule_plots(self) -> None:
-        if not self._show_plots:
-            return
-        loop = _kernel_loop()
-        if loop is None:
-            self.render_plots()
-            return
-        if self._plot_handle is not None:
-            self._plot_handle.cancel()
-        self._plot_handle = loop.call_later(0.3, self.render_plots)  # after the burst ends
+        if self._show_plots:
+            self.render_plots()  # a few arrays: sent with the view's data, drawn in the browser
 
     @_owning
     def render_plots(self) -> None:
-        """Draw speed vs φ̂, the energy split and σ(τ) for the current state."""
+        """Send speed vs φ̂ (or the path), the energy split, σ(τ) and the energy budget of
+        the current state to the browser-drawn plots panel (:func:`saucer_edu.state.charts`)."""
         s = self._summary
         if s is None or not self._show_plots:
             return
-        from matplotlib.figure import Figure
-
-        from .. import plots
-
-        big = s.state.projector
-        # fixed margins: matplotlib's constrained layout took ~40 % of a redraw's CPU, and a
-        # served kernel redraws after every pause of a student who keeps the panel open
-        fig = Figure(figsize=(12, 3.4), dpi=80 if not big else 100)
-        fig.subplots_adjust(left=0.06, right=0.99, bottom=0.17, top=0.9, wspace=0.28)
-        a1, a2, a3 = fig.subplots(1, 3, width_ratios=[1.4, 0.9, 1.2])
-        if isinstance(s.gait, st.core.Zigzag) and not isinstance(s.gait, st.core.SmoothStart):
-            plots.speed_vs_phi_hat(s.robot, s.gait, s.state.omega, ax=a1)
-            a1.set_title("mean speed vs φ̂ (eq. V-final)")
-        else:
-            from ..core import exact_trajectory
-
-            path = exact_trajectory(s.robot, s.gait, s.state.omega, periods=4, samples=801)
-            plots.trajectory(path, ax=a1, bodies=3, units=s.length_unit)
-            a1.set_title("path over 4 periods")
-        plots.energy_split(s.trajectory, ax=a2)
-        plots.sigma_of_tau(s.robot, s.gait, s.state.omega, ax=a3)
-        a3.set_title("actuator spin σ(τ) the gait needs")
-        buf = io.BytesIO()
-        fig.savefig(buf, format="png")
-        self.plot_image.value = buf.getvalue()
+        self.charts_view.projector = s.state.projector
+        self.charts_view.set_charts(st.charts(s))
 
     # ------------------------------------------------------------------ export
     @_owning
@@ -577,6 +642,41 @@ class _LazyControls(dict):
             c = ParamControl(name, getattr(d.state, name), d._changed, d._error)
         self[name] = c
         return c
+
+
+_DRAWING = Path(__file__).resolve().parents[1] / "static" / "robot.svg"
+_DRAWING_WORDS = (
+    "Drawing of the robot. The lab axes x, y are fixed; the body axes ξ, η turn with the "
+    "elliptic body, at angle φ to the lab axes. The rail is a straight line through the "
+    "body's centre at angle ψ to the ξ axis; the actuator disc sits on it at distance ζ from "
+    "the centre and spins at σ relative to the body. The fluid adds masses μ₁ along ξ and μ₂ "
+    "along η, and moment of inertia Jᶠ."
+)
+
+
+def _drawing_html() -> str:
+    """The robot's drawing (``static/robot.svg``) with its description in words."""
+    words = html.escape(_DRAWING_WORDS)
+    if not _DRAWING.is_file():
+        return f"<p>{words}</p><p><i>(The drawing itself is not installed.)</i></p>"
+    data = base64.b64encode(_DRAWING.read_bytes()).decode("ascii")
+    return (
+        f'<figure style="margin:0"><img src="data:image/svg+xml;base64,{data}" alt="{words}" '
+        f'style="max-width:100%;height:auto;max-height:60vh"><figcaption>{words}</figcaption>'
+        "</figure>"
+    )
+
+
+#: readouts shown in the compact strip under the view on phones and tablets
+_STRIP_KEYS = ("mean-speed", "mean-direction", "energy-ratio")
+
+
+def _strip_rows(s: st.Summary) -> list[tuple[str, str, str, str]]:
+    rows = []
+    for key, label, text, unit in st.readouts(s):
+        if key in _STRIP_KEYS:
+            rows.append((key, label, text, unit if unit in ("°",) else f" {unit}" if unit else ""))
+    return rows
 
 
 def _keep_preset(new: st.AppState, old: st.AppState) -> st.AppState:
