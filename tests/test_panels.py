@@ -133,10 +133,10 @@ def test_most_efficient_button_sets_the_optimum_and_the_link_carries_it(psi, phi
     robot, _ = d.state.build_robot()
     assert g.energy_ratio(robot) == pytest.approx(best.energy_ratio(robot), rel=1e-9)
     assert g.energy_ratio(robot) <= se.Zigzag(psi=psi, phi_hat=phi_hat, b={1: 1.0}).energy_ratio(robot)
-    # the link reproduces the state (its coefficients to the link's 6 digits)
+    # the link reproduces the state: its coefficients exactly
     d2 = Dashboard(query=d.state.to_query())
-    np.testing.assert_allclose(d2.state.a + d2.state.b, d.state.a + d.state.b, rtol=1e-5, atol=1e-6)
-    assert f"b1={d.state.b[0]:.6g}" in d.share.value
+    assert d2.state.a + d2.state.b == d.state.a + d.state.b
+    assert f"b1={d.state.b[0]!r}" in d.share.value
 
 
 def test_most_efficient_for_phi_hat_zero_is_a_message():
