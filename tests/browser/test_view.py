@@ -34,7 +34,7 @@ READY_JS = """() => {
 }"""
 
 PIXELS_JS = """(root) => {
-  const c = root.querySelector('canvas');
+  const c = root.querySelector("canvas.saucer-canvas");
   const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
   const near = (i, r, g, b, tol) =>
     Math.abs(d[i] - r) <= tol && Math.abs(d[i + 1] - g) <= tol && Math.abs(d[i + 2] - b) <= tol;
@@ -123,7 +123,7 @@ def test_renders_without_console_errors(page, view, output_dir):
     assert "t = 0.00 s" in view.locator(".saucer-time").inner_text()
     px = view.evaluate(PIXELS_JS)
     # crisp: backing store matches CSS size x devicePixelRatio (1 here)
-    box = view.locator("canvas").bounding_box()
+    box = view.locator("canvas.saucer-canvas").bounding_box()
     assert px["w"] == round(box["width"]) and px["h"] == 420
     assert px["ink"] > 0.03 * px["total"], px  # grid, body, legend ...
     for colour in ("blue", "orange", "green", "vermillion"):  # body, actuator, arrows
@@ -318,7 +318,7 @@ def test_keyboard_and_focus(page, view):
     page.keyboard.press("Space")
     assert data(view, "playing") == "false"
     # canvas shortcuts: Home resets, right arrow steps
-    view.locator("canvas").focus()
+    view.locator("canvas.saucer-canvas").focus()
     page.keyboard.press("Home")
     page.keyboard.press("ArrowRight")
     assert frame(view) == 1
@@ -362,14 +362,14 @@ def test_hidpi_canvas(page_factory, demo_url, output_dir):
     pg.wait_for_function(READY_JS, timeout=60_000)
     root = pg.locator(".saucer-view").first
     px = root.evaluate(PIXELS_JS)
-    box = root.locator("canvas").bounding_box()
+    box = root.locator("canvas.saucer-canvas").bounding_box()
     assert px["w"] == round(2 * box["width"]) and px["h"] == 840
     root.screenshot(path=str(output_dir / "view_hidpi.png"))
     pg.assert_no_console_errors()
 
 
 def test_resizes_with_container(page, view):
-    before = view.locator("canvas").bounding_box()["width"]
+    before = view.locator("canvas.saucer-canvas").bounding_box()["width"]
     page.set_viewport_size({"width": 760, "height": 900})
     page.wait_for_function(
         """(w) => { const c = document.querySelector('.saucer-view canvas');
@@ -377,7 +377,7 @@ def test_resizes_with_container(page, view):
         arg=round(before),
         timeout=10_000,
     )
-    after = view.locator("canvas").bounding_box()["width"]
+    after = view.locator("canvas.saucer-canvas").bounding_box()["width"]
     assert after < before - 200
     page.assert_no_console_errors()
 
