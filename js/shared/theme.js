@@ -31,7 +31,8 @@ export const THEME = {
   trail: OI.blue,
   mean: OI.green,
   vstar: OI.vermillion,
-  inertial: OI.purple,
+  // Okabe-Ito's purple darkened to reach 3:1 against the background (WCAG 1.4.11)
+  inertial: "#B8659A",
 };
 
 /** Font stack of canvas text. */

@@ -58,7 +58,8 @@ var THEME = {
   trail: OI.blue,
   mean: OI.green,
   vstar: OI.vermillion,
-  inertial: OI.purple
+  // Okabe-Ito's purple darkened to reach 3:1 against the background (WCAG 1.4.11)
+  inertial: "#B8659A"
 };
 var FONT = '"Helvetica Neue", Arial, "Liberation Sans", "DejaVu Sans", sans-serif';
 
