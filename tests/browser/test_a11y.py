@@ -437,10 +437,20 @@ def test_no_cut_labels_and_plain_preset_names(page_factory, app_url, width):
     assert pg.locator(".saucer-preset-ex2-simplest").inner_text().strip() == \
         "Ex. 2 · simplest zigzag"
     assert pg.evaluate(CUT) == []
-    lab = pg.locator(".saucer-readouts td:text-is('energy ratio ⟨|Ṽ*|²⟩/|V̄*|²')")
+    lab = pg.locator(".saucer-readouts td:first-child").filter(has_text="energy ratio ⟨|Ṽ*|²⟩/|V̄*|²")
     assert lab.count() == 1
-    box = lab.bounding_box()
+    formula = lab.locator(".saucer-formula")
+    box = formula.bounding_box()
     line = pg.evaluate("(e) => parseFloat(getComputedStyle(e).lineHeight) || 20",
                        lab.element_handle())
-    assert box["height"] < 1.6 * line  # one line: the formula is not broken
+    assert box["height"] < 1.6 * line  # the formula is never broken (the words may wrap)
+    for f in pg.locator(".saucer-readouts .saucer-formula").all():
+        assert f.bounding_box()["height"] < 1.6 * line, f.inner_text()
     assert not re.search(r"ex\d-", pg.inner_text(".saucer-presets"))
+    # the readouts fit their column: no value reaches past it (the shape-space panel and two
+    # more readouts once pushed the values 37 px out of the page)
+    spill = pg.evaluate("""() => { const r = document.querySelector('.saucer-readouts');
+      const edge = r.getBoundingClientRect().right;
+      return [r.scrollWidth - r.clientWidth, ...[...r.querySelectorAll('td.v')]
+        .map(td => td.getBoundingClientRect().right - edge)]; }""")
+    assert max(spill) <= 1, spill

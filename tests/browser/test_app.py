@@ -120,20 +120,24 @@ def test_each_preset_loads(page_factory, app_url, output_dir):
 
 
 def test_plots_open_on_request_and_follow_the_controls(page_factory, app_url, output_dir):
+    """The plots panel is drawn in the browser (``.saucer-charts``) from arrays the kernel sends
+    only while it is open; a change of φ̂ redraws it."""
     pg = open_app(page_factory, app_url)
-    assert pg.locator(".saucer-plots").count() == 0  # closed: nothing drawn, nothing sent
+    assert pg.locator(".saucer-charts").count() == 0  # closed: nothing drawn, nothing sent
     pg.click(".saucer-plots-toggle")
-    drawn = ("(s) => { const i = document.querySelector('img.saucer-plots'); "
-             "return i && i.complete && i.naturalWidth > 0 && i.src !== s; }")
-    pg.wait_for_function(drawn, arg="", timeout=30_000)
-    first = pg.get_attribute("img.saucer-plots", "src")
+    draws = ("() => Number(document.querySelector('.saucer-charts')?.dataset.draws || 0)")
+    pg.wait_for_function(f"({draws})() > 0", timeout=30_000)
+    first = pg.evaluate(f"({draws})()")
+    labels = pg.locator(".saucer-chart").evaluate_all("cs => cs.map(c => c.getAttribute('aria-label'))")
+    assert labels and all(lab for lab in labels)
     box = pg.locator(".saucer-phi_hat-text input")
     box.fill("1.2")
     box.press("Enter")
-    pg.wait_for_function(drawn, arg=first, timeout=30_000)  # redrawn for the new φ̂
+    pg.wait_for_function(f"({draws})() > {first}", timeout=30_000)  # redrawn for the new φ̂
+    wait_speed(pg, expected_speed(st.AppState().replace(phi_hat=1.2)))
     pg.screenshot(path=str(output_dir / "app_plots_open.png"), full_page=True)
     pg.click(".saucer-plots-toggle")
-    pg.wait_for_function("document.querySelectorAll('.saucer-plots').length === 0")
+    pg.wait_for_function("document.querySelectorAll('.saucer-charts').length === 0")
     pg.assert_no_console_errors()
 
 

@@ -50,6 +50,19 @@ def _owning(method):
     return wrapper
 
 
+def _label_html(label: str) -> str:
+    """A readout label that may wrap between its words but never inside its formula: from the
+    first word that is not plain letters on, the label is one unbreakable ``saucer-formula``
+    (``energy ratio`` | ``⟨|Ṽ*|²⟩/|V̄*|²``; ``Λ = λ₂ − λ₁`` whole)."""
+    words = label.split(" ")
+    i = next((k for k, w in enumerate(words) if not (w.isascii() and w.isalpha())), len(words))
+    head = html.escape(" ".join(words[:i]))
+    if i == len(words):
+        return head
+    formula = html.escape("\u00a0".join(words[i:]))
+    return f"{head} <span class='saucer-formula'>{formula}</span>".lstrip()
+
+
 class Dashboard(W.VBox):
     """The whole saucer app: presets, robot and gait controls, animated view, readouts,
     plots, share link and export.
@@ -515,7 +528,7 @@ class Dashboard(W.VBox):
             after = unit if unit in ("°",) else f" {unit}" if unit else ""
             spoken.append(f"{label} {text}{after}".replace("-", "\u2212"))
             cells.append(
-                f"<tr><td>{html.escape(label)}</td><td class='v'><span "
+                f"<tr><td>{_label_html(label)}</td><td class='v'><span "
                 f'class="saucer-{html.escape(key)}">{html.escape(text)}</span>'
                 f"{html.escape(after)}</td></tr>"
             )
