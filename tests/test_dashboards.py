@@ -343,4 +343,7 @@ def test_readouts_are_sent_to_the_live_region_and_the_strip(dash):
     speed = f"{s.speed:.6g}"
     assert speed.replace("-", "\u2212") in dash.view.announce
     assert dash.view.announce.startswith("mean speed")
-    assert speed in dash.readout_strip.value and "energy ratio" in dash.readout_strip.value
+    # the strip is drawn by the view, over the picture on narrow screens
+    labels = [label for label, _ in dash.view.strip]
+    assert labels[0].startswith("mean speed") and dash.view.strip[0][1] == speed
+    assert any(x.startswith("energy ratio") for x in labels)

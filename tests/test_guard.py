@@ -34,7 +34,7 @@ def find(d: Dashboard, cls: str) -> W.Widget:
 
 
 def readouts(d: Dashboard) -> dict[str, str]:
-    return dict(re.findall(r'class="saucer-([\w-]+)">([^<]*)<', d.readouts.value))
+    return dict(re.findall(r'<span class="saucer-([\w-]+)">([^<]*)<', d.readouts.value))
 
 
 @pytest.fixture

@@ -136,7 +136,7 @@ def test_most_efficient_button_sets_the_optimum_and_the_link_carries_it(psi, phi
     # the link reproduces the state: its coefficients exactly
     d2 = Dashboard(query=d.state.to_query())
     assert d2.state.a + d2.state.b == d.state.a + d.state.b
-    assert f"b1={d.state.b[0]!r}" in d.share.value
+    assert f"b1={d.state.b[0]!r}" in d.readouts.value  # the share link
 
 
 def test_most_efficient_for_phi_hat_zero_is_a_message():

@@ -154,7 +154,7 @@ def test_a_registered_parameter_is_validated_linked_controlled_and_read_out(new_
     from_browser(c.slider, {"value": -0.35})
     assert d.state.tilt == -0.35 and d.message.value == ""
     assert 'class="saucer-tilt-value">-0.35<' in d.readouts.value
-    assert "th=-0.35" in d.share.value
+    assert "th=-0.35" in d.readouts.value  # the share link
     from_browser(c.slider, {"value": 7.0})
     assert "θ_test must be between -1 and 1" in d.message.value and d.state.tilt == -0.35
     d.gait_mode.value = "tumbling"  # not a tumbling parameter: not shown there

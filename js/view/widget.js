@@ -22,6 +22,7 @@ import { drawFrame } from "./draw.js";
 import { locate, stateAt, stepTime } from "./looping.js";
 import { Playback, timeText } from "./playback.js";
 import { DATA_TRAITS, GEOMETRY_TRAITS, PICTURE_TRAITS, readData, readScene } from "./scene.js";
+import { createStrip } from "./strip.js";
 import { buildTrajectory } from "./trajectory.js";
 
 const CANVAS_LABEL = "Animation of the saucer swimming.";
@@ -110,7 +111,8 @@ function render({ model, el: host }) {
   row.append(stage, shape.element);
   const live = createLiveRegion();
   const help = createHelpDialog();
-  root.append(row, controls.element, hint, live.element, help.element);
+  const strip = createStrip();
+  root.append(strip.element, row, controls.element, hint, live.element, help.element);
   host.append(root);
   const ctx = canvas.getContext("2d");
   canvas.addEventListener("keydown", (ev) => {
@@ -284,6 +286,7 @@ function render({ model, el: host }) {
   on("shape_frames", shapeChanged);
   on("playing", () => setPlaying(model.get("playing") && !reducedMotion()));
   on("announce", () => live.say(model.get("announce") || ""));
+  on("strip", () => strip.update(model.get("strip")));
   on("mean_velocity", () => {
     if (!dataDirty) describeView();
   });
@@ -317,6 +320,7 @@ function render({ model, el: host }) {
 
   // ---- start --------------------------------------------------------------------------
   shape.update(model.get("shape_info"), model.get("shape_frames"));
+  strip.update(model.get("strip"));
   root.classList.toggle("saucer-projector", !!model.get("projector"));
   setSpeed(model.get("speed") || 1);
   setFollow(follow);

@@ -161,6 +161,11 @@ class SaucerView(anywidget.AnyWidget):
     announce = traitlets.Unicode(
         "", help="readouts in words, read by screen readers once they settle (polite live region)"
     ).tag(sync=True)
+    strip = traitlets.List(
+        traitlets.List(traitlets.Unicode(), minlen=2, maxlen=2), default_value=[],
+        help="[[label, value], ...]: a compact line of readouts over the picture (the app "
+             "shows it on narrow screens); [] = none",
+    ).tag(sync=True)
     height = traitlets.Int(420, help="canvas height in CSS pixels").tag(sync=True)
 
     # --- shape-space panel (drawn beside the view, same clock; see pack_shape) ---------

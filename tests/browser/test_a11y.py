@@ -313,7 +313,7 @@ def test_phone_and_tablet(page_factory, app_url, output_dir, width, height):
     pg.screenshot(path=str(output_dir / f"a11y_{width}x{height}_full.png"), full_page=True)
     tops = pg.evaluate("""() => { const top = (s) => document.querySelector(s)
         .getBoundingClientRect().top + window.scrollY;
-        return {view: top('.saucer-view'), strip: top('.saucer-readout-strip'),
+        return {view: top('.saucer-stage'), strip: top('.saucer-readout-strip'),
                 slider: top('.saucer-phi_hat'), presets: top('.saucer-presets'),
                 readouts: top('.saucer-readouts')}; }""")
     assert max(tops["view"], tops["strip"]) < min(tops["slider"], tops["presets"],

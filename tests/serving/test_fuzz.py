@@ -64,7 +64,7 @@ WRITABLE = {"FloatSliderModel": "value", "TextModel": "value", "ToggleButtonsMod
             "DropdownModel": "index", "CheckboxModel": "value", "ToggleButtonModel": "value",
             "TabModel": "selected_index"}
 #: the app's outputs (whose every trait is the kernel's to set)
-OUTPUTS = {"saucer-readouts", "saucer-message", "saucer-share", "saucer-view-widget", "saucer-note",
+OUTPUTS = {"saucer-readouts", "saucer-message", "saucer-view-widget",
            "saucer-exports", "saucer-caption", "saucer-plots"}
 #: traits the app itself changes after any message (not part of "the last good state")
 VOLATILE = {"_msg_id"}
@@ -406,7 +406,7 @@ class AppSession:
         msg = self.s.message()
         if len(msg) > 400 or any(x in msg for x in LEAKS):
             problems.append(f"message not a short plain sentence: {msg[:200]!r}")
-        share = self.s.value("saucer-share") or ""
+        share = self.s.value("saucer-readouts") or ""  # holds the share link
         m = SHARE_RE.search(share)
         if not m:
             problems.append(f"no share link: {share[:200]!r}")

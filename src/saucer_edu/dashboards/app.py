@@ -174,12 +174,11 @@ class Dashboard(W.VBox):
 
         self.view = SaucerView(height=440)
         self.view.add_class("saucer-view-widget")
+        #: the readouts table, the robot's note and the share link: one widget, so that a
+        #: change sends them in one message (the compact strip for phones is drawn by the
+        #: view, from the same message as the picture)
         self.readouts = html_widget(cls="saucer-readouts")
-        #: the main readouts in one line under the view (shown on phones and tablets)
-        self.readout_strip = html_widget(cls="saucer-readout-strip")
         self.message = html_widget(cls="saucer-message")
-        self.note = html_widget(cls="saucer-note")
-        self.share = html_widget(cls="saucer-share")
         self.exports = html_widget(cls="saucer-exports")
         self.csv_button = button(
             "saucer-export-csv", "auto", description="CSV", icon="table", tooltip="trajectory as CSV"
@@ -244,12 +243,9 @@ class Dashboard(W.VBox):
             W.VBox,
             [
                 html_widget("<b>Readouts</b>"),
-                self.readouts,
-                self.note,
                 self.units,
                 self.projector,
-                html_widget("<b>Share and export</b>"),
-                self.share,
+                self.readouts,
                 box(
                     W.HBox,
                     [self.csv_button, self.gif_button, self.png_button],
@@ -264,7 +260,7 @@ class Dashboard(W.VBox):
         left.add_class("saucer-left")
         # at least 420 px for the view, but never wider than a phone's screen
         centre = W.VBox(
-            [self.view, self.readout_strip, self.message],
+            [self.view, self.message],
             layout=W.Layout(flex="1 1 480px", min_width="min(420px, 100%)"),
         )
         centre.add_class("saucer-centre")
@@ -447,10 +443,10 @@ class Dashboard(W.VBox):
             return
         self._summary = summary
         self.message.value = ""
-        self._push_view(summary)
+        rows = st.readouts(summary)  # the texts: formatted in state, once
+        self._push_view(summary, rows)
         self._schedule_plots()  # the pictures' messages leave the kernel before the texts'
-        self._push_readouts(summary)
-        self.share.value = self._share_html()
+        self._push_readouts(summary, rows)
 
     def show_error(self, text: str) -> None:
         """Show one plain sentence in the app's message area (e.g. from
@@ -461,7 +457,7 @@ class Dashboard(W.VBox):
         self.message.value = f"⚠ {html.escape(text)}"
         self.view.message = ""  # the banner under the view carries the message
 
-    def _push_view(self, s: st.Summary) -> None:
+    def _push_view(self, s: st.Summary, rows: list[tuple[str, str, str, str]]) -> None:
         tr = s.trajectory
         axes = list(s.robot.semi_axes) if s.robot.semi_axes else ex._axes_guess(s)
         rail = None if isinstance(s.gait, st.core.Tumbling) else float(s.gait.psi)
@@ -487,6 +483,9 @@ class Dashboard(W.VBox):
             actuator_radius=min(axes) / 5,
             units=s.length_unit,
             message="",
+            announce=_spoken(rows),
+            strip=[[label, f"{text}{_after(unit)}"] for key, label, text, unit in rows
+                   if key in _STRIP_KEYS],
             **self._shape_traits(s),
         )
 
@@ -521,25 +520,20 @@ class Dashboard(W.VBox):
             )
         return {"shape_frames": frames, "shape_info": info}
 
-    def _push_readouts(self, s: st.Summary) -> None:
-        cells = []
-        spoken = []
-        for key, label, text, unit in st.readouts(s):  # the text: formatted in state, once
-            after = unit if unit in ("°",) else f" {unit}" if unit else ""
-            spoken.append(f"{label} {text}{after}".replace("-", "\u2212"))
-            cells.append(
-                f"<tr><td>{_label_html(label)}</td><td class='v'><span "
-                f'class="saucer-{html.escape(key)}">{html.escape(text)}</span>'
-                f"{html.escape(after)}</td></tr>"
-            )
-        self.readouts.value = f"<table>{''.join(cells)}</table>"
-        strip = [
-            f"<span>{html.escape(label)} <b>{html.escape(text)}{html.escape(after)}</b></span>"
-            for key, label, text, after in _strip_rows(s)
+    def _push_readouts(self, s: st.Summary, rows: list[tuple[str, str, str, str]]) -> None:
+        """The readouts table, the robot's note and the share link, in one message."""
+        cells = [
+            f"<tr><td>{_label_html(label)}</td><td class='v'><span "
+            f'class="saucer-{html.escape(key)}">{html.escape(text)}</span>'
+            f"{html.escape(_after(unit))}</td></tr>"
+            for key, label, text, unit in rows
         ]
-        self.readout_strip.value = " · ".join(strip)
-        self.view.announce = "; ".join(spoken) + "."
-        self.note.value = html.escape(s.note)
+        note = f'<p class="saucer-note">{html.escape(s.note)}</p>' if s.note else ""
+        self.readouts.value = (
+            f"<table>{''.join(cells)}</table>{note}"
+            f'<p class="saucer-share-title"><b>Share and export</b></p>'
+            f'<div class="saucer-share">{self._share_html()}</div>'
+        )
 
     def _share_html(self) -> str:
         q = html.escape(self._state.to_query(), quote=True)
@@ -680,16 +674,19 @@ def _drawing_html() -> str:
     )
 
 
-#: readouts shown in the compact strip under the view on phones and tablets
+#: readouts shown in the compact strip over the view on phones and tablets
 _STRIP_KEYS = ("mean-speed", "mean-direction", "energy-ratio")
 
 
-def _strip_rows(s: st.Summary) -> list[tuple[str, str, str, str]]:
-    rows = []
-    for key, label, text, unit in st.readouts(s):
-        if key in _STRIP_KEYS:
-            rows.append((key, label, text, unit if unit in ("°",) else f" {unit}" if unit else ""))
-    return rows
+def _after(unit: str) -> str:
+    """What follows a readout's number: ``°`` directly, other units after a space."""
+    return unit if unit in ("°",) else f" {unit}" if unit else ""
+
+
+def _spoken(rows: list[tuple[str, str, str, str]]) -> str:
+    """The readouts as one sentence for the view's live region (minus signs spoken)."""
+    return "; ".join(f"{label} {text}{_after(unit)}" for _k, label, text, unit in rows).replace(
+        "-", "\u2212") + "."
 
 
 def _keep_preset(new: st.AppState, old: st.AppState) -> st.AppState:

@@ -62,7 +62,9 @@ class ParamSlider(anywidget.AnyWidget):
     #: the guard's allow-list: the browser may send ``value`` (a number in range), nothing else
     _browser_writable = {"value": _slider_value}
 
-    value = traitlets.Float(0.0).tag(sync=True)
+    #: no echo: the browser's own move needs no confirmation (the kernel sends the value back
+    #: only when it changes it, as for a preset), one message less per change
+    value = traitlets.Float(0.0).tag(sync=True, echo_update=False)
     min = traitlets.Float(0.0).tag(sync=True)
     max = traitlets.Float(1.0).tag(sync=True)
     step = traitlets.Float(0.01).tag(sync=True)

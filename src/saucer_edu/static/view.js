@@ -1883,6 +1883,24 @@ function readData(model) {
   };
 }
 
+// js/view/strip.js
+function createStrip() {
+  const element = el("div", { class: "saucer-readout-strip" });
+  const update = (pairs) => {
+    const items = [];
+    for (const p of Array.isArray(pairs) ? pairs : []) {
+      if (!Array.isArray(p) || p.length !== 2) continue;
+      const item = el("span");
+      const value = el("b");
+      value.textContent = String(p[1]);
+      item.append(`${String(p[0])} `, value);
+      items.push(item);
+    }
+    element.replaceChildren(...items.flatMap((x, i) => i ? [" · ", x] : [x]));
+  };
+  return { element, update };
+}
+
 // js/view/widget.js
 var CANVAS_LABEL = "Animation of the saucer swimming.";
 var KEYS_HINT = "Keys: space plays or pauses, arrows step, question mark lists all keys.";
@@ -1961,7 +1979,8 @@ function render({ model, el: host }) {
   row.append(stage, shape.element);
   const live = createLiveRegion();
   const help = createHelpDialog();
-  root.append(row, controls.element, hint, live.element, help.element);
+  const strip = createStrip();
+  root.append(strip.element, row, controls.element, hint, live.element, help.element);
   host.append(root);
   const ctx = canvas.getContext("2d");
   canvas.addEventListener("keydown", (ev) => {
@@ -2111,6 +2130,7 @@ function render({ model, el: host }) {
   on("shape_frames", shapeChanged);
   on("playing", () => setPlaying(model.get("playing") && !reducedMotion()));
   on("announce", () => live.say(model.get("announce") || ""));
+  on("strip", () => strip.update(model.get("strip")));
   on("mean_velocity", () => {
     if (!dataDirty) describeView();
   });
@@ -2140,6 +2160,7 @@ function render({ model, el: host }) {
   }
   root.saucerStateAt = (sim) => D.ok ? { ...stateAt(D, sim), L: D.L, m: D.m } : null;
   shape.update(model.get("shape_info"), model.get("shape_frames"));
+  strip.update(model.get("strip"));
   root.classList.toggle("saucer-projector", !!model.get("projector"));
   setSpeed(model.get("speed") || 1);
   setFollow(follow);
