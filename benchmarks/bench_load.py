@@ -106,9 +106,43 @@ def memory_breakdown() -> list[tuple[str, float, float]]:
         km.shutdown_kernel(now=True)
 
 
-async def phase(url: str, sessions: int, changes: int, pause: float, keep: list | None):
+async def phase(url: str, sessions: int, changes: int, pause: float, keep: list | None,
+                check: bool = True, on_ready=None):
     return await run_load(url, sessions, changes, pause_s=pause, timeout=120, keep=keep,
-                          close=keep is None, seed=0 if pause == 0 else 100)
+                          close=keep is None, seed=0 if pause == 0 else 100, check=check,
+                          on_ready=on_ready)
+
+
+class CpuMeter:
+    """CPU seconds (user + system) of the server, its kernels and this process (the load
+    generator) between :meth:`start` and :meth:`stop`."""
+
+    def __init__(self, server: psutil.Process) -> None:
+        self.server = server
+        self.me = psutil.Process()
+        self.t0: dict = {}
+        self.used: dict[str, float] = {}
+
+    @staticmethod
+    def _cpu(p: psutil.Process) -> float:
+        try:
+            t = p.cpu_times()
+        except psutil.Error:
+            return 0.0
+        return t.user + t.system
+
+    def _now(self) -> dict:
+        kids = {p.pid: self._cpu(p) for p in self.server.children(recursive=True)}
+        return {"server": self._cpu(self.server), "client": self._cpu(self.me), "kernels": kids}
+
+    def start(self) -> None:
+        self.t0 = self._now()
+
+    def stop(self) -> None:
+        t1 = self._now()
+        self.used = {"server": t1["server"] - self.t0["server"],
+                     "client": t1["client"] - self.t0["client"],
+                     "kernels": sum(c - self.t0["kernels"].get(pid, c) for pid, c in t1["kernels"].items())}
 
 
 async def close_all(sessions: list[WidgetSession]) -> None:
@@ -128,6 +162,8 @@ def main() -> int:
                     help="e.g. benchmarks/app_with_plots.ipynb: every panel open (plots, energy "
                          "budget; the shape-space panel is always open)")
     ap.add_argument("--no-breakdown", action="store_true", help="skip the kernel memory breakdown")
+    ap.add_argument("--no-floor", action="store_true",
+                    help="skip the floor: the same drag on benchmarks/floor_slider.ipynb")
     a = ap.parse_args()
     load0 = os.getloadavg()
     print(f"# {a.sessions} sessions x {a.changes} changes; machine: {platform.machine()}, "
@@ -141,8 +177,12 @@ def main() -> int:
         loop = asyncio.new_event_loop()
         try:
             t0 = time.monotonic()
-            drag = loop.run_until_complete(phase(server.url, a.sessions, a.changes, 0.0, keep))
+            meter = CpuMeter(server.proc)
+            drag = loop.run_until_complete(phase(server.url, a.sessions, a.changes, 0.0, keep,
+                                                 on_ready=meter.start))
+            meter.stop()
             out["drag"] = drag
+            out["cpu"] = meter.used
             kernels = server.kernels()
             ids = {s.kernel_id for s in drag.sessions if s.kernel_id}
             session_uss = [uss(p) for kid, p in kernels.items() if kid in ids]
@@ -159,6 +199,18 @@ def main() -> int:
             out["wall"] = time.monotonic() - t0
         finally:
             loop.close()
+    if not a.no_floor:
+        with serve("benchmarks/floor_slider.ipynb", name="bench-floor") as server:
+            loop = asyncio.new_event_loop()
+            try:
+                meter = CpuMeter(server.proc)
+                out["floor"] = loop.run_until_complete(
+                    phase(server.url, a.sessions, a.changes, 0.0, None, check=False,
+                          on_ready=meter.start))
+                meter.stop()
+                out["floor_cpu"] = meter.used
+            finally:
+                loop.close()
     breakdown = [] if a.no_breakdown else memory_breakdown()
 
     # ------------------------------------------------------------------ report
@@ -181,6 +233,19 @@ def main() -> int:
     print(f"| update latency, {a.sessions} sessions dragging at once (no pause): p50 / p90 / p99 / max "
           f"| p90 <= 150 ms | {fmt(d['p50_ms'])} / **{fmt(d['p90_ms'])}** / {fmt(d['p99_ms'])} / "
           f"{fmt(d['max_ms'])} ms |")
+    n_drag = max(1, d["changes"])
+    cpu = {k: 1000 * x / n_drag for k, x in out["cpu"].items()}
+    print(f"| CPU per change while dragging: kernels / server / load generator | | "
+          f"{cpu['kernels']:.1f} / {cpu['server']:.1f} / {cpu['client']:.1f} ms "
+          f"({sum(cpu.values()):.1f} ms on {psutil.cpu_count()} cores) |")
+    if "floor" in out:
+        f = out["floor"].summary()
+        fc = {k: 1000 * x / max(1, f["changes"]) for k, x in out["floor_cpu"].items()}
+        print(f"| floor, same run: {a.sessions} sessions dragging a slider that sets one HTML "
+              f"(`benchmarks/floor_slider.ipynb`): p50 / p90 | | {fmt(f['p50_ms'])} / "
+              f"**{fmt(f['p90_ms'])}** ms; CPU per change {fc['kernels']:.1f} / {fc['server']:.1f} / "
+              f"{fc['client']:.1f} ms |")
+        print(f"| app over floor (p90s), same run | | {d['p90_ms'] / f['p90_ms']:.2f} |")
     for pause, q in paced:
         print(f"| update latency, {a.sessions} sessions, pause after each readout uniform in "
               f"[0, {2 * pause:g}] s: p50 / p90 / p99 / max | p90 <= 150 ms | {fmt(q['p50_ms'])} / "

@@ -273,9 +273,15 @@ class WidgetSession:
 
     async def update(self, model_id: str, state: dict, buffer_paths: list | None = None,
                      buffers: list[bytes] | None = None) -> str:
-        """Send a widget state update to the kernel, as the browser does when a control moves."""
-        return await self.send("comm_msg", {"comm_id": model_id, "data": {
+        """Send a widget state update to the kernel, as the browser does when a control moves.
+
+        Like the browser's widget model, the local copy takes the new state at once (the
+        kernel need not echo it; what it refuses, it sends back corrected)."""
+        mid = await self.send("comm_msg", {"comm_id": model_id, "data": {
             "method": "update", "state": state, "buffer_paths": buffer_paths or []}}, buffers=buffers)
+        if isinstance(state, dict) and model_id in self.models and not buffer_paths:
+            self.models[model_id].update(state)
+        return mid
 
     async def custom(self, model_id: str, content: dict) -> str:
         """Send a custom widget message, e.g. ``{"event": "click"}`` to a button."""

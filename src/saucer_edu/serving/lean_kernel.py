@@ -32,9 +32,25 @@ def _limit_malloc_arenas(n: int = 2) -> None:
         pass
 
 
+def _skip_empty_flushes() -> None:
+    """After every request ipykernel flushes stdout and stderr, and each flush waits for the
+    IOPub thread twice, also when nothing was written. Skip the wait when no output is
+    pending: a widget change then costs two thread hand-offs fewer."""
+    from ipykernel.iostream import OutStream
+
+    flush = OutStream.flush
+
+    def lean_flush(self: OutStream) -> None:
+        if self._flush_pending or self._subprocess_flush_pending or self.echo is not None:
+            flush(self)
+
+    OutStream.flush = lean_flush  # type: ignore[method-assign]
+
+
 def main() -> None:
     """Start the kernel (arguments as for ``ipykernel_launcher``)."""
     _limit_malloc_arenas()
+    _skip_empty_flushes()
     sys.modules["debugpy"] = None  # type: ignore[assignment] # ipykernel then runs without it
     from ipykernel.kernelapp import launch_new_instance
 

@@ -17,6 +17,7 @@ import asyncio
 import random
 import statistics
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from .client import WidgetSession, expected_readouts, parse_readouts
@@ -64,7 +65,8 @@ async def one_change(s: WidgetSession, slider: str, readouts: str, value: float,
         lambda m: m.msg_type == "comm_msg" and m.content.get("comm_id") == readouts
         and "value" in m.content.get("data", {}).get("state", {}), timeout, since=n)
     got = parse_readouts(m.content["data"]["state"]["value"])
-    bad = [f"{k}: {got.get(k)!r} != {want[k]!r}" for k in CHECKED if got.get(k) != want[k]]
+    bad = [f"{k}: {got.get(k)!r} != {want.get(k)!r}" for k in CHECKED
+           if got.get(k) != want.get(k)] if want else []  # {}: nothing to compare with
     return 1000 * (m.t - t), (f"φ̂={value}: " + "; ".join(bad)) if bad else ""
 
 
@@ -157,16 +159,19 @@ async def _session(i: int, url: str, values: list[float], expected: dict[float, 
 
 async def run_load(url: str, sessions: int = 20, changes: int = 50, pause_s: float = 0.0,
                    together: bool = True, timeout: float = 60.0, close: bool = True,
-                   keep: list[WidgetSession] | None = None, seed: int = 0) -> LoadResult:
+                   keep: list[WidgetSession] | None = None, seed: int = 0, check: bool = True,
+                   on_ready: Callable[[], None] | None = None) -> LoadResult:
     """Open ``sessions`` app sessions at once, each making ``changes`` φ̂ changes.
 
     ``pause_s`` is the mean pause between a readout and the next change (0: drag without
     pause); with ``together`` the changes start when every session is ready. Sessions are
     closed as a browser tab is (the kernel shut down), unless ``keep`` is a list, which
-    then receives the open sessions (for memory measurements).
+    then receives the open sessions (for memory measurements). ``check=False`` compares no
+    readouts (for a reference notebook that is not the app); ``on_ready`` is called when every
+    session is ready, just before the changes start (e.g. to read CPU counters).
     """
     plans = [phi_hat_values(changes, seed + i) for i in range(sessions)]
-    expected = {v: expected_readouts(phi_hat=v) for plan in plans for v in plan}
+    expected = {v: expected_readouts(phi_hat=v) if check else {} for plan in plans for v in plan}
     ready = asyncio.Event() if together else None
     t_ready: list[float] = []
     t0 = time.monotonic()
@@ -175,6 +180,8 @@ async def run_load(url: str, sessions: int = 20, changes: int = 50, pause_s: flo
     if ready is not None:
         while len(t_ready) + sum(t.done() for t in tasks) < sessions:
             await asyncio.sleep(0.05)
+        if on_ready is not None:
+            on_ready()
         ready.set()
     start_wall = (max(t_ready) - t0) if t_ready else float("nan")
     results = await asyncio.gather(*tasks)

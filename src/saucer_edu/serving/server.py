@@ -303,7 +303,11 @@ class GuardedWebsocketConnection(ZMQChannelsWebsocketConnection):
         if channel == "iopub" and not self.multi_kernel_manager.allow_tracebacks:
             try:
                 _, parts = self.session.feed_identities(outgoing_msg)
-                msg_type = self.session.unpack(parts[1]).get("msg_type")
+                header = parts[1] if isinstance(parts[1], bytes) else bytes(parts[1])
+                # most messages are widget updates: parse the header only when it may name
+                # one of the two types that are held back
+                held = b"execute_input" in header or b"stream" in header
+                msg_type = self.session.unpack(header).get("msg_type") if held else ""
                 if msg_type == "execute_input":
                     return None
                 if msg_type == "stream":
