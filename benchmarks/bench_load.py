@@ -204,11 +204,13 @@ def main() -> int:
             loop = asyncio.new_event_loop()
             try:
                 meter = CpuMeter(server.proc)
+                kept: list[WidgetSession] = []
                 out["floor"] = loop.run_until_complete(
-                    phase(server.url, a.sessions, a.changes, 0.0, None, check=False,
+                    phase(server.url, a.sessions, a.changes, 0.0, kept, check=False,
                           on_ready=meter.start))
-                meter.stop()
+                meter.stop()  # before closing: the kernels' counters go with them
                 out["floor_cpu"] = meter.used
+                loop.run_until_complete(close_all(kept))
             finally:
                 loop.close()
     breakdown = [] if a.no_breakdown else memory_breakdown()

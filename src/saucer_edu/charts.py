@@ -73,7 +73,10 @@ class ChartsView(anywidget.AnyWidget):
 
     def set_charts(self, charts: Sequence[Chart]) -> None:
         """Send ``charts`` in one message."""
-        data, spec = pack_charts(charts)
+        self.set_packed(*pack_charts(charts))
+
+    def set_packed(self, data: bytes, spec: list[dict]) -> None:
+        """Send charts already packed by :func:`pack_charts`, in one message."""
         with self.hold_sync():
             self.spec = spec
             self.data = data

@@ -130,7 +130,8 @@ def test_lean_kernels_run_code_without_the_debugger_and_use_less_memory():
 
     probe = ("import sys, saucer_edu.state as s; "
              "print('debugpy' in sys.modules and sys.modules['debugpy'] is not None, "
-             "get_ipython().history_manager.enabled, round(s.evaluate(s.AppState()).speed, 12))")
+             "get_ipython().history_manager.enabled, round(s.evaluate(s.AppState()).speed, 12)); "
+             "sys.stdout.write('tail')")  # the lean kernel skips only empty flushes: all arrives
     got, uss = {}, {}
     for lean in (True, False):
         km, kc = start(lean)
@@ -145,5 +146,6 @@ def test_lean_kernels_run_code_without_the_debugger_and_use_less_memory():
     assert got[True].split()[:2] == ["False", "False"], got
     assert got[False].split()[:2] == ["True", "True"], got
     assert got[True].split()[2] == got[False].split()[2]  # the same physics
+    assert got[True].endswith("tail") and got[False].endswith("tail"), got
     print(f"\nkernel USS after the same code: lean {uss[True]:.1f} MiB, stock {uss[False]:.1f} MiB")
     assert uss[True] < uss[False] - 4, uss

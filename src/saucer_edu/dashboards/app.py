@@ -29,7 +29,7 @@ import ipywidgets as W
 import numpy as np
 
 from .. import state as st
-from ..charts import ChartsView
+from ..charts import ChartsView, pack_charts
 from ..view import SaucerView, pack_shape
 from . import exports as ex
 from .guard import BrowserGuard
@@ -444,8 +444,13 @@ class Dashboard(W.VBox):
         self._summary = summary
         self.message.value = ""
         rows = st.readouts(summary)  # the texts: formatted in state, once
+        # everything is computed first, then sent back to back: the panels' messages reach
+        # the browser together (drawn in one frame), the pictures' before the texts'
+        plots = pack_charts(st.charts(summary)) if self._show_plots else None
         self._push_view(summary, rows)
-        self._schedule_plots()  # the pictures' messages leave the kernel before the texts'
+        if plots is not None:
+            self.charts_view.projector = summary.state.projector
+            self.charts_view.set_packed(*plots)
         self._push_readouts(summary, rows)
 
     def show_error(self, text: str) -> None:
@@ -568,10 +573,6 @@ class Dashboard(W.VBox):
             self.plots_box.children = [self.plots_toggle, self.charts_view]
         else:
             self.plots_box.children = [self.plots_toggle]
-
-    def _schedule_plots(self) -> None:
-        if self._show_plots:
-            self.render_plots()  # a few arrays: sent with the view's data, drawn in the browser
 
     @_owning
     def render_plots(self) -> None:

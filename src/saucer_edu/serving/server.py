@@ -289,6 +289,13 @@ class GuardedWebsocketConnection(ZMQChannelsWebsocketConnection):
         mark = getattr(self.multi_kernel_manager, "connected", None)
         if mark is not None:
             mark(self.kernel_id)
+        # TCP_NODELAY: a change sends several frames at once (view, charts, readouts); with
+        # Nagle's algorithm a frame that follows a large one waits for the browser's delayed
+        # acknowledgement (15 ms measured between the view's and the charts' frames)
+        try:
+            self.websocket_handler.set_nodelay(True)
+        except (AssertionError, AttributeError, OSError):  # socket already gone
+            pass
         return super().connect()
 
     def handle_incoming_message(self, incoming_msg) -> None:
