@@ -139,6 +139,26 @@ def test_most_efficient_button_sets_the_optimum_and_the_link_carries_it(psi, phi
     assert f"b1={d.state.b[0]!r}" in d.readouts.value  # the share link
 
 
+def test_a_chart_that_cannot_be_drawn_leaves_the_rest_of_the_app_working(monkeypatch):
+    import saucer_edu.dashboards.app as app_module
+
+    d = Dashboard(plots=True)
+    before = d.charts_view.data
+
+    def broken(charts):
+        raise ValueError("a chart series contains NaN or infinite values")
+
+    monkeypatch.setattr(app_module, "pack_charts", broken)
+    d.set(phi_hat=1.3)
+    assert d.message.value.startswith("⚠ The plots cannot be drawn")
+    speed = f"{d.summary.speed:.6g}"
+    assert speed in d.view.announce and speed in d.readouts.value  # the view and readouts moved on
+    assert d.charts_view.data == before  # the last good charts stay
+    monkeypatch.undo()
+    d.set(phi_hat=1.4)
+    assert d.message.value == "" and d.charts_view.data != before
+
+
 def test_most_efficient_for_phi_hat_zero_is_a_message():
     d = Dashboard(query="phi_hat=0")
     before = d.state

@@ -444,9 +444,14 @@ class Dashboard(W.VBox):
         self._summary = summary
         self.message.value = ""
         rows = st.readouts(summary)  # the texts: formatted in state, once
-        # everything is computed first, then sent back to back: the panels' messages reach
-        # the browser together (drawn in one frame), the pictures' before the texts'
-        plots = pack_charts(st.charts(summary)) if self._show_plots else None
+        # everything is computed first, then sent back to back (the pictures' messages
+        # before the texts'), so that the panels' messages leave the kernel together
+        plots = None
+        if self._show_plots:
+            try:
+                plots = pack_charts(st.charts(summary))
+            except ValueError as e:  # a chart that cannot be drawn: the rest still updates
+                self._error(f"The plots cannot be drawn for this state: {e}.")
         self._push_view(summary, rows)
         if plots is not None:
             self.charts_view.projector = summary.state.projector
