@@ -273,3 +273,27 @@ def test_an_error_in_a_callback_is_reported_as_ipywidgets_reports_it(dash, caplo
     assert any("bug in an observer" in str(r.exc_info[1]) for r in caplog.records if r.exc_info)
     c.slider.unobserve(explode, "value")
     good_move(dash, 1.6)
+
+
+def test_a_move_that_crossed_a_preset_is_confirmed_to_the_browser(dash, monkeypatch):
+    """The slider sends no echo of every move (one message less per change). A move sent
+    while the kernel was applying a preset reaches the browser after the preset's value: the
+    kernel then sends the move back once, so the slider shows the value in force."""
+    slider = find(dash, "saucer-phi_hat")
+    sent: list[dict] = []
+    orig = type(slider)._send
+    monkeypatch.setattr(type(slider), "_send", lambda self, msg, buffers=None: (
+        sent.append(msg) if self is slider else None, orig(self, msg, buffers))[1])
+    from_browser(slider, {"value": 1.1})
+    assert dash.state.phi_hat == 1.1
+    assert not [m for m in sent if "value" in m.get("state", {})]  # no echo of a plain move
+    dash.apply_preset(st.preset_names()[1])  # the kernel sets the slider (the browser sees P)
+    preset_value = slider.value
+    assert [m["state"]["value"] for m in sent if "value" in m.get("state", {})] == [preset_value]
+    sent.clear()
+    from_browser(slider, {"value": 0.7})  # the move the browser had sent before P arrived
+    assert dash.state.phi_hat == 0.7
+    assert [m["state"]["value"] for m in sent if "value" in m.get("state", {})] == [0.7]
+    sent.clear()
+    from_browser(slider, {"value": 0.8})  # later moves: no echo again
+    assert dash.state.phi_hat == 0.8 and not [m for m in sent if "value" in m.get("state", {})]

@@ -154,6 +154,13 @@ def test_a_chart_that_cannot_be_drawn_leaves_the_rest_of_the_app_working(monkeyp
     speed = f"{d.summary.speed:.6g}"
     assert speed in d.view.announce and speed in d.readouts.value  # the view and readouts moved on
     assert d.charts_view.data == before  # the last good charts stay
+    def crash(charts):
+        raise ZeroDivisionError("float division by zero")
+
+    monkeypatch.setattr(app_module, "pack_charts", crash)  # any failure, also when opened
+    d.plots_toggle.value = False
+    d.plots_toggle.value = True
+    assert d.message.value == "⚠ The plots cannot be drawn for this state (ZeroDivisionError)."
     monkeypatch.undo()
     d.set(phi_hat=1.4)
     assert d.message.value == "" and d.charts_view.data != before

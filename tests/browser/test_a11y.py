@@ -326,6 +326,8 @@ def test_phone_and_tablet(page_factory, app_url, output_dir, width, height):
         .map((s) => document.querySelector(s)).filter((e) => e && !e.hidden)
         .map((e) => e.getBoundingClientRect().top)""")
     assert order == sorted(order), order  # the playback bar right under the animation
+    assert pg.is_visible(".saucer-readout-strip")  # shown on this screen (hidden on wide ones)
+    assert pg.locator(".saucer-readout-strip").bounding_box()["height"] > 10
     strip = pg.inner_text(".saucer-readout-strip")
     assert pg.inner_text(".saucer-mean-speed") in strip and "energy ratio" in strip
     sw = pg.evaluate("() => [document.documentElement.scrollWidth, window.innerWidth]")
@@ -437,6 +439,7 @@ def test_no_cut_labels_and_plain_preset_names(page_factory, app_url, width):
     assert pg.locator(".saucer-preset-ex2-simplest").inner_text().strip() == \
         "Ex. 2 · simplest zigzag"
     assert pg.evaluate(CUT) == []
+    assert not pg.is_visible(".saucer-readout-strip")  # the readouts column shows them
     lab = pg.locator(".saucer-readouts td:first-child").filter(has_text="energy ratio ⟨|Ṽ*|²⟩/|V̄*|²")
     assert lab.count() == 1
     formula = lab.locator(".saucer-formula")

@@ -446,12 +446,7 @@ class Dashboard(W.VBox):
         rows = st.readouts(summary)  # the texts: formatted in state, once
         # everything is computed first, then sent back to back (the pictures' messages
         # before the texts'), so that the panels' messages leave the kernel together
-        plots = None
-        if self._show_plots:
-            try:
-                plots = pack_charts(st.charts(summary))
-            except ValueError as e:  # a chart that cannot be drawn: the rest still updates
-                self._error(f"The plots cannot be drawn for this state: {e}.")
+        plots = self._plots_data(summary) if self._show_plots else None
         self._push_view(summary, rows)
         if plots is not None:
             self.charts_view.projector = summary.state.projector
@@ -579,6 +574,17 @@ class Dashboard(W.VBox):
         else:
             self.plots_box.children = [self.plots_toggle]
 
+    def _plots_data(self, s: st.Summary) -> tuple[bytes, list[dict]] | None:
+        """The charts of ``s`` packed for the browser, or ``None`` (with a message) when they
+        cannot be drawn: the view and the readouts still update."""
+        try:
+            return pack_charts(st.charts(s))
+        except ValueError as e:
+            self._error(f"The plots cannot be drawn for this state: {str(e).rstrip('.')}.")
+        except Exception as e:  # noqa: BLE001 - the app must keep working
+            self._error(f"The plots cannot be drawn for this state ({type(e).__name__}).")
+        return None
+
     @_owning
     def render_plots(self) -> None:
         """Send speed vs φ̂ (or the path), the energy split, σ(τ) and the energy budget of
@@ -586,8 +592,10 @@ class Dashboard(W.VBox):
         s = self._summary
         if s is None or not self._show_plots:
             return
-        self.charts_view.projector = s.state.projector
-        self.charts_view.set_charts(st.charts(s))
+        plots = self._plots_data(s)
+        if plots is not None:
+            self.charts_view.projector = s.state.projector
+            self.charts_view.set_packed(*plots)
 
     # ------------------------------------------------------------------ export
     @_owning

@@ -62,8 +62,10 @@ class ParamSlider(anywidget.AnyWidget):
     #: the guard's allow-list: the browser may send ``value`` (a number in range), nothing else
     _browser_writable = {"value": _slider_value}
 
-    #: no echo: the browser's own move needs no confirmation (the kernel sends the value back
-    #: only when it changes it, as for a preset), one message less per change
+    #: no echo of every move (one message less per change): the browser shows its own move,
+    #: and the kernel sends a value when it sets one itself (a preset) — and once more after
+    #: the next move from the browser, which may have crossed that value on the way
+    #: (see :meth:`set_state`)
     value = traitlets.Float(0.0).tag(sync=True, echo_update=False)
     min = traitlets.Float(0.0).tag(sync=True)
     max = traitlets.Float(1.0).tag(sync=True)
@@ -78,6 +80,21 @@ class ParamSlider(anywidget.AnyWidget):
         if not (math.isfinite(self.min) and math.isfinite(self.max) and self.min < self.max):
             raise ValueError(f"min and max must be finite with min < max, got {self.min!r}, {self.max!r}")
         self.decimals = decimals_for(self.step)
+        self._kernel_moved = False
+        self.observe(self._note_kernel_move, "value")
+
+    def _note_kernel_move(self, change) -> None:
+        if "value" not in self._property_lock:  # set by the kernel, not by the browser
+            self._kernel_moved = True
+
+    def set_state(self, sync_data) -> None:
+        """Apply a move from the browser. After the kernel has set the value itself, the
+        next move is confirmed once: had it been sent before the kernel's value arrived, the
+        browser would now show the kernel's value while the kernel holds the move."""
+        super().set_state(sync_data)
+        if "value" in sync_data and self._kernel_moved:
+            self._kernel_moved = False
+            self.send_state("value")
 
     @traitlets.validate("value")
     def _clamp(self, proposal):
