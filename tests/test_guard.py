@@ -293,7 +293,9 @@ def test_a_move_that_crossed_a_preset_is_confirmed_to_the_browser(dash, monkeypa
     sent.clear()
     from_browser(slider, {"value": 0.7})  # the move the browser had sent before P arrived
     assert dash.state.phi_hat == 0.7
-    assert [m["state"]["value"] for m in sent if "value" in m.get("state", {})] == [0.7]
+    # an echo of that move (a browser that has moved on since ignores it), not an update
+    assert [(m["method"], m["state"]["value"]) for m in sent
+            if "value" in m.get("state", {})] == [("echo_update", 0.7)]
     sent.clear()
     from_browser(slider, {"value": 0.8})  # later moves: no echo again
     assert dash.state.phi_hat == 0.8 and not [m for m in sent if "value" in m.get("state", {})]

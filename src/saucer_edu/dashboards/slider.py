@@ -89,12 +89,15 @@ class ParamSlider(anywidget.AnyWidget):
 
     def set_state(self, sync_data) -> None:
         """Apply a move from the browser. After the kernel has set the value itself, the
-        next move is confirmed once: had it been sent before the kernel's value arrived, the
-        browser would now show the kernel's value while the kernel holds the move."""
+        next move is echoed once: had it been sent before the kernel's value arrived, the
+        browser would now show the kernel's value while the kernel holds the move. It is an
+        ``echo_update`` answering that move, so a browser that has moved on since ignores it
+        (ipywidgets' front end matches an echo with the last message it sent)."""
         super().set_state(sync_data)
-        if "value" in sync_data and self._kernel_moved:
+        if isinstance(sync_data, dict) and "value" in sync_data and self._kernel_moved:
             self._kernel_moved = False
-            self.send_state("value")
+            self._send({"method": "echo_update", "state": {"value": sync_data["value"]},
+                        "buffer_paths": []})
 
     @traitlets.validate("value")
     def _clamp(self, proposal):
