@@ -448,9 +448,7 @@ class Dashboard(W.VBox):
         # before the texts'), so that the panels' messages leave the kernel together
         plots = self._plots_data(summary) if self._show_plots else None
         self._push_view(summary, rows)
-        if plots is not None:
-            self.charts_view.projector = summary.state.projector
-            self.charts_view.set_packed(*plots)
+        self._send_plots(summary, plots)
         self._push_readouts(summary, rows)
 
     def show_error(self, text: str) -> None:
@@ -592,7 +590,9 @@ class Dashboard(W.VBox):
         s = self._summary
         if s is None or not self._show_plots:
             return
-        plots = self._plots_data(s)
+        self._send_plots(s, self._plots_data(s))
+
+    def _send_plots(self, s: st.Summary, plots: tuple[bytes, list[dict]] | None) -> None:
         if plots is not None:
             self.charts_view.projector = s.state.projector
             self.charts_view.set_packed(*plots)
