@@ -163,7 +163,7 @@ def test_exports(dash):
 
 def test_plots_panel_opens_on_request():
     d = Dashboard()
-    assert d.plots_box.children == (d.plots_toggle,) and not d.charts_view.spec
+    assert d.plots_box.children == (d.plots_toggle,) and not d.charts_view.packed()[1]
     d.plots_toggle.value = True  # the student opens the panel: its arrays are sent at once
     assert d.charts_view in d.plots_box.children
     assert list(d.charts_view.charts()) == ["speed", "energy-split", "sigma", "energy-budget"]
@@ -173,7 +173,7 @@ def test_plots_panel_opens_on_request():
     assert list(d.charts_view.charts())[0] == "speed"
     d.plots_toggle.value = False
     assert d.plots_box.children == (d.plots_toggle,)
-    assert Dashboard(plots=True).charts_view.spec
+    assert Dashboard(plots=True).charts_view.packed()[1]
 
 
 def test_a_session_with_every_panel_open_imports_neither_matplotlib_nor_scipy_solvers():

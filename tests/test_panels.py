@@ -143,7 +143,7 @@ def test_a_chart_that_cannot_be_drawn_leaves_the_rest_of_the_app_working(monkeyp
     import saucer_edu.dashboards.app as app_module
 
     d = Dashboard(plots=True)
-    before = d.charts_view.data
+    before = d.view.chart_data  # the charts travel in the view's message
 
     def broken(charts):
         raise ValueError("a chart series contains NaN or infinite values")
@@ -153,7 +153,7 @@ def test_a_chart_that_cannot_be_drawn_leaves_the_rest_of_the_app_working(monkeyp
     assert d.message.value.startswith("⚠ The plots cannot be drawn")
     speed = f"{d.summary.speed:.6g}"
     assert speed in d.view.announce and speed in d.readouts.value  # the view and readouts moved on
-    assert d.charts_view.data == before  # the last good charts stay
+    assert d.view.chart_data == before  # the last good charts stay
     def crash(charts):
         raise ZeroDivisionError("float division by zero")
 
@@ -163,7 +163,7 @@ def test_a_chart_that_cannot_be_drawn_leaves_the_rest_of_the_app_working(monkeyp
     assert d.message.value == "⚠ The plots cannot be drawn for this state (ZeroDivisionError)."
     monkeypatch.undo()
     d.set(phi_hat=1.4)
-    assert d.message.value == "" and d.charts_view.data != before
+    assert d.message.value == "" and d.view.chart_data != before
 
 
 def test_most_efficient_for_phi_hat_zero_is_a_message():
@@ -205,10 +205,13 @@ def test_the_browser_can_change_nothing_in_the_panels():
     from widget_support import from_browser
 
     d = Dashboard(plots=True)
-    spec, info = list(d.charts_view.spec), dict(d.view.shape_info)
+    spec, info = list(d.view.chart_spec), dict(d.view.shape_info)
     from_browser(d.charts_view, {"spec": [{"key": "forged"}]})
+    from_browser(d.charts_view, {"source": None})
     from_browser(d.view, {"shape_info": {"message": "forged"}})
-    assert d.charts_view.spec == spec and d.view.shape_info == info
+    from_browser(d.view, {"chart_spec": [{"key": "forged"}]})
+    assert d.view.chart_spec == spec and d.view.shape_info == info
+    assert d.charts_view.source is d.view and d.charts_view.spec == []
     assert "not allowed" in d.message.value or "may not" in d.message.value, d.message.value
 
 
@@ -219,3 +222,49 @@ def test_charts_bundle_never_writes_to_the_kernel():
     assert re.search(r"export default|export \{[^}]*\bas default\b", w._esm)
     assert ".saucer-charts" in w._css
     assert "save_changes(" not in w._esm and "model.set(" not in w._esm
+
+
+def test_every_picture_of_a_change_travels_in_one_message(monkeypatch):
+    """With every panel open, a slider move sends the trajectory, the shape-space panel and
+    the charts in the view's one message (the browser paints them in the same frame); the
+    charts widget itself sends nothing. The charts drawn are the library's."""
+    import ipywidgets as W
+
+    from widget_support import from_browser
+
+    d = Dashboard(plots=True)
+    sent: list[tuple[W.Widget, dict]] = []
+    orig = W.Widget._send
+    monkeypatch.setattr(W.Widget, "_send", lambda self, msg, buffers=None: (
+        sent.append((self, msg)), orig(self, msg, buffers))[1])
+    from_browser(d.controls["phi_hat"].slider, {"value": 1.3})
+    assert d.state.phi_hat == 1.3
+    assert not [m for w, m in sent if w is d.charts_view]
+    pictures = [set(m["state"]) | {p[0] for p in m["buffer_paths"]} for w, m in sent
+                if w is d.view]
+    assert len(pictures) == 1  # binary traits travel as the message's buffers
+    assert {"frames", "shape_frames", "chart_data", "chart_spec"} <= pictures[0]
+    c = d.charts_view.charts()
+    assert c["speed"]["series"][1]["x"][0] == 1.3  # the current φ̂, marked on the sweep
+    d.plots_toggle.value = False  # closed: the charts are not sent
+    sent.clear()
+    from_browser(d.controls["phi_hat"].slider, {"value": 1.4})
+    assert [m for w, m in sent if w is d.view]
+    assert not [m for w, m in sent if w is d.view and ["chart_data"] in m["buffer_paths"]]
+
+
+def test_a_charts_source_must_carry_charts():
+    from saucer_edu.charts import ChartsView
+    from saucer_edu.view import SaucerView
+
+    with pytest.raises(Exception, match="chart_data and chart_spec"):
+        ChartsView(source=ChartsView())
+    v = SaucerView()
+    w = ChartsView(source=v)
+    d = Dashboard(plots=True)
+    w.set_packed(*d.charts_view.packed())
+    assert w.spec == [] and v.chart_spec == d.view.chart_spec and list(w.charts()) == list(
+        d.charts_view.charts())
+    alone = ChartsView()
+    alone.set_packed(*d.charts_view.packed())
+    assert alone.data == d.view.chart_data and list(alone.charts()) == list(w.charts())

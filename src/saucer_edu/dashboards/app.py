@@ -205,7 +205,8 @@ class Dashboard(W.VBox):
         )
         name_for_messages(self.best_button, "most efficient gait")
         self.best_button.on_click(lambda _b: self.apply_most_efficient())
-        self.charts_view = ChartsView(layout=W.Layout(width="100%"))
+        # the charts travel in the view's message (one message for every picture of a change)
+        self.charts_view = ChartsView(source=self.view, layout=W.Layout(width="100%"))
         self.charts_view.add_class("saucer-plots")
         self.plots_toggle = name_for_messages(
             W.ToggleButton(
@@ -444,11 +445,12 @@ class Dashboard(W.VBox):
         self._summary = summary
         self.message.value = ""
         rows = st.readouts(summary)  # the texts: formatted in state, once
-        # everything is computed first, then sent back to back (the pictures' messages
-        # before the texts'), so that the panels' messages leave the kernel together
+        # everything is computed first, then sent: the pictures (view, shape space, charts)
+        # in one message, so the browser paints them in the same frame, then the texts
         plots = self._plots_data(summary) if self._show_plots else None
-        self._push_view(summary, rows)
-        self._send_plots(summary, plots)
+        if plots is not None:
+            self.charts_view.projector = summary.state.projector
+        self._push_view(summary, rows, plots)
         self._push_readouts(summary, rows)
 
     def show_error(self, text: str) -> None:
@@ -460,7 +462,10 @@ class Dashboard(W.VBox):
         self.message.value = f"⚠ {html.escape(text)}"
         self.view.message = ""  # the banner under the view carries the message
 
-    def _push_view(self, s: st.Summary, rows: list[tuple[str, str, str, str]]) -> None:
+    def _push_view(self, s: st.Summary, rows: list[tuple[str, str, str, str]],
+                   plots: tuple[bytes, list[dict]] | None = None) -> None:
+        """The view's message: trajectory, scene, phone strip, spoken readouts, the
+        shape-space panel and, when ``plots`` are given, the charts (``ChartsView.source``)."""
         tr = s.trajectory
         axes = list(s.robot.semi_axes) if s.robot.semi_axes else ex._axes_guess(s)
         rail = None if isinstance(s.gait, st.core.Tumbling) else float(s.gait.psi)
@@ -490,6 +495,7 @@ class Dashboard(W.VBox):
             strip=[[label, f"{text}{_after(unit)}"] for key, label, text, unit in rows
                    if key in _STRIP_KEYS],
             **self._shape_traits(s),
+            **({} if plots is None else {"chart_data": plots[0], "chart_spec": plots[1]}),
         )
 
     @staticmethod
@@ -590,12 +596,10 @@ class Dashboard(W.VBox):
         s = self._summary
         if s is None or not self._show_plots:
             return
-        self._send_plots(s, self._plots_data(s))
-
-    def _send_plots(self, s: st.Summary, plots: tuple[bytes, list[dict]] | None) -> None:
+        plots = self._plots_data(s)
         if plots is not None:
             self.charts_view.projector = s.state.projector
-            self.charts_view.set_packed(*plots)
+            self.charts_view.set_packed(*plots)  # in the view's message (its source)
 
     # ------------------------------------------------------------------ export
     @_owning
