@@ -100,28 +100,30 @@ def test_frame_guard_accepts_real_frames():
     assert frame_is_sane(frame, False)
 
 
+def _start_kernel(lean: bool):
+    """A kernel started the way the shipped settings start it (``lean``) or the stock one,
+    synchronously; returns the manager and a ready client."""
+    from jupyter_client import KernelManager
+
+    class SyncLean(KernelManager):  # the same command line, started synchronously
+        def format_kernel_cmd(self, extra_arguments=None):
+            cmd = super().format_kernel_cmd(extra_arguments)
+            return lean_kernel_cmd(cmd) if lean else cmd
+
+    km = SyncLean(kernel_name="python3")
+    km.start_kernel()
+    kc = km.client()
+    kc.start_channels()
+    kc.wait_for_ready(timeout=60)
+    return km, kc
+
+
 def test_lean_kernels_run_code_without_the_debugger_and_use_less_memory():
     """A kernel started the way the shipped settings start it: same answers, no debugpy,
     no history, and less unique memory than the stock ``ipykernel_launcher`` kernel."""
     import psutil
-    from jupyter_client import KernelManager
 
-    class SyncLean(KernelManager):  # the same command line, started synchronously
-        lean = True
-
-        def format_kernel_cmd(self, extra_arguments=None):
-            cmd = super().format_kernel_cmd(extra_arguments)
-            return lean_kernel_cmd(cmd) if self.lean else cmd
-
-    def start(lean: bool):
-        km = SyncLean(kernel_name="python3")
-        km.lean = lean
-        km.start_kernel()
-        kc = km.client()
-        kc.start_channels()
-        kc.wait_for_ready(timeout=60)
-        return km, kc
-
+    start = _start_kernel
     def run(kc, code: str) -> str:
         out: list[str] = []
         kc.execute_interactive(code, timeout=60, output_hook=lambda m: out.append(
@@ -149,3 +151,40 @@ def test_lean_kernels_run_code_without_the_debugger_and_use_less_memory():
     assert got[True].endswith("tail") and got[False].endswith("tail"), got
     print(f"\nkernel USS after the same code: lean {uss[True]:.1f} MiB, stock {uss[False]:.1f} MiB")
     assert uss[True] < uss[False] - 4, uss
+
+
+def test_a_lean_kernel_delivers_every_message_in_order_and_without_holding_it():
+    """The lean kernel wakes its IOPub thread once per loop step instead of once per message:
+    nothing is lost or reordered (400 messages of one step), and a message sent inside a long
+    computation still leaves at once (progress while the step runs), not when it ends."""
+    from datetime import datetime, timezone
+
+    km, kc = _start_kernel(True)
+    try:
+        code = ("from IPython.display import display\n"
+                "import time\n"
+                "for i in range(400): display(i)\n"
+                "for i in range(4):\n"
+                "    display(f'progress {i}')\n"
+                "    t = time.monotonic()\n"
+                "    while time.monotonic() - t < 0.4: pass\n"
+                "print('done')\n")
+        shown: list[str] = []
+        late: list[float] = []
+
+        def hook(m):
+            if m["msg_type"] == "display_data":
+                shown.append(m["content"]["data"]["text/plain"])
+                if "progress" in shown[-1]:
+                    sent = m["header"]["date"]
+                    late.append((datetime.now(timezone.utc) - sent).total_seconds())
+
+        reply = kc.execute_interactive(code, timeout=60, output_hook=hook)
+        assert reply["content"]["status"] == "ok"
+    finally:
+        kc.stop_channels()
+        km.shutdown_kernel(now=True)
+    assert shown == [str(i) for i in range(400)] + [f"'progress {i}'" for i in range(4)]
+    # each progress message arrives while the loop still runs (held to the step's end, the
+    # last would wait 0.4 s); the first may queue behind the 400 the client is still reading
+    assert max(late[1:]) < 0.2, late

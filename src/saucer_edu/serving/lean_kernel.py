@@ -7,7 +7,10 @@ served app never uses and every kernel would otherwise pay for:
   debugging, and JupyterLab shows its debugger only for kernels that announce one;
 * glibc's per-thread malloc arenas: a kernel runs several threads (shell, control, IOPub,
   heartbeat) and each may keep its own arena of freed memory; two arenas are plenty for a
-  kernel that computes in one thread.
+  kernel that computes in one thread;
+* waking the IOPub thread once per message: the messages the main thread sends in one step of
+  its event loop (a widget change: busy, the view, a text, the readouts, idle) are handed to
+  the IOPub thread with one wake-up (:func:`_wake_iopub_once_per_step`).
 
 :class:`saucer_edu.serving.server.LeanKernelManager` starts kernels this way (with
 ``--HistoryManager.enabled=False``: no SQLite history file shared by all sessions).
@@ -18,8 +21,12 @@ from __future__ import annotations
 import ctypes
 import ctypes.util
 import sys
+import threading
+import time
 
 M_ARENA_MAX = -8  #: glibc's mallopt parameter number
+#: longest a message of the main thread waits for the rest of its loop step [s]
+MAX_HOLD_S = 0.01
 
 
 def _limit_malloc_arenas(n: int = 2) -> None:
@@ -47,10 +54,70 @@ def _skip_empty_flushes() -> None:
     OutStream.flush = lean_flush  # type: ignore[method-assign]
 
 
+def _wake_iopub_once_per_step() -> None:
+    """ipykernel hands every message to its IOPub thread and wakes that thread for each one;
+    each wake-up is a hand-off of the GIL between two threads (under load the dearest part of
+    sending a small message). Here a message of the main thread (inside its event loop) wakes
+    the IOPub thread only when no check of the queue is due: after handling a wake-up the
+    IOPub thread checks its queue once more :data:`MAX_HOLD_S` later, so a queued message
+    waits at most that long; and whatever the main thread queued in one step of its loop
+    (a widget change: busy, the view, a text, the readouts, idle) is delivered when that step
+    ends, with one wake-up. Other threads wake the IOPub thread as before; every wake-up
+    delivers everything queued, in order."""
+    import asyncio
+
+    from ipykernel.iostream import IOPubThread
+
+    send_multipart = IOPubThread.send_multipart
+    handle_event = IOPubThread._handle_event
+    main_thread = threading.main_thread()
+
+    # --- the IOPub thread: after a wake-up, one more look at the queue MAX_HOLD_S later
+    def check(self: IOPubThread) -> None:
+        self._lean_check_due = 0.0  # first: a message queued from now on wakes the thread
+        handle_event(self, None)
+
+    def lean_handle_event(self: IOPubThread, msg) -> None:
+        handle_event(self, msg)
+        if not getattr(self, "_lean_check_due", 0.0):
+            self._lean_check_due = time.monotonic() + MAX_HOLD_S
+            self.io_loop.call_later(MAX_HOLD_S, check, self)
+
+    # --- the main thread
+    def wake(self: IOPubThread) -> None:
+        if self.thread.is_alive():
+            self._event_pipe.send(b"")
+
+    def end_of_step(self: IOPubThread) -> None:
+        self._lean_step_end = False
+        if self._events:
+            wake(self)
+
+    def lean_send_multipart(self: IOPubThread, *args, **kwargs) -> None:
+        if threading.current_thread() is not main_thread or not self.thread.is_alive():
+            return send_multipart(self, *args, **kwargs)
+        try:
+            loop = asyncio.get_running_loop()
+        except RuntimeError:  # not inside the event loop: as ipykernel does
+            return send_multipart(self, *args, **kwargs)
+        self._events.append(lambda: self._really_send(*args, **kwargs))
+        # read after queueing: a check that is still due will find this message
+        if time.monotonic() >= getattr(self, "_lean_check_due", 0.0):
+            wake(self)
+        if not getattr(self, "_lean_step_end", False):
+            self._lean_step_end = True
+            loop.call_soon(end_of_step, self)
+        return None
+
+    IOPubThread._handle_event = lean_handle_event  # type: ignore[method-assign]
+    IOPubThread.send_multipart = lean_send_multipart  # type: ignore[method-assign]
+
+
 def main() -> None:
     """Start the kernel (arguments as for ``ipykernel_launcher``)."""
     _limit_malloc_arenas()
     _skip_empty_flushes()
+    _wake_iopub_once_per_step()
     sys.modules["debugpy"] = None  # type: ignore[assignment] # ipykernel then runs without it
     from ipykernel.kernelapp import launch_new_instance
 
