@@ -1,7 +1,8 @@
 """axe-core on a notebook dashboard in JupyterLab (served on 127.0.0.1 for the test).
 
-A notebook with ``Dashboard()`` is run in JupyterLab with the keyboard (Shift+Enter); axe-core
-checks the dashboard's output with the WCAG 2.0/2.1 A and AA rules. JupyterLab's own chrome
+A notebook with ``Dashboard(plots=True)`` is run in JupyterLab with the keyboard (Shift+Enter);
+axe-core checks the dashboard's output with the WCAG 2.0/2.1 A and AA rules, and the charts,
+whose data travels in the view's message, are drawn there too. JupyterLab's own chrome
 (menus, file browser) is not ours and is left out of the check.
 """
 
@@ -36,7 +37,7 @@ def lab(tmp_path_factory, output_dir):
     root = tmp_path_factory.mktemp("lab")
     nb = nbformat.v4.new_notebook()
     nb.cells = [nbformat.v4.new_code_cell(
-        "from saucer_edu.dashboards import Dashboard\nDashboard()")]
+        "from saucer_edu.dashboards import Dashboard\nDashboard(plots=True)")]
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
                                  "language": "python"}
     nbformat.write(nb, root / "dash.ipynb")
@@ -90,8 +91,13 @@ def test_axe_on_the_dashboard_in_jupyterlab(page_factory, lab, output_dir):
     pg.click(".jp-Notebook .jp-Cell .cm-content")
     pg.keyboard.press("Shift+Enter")
     pg.wait_for_function("""() => { const v = document.querySelector('.saucer-view');
-        return !!v && Number(v.dataset.draws) > 0 && !!document.querySelector('.saucer-mean-speed'); }""",
+        const c = document.querySelector('.saucer-charts');
+        return !!v && Number(v.dataset.draws) > 0 && !!document.querySelector('.saucer-mean-speed')
+               && !!c && Number(c.dataset.draws) > 0 && !!c.dataset.charts; }""",
                          timeout=180_000)
+    charts = pg.get_attribute(".saucer-charts", "data-charts")
+    assert charts == "speed energy-split sigma energy-budget", charts  # from the view's model
+    assert pg.locator(".saucer-charts-message").is_hidden()  # no error: the source was found
     pg.wait_for_timeout(1500)
     pg.screenshot(path=str(output_dir / "a11y_jupyterlab.png"))
     pg.add_script_tag(content=AXE_JS.read_text(encoding="utf8"))

@@ -188,3 +188,37 @@ def test_a_lean_kernel_delivers_every_message_in_order_and_without_holding_it():
     # each progress message arrives while the loop still runs (held to the step's end, the
     # last would wait 0.4 s); the first may queue behind the 400 the client is still reading
     assert max(late[1:]) < 0.2, late
+
+
+def test_a_lean_kernel_sends_idle_but_no_busy_for_a_widget_message():
+    """A widget message (``comm_msg``) is answered with ``idle`` only (the front ends wait for
+    it); running code still gets ``busy`` then ``idle``."""
+    km, kc = _start_kernel(True)
+    try:
+        kc.execute_interactive("x = 1", timeout=60)
+        while True:  # drain what that request published
+            try:
+                kc.get_iopub_msg(timeout=0.5)
+            except Exception:  # noqa: BLE001 - queue.Empty: nothing more
+                break
+
+        def statuses(send) -> list[str]:
+            msg_id = send()
+            got = []
+            while "idle" not in got:
+                m = kc.get_iopub_msg(timeout=20)
+                if m["parent_header"].get("msg_id") == msg_id and m["msg_type"] == "status":
+                    got.append(m["content"]["execution_state"])
+            return got
+
+        def comm_msg() -> str:
+            msg = kc.session.msg("comm_msg", {"comm_id": "no-such-comm", "data": {}})
+            kc.shell_channel.send(msg)
+            return msg["header"]["msg_id"]
+
+        assert statuses(comm_msg) == ["idle"]
+        assert statuses(lambda: kc.execute("y = 2")) == ["busy", "idle"]
+        assert statuses(comm_msg) == ["idle"]
+    finally:
+        kc.stop_channels()
+        km.shutdown_kernel(now=True)

@@ -9,8 +9,11 @@ served app never uses and every kernel would otherwise pay for:
   heartbeat) and each may keep its own arena of freed memory; two arenas are plenty for a
   kernel that computes in one thread;
 * waking the IOPub thread once per message: the messages the main thread sends in one step of
-  its event loop (a widget change: busy, the view, a text, the readouts, idle) are handed to
-  the IOPub thread with one wake-up (:func:`_wake_iopub_once_per_step`).
+  its event loop (a widget change: the view, a text, the readouts, idle) are handed to the
+  IOPub thread with one wake-up (:func:`_wake_iopub_once_per_step`);
+* the ``busy`` status before a widget message (``comm_msg``): no front end reads it (the
+  widget manager and JupyterLab's kernel connection wait for ``idle``, which is still sent),
+  and it is one message in five of a slider move (:func:`_no_busy_for_widget_messages`).
 
 :class:`saucer_edu.serving.server.LeanKernelManager` starts kernels this way (with
 ``--HistoryManager.enabled=False``: no SQLite history file shared by all sessions).
@@ -61,7 +64,7 @@ def _wake_iopub_once_per_step() -> None:
     the IOPub thread only when no check of the queue is due: after handling a wake-up the
     IOPub thread checks its queue once more :data:`MAX_HOLD_S` later, so a queued message
     waits at most that long; and whatever the main thread queued in one step of its loop
-    (a widget change: busy, the view, a text, the readouts, idle) is delivered when that step
+    (a widget change: the view, a text, the readouts, idle) is delivered when that step
     ends, with one wake-up. Other threads wake the IOPub thread as before; every wake-up
     delivers everything queued, in order."""
     import asyncio
@@ -113,11 +116,32 @@ def _wake_iopub_once_per_step() -> None:
     IOPubThread.send_multipart = lean_send_multipart  # type: ignore[method-assign]
 
 
+def _no_busy_for_widget_messages() -> None:
+    """Publish no ``busy`` status before handling a ``comm_msg``. ipywidgets' front end
+    counts a change as answered at the ``idle`` status that follows it, and JupyterLab's
+    kernel connection ends a request's future there too; ``busy`` only feeds a kernel-status
+    indicator, which an app page does not show. Every other request (running code, kernel
+    info, ...) still gets ``busy`` then ``idle``."""
+    from ipykernel.kernelbase import Kernel
+
+    publish_status = Kernel._publish_status
+
+    def lean_publish_status(self: Kernel, status, channel, parent=None) -> None:
+        if status == "busy" and channel == "shell":
+            msg = parent or self.get_parent(channel)
+            if (msg or {}).get("header", {}).get("msg_type") == "comm_msg":
+                return
+        publish_status(self, status, channel, parent)
+
+    Kernel._publish_status = lean_publish_status  # type: ignore[method-assign]
+
+
 def main() -> None:
     """Start the kernel (arguments as for ``ipykernel_launcher``)."""
     _limit_malloc_arenas()
     _skip_empty_flushes()
     _wake_iopub_once_per_step()
+    _no_busy_for_widget_messages()
     sys.modules["debugpy"] = None  # type: ignore[assignment] # ipykernel then runs without it
     from ipykernel.kernelapp import launch_new_instance
 
