@@ -100,7 +100,7 @@ def test_frame_guard_accepts_real_frames():
     assert frame_is_sane(frame, False)
 
 
-def _start_kernel(lean: bool):
+def _start_kernel(lean: bool, widget_busy: bool = True):
     """A kernel started the way the shipped settings start it (``lean``) or the stock one,
     synchronously; returns the manager and a ready client."""
     from jupyter_client import KernelManager
@@ -108,7 +108,7 @@ def _start_kernel(lean: bool):
     class SyncLean(KernelManager):  # the same command line, started synchronously
         def format_kernel_cmd(self, extra_arguments=None):
             cmd = super().format_kernel_cmd(extra_arguments)
-            return lean_kernel_cmd(cmd) if lean else cmd
+            return lean_kernel_cmd(cmd, widget_busy=widget_busy) if lean else cmd
 
     km = SyncLean(kernel_name="python3")
     km.start_kernel()
@@ -190,10 +190,13 @@ def test_a_lean_kernel_delivers_every_message_in_order_and_without_holding_it():
     assert max(late[1:]) < 0.2, late
 
 
-def test_a_lean_kernel_sends_idle_but_no_busy_for_a_widget_message():
-    """A widget message (``comm_msg``) is answered with ``idle`` only (the front ends wait for
-    it); running code still gets ``busy`` then ``idle``."""
-    km, kc = _start_kernel(True)
+@pytest.mark.parametrize("widget_busy", [False, True])
+def test_a_lean_kernel_for_the_app_sends_idle_but_no_busy_for_a_widget_message(widget_busy):
+    """With the app's settings a widget message (``comm_msg``) is answered with ``idle`` only
+    (the front ends wait for it); running code still gets ``busy`` then ``idle``. Without
+    them (a JupyterLab behind the hub) a widget message gets both, as ipykernel sends them."""
+    assert app.settings()["LeanKernelManager"]["widget_busy"] is False
+    km, kc = _start_kernel(True, widget_busy=widget_busy)
     try:
         kc.execute_interactive("x = 1", timeout=60)
         while True:  # drain what that request published
@@ -216,9 +219,10 @@ def test_a_lean_kernel_sends_idle_but_no_busy_for_a_widget_message():
             kc.shell_channel.send(msg)
             return msg["header"]["msg_id"]
 
-        assert statuses(comm_msg) == ["idle"]
+        widget = ["busy", "idle"] if widget_busy else ["idle"]
+        assert statuses(comm_msg) == widget
         assert statuses(lambda: kc.execute("y = 2")) == ["busy", "idle"]
-        assert statuses(comm_msg) == ["idle"]
+        assert statuses(comm_msg) == widget
     finally:
         kc.stop_channels()
         km.shutdown_kernel(now=True)

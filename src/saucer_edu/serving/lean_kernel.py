@@ -11,9 +11,10 @@ served app never uses and every kernel would otherwise pay for:
 * waking the IOPub thread once per message: the messages the main thread sends in one step of
   its event loop (a widget change: the view, a text, the readouts, idle) are handed to the
   IOPub thread with one wake-up (:func:`_wake_iopub_once_per_step`);
-* the ``busy`` status before a widget message (``comm_msg``): no front end reads it (the
-  widget manager and JupyterLab's kernel connection wait for ``idle``, which is still sent),
-  and it is one message in five of a slider move (:func:`_no_busy_for_widget_messages`).
+* with ``--no-widget-busy`` (the app's settings), the ``busy`` status before a widget message
+  (``comm_msg``): an app page shows no kernel status (the widget manager and JupyterLab's
+  kernel connection wait for ``idle``, which is still sent), and it is one message in five of
+  a slider move (:func:`_no_busy_for_widget_messages`).
 
 :class:`saucer_edu.serving.server.LeanKernelManager` starts kernels this way (with
 ``--HistoryManager.enabled=False``: no SQLite history file shared by all sessions).
@@ -28,6 +29,7 @@ import threading
 import time
 
 M_ARENA_MAX = -8  #: glibc's mallopt parameter number
+NO_WIDGET_BUSY = "--no-widget-busy"  #: see :func:`_no_busy_for_widget_messages`
 #: longest a message of the main thread waits for the rest of its loop step [s]
 MAX_HOLD_S = 0.01
 
@@ -71,6 +73,9 @@ def _wake_iopub_once_per_step() -> None:
 
     from ipykernel.iostream import IOPubThread
 
+    needed = ("send_multipart", "_handle_event", "_really_send", "_event_pipe")
+    if not all(hasattr(IOPubThread, n) for n in needed):  # another ipykernel: leave it be
+        return
     send_multipart = IOPubThread.send_multipart
     handle_event = IOPubThread._handle_event
     main_thread = threading.main_thread()
@@ -141,7 +146,9 @@ def main() -> None:
     _limit_malloc_arenas()
     _skip_empty_flushes()
     _wake_iopub_once_per_step()
-    _no_busy_for_widget_messages()
+    if NO_WIDGET_BUSY in sys.argv:
+        sys.argv.remove(NO_WIDGET_BUSY)  # ours, not ipykernel's
+        _no_busy_for_widget_messages()
     sys.modules["debugpy"] = None  # type: ignore[assignment] # ipykernel then runs without it
     from ipykernel.kernelapp import launch_new_instance
 

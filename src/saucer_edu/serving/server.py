@@ -53,6 +53,8 @@ from tornado import web
 from tornado.websocket import WebSocketHandler
 from traitlets import Bool, Float, Integer
 
+from .lean_kernel import NO_WIDGET_BUSY
+
 __all__ = ["CappedKernelManager", "GuardedWebsocketConnection", "LeanKernelManager",
            "XsrfCookieIdentityProvider", "frame_is_sane", "lean_kernel_cmd"]
 
@@ -65,17 +67,23 @@ class LeanKernelManager(ServerKernelManager):
     saucer_edu.serving.lean_kernel`` (see that module); other kernels unchanged."""
 
     lean = Bool(True, config=True, help="Start Python kernels without debugger and history.")
+    widget_busy = Bool(True, config=True, help=(
+        "Publish the busy status before a widget message (JupyterLab then shows a busy kernel "
+        "while a widget's callback runs). The app's settings turn it off: an app page shows no "
+        "kernel status, and it is one message in five of a slider move."))
 
     def format_kernel_cmd(self, extra_arguments: list[str] | None = None) -> list[str]:
         cmd = super().format_kernel_cmd(extra_arguments)
-        return lean_kernel_cmd(cmd) if self.lean else cmd
+        return lean_kernel_cmd(cmd, widget_busy=self.widget_busy) if self.lean else cmd
 
 
-def lean_kernel_cmd(cmd: list[str]) -> list[str]:
+def lean_kernel_cmd(cmd: list[str], widget_busy: bool = True) -> list[str]:
     """The command line of a lean kernel for the command line ``cmd`` of a kernel spec
-    (unchanged unless it is ``python -m ipykernel_launcher ...``)."""
+    (unchanged unless it is ``python -m ipykernel_launcher ...``); ``widget_busy=False``
+    adds the lean kernel's ``--no-widget-busy``."""
     if cmd[1:3] == ["-m", LAUNCHER]:
-        return [cmd[0], "-m", LEAN_LAUNCHER, *cmd[3:], "--HistoryManager.enabled=False"]
+        return [cmd[0], "-m", LEAN_LAUNCHER, *cmd[3:], "--HistoryManager.enabled=False",
+                *([] if widget_busy else [NO_WIDGET_BUSY])]
     return list(cmd)
 
 
