@@ -67,11 +67,48 @@ def test_slider_changes_readouts(dash, name, value):
     check_against_core(dash)
 
 
+def typed(control, text: str) -> None:
+    """The message the browser sends when a student types ``text`` into the box (Enter)."""
+    from_browser(control.slider, None, method="custom", content={"typed": text})
+
+
 def test_text_entry(dash):
-    dash.controls["phi_hat"].text.value = "0.75"
+    typed(dash.controls["phi_hat"], "0.75")
     assert dash.state.phi_hat == 0.75
     assert dash.controls["phi_hat"].slider.value == 0.75
+    assert dash.controls["phi_hat"].text == "0.75"
     check_against_core(dash)
+
+
+def test_a_slider_move_costs_no_message_for_its_box_and_typing_is_answered(dash, monkeypatch):
+    """The number box is drawn by the slider's widget: a move in the browser is written into
+    the box there (the kernel records the text but sends nothing for the slider); a typed
+    text is answered with the value and the box's text in one message, also a refused one."""
+    import ipywidgets as W
+
+    c = dash.controls["phi_hat"]
+    sent: list[dict] = []
+    orig = W.Widget._send
+    monkeypatch.setattr(W.Widget, "_send", lambda self, msg, buffers=None: (
+        sent.append(msg) if self is c.slider else None, orig(self, msg, buffers))[1])
+    from_browser(c.slider, {"value": 1.3})
+    assert dash.state.phi_hat == 1.3 and c.text == "1.3" and sent == []
+    typed(c, "1.25")
+    assert [m["state"] for m in sent] == [{"value": 1.25}]  # the box already shows "1.25"
+    sent.clear()
+    typed(c, "1.250")  # the same value, written otherwise: the box is corrected
+    assert [m["state"] for m in sent] == [{"text": "1.25"}] and dash.state.phi_hat == 1.25
+    sent.clear()
+    typed(c, "abc")
+    assert "not a number" in dash.message.value and dash.state.phi_hat == 1.25
+    assert [m["state"] for m in sent] == [{"text": "1.25"}]  # the box shows the value again
+    sent.clear()
+    dash.apply_preset(st.preset_names()[1])  # the kernel sets it: value and text together
+    assert [sorted(m["state"]) for m in sent] == [["text", "value"]]
+    for forged in ({"typed": 5}, {"typed": "1", "x": 1}, {"event": "click"}, "1.2", None):
+        dash.message.value = ""
+        from_browser(c.slider, None, method="custom", content=forged)
+        assert "not allowed" in dash.message.value, forged
 
 
 @pytest.mark.parametrize("text,needle", [("abc", "not a number"), ("nan", "finite"),
@@ -79,10 +116,10 @@ def test_text_entry(dash):
                                          ("x" * 10_000, "too long")])
 def test_bad_text_shows_message_and_keeps_state(dash, text, needle):
     before = dash.state
-    dash.controls["phi_hat"].text.value = text
+    typed(dash.controls["phi_hat"], text)
     assert needle in dash.message.value
     assert dash.state == before
-    assert dash.controls["phi_hat"].text.value == f"{before.phi_hat:.6g}"
+    assert dash.controls["phi_hat"].text == f"{before.phi_hat:.6g}"
     dash.controls["phi_hat"].slider.value = 1.0  # keeps working
     assert dash.message.value == "" and dash.state.phi_hat == 1.0
     check_against_core(dash)
@@ -220,7 +257,7 @@ def test_forged_choices_are_refused(dash, widget, msg):
 
 
 def test_huge_text_is_refused(dash):
-    from_browser(dash.controls["psi"].text, {"value": "9" * 1_000_000})
+    typed(dash.controls["psi"], "9" * 1_000_000)
     assert "too long" in dash.message.value
     check_against_core(dash)
 
@@ -314,8 +351,8 @@ def test_fourier_tabs_build_their_controls_when_first_selected():
     assert b_page.children == ()  # not sent to the browser until a student opens the tab
     d.fourier_box.selected_index = 1
     assert [c.name for c in b_page.children] == [f"b{n}" for n in range(1, 7)]
-    assert b_page.children[0].value == 0.7 and float(b_page.children[0].text.value) == 0.7
-    b_page.children[1].text.value = "0.3"  # typing in the new tab drives the app
+    assert b_page.children[0].value == 0.7 and float(b_page.children[0].text) == 0.7
+    typed(b_page.children[1], "0.3")  # typing in the new tab drives the app
     assert d.state.b[:2] == (0.7, 0.3) and d.state.a[1] == 0.25
     check_against_core(d)
 

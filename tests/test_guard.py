@@ -153,7 +153,7 @@ def test_every_model_of_the_app_is_guarded(dash):
     assert {w.model_id for w in reachable} <= ours
     assert len(ours) > 100  # all of the app, not a sample
     for c in dash.controls.values():  # built but maybe not on screen: guarded too
-        assert c.slider.model_id in ours and c.text.model_id in ours
+        assert c.slider.model_id in ours
 
 
 def test_every_trait_of_every_model_is_refused_but_what_its_control_sends(dash):

@@ -148,7 +148,7 @@ def test_a_registered_parameter_is_validated_linked_controlled_and_read_out(new_
     c = d.controls["tilt"]
     assert c in d.gait_box.children and "saucer-tilt" in c.slider._dom_classes
     assert (c.slider.min, c.slider.max, c.slider.step) == (-1.0, 1.0, 0.05)
-    assert c.children[0].value == "θ_test" and c.text.value == "0.5"
+    assert c.children[0].value == "θ_test" and c.text == "0.5"
     assert 'class="saucer-tilt-value">0.5<' in d.readouts.value
     # a student moves it (through the browser's message, past the guard)
     from_browser(c.slider, {"value": -0.35})

@@ -58,3 +58,22 @@ export function valueText(value, decimals, unit) {
   const s = n.replace("-", "\u2212");
   return unit ? `${s} ${unit}` : s;
 }
+
+/**
+ * `value` as Python's `format(value, ".6g")` writes it (the parameters' format,
+ * `saucer_edu.state.Param.fmt`): the text box shows a move of the slider exactly as the kernel
+ * would. Rounding is from the exact binary value, as Python's; only an exact tie (a decimal
+ * digit 5 that the double holds exactly, beyond the sixth digit) rounds up here, not to even.
+ */
+export function formatG(value, precision = 6) {
+  if (Number.isNaN(value)) return "nan";
+  if (!Number.isFinite(value)) return value > 0 ? "inf" : "-inf";
+  if (value === 0) return Object.is(value, -0) ? "-0" : "0";
+  const [mant, e] = value.toExponential(precision - 1).split("e");
+  const exp = Number(e);
+  const trim = (s) => (s.includes(".") ? s.replace(/\.?0+$/, "") : s);
+  if (exp < -4 || exp >= precision) {
+    return `${trim(mant)}e${exp < 0 ? "-" : "+"}${String(Math.abs(exp)).padStart(2, "0")}`;
+  }
+  return trim(value.toFixed(precision - 1 - exp));
+}

@@ -5,8 +5,16 @@
 // ends; mouse, pen and touch drag the thumb (pointer events). Only `value` is sent to the
 // kernel, at most one message per animation frame while dragging or holding a key; the
 // kernel checks it (dashboards/guard.py).
+//
+// With a `box_label`, the slider has its number box beside it (class `box_class`, labelled
+// for screen readers): a move of the slider is written into the box here, as the kernel
+// would write it (formatG), so a move costs no message from the kernel; what the student
+// types is sent on Enter or when the box loses focus, as a custom message {typed: text};
+// the kernel answers with the value and the box's text (trait `text`).
 
-import { keyValue, snap, valueAt, valueText } from "./keys.js";
+import { formatG, keyValue, snap, valueAt, valueText } from "./keys.js";
+
+let boxes = 0; // ids of the boxes' <input>s (their <label for>)
 
 function render({ model, el: host }) {
   const root = document.createElement("div");
@@ -22,7 +30,52 @@ function render({ model, el: host }) {
   thumb.setAttribute("aria-orientation", "horizontal");
   track.append(fill, thumb);
   root.append(track);
-  host.append(root);
+  const row = document.createElement("div");
+  row.className = "saucer-slider-row";
+  row.append(root);
+  host.append(row);
+
+  // the number box (optional)
+  let input = null;
+  let shownText = "";
+  const boxLabel = model.get("box_label");
+  if (boxLabel) {
+    const box = document.createElement("div");
+    box.className = "widget-inline-hbox widget-text saucer-slider-box";
+    const cls = model.get("box_class");
+    if (cls) box.classList.add(...String(cls).split(/\s+/).filter(Boolean));
+    const label = document.createElement("label");
+    label.className = "widget-label";
+    input = document.createElement("input");
+    input.type = "text";
+    input.className = "widget-input";
+    input.id = `saucer-slider-box-${++boxes}`;
+    label.htmlFor = input.id;
+    label.textContent = boxLabel;
+    box.append(label, input);
+    row.append(box);
+  }
+  function showText(text) {
+    if (!input) return;
+    shownText = text;
+    input.value = text;
+  }
+  function submitTyped() {
+    if (!input || input.value === shownText) return;
+    shownText = input.value;
+    model.send({ typed: input.value });
+  }
+  if (input) {
+    input.addEventListener("keydown", (ev) => {
+      if (ev.key !== "Enter") return;
+      ev.preventDefault();
+      // Enter sends the text even when it is what the box showed (a refused text is then
+      // answered again, the same as a new one)
+      shownText = null;
+      submitTyped();
+    });
+    input.addEventListener("blur", submitTyped);
+  }
 
   let value = Number(model.get("value"));
   let pending = null; // value waiting to be sent
@@ -62,6 +115,7 @@ function render({ model, el: host }) {
     if (x === value) return;
     value = x;
     show();
+    showText(formatG(x));
     pending = x;
     if (!raf) raf = requestAnimationFrame(send);
   }
@@ -101,16 +155,39 @@ function render({ model, el: host }) {
   root.addEventListener("pointerup", end);
   root.addEventListener("pointercancel", end);
 
+  // a message from the kernel: the box shows the kernel's text when it sent one, else the
+  // value it sent, written as the kernel writes it (one "change" event ends each message)
+  let textCame = false;
+  let valueCame = false;
   const fromKernel = () => {
     value = Number(model.get("value"));
     show();
   };
+  const onText = () => {
+    textCame = true;
+  };
+  const onValue = () => {
+    valueCame = true;
+  };
+  const onMessage = () => {
+    if (textCame) showText(String(model.get("text") ?? ""));
+    else if (valueCame) showText(formatG(value));
+    textCame = false;
+    valueCame = false;
+  };
   const names = ["value", "min", "max", "step", "label", "unit", "decimals", "tooltip"];
   for (const n of names) model.on(`change:${n}`, fromKernel);
+  model.on("change:text", onText);
+  model.on("change:value", onValue);
+  model.on("change", onMessage);
   show();
+  showText(String(model.get("text") ?? ""));
   return () => {
     if (raf) cancelAnimationFrame(raf);
     for (const n of names) model.off(`change:${n}`, fromKernel);
+    model.off("change:text", onText);
+    model.off("change:value", onValue);
+    model.off("change", onMessage);
   };
 }
 

@@ -52,6 +52,7 @@ ABS_TOL = 1e-6  #: readouts compared with the share link's state (6 digits): abs
 FIXED = ("_model_name", "_model_module", "_view_name", "_view_module", "_esm", "_css")
 FIXED_BY_MODEL = {
     "FloatSliderModel": ("min", "max", "step", "readout_format", "orientation"),
+    "ParamSlider": ("min", "max", "step", "box_label", "box_class"),
     "ToggleButtonsModel": ("_options_labels",),
     "DropdownModel": ("_options_labels",),
 }
@@ -60,7 +61,8 @@ TRAITS = ["value", "index", "selected_index", "min", "max", "step", "_esm", "_cs
           "style", "description", "disabled", "options", "_options_labels", "children",
           "n_samples", "fields", "source", "_dom_classes", "comm_id", "tabbable", "tooltip"]
 #: what a control sends (issue 13: the browser may change only that, as the control sends it)
-WRITABLE = {"FloatSliderModel": "value", "TextModel": "value", "ToggleButtonsModel": "index",
+WRITABLE = {"FloatSliderModel": "value", "ParamSlider": "value", "TextModel": "value",
+            "ToggleButtonsModel": "index",
             "DropdownModel": "index", "CheckboxModel": "value", "ToggleButtonModel": "value",
             "TabModel": "selected_index"}
 #: the app's outputs (whose every trait is the kernel's to set)
@@ -116,10 +118,17 @@ def _is_number(x: object) -> bool:
     return isinstance(x, int | float) and not isinstance(x, bool) and math.isfinite(x)
 
 
+def kind_of(model: dict) -> str:
+    """The model's name, or ``"ParamSlider"`` for the app's sliders (an anywidget with its
+    number box: it takes a ``value`` in range and the custom message ``{"typed": text}``)."""
+    name = model.get("_model_name", "")
+    return "ParamSlider" if name == "AnyModel" and "box_label" in model else name
+
+
 def refusal(model: dict, update: dict, buffers: bool) -> str:
     """Why the allow-list of issue 13 refuses ``update`` for a model in state ``model``
     ("" when a control could have sent it)."""
-    name = model.get("_model_name", "")
+    name = kind_of(model)
     allowed = WRITABLE.get(name)
     if buffers:
         return "binary buffers"
@@ -127,7 +136,7 @@ def refusal(model: dict, update: dict, buffers: bool) -> str:
     if bad:
         return f"trait {bad[0]!r} is not what the control sends"
     v = update[allowed]
-    if name == "FloatSliderModel":
+    if name in ("FloatSliderModel", "ParamSlider"):
         lo, hi = model.get("min"), model.get("max")
         return "" if _is_number(v) and lo <= v <= hi else f"value {repr(v)[:40]} not a number in range"
     if name == "TextModel":
@@ -238,13 +247,13 @@ class AppSession:
         for mid, state in list(self.s.models.items()):
             if mid not in self.initial:
                 self.initial[mid] = {k: state.get(k) for k in FIXED + FIXED_BY_MODEL.get(
-                    state.get("_model_name", ""), ()) if k in state}
+                    kind_of(state), ()) if k in state}
 
     def _ids(self) -> list[str]:
         return list(self.s.models)  # in the order the kernel created them: the same in every session
 
     def _by_model(self, *names: str) -> list[str]:
-        return [mid for mid in self._ids() if self.s.models[mid].get("_model_name") in names]
+        return [mid for mid in self._ids() if kind_of(self.s.models[mid]) in names]
 
     def _send_update(self, mid: str, state: object, buffer_paths=None, buffers=None) -> None:
         self.sent.append(f"update {mid[:8]} {repr(state)[:120]}"
@@ -257,7 +266,7 @@ class AppSession:
     def _model(self, data) -> str:
         """Any model id: one of the app's controls or outputs, any of its models, or none."""
         ids = self._ids()
-        special = [m for m in ids if self.s.models[m].get("_model_name") in WRITABLE
+        special = [m for m in ids if kind_of(self.s.models[m]) in WRITABLE
                    or set(self.s.models[m].get("_dom_classes") or ()) & OUTPUTS]
         where = data.draw(hs.sampled_from(["control or output", "any model", "no model"]), label="which")
         if where == "no model":
@@ -298,6 +307,13 @@ class AppSession:
         if not self.s.message().startswith("⚠"):
             problems.append(f"no message (shown: {self.s.message()[:80]!r})")
         for k in state:
+            if kind_of(before) == "ParamSlider" and k == "text":
+                # the kernel writes a move of the slider into its box text without sending it
+                # (the browser writes it itself): ``before`` may be older; the forged text
+                # must not have been taken
+                if after.get(k) == built(state)[k] and after.get(k) != before.get(k):
+                    problems.append(f"text became the forged {repr(after[k])[:80]}")
+                continue
             if k in after and k in before and after[k] != before[k] and k not in VOLATILE:
                 problems.append(f"{k} became {repr(after[k])[:80]} (was {repr(before[k])[:80]})")
         assert not problems, (f"{before.get('_model_name')} {before.get('_dom_classes')}: an update "
@@ -330,9 +346,8 @@ class AppSession:
     def student_move(self, data) -> None:
         """A move a control makes: the app must follow it."""
         self._remember()
-        sliders = self._by_model("FloatSliderModel")
-        texts = [m for m in self._by_model("TextModel")
-                 if any(c.endswith("-text") for c in self.s.models[m].get("_dom_classes") or ())]
+        sliders = self._by_model("FloatSliderModel", "ParamSlider")
+        texts = [m for m in self._by_model("ParamSlider") if self.s.models[m].get("box_label")]
         choices = self._by_model("ToggleButtonsModel", "DropdownModel")
         tabs = self._by_model("TabModel")
         buttons = [m for m in self._by_model("ButtonModel")
@@ -345,10 +360,12 @@ class AppSession:
             mid = pick(data, sliders, "slider")
             init = self.initial[mid]
             self._send_update(mid, {"value": _grid(init["min"], init["max"], init["step"], k)})
-        elif kind == "text":
+        elif kind == "text":  # typed into a slider's number box: a custom message
             mid = pick(data, texts, "text box")
-            self._send_update(mid, {"value": data.draw(hs.sampled_from(
-                [f"{(k % 400) / 100 - 2:g}", f"{k / 1000:g}", "0", "1e-3", "-0.25"]))})
+            typed = data.draw(hs.sampled_from(
+                [f"{(k % 400) / 100 - 2:g}", f"{k / 1000:g}", "0", "1e-3", "-0.25"]))
+            self.sent.append(f"typed {mid[:8]} {typed!r}")
+            self._run(self.s.custom(mid, {"typed": typed}))
         elif kind == "choice":
             mid = pick(data, choices, "choice")
             n = len(self.initial[mid].get("_options_labels") or [None])
@@ -383,8 +400,12 @@ class AppSession:
                 if state.get(k) != v:
                     problems.append(f"{state.get('_model_name')} {mid[:8]}: {k} is "
                                     f"{repr(state.get(k))[:60]}, was {repr(v)[:60]}")
-            name = state.get("_model_name")
-            if name == "FloatSliderModel":
+            name = kind_of(state)
+            if name == "ParamSlider" and not (isinstance(state.get("text"), str)
+                                              and len(state["text"]) <= 4 * st.MAX_TEXT):
+                problems.append(f"number box {state.get('box_class')}: text "
+                                f"{repr(state.get('text'))[:60]}")
+            if name in ("FloatSliderModel", "ParamSlider"):
                 x = state.get("value")
                 if not (isinstance(x, float | int) and not isinstance(x, bool)
                         and init["min"] <= x <= init["max"]):

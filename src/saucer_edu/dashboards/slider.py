@@ -5,8 +5,13 @@ parameter's label and speaks its value with the unit; arrows step, Shift + arrow
 steps (a tenth of a step), PageUp/PageDown ten steps, Home/End go to the ends; mouse, pen and
 touch drag the thumb. ipywidgets' own slider has no accessible name and no fine steps.
 
+The slider may carry its number box (``box_label``): the browser writes a move of the
+slider into it itself (as Python's ``format(value, ".6g")``), so a move costs no message from
+the kernel; a typed text arrives as a custom message ``{"typed": text}`` (:meth:`on_typed`)
+and the kernel answers with the value and the box's text (:attr:`text`).
+
 What the browser may send is declared here for :mod:`saucer_edu.dashboards.guard`:
-``value`` only, a JSON number within ``[min, max]``.
+``value``, a JSON number within ``[min, max]``, and the custom message ``{"typed": text}``.
 """
 
 from __future__ import annotations
@@ -17,7 +22,7 @@ from pathlib import Path
 import anywidget
 import traitlets
 
-from .guard import _slider_value
+from .guard import _label, _slider_value
 
 __all__ = ["ParamSlider", "decimals_for"]
 
@@ -42,6 +47,14 @@ def decimals_for(step: float) -> int:
     return int(min(10, max(0, math.ceil(-math.log10(step / 10) - 1e-9))))
 
 
+def _typed_message(w, content: object) -> str | None:
+    """The guard's check of a custom message: only ``{"typed": <text>}`` (the app parses it)."""
+    if (isinstance(content, dict) and list(content) == ["typed"]
+            and isinstance(content["typed"], str) and getattr(w, "box_label", "")):
+        return None
+    return f"{_label(w)}: the browser sent a message that is not allowed"
+
+
 class ParamSlider(anywidget.AnyWidget):
     """A slider with ``value`` in ``[min, max]`` on a grid of ``step / 10``.
 
@@ -55,12 +68,20 @@ class ParamSlider(anywidget.AnyWidget):
         Unit spoken after the value (``"rad"``).
     tooltip : str
         One line shown on hover.
+    box_label : str
+        Accessible name of the number box beside the slider; ``""``: no box.
+    box_class : str
+        CSS class of the box (the app's ``saucer-<name>-text``).
+    text : str
+        What the box shows, as the kernel writes it.
     """
 
     _esm = _STATIC / "slider.js"
     _css = _STATIC / "slider.css"
     #: the guard's allow-list: the browser may send ``value`` (a number in range), nothing else
     _browser_writable = {"value": _slider_value}
+    #: ... and a typed text, as a custom message ``{"typed": text}``
+    _browser_custom = staticmethod(_typed_message)
 
     #: no echo of every move (one message less per change): the browser shows its own move,
     #: and the kernel sends a value when it sets one itself (a preset) — and once more after
@@ -74,6 +95,9 @@ class ParamSlider(anywidget.AnyWidget):
     unit = traitlets.Unicode("").tag(sync=True)
     decimals = traitlets.Int(3).tag(sync=True)
     tooltip = traitlets.Unicode("").tag(sync=True)
+    box_label = traitlets.Unicode("").tag(sync=True)
+    box_class = traitlets.Unicode("").tag(sync=True)
+    text = traitlets.Unicode("").tag(sync=True)
 
     def __init__(self, **kwargs) -> None:
         super().__init__(**kwargs)
@@ -82,6 +106,23 @@ class ParamSlider(anywidget.AnyWidget):
         self.decimals = decimals_for(self.step)
         self._kernel_moved = False
         self.observe(self._note_kernel_move, "value")
+        self._typed_callbacks: list = []
+        self.on_msg(self._custom)
+
+    def on_typed(self, callback) -> None:
+        """Call ``callback(text)`` when the student has typed ``text`` into the box."""
+        self._typed_callbacks.append(callback)
+
+    def _custom(self, _w, content, _buffers) -> None:
+        if isinstance(content, dict) and isinstance(content.get("typed"), str):
+            for cb in self._typed_callbacks:
+                cb(content["typed"])
+
+    def set_text_as_shown(self, text: str) -> None:
+        """Record ``text`` as the box's text without sending it: the browser wrote it there
+        itself (a move of the slider, written as the kernel writes it)."""
+        with self._lock_property(text=text):
+            self.text = text
 
     def _note_kernel_move(self, change) -> None:
         if "value" not in self._property_lock:  # set by the kernel, not by the browser

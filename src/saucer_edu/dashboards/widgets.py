@@ -32,11 +32,10 @@ def shared(key: str) -> W.Widget:
     per widget (a dashboard has ~30 controls; fewer models render sooner)."""
     if key not in _SHARED:
         make = {
-            "slider": lambda: W.Layout(width="170px"),
-            "text": lambda: W.Layout(width="80px"),
+            # the slider with its number box: 170 px of track, 80 px of box (slider.css)
+            "slider": lambda: W.Layout(width="auto"),
             "label": lambda: W.Layout(width="70px"),
             "slider_style": lambda: W.SliderStyle(),
-            "text_style": lambda: W.widgets.widget_string.TextStyle(),
             "label_style": lambda: W.widgets.widget_string.LabelStyle(),
             "row": lambda: W.Layout(),
             "plain": lambda: W.Layout(),  # never changed: shared by boxes, texts, buttons
@@ -76,11 +75,13 @@ def name_for_messages(w: W.Widget, text: str) -> W.Widget:
 
 
 class ParamControl(W.HBox):
-    """A slider and a text box for one numeric parameter, kept in step.
+    """A slider with its number box for one numeric parameter, kept in step.
 
-    The slider carries the CSS class ``saucer-<name>``, the text box
-    ``saucer-<name>-text``. Typed text is validated by :class:`AppState` before use. Label,
-    range, step and format come from ``saucer_edu.state.PARAMS[name]``.
+    The slider carries the CSS class ``saucer-<name>``, its number box
+    ``saucer-<name>-text`` (drawn by the slider's own widget: a move of the slider is written
+    into the box in the browser, so it costs no message from the kernel). Typed text is
+    validated by :class:`AppState` before use (:meth:`type`). Label, range, step and format
+    come from ``saucer_edu.state.PARAMS[name]``.
     """
 
     def __init__(
@@ -98,33 +99,32 @@ class ParamControl(W.HBox):
             step=p.step,
             label=spoken,
             unit=p.unit,
+            # the box's label names it for screen readers (a <label for>); the CSS hides it
+            # visually, since the row's label shows the same name
+            box_label=f"{spoken}, typed value",
+            box_class=f"saucer-{name}-text",
+            text=p.format(value),
             layout=shared("slider"),
         )
         self.slider.add_class(f"saucer-{name}")
         name_for_messages(self.slider, p.label)
-        # the description names the box for screen readers (a <label for>); the CSS hides it
-        # visually, since the row's label shows the same name
-        self.text = W.Text(
-            value=p.format(value),
-            continuous_update=False,
-            layout=shared("text"),
-            style=shared("text_style"),
-            description=f"{spoken}, typed value",
-        )
-        self.text.add_class(f"saucer-{name}-text")
-        name_for_messages(self.text, p.label)
         label = W.Label(p.label, layout=shared("label"), style=shared("label_style"))
-        super().__init__([label, self.slider, self.text], layout=shared("row"))
+        super().__init__([label, self.slider], layout=shared("row"))
         self.add_class("saucer-param")
         self._value = float(value)
         self._mute = False
         self._on_change, self._on_error = on_change, on_error
         self.slider.observe(self._slid, "value")
-        self.text.observe(self._typed, "value")
+        self.slider.on_typed(self.type)
 
     @property
     def value(self) -> float:
         return self._value
+
+    @property
+    def text(self) -> str:
+        """What the number box shows."""
+        return self.slider.text
 
     def set(self, value: float) -> None:
         """Set from the program (a preset or a URL); does not fire ``on_change``."""
@@ -132,8 +132,9 @@ class ParamControl(W.HBox):
         try:
             self._value = float(value)
             lo, hi = self.slider.min, self.slider.max
-            self.slider.value = min(max(self._value, lo), hi)
-            self.text.value = self.param.format(self._value)
+            with self.slider.hold_sync():  # the value and the box's text in one message
+                self.slider.value = min(max(self._value, lo), hi)
+                self.slider.text = self.param.format(self._value)
         finally:
             self._mute = False
 
@@ -151,16 +152,21 @@ class ParamControl(W.HBox):
             self.set(self._value)
             return
         self._value = float(change["new"])
-        self._on_change()  # the picture first: its message leaves the kernel before the text's
-        self._mute = True
-        self.text.value = self.param.format(self._value)
-        self._mute = False
+        if "value" in self.slider._property_lock:  # a move in the browser, which wrote the box
+            self.slider.set_text_as_shown(self.param.format(self._value))
+        else:  # set from code: the box follows in the same message
+            self.slider.text = self.param.format(self._value)
+        self._on_change()
 
-    def _typed(self, change) -> None:
-        if self._mute:
-            return
+    def type(self, text: str) -> None:
+        """What typing ``text`` into the box and pressing Enter does (the browser's message):
+        a valid number moves the slider and the app; anything else leaves a message and the
+        last good value in the box."""
+        # the box shows what was typed: the kernel's text (sent below when it differs) is the
+        # value written as the kernel writes it
+        self.slider.set_text_as_shown(text)
         try:
-            x = st.AppState().replace(**{self.name: change["new"]})
+            x = st.AppState().replace(**{self.name: text})
         except ValueError as e:
             self._on_error(str(e))
             self.set(self._value)  # keep the last good value

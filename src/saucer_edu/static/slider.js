@@ -43,8 +43,21 @@ function valueText(value, decimals, unit) {
   const s = n.replace("-", "−");
   return unit ? `${s} ${unit}` : s;
 }
+function formatG(value, precision = 6) {
+  if (Number.isNaN(value)) return "nan";
+  if (!Number.isFinite(value)) return value > 0 ? "inf" : "-inf";
+  if (value === 0) return Object.is(value, -0) ? "-0" : "0";
+  const [mant, e] = value.toExponential(precision - 1).split("e");
+  const exp = Number(e);
+  const trim = (s) => s.includes(".") ? s.replace(/\.?0+$/, "") : s;
+  if (exp < -4 || exp >= precision) {
+    return `${trim(mant)}e${exp < 0 ? "-" : "+"}${String(Math.abs(exp)).padStart(2, "0")}`;
+  }
+  return trim(value.toFixed(precision - 1 - exp));
+}
 
 // js/slider/widget.js
+var boxes = 0;
 function render({ model, el: host }) {
   const root = document.createElement("div");
   root.className = "saucer-slider";
@@ -59,7 +72,48 @@ function render({ model, el: host }) {
   thumb.setAttribute("aria-orientation", "horizontal");
   track.append(fill, thumb);
   root.append(track);
-  host.append(root);
+  const row = document.createElement("div");
+  row.className = "saucer-slider-row";
+  row.append(root);
+  host.append(row);
+  let input = null;
+  let shownText = "";
+  const boxLabel = model.get("box_label");
+  if (boxLabel) {
+    const box = document.createElement("div");
+    box.className = "widget-inline-hbox widget-text saucer-slider-box";
+    const cls = model.get("box_class");
+    if (cls) box.classList.add(...String(cls).split(/\s+/).filter(Boolean));
+    const label = document.createElement("label");
+    label.className = "widget-label";
+    input = document.createElement("input");
+    input.type = "text";
+    input.className = "widget-input";
+    input.id = `saucer-slider-box-${++boxes}`;
+    label.htmlFor = input.id;
+    label.textContent = boxLabel;
+    box.append(label, input);
+    row.append(box);
+  }
+  function showText(text) {
+    if (!input) return;
+    shownText = text;
+    input.value = text;
+  }
+  function submitTyped() {
+    if (!input || input.value === shownText) return;
+    shownText = input.value;
+    model.send({ typed: input.value });
+  }
+  if (input) {
+    input.addEventListener("keydown", (ev) => {
+      if (ev.key !== "Enter") return;
+      ev.preventDefault();
+      shownText = null;
+      submitTyped();
+    });
+    input.addEventListener("blur", submitTyped);
+  }
   let value = Number(model.get("value"));
   let pending = null;
   let raf = 0;
@@ -94,6 +148,7 @@ function render({ model, el: host }) {
     if (x === value) return;
     value = x;
     show();
+    showText(formatG(x));
     pending = x;
     if (!raf) raf = requestAnimationFrame(send);
   }
@@ -129,16 +184,37 @@ function render({ model, el: host }) {
   };
   root.addEventListener("pointerup", end);
   root.addEventListener("pointercancel", end);
+  let textCame = false;
+  let valueCame = false;
   const fromKernel = () => {
     value = Number(model.get("value"));
     show();
   };
+  const onText = () => {
+    textCame = true;
+  };
+  const onValue = () => {
+    valueCame = true;
+  };
+  const onMessage = () => {
+    if (textCame) showText(String(model.get("text") ?? ""));
+    else if (valueCame) showText(formatG(value));
+    textCame = false;
+    valueCame = false;
+  };
   const names = ["value", "min", "max", "step", "label", "unit", "decimals", "tooltip"];
   for (const n of names) model.on(`change:${n}`, fromKernel);
+  model.on("change:text", onText);
+  model.on("change:value", onValue);
+  model.on("change", onMessage);
   show();
+  showText(String(model.get("text") ?? ""));
   return () => {
     if (raf) cancelAnimationFrame(raf);
     for (const n of names) model.off(`change:${n}`, fromKernel);
+    model.off("change:text", onText);
+    model.off("change:value", onValue);
+    model.off("change", onMessage);
   };
 }
 var widget_default = { render };
