@@ -69,7 +69,7 @@ def test_slider_changes_readouts(dash, name, value):
 
 def typed(control, text: str) -> None:
     """The message the browser sends when a student types ``text`` into the box (Enter)."""
-    from_browser(control.slider, None, method="custom", content={"typed": text})
+    from_browser(control.slider, {"text": text})
 
 
 def test_text_entry(dash):
@@ -82,8 +82,10 @@ def test_text_entry(dash):
 
 def test_a_slider_move_costs_no_message_for_its_box_and_typing_is_answered(dash, monkeypatch):
     """The number box is drawn by the slider's widget: a move in the browser is written into
-    the box there (the kernel records the text but sends nothing for the slider); a typed
-    text is answered with the value and the box's text in one message, also a refused one."""
+    the box there and sent with the value (nothing is sent back for the slider); a typed
+    text is answered with the value and the box's text where they differ from what the box
+    shows, in one message, also a refused one; a value the slider cannot reach stays in the
+    box."""
     import ipywidgets as W
 
     c = dash.controls["phi_hat"]
@@ -91,8 +93,13 @@ def test_a_slider_move_costs_no_message_for_its_box_and_typing_is_answered(dash,
     orig = W.Widget._send
     monkeypatch.setattr(W.Widget, "_send", lambda self, msg, buffers=None: (
         sent.append(msg) if self is c.slider else None, orig(self, msg, buffers))[1])
-    from_browser(c.slider, {"value": 1.3})
+    from_browser(c.slider, {"value": 1.3, "text": "1.3"})  # as the browser sends a move
     assert dash.state.phi_hat == 1.3 and c.text == "1.3" and sent == []
+    from_browser(c.slider, {"value": 1.35})  # a client that sends no text: none is needed
+    assert dash.state.phi_hat == 1.35 and c.text == "1.35" and sent == []
+    from_browser(c.slider, {"value": 1.3, "text": "9"})  # a text that is not the value
+    assert dash.state.phi_hat == 1.3 and [m["state"] for m in sent] == [{"text": "1.3"}]
+    sent.clear()
     typed(c, "1.25")
     assert [m["state"] for m in sent] == [{"value": 1.25}]  # the box already shows "1.25"
     sent.clear()
@@ -105,10 +112,18 @@ def test_a_slider_move_costs_no_message_for_its_box_and_typing_is_answered(dash,
     sent.clear()
     dash.apply_preset(st.preset_names()[1])  # the kernel sets it: value and text together
     assert [sorted(m["state"]) for m in sent] == [["text", "value"]]
-    for forged in ({"typed": 5}, {"typed": "1", "x": 1}, {"event": "click"}, "1.2", None):
+    for forged in ({"typed": "1"}, {"event": "click"}, "1.2", None):
         dash.message.value = ""
         from_browser(c.slider, None, method="custom", content=forged)
         assert "not allowed" in dash.message.value, forged
+    dash.message.value = ""
+    from_browser(c.slider, {"text": 5})
+    assert "not text" in dash.message.value
+    # a value beyond the slider's range: the thumb at the end, the box shows the value
+    d = Dashboard(query="robot=physical")
+    m = d.controls["M"]
+    typed(m, "100")
+    assert d.state.M == 100 and m.slider.value == m.slider.max < 100 and m.text == "100"
 
 
 @pytest.mark.parametrize("text,needle", [("abc", "not a number"), ("nan", "finite"),
@@ -384,3 +399,11 @@ def test_readouts_are_sent_to_the_live_region_and_the_strip(dash):
     labels = [label for label, _ in dash.view.strip]
     assert labels[0].startswith("mean speed") and dash.view.strip[0][1] == speed
     assert any(x.startswith("energy ratio") for x in labels)
+
+
+def test_a_move_whose_box_text_is_not_its_value_is_put_right(dash):
+    """A client that sends a move with some other text (the same value, a megabyte of text)
+    does not leave that text as the box's: the box shows the value."""
+    c = dash.controls["phi_hat"]
+    from_browser(c.slider, {"value": c.slider.value, "text": "x" * 100_000})
+    assert c.text == f"{dash.state.phi_hat:.6g}"

@@ -7,14 +7,20 @@
 // kernel checks it (dashboards/guard.py).
 //
 // With a `box_label`, the slider has its number box beside it (class `box_class`, labelled
-// for screen readers): a move of the slider is written into the box here, as the kernel
-// would write it (formatG), so a move costs no message from the kernel; what the student
-// types is sent on Enter or when the box loses focus, as a custom message {typed: text};
-// the kernel answers with the value and the box's text (trait `text`).
+// for screen readers). The box shows the trait `text`, and the browser keeps that trait equal
+// to what the box shows: a move of the slider is written into the box here, as the kernel
+// writes it (formatG), and sent with the value ({value, text}), so a move costs no message
+// from the kernel; what the student types is sent on Enter or when the box loses focus, as
+// {text} alone; the kernel answers with the value and the box's text when they differ.
 
 import { formatG, keyValue, snap, valueAt, valueText } from "./keys.js";
 
-let boxes = 0; // ids of the boxes' <input>s (their <label for>)
+/** An id no other box of the page has (each model imports this module afresh). */
+function boxId() {
+  const c = globalThis.crypto;
+  const u = c && typeof c.randomUUID === "function" ? c.randomUUID() : Math.random().toString(36).slice(2);
+  return `saucer-slider-box-${u}`;
+}
 
 function render({ model, el: host }) {
   const root = document.createElement("div");
@@ -37,7 +43,6 @@ function render({ model, el: host }) {
 
   // the number box (optional)
   let input = null;
-  let shownText = "";
   const boxLabel = model.get("box_label");
   if (boxLabel) {
     const box = document.createElement("div");
@@ -49,29 +54,25 @@ function render({ model, el: host }) {
     input = document.createElement("input");
     input.type = "text";
     input.className = "widget-input";
-    input.id = `saucer-slider-box-${++boxes}`;
+    input.id = boxId();
     label.htmlFor = input.id;
     label.textContent = boxLabel;
     box.append(label, input);
     row.append(box);
   }
   function showText(text) {
-    if (!input) return;
-    shownText = text;
-    input.value = text;
+    if (input && input.value !== text) input.value = text;
   }
   function submitTyped() {
-    if (!input || input.value === shownText) return;
-    shownText = input.value;
-    model.send({ typed: input.value });
+    // the model's text is always what the box showed last: a new text is what was typed
+    if (!input || input.value === String(model.get("text") ?? "")) return;
+    model.set("text", input.value);
+    model.save_changes();
   }
   if (input) {
     input.addEventListener("keydown", (ev) => {
       if (ev.key !== "Enter") return;
       ev.preventDefault();
-      // Enter sends the text even when it is what the box showed (a refused text is then
-      // answered again, the same as a new one)
-      shownText = null;
       submitTyped();
     });
     input.addEventListener("blur", submitTyped);
@@ -115,7 +116,12 @@ function render({ model, el: host }) {
     if (x === value) return;
     value = x;
     show();
-    showText(formatG(x));
+    if (input) {
+      // the box shows the move, and the model says so (sent with the value)
+      const text = formatG(x);
+      showText(text);
+      model.set("text", text);
+    }
     pending = x;
     if (!raf) raf = requestAnimationFrame(send);
   }
@@ -155,39 +161,22 @@ function render({ model, el: host }) {
   root.addEventListener("pointerup", end);
   root.addEventListener("pointercancel", end);
 
-  // a message from the kernel: the box shows the kernel's text when it sent one, else the
-  // value it sent, written as the kernel writes it (one "change" event ends each message)
-  let textCame = false;
-  let valueCame = false;
+  // from the kernel: the value moves the thumb; the box shows the text (a value the slider
+  // cannot reach -- a mass of 100 on a slider to 10 -- is still written in the box)
   const fromKernel = () => {
     value = Number(model.get("value"));
     show();
   };
-  const onText = () => {
-    textCame = true;
-  };
-  const onValue = () => {
-    valueCame = true;
-  };
-  const onMessage = () => {
-    if (textCame) showText(String(model.get("text") ?? ""));
-    else if (valueCame) showText(formatG(value));
-    textCame = false;
-    valueCame = false;
-  };
+  const fromText = () => showText(String(model.get("text") ?? ""));
   const names = ["value", "min", "max", "step", "label", "unit", "decimals", "tooltip"];
   for (const n of names) model.on(`change:${n}`, fromKernel);
-  model.on("change:text", onText);
-  model.on("change:value", onValue);
-  model.on("change", onMessage);
+  model.on("change:text", fromText);
   show();
-  showText(String(model.get("text") ?? ""));
+  fromText();
   return () => {
     if (raf) cancelAnimationFrame(raf);
     for (const n of names) model.off(`change:${n}`, fromKernel);
-    model.off("change:text", onText);
-    model.off("change:value", onValue);
-    model.off("change", onMessage);
+    model.off("change:text", fromText);
   };
 }
 

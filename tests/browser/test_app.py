@@ -183,3 +183,36 @@ def test_png_of_the_view_downloads(page_factory, app_url, tmp_path):
     dl.value.save_as(path)
     assert path.read_bytes()[:4] == b"\x89PNG" and path.stat().st_size > 5000
     pg.assert_no_console_errors()
+
+
+def test_the_number_box_shows_what_the_kernel_holds(page_factory, app_url, output_dir):
+    """The number box is drawn by the slider's widget: every box has a label of its own; a
+    refused text is replaced by the value, also when typed twice; a value written otherwise is
+    rewritten; a value beyond the slider's range stays in the box (the thumb at the end); a
+    move of the slider is written into the box."""
+    pg = open_app(page_factory, app_url, "robot=physical")
+    boxes = pg.evaluate("""() => [...document.querySelectorAll('.saucer-slider-box input')]
+        .map(i => [i.id, i.labels.length, i.labels.length ? i.labels[0].textContent : ''])""")
+    assert len(boxes) >= 8
+    assert len({b[0] for b in boxes}) == len(boxes), "ids of the boxes are not unique"
+    assert all(n == 1 and text.endswith("typed value") for _, n, text in boxes), boxes
+    box = ".saucer-phi_hat-text input"
+    for _ in range(2):
+        type_value(pg, "phi_hat", "abc")
+        pg.wait_for_function(f"() => document.querySelector('{box}').value === '1.84'",
+                             timeout=15_000)
+        assert "not a number" in pg.inner_text(".saucer-message")
+    type_value(pg, "phi_hat", "1.840")
+    pg.wait_for_timeout(500)
+    assert pg.input_value(box) == "1.84"
+    type_value(pg, "M", "100")
+    pg.wait_for_function("() => document.querySelector('.saucer-M .slider-handle')"
+                         ".getAttribute('aria-valuenow') === '10'", timeout=15_000)
+    pg.wait_for_timeout(500)
+    assert pg.input_value(".saucer-M-text input") == "100"
+    pg.locator(".saucer-phi_hat .slider-handle").focus()
+    pg.keyboard.press("ArrowRight")
+    wait_speed(pg, expected_speed(st.AppState().replace(robot="physical", M=100.0, phi_hat=1.85)))
+    assert pg.input_value(box) == "1.85"
+    pg.locator(".saucer-left").screenshot(path=str(output_dir / "app_number_boxes.png"))
+    pg.assert_no_console_errors()

@@ -61,7 +61,7 @@ TRAITS = ["value", "index", "selected_index", "min", "max", "step", "_esm", "_cs
           "style", "description", "disabled", "options", "_options_labels", "children",
           "n_samples", "fields", "source", "_dom_classes", "comm_id", "tabbable", "tooltip"]
 #: what a control sends (issue 13: the browser may change only that, as the control sends it)
-WRITABLE = {"FloatSliderModel": "value", "ParamSlider": "value", "TextModel": "value",
+WRITABLE = {"FloatSliderModel": "value", "ParamSlider": ("value", "text"), "TextModel": "value",
             "ToggleButtonsModel": "index",
             "DropdownModel": "index", "CheckboxModel": "value", "ToggleButtonModel": "value",
             "TabModel": "selected_index"}
@@ -120,7 +120,7 @@ def _is_number(x: object) -> bool:
 
 def kind_of(model: dict) -> str:
     """The model's name, or ``"ParamSlider"`` for the app's sliders (an anywidget with its
-    number box: it takes a ``value`` in range and the custom message ``{"typed": text}``)."""
+    number box: it takes a ``value`` in range and the box's ``text``)."""
     name = model.get("_model_name", "")
     return "ParamSlider" if name == "AnyModel" and "box_label" in model else name
 
@@ -132,11 +132,21 @@ def refusal(model: dict, update: dict, buffers: bool) -> str:
     allowed = WRITABLE.get(name)
     if buffers:
         return "binary buffers"
+    if name == "ParamSlider":  # a move ({value, text}) or a typed text ({text})
+        bad = [k for k in update if k not in allowed]
+        if bad:
+            return f"trait {bad[0]!r} is not what the control sends"
+        if "text" in update and not isinstance(update["text"], str):
+            return "not text"
+        if "value" not in update:
+            return ""
+        v, lo, hi = update["value"], model.get("min"), model.get("max")
+        return "" if _is_number(v) and lo <= v <= hi else f"value {repr(v)[:40]} not a number in range"
     bad = [k for k in update if k != allowed]
     if bad:
         return f"trait {bad[0]!r} is not what the control sends"
     v = update[allowed]
-    if name in ("FloatSliderModel", "ParamSlider"):
+    if name == "FloatSliderModel":
         lo, hi = model.get("min"), model.get("max")
         return "" if _is_number(v) and lo <= v <= hi else f"value {repr(v)[:40]} not a number in range"
     if name == "TextModel":
@@ -308,12 +318,7 @@ class AppSession:
             problems.append(f"no message (shown: {self.s.message()[:80]!r})")
         for k in state:
             if kind_of(before) == "ParamSlider" and k == "text":
-                # the kernel writes a move of the slider into its box text without sending it
-                # (the browser writes it itself): ``before`` may be older; the forged text
-                # must not have been taken
-                if after.get(k) == built(state)[k] and after.get(k) != before.get(k):
-                    problems.append(f"text became the forged {repr(after[k])[:80]}")
-                continue
+                continue  # the kernel records a move's box text without sending it back
             if k in after and k in before and after[k] != before[k] and k not in VOLATILE:
                 problems.append(f"{k} became {repr(after[k])[:80]} (was {repr(before[k])[:80]})")
         assert not problems, (f"{before.get('_model_name')} {before.get('_dom_classes')}: an update "
@@ -360,12 +365,10 @@ class AppSession:
             mid = pick(data, sliders, "slider")
             init = self.initial[mid]
             self._send_update(mid, {"value": _grid(init["min"], init["max"], init["step"], k)})
-        elif kind == "text":  # typed into a slider's number box: a custom message
+        elif kind == "text":  # typed into a slider's number box
             mid = pick(data, texts, "text box")
-            typed = data.draw(hs.sampled_from(
-                [f"{(k % 400) / 100 - 2:g}", f"{k / 1000:g}", "0", "1e-3", "-0.25"]))
-            self.sent.append(f"typed {mid[:8]} {typed!r}")
-            self._run(self.s.custom(mid, {"typed": typed}))
+            self._send_update(mid, {"text": data.draw(hs.sampled_from(
+                [f"{(k % 400) / 100 - 2:g}", f"{k / 1000:g}", "0", "1e-3", "-0.25"]))})
         elif kind == "choice":
             mid = pick(data, choices, "choice")
             n = len(self.initial[mid].get("_options_labels") or [None])

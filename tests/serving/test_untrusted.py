@@ -15,7 +15,6 @@ import struct
 import time
 import urllib.request
 from pathlib import Path
-from typing import NamedTuple
 
 from conftest import run
 from saucer_edu.serving.client import WidgetSession, expected_readouts
@@ -24,12 +23,6 @@ MB = "x" * 2**20
 BAD_SLIDER = [99.0, -1e9, None, "NaN", "inf", "-Infinity", "1e400", [1, 2], {"a": 1}, True, MB]
 BAD_TEXT = [MB, "nan", "inf", "1e308", "", "1,5", "2**10", "__import__('os')", None, 12]
 BAD_INDEX = [99, -1, None, "zigzag", 2.5, MB]
-
-
-class Typed(NamedTuple):
-    """What a number box sends when a student types ``text`` (a custom message)."""
-
-    text: object
 
 
 async def _message_after(s: WidgetSession, send, timeout: float = 5.0) -> str:
@@ -73,12 +66,12 @@ def test_bad_values_are_refused_with_a_message_and_the_last_good_state_kept(app_
                 assert time.monotonic() < end, "the bₙ tab did not get its controls"
                 await asyncio.sleep(0.05)
             cases = [("slider", slider, {"value": v}) for v in BAD_SLIDER]
-            cases += [("text", slider, Typed(v)) for v in BAD_TEXT]
+            cases += [("text", slider, {"text": v}) for v in BAD_TEXT]  # typed into the box
             cases += [("gait", s.find("saucer-gait"), {"index": v}) for v in BAD_INDEX]
             cases += [("k", s.find("saucer-k"), {"index": v}) for v in BAD_INDEX]
             cases += [("Fourier tabs", tabs, {"selected_index": v}) for v in (7, -3, "b", MB)]
-            cases += [("Fourier b1", s.find("saucer-b1"), Typed(v)) for v in ("1e9", "nan", MB)]
-            cases += [("box", slider, {"text": "1.5"}), ("box", slider, {"box_class": "x"})]
+            cases += [("Fourier b1", s.find("saucer-b1"), {"text": v}) for v in ("1e9", "nan", MB)]
+            cases += [("box", slider, {"box_class": "x"}), ("box", slider, {"box_label": "x"})]
             cases += [("state not a dict", slider, "value"), ("state a list", slider, [1, 2])]
             cases += [("view", s.find("saucer-view-widget"), {"speed": "NaN"}),
                       ("view", s.find("saucer-view-widget"), {"semi_axes": [-1, 1e400]})]
@@ -86,8 +79,7 @@ def test_bad_values_are_refused_with_a_message_and_the_last_good_state_kept(app_
                 good_value = 1.0 + 0.1 * (i % 2)
                 before = await _good(s, good_value)
                 t0 = time.monotonic()
-                msg = await _message_after(s, lambda m=model, st=state: (
-                    s.custom(m, {"typed": st.text}) if isinstance(st, Typed) else s.update(m, st)))
+                msg = await _message_after(s, lambda m=model, st=state: s.update(m, st))
                 shown = repr(state)[:40]
                 if not msg.startswith("⚠"):
                     problems.append(f"{what} {shown}: no message ({msg!r})")
@@ -258,8 +250,8 @@ def test_the_seven_findings_of_issue_13_are_refused_in_the_served_app(app_server
             await s.request_states()
             now = _comparable({m: s.models[m] for m in (slider, view, readouts)})
             for mid in now:
-                # the slider's box text: a browser writes a move into it itself, this client
-                # does not (the kernel records it and sends it with the whole state)
+                # the slider's box text: a browser writes a move into it and sends it, this
+                # client does not (the kernel records it and sends it with the whole state)
                 for k in (set(kept[mid]) | set(now[mid])) - ({"text"} if mid == slider else set()):
                     if kept[mid].get(k) != now[mid].get(k):
                         problems.append(f"{s.models[mid].get('_model_name')}.{k} changed")

@@ -5,13 +5,14 @@ parameter's label and speaks its value with the unit; arrows step, Shift + arrow
 steps (a tenth of a step), PageUp/PageDown ten steps, Home/End go to the ends; mouse, pen and
 touch drag the thumb. ipywidgets' own slider has no accessible name and no fine steps.
 
-The slider may carry its number box (``box_label``): the browser writes a move of the
-slider into it itself (as Python's ``format(value, ".6g")``), so a move costs no message from
-the kernel; a typed text arrives as a custom message ``{"typed": text}`` (:meth:`on_typed`)
-and the kernel answers with the value and the box's text (:attr:`text`).
+The slider may carry its number box (``box_label``), which shows :attr:`text`; the browser
+keeps ``text`` equal to what the box shows. A move is written into the box by the browser
+itself (as Python's ``format(value, ".6g")``) and sent as ``{value, text}``, so it costs no
+message from the kernel; a typed text arrives as ``{text}`` alone (:meth:`on_typed`), and the
+kernel answers with the value and the box's text where they differ from what it was sent.
 
 What the browser may send is declared here for :mod:`saucer_edu.dashboards.guard`:
-``value``, a JSON number within ``[min, max]``, and the custom message ``{"typed": text}``.
+``value``, a JSON number within ``[min, max]``, and ``text``, a string (the app parses it).
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ from pathlib import Path
 import anywidget
 import traitlets
 
-from .guard import _label, _slider_value
+from .guard import _slider_value, _text_value
 
 __all__ = ["ParamSlider", "decimals_for"]
 
@@ -47,14 +48,6 @@ def decimals_for(step: float) -> int:
     return int(min(10, max(0, math.ceil(-math.log10(step / 10) - 1e-9))))
 
 
-def _typed_message(w, content: object) -> str | None:
-    """The guard's check of a custom message: only ``{"typed": <text>}`` (the app parses it)."""
-    if (isinstance(content, dict) and list(content) == ["typed"]
-            and isinstance(content["typed"], str) and getattr(w, "box_label", "")):
-        return None
-    return f"{_label(w)}: the browser sent a message that is not allowed"
-
-
 class ParamSlider(anywidget.AnyWidget):
     """A slider with ``value`` in ``[min, max]`` on a grid of ``step / 10``.
 
@@ -73,15 +66,13 @@ class ParamSlider(anywidget.AnyWidget):
     box_class : str
         CSS class of the box (the app's ``saucer-<name>-text``).
     text : str
-        What the box shows, as the kernel writes it.
+        What the box shows (the browser keeps it so).
     """
 
     _esm = _STATIC / "slider.js"
     _css = _STATIC / "slider.css"
     #: the guard's allow-list: the browser may send ``value`` (a number in range), nothing else
-    _browser_writable = {"value": _slider_value}
-    #: ... and a typed text, as a custom message ``{"typed": text}``
-    _browser_custom = staticmethod(_typed_message)
+    _browser_writable = {"value": _slider_value, "text": _text_value}
 
     #: no echo of every move (one message less per change): the browser shows its own move,
     #: and the kernel sends a value when it sets one itself (a preset) — and once more after
@@ -97,7 +88,7 @@ class ParamSlider(anywidget.AnyWidget):
     tooltip = traitlets.Unicode("").tag(sync=True)
     box_label = traitlets.Unicode("").tag(sync=True)
     box_class = traitlets.Unicode("").tag(sync=True)
-    text = traitlets.Unicode("").tag(sync=True)
+    text = traitlets.Unicode("").tag(sync=True, echo_update=False)
 
     def __init__(self, **kwargs) -> None:
         super().__init__(**kwargs)
@@ -107,20 +98,20 @@ class ParamSlider(anywidget.AnyWidget):
         self._kernel_moved = False
         self.observe(self._note_kernel_move, "value")
         self._typed_callbacks: list = []
-        self.on_msg(self._custom)
+        self._moved_callbacks: list = []
 
     def on_typed(self, callback) -> None:
-        """Call ``callback(text)`` when the student has typed ``text`` into the box."""
+        """Call ``callback(text)`` when the student has typed ``text`` into the box (the
+        browser sent ``text`` without a ``value``)."""
         self._typed_callbacks.append(callback)
 
-    def _custom(self, _w, content, _buffers) -> None:
-        if isinstance(content, dict) and isinstance(content.get("typed"), str):
-            for cb in self._typed_callbacks:
-                cb(content["typed"])
+    def on_moved(self, callback) -> None:
+        """Call ``callback()`` after a move from the browser that came with the box's text
+        (``{value, text}``), once both are applied: the owner may put the box right."""
+        self._moved_callbacks.append(callback)
 
     def set_text_as_shown(self, text: str) -> None:
-        """Record ``text`` as the box's text without sending it: the browser wrote it there
-        itself (a move of the slider, written as the kernel writes it)."""
+        """Record ``text`` as the box's text without sending it (the browser shows it)."""
         with self._lock_property(text=text):
             self.text = text
 
@@ -134,11 +125,19 @@ class ParamSlider(anywidget.AnyWidget):
         browser would now show the kernel's value while the kernel holds the move. It is an
         ``echo_update`` answering that move, so a browser that has moved on since ignores it
         (ipywidgets' front end matches an echo with the last message it sent)."""
+        typed = isinstance(sync_data, dict) and "text" in sync_data and "value" not in sync_data
+        moved = isinstance(sync_data, dict) and "text" in sync_data and "value" in sync_data
         super().set_state(sync_data)
         if isinstance(sync_data, dict) and "value" in sync_data and self._kernel_moved:
             self._kernel_moved = False
-            self._send({"method": "echo_update", "state": {"value": sync_data["value"]},
-                        "buffer_paths": []})
+            echo = {k: sync_data[k] for k in ("value", "text") if k in sync_data}
+            self._send({"method": "echo_update", "state": echo, "buffer_paths": []})
+        if typed:
+            for cb in self._typed_callbacks:
+                cb(self.text)
+        if moved:
+            for cb in self._moved_callbacks:
+                cb()
 
     @traitlets.validate("value")
     def _clamp(self, proposal):

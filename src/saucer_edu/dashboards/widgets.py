@@ -116,6 +116,7 @@ class ParamControl(W.HBox):
         self._on_change, self._on_error = on_change, on_error
         self.slider.observe(self._slid, "value")
         self.slider.on_typed(self.type)
+        self.slider.on_moved(self._box_shows_value)
 
     @property
     def value(self) -> float:
@@ -143,7 +144,8 @@ class ParamControl(W.HBox):
             return
         if abs(float(change["new"]) - self._value) < 0.05 * (self.slider.step or 0.0):
             # the browser snapped a value set from code (a preset, a link) to the slider's
-            # step grid: not a student's move, keep the exact value
+            # step grid: not a student's move, keep the exact value (and show it in the box)
+            self.slider.text = self.param.format(self._value)
             return
         try:
             st.AppState().replace(**{self.name: change["new"]})  # validates the value
@@ -152,11 +154,22 @@ class ParamControl(W.HBox):
             self.set(self._value)
             return
         self._value = float(change["new"])
-        if "value" in self.slider._property_lock:  # a move in the browser, which wrote the box
-            self.slider.set_text_as_shown(self.param.format(self._value))
-        else:  # set from code: the box follows in the same message
-            self.slider.text = self.param.format(self._value)
+        shown = self.param.format(self._value)
+        if "value" in self.slider._property_lock and "text" not in self.slider._property_lock:
+            # a move from a client that sent no text: a browser writes the box itself
+            self.slider.set_text_as_shown(shown)
+        else:
+            # set from code, or the box's text that came with the move is not the value as the
+            # kernel writes it: the box shows the value (sent when it differs)
+            self.slider.text = shown
         self._on_change()
+
+    def _box_shows_value(self) -> None:
+        """After a move from the browser: the box shows the value as the kernel writes it
+        (a browser's box already does; a text sent otherwise is put right)."""
+        shown = self.param.format(self._value)
+        if self.slider.text != shown:
+            self.slider.text = shown
 
     def type(self, text: str) -> None:
         """What typing ``text`` into the box and pressing Enter does (the browser's message):

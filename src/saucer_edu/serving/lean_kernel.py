@@ -9,11 +9,12 @@ served app never uses and every kernel would otherwise pay for:
   heartbeat) and each may keep its own arena of freed memory; two arenas are plenty for a
   kernel that computes in one thread;
 * waking the IOPub thread once per message: the messages the main thread sends in one step of
-  its event loop (a widget change: the view, a text, the readouts, idle) are handed to the
-  IOPub thread with one wake-up (:func:`_wake_iopub_once_per_step`);
+  its event loop (a widget change: the view, the readouts, idle) are handed to the IOPub
+  thread with at most two wake-ups, the first message's and the step's end
+  (:func:`_wake_iopub_once_per_step`);
 * with ``--no-widget-busy`` (the app's settings), the ``busy`` status before a widget message
   (``comm_msg``): an app page shows no kernel status (the widget manager and JupyterLab's
-  kernel connection wait for ``idle``, which is still sent), and it is one message in five of
+  kernel connection wait for ``idle``, which is still sent), and it is one message in four of
   a slider move (:func:`_no_busy_for_widget_messages`).
 
 :class:`saucer_edu.serving.server.LeanKernelManager` starts kernels this way (with
@@ -65,10 +66,11 @@ def _wake_iopub_once_per_step() -> None:
     sending a small message). Here a message of the main thread (inside its event loop) wakes
     the IOPub thread only when no check of the queue is due: after handling a wake-up the
     IOPub thread checks its queue once more :data:`MAX_HOLD_S` later, so a queued message
-    waits at most that long; and whatever the main thread queued in one step of its loop
-    (a widget change: the view, a text, the readouts, idle) is delivered when that step
-    ends, with one wake-up. Other threads wake the IOPub thread as before; every wake-up
-    delivers everything queued, in order."""
+    waits about that long at most (longer only while the IOPub thread waits for the GIL or a
+    core); and whatever the main thread queued in one step of its loop after its first
+    message (a widget change: the readouts and idle after the view) is delivered when that
+    step ends, with one more wake-up. Other threads wake the IOPub thread as before; every
+    wake-up delivers everything queued, in order."""
     import asyncio
 
     from ipykernel.iostream import IOPubThread

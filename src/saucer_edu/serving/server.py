@@ -70,7 +70,7 @@ class LeanKernelManager(ServerKernelManager):
     widget_busy = Bool(True, config=True, help=(
         "Publish the busy status before a widget message (JupyterLab then shows a busy kernel "
         "while a widget's callback runs). The app's settings turn it off: an app page shows no "
-        "kernel status, and it is one message in five of a slider move."))
+        "kernel status, and it is one message in four of a slider move."))
 
     def format_kernel_cmd(self, extra_arguments: list[str] | None = None) -> list[str]:
         cmd = super().format_kernel_cmd(extra_arguments)

@@ -57,7 +57,11 @@ function formatG(value, precision = 6) {
 }
 
 // js/slider/widget.js
-var boxes = 0;
+function boxId() {
+  const c = globalThis.crypto;
+  const u = c && typeof c.randomUUID === "function" ? c.randomUUID() : Math.random().toString(36).slice(2);
+  return `saucer-slider-box-${u}`;
+}
 function render({ model, el: host }) {
   const root = document.createElement("div");
   root.className = "saucer-slider";
@@ -77,7 +81,6 @@ function render({ model, el: host }) {
   row.append(root);
   host.append(row);
   let input = null;
-  let shownText = "";
   const boxLabel = model.get("box_label");
   if (boxLabel) {
     const box = document.createElement("div");
@@ -89,27 +92,24 @@ function render({ model, el: host }) {
     input = document.createElement("input");
     input.type = "text";
     input.className = "widget-input";
-    input.id = `saucer-slider-box-${++boxes}`;
+    input.id = boxId();
     label.htmlFor = input.id;
     label.textContent = boxLabel;
     box.append(label, input);
     row.append(box);
   }
   function showText(text) {
-    if (!input) return;
-    shownText = text;
-    input.value = text;
+    if (input && input.value !== text) input.value = text;
   }
   function submitTyped() {
-    if (!input || input.value === shownText) return;
-    shownText = input.value;
-    model.send({ typed: input.value });
+    if (!input || input.value === String(model.get("text") ?? "")) return;
+    model.set("text", input.value);
+    model.save_changes();
   }
   if (input) {
     input.addEventListener("keydown", (ev) => {
       if (ev.key !== "Enter") return;
       ev.preventDefault();
-      shownText = null;
       submitTyped();
     });
     input.addEventListener("blur", submitTyped);
@@ -148,7 +148,11 @@ function render({ model, el: host }) {
     if (x === value) return;
     value = x;
     show();
-    showText(formatG(x));
+    if (input) {
+      const text = formatG(x);
+      showText(text);
+      model.set("text", text);
+    }
     pending = x;
     if (!raf) raf = requestAnimationFrame(send);
   }
@@ -184,37 +188,20 @@ function render({ model, el: host }) {
   };
   root.addEventListener("pointerup", end);
   root.addEventListener("pointercancel", end);
-  let textCame = false;
-  let valueCame = false;
   const fromKernel = () => {
     value = Number(model.get("value"));
     show();
   };
-  const onText = () => {
-    textCame = true;
-  };
-  const onValue = () => {
-    valueCame = true;
-  };
-  const onMessage = () => {
-    if (textCame) showText(String(model.get("text") ?? ""));
-    else if (valueCame) showText(formatG(value));
-    textCame = false;
-    valueCame = false;
-  };
+  const fromText = () => showText(String(model.get("text") ?? ""));
   const names = ["value", "min", "max", "step", "label", "unit", "decimals", "tooltip"];
   for (const n of names) model.on(`change:${n}`, fromKernel);
-  model.on("change:text", onText);
-  model.on("change:value", onValue);
-  model.on("change", onMessage);
+  model.on("change:text", fromText);
   show();
-  showText(String(model.get("text") ?? ""));
+  fromText();
   return () => {
     if (raf) cancelAnimationFrame(raf);
     for (const n of names) model.off(`change:${n}`, fromKernel);
-    model.off("change:text", onText);
-    model.off("change:value", onValue);
-    model.off("change", onMessage);
+    model.off("change:text", fromText);
   };
 }
 var widget_default = { render };
