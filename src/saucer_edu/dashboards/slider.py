@@ -106,8 +106,9 @@ class ParamSlider(anywidget.AnyWidget):
         self._typed_callbacks.append(callback)
 
     def on_moved(self, callback) -> None:
-        """Call ``callback()`` after a move from the browser that came with the box's text
-        (``{value, text}``), once both are applied: the owner may put the box right."""
+        """Call ``callback(text_sent)`` after a move from the browser (a message with a
+        ``value``), once it is applied; ``text_sent``: the box's text came with it
+        (``{value, text}``, as the browser sends a move). The owner may put the box right."""
         self._moved_callbacks.append(callback)
 
     def set_text_as_shown(self, text: str) -> None:
@@ -126,7 +127,7 @@ class ParamSlider(anywidget.AnyWidget):
         ``echo_update`` answering that move, so a browser that has moved on since ignores it
         (ipywidgets' front end matches an echo with the last message it sent)."""
         typed = isinstance(sync_data, dict) and "text" in sync_data and "value" not in sync_data
-        moved = isinstance(sync_data, dict) and "text" in sync_data and "value" in sync_data
+        moved = isinstance(sync_data, dict) and "value" in sync_data
         super().set_state(sync_data)
         if isinstance(sync_data, dict) and "value" in sync_data and self._kernel_moved:
             self._kernel_moved = False
@@ -137,7 +138,7 @@ class ParamSlider(anywidget.AnyWidget):
                 cb(self.text)
         if moved:
             for cb in self._moved_callbacks:
-                cb()
+                cb("text" in sync_data)
 
     @traitlets.validate("value")
     def _clamp(self, proposal):

@@ -144,8 +144,8 @@ class ParamControl(W.HBox):
             return
         if abs(float(change["new"]) - self._value) < 0.05 * (self.slider.step or 0.0):
             # the browser snapped a value set from code (a preset, a link) to the slider's
-            # step grid: not a student's move, keep the exact value (and show it in the box)
-            self.slider.text = self.param.format(self._value)
+            # step grid: not a student's move, keep the exact value (the box shows it:
+            # _box_shows_value)
             return
         try:
             st.AppState().replace(**{self.name: change["new"]})  # validates the value
@@ -154,21 +154,18 @@ class ParamControl(W.HBox):
             self.set(self._value)
             return
         self._value = float(change["new"])
-        shown = self.param.format(self._value)
-        if "value" in self.slider._property_lock and "text" not in self.slider._property_lock:
-            # a move from a client that sent no text: a browser writes the box itself
-            self.slider.set_text_as_shown(shown)
-        else:
-            # set from code, or the box's text that came with the move is not the value as the
-            # kernel writes it: the box shows the value (sent when it differs)
-            self.slider.text = shown
+        if "value" not in self.slider._property_lock:  # set from code: the box follows
+            self.slider.text = self.param.format(self._value)
         self._on_change()
 
-    def _box_shows_value(self) -> None:
-        """After a move from the browser: the box shows the value as the kernel writes it
-        (a browser's box already does; a text sent otherwise is put right)."""
+    def _box_shows_value(self, text_sent: bool) -> None:
+        """After a move from the browser: the box shows the value as the kernel writes it.
+        A browser wrote it there and sent it (``text_sent``): a text that is not the value
+        is put right; a client that sent no text has the box recorded as a browser's shows it."""
         shown = self.param.format(self._value)
-        if self.slider.text != shown:
+        if not text_sent:
+            self.slider.set_text_as_shown(shown)
+        elif self.slider.text != shown:
             self.slider.text = shown
 
     def type(self, text: str) -> None:
