@@ -148,8 +148,13 @@ function render({ model, el: host }) {
   if (ro) ro.observe(stage);
 
   // ---- frame loop -------------------------------------------------------------------
+  // data-animating: "true" while a frame is scheduled. Tests wait for "false" (the view has
+  // stopped drawing: a glide or playback is over) instead of waiting for a fixed time.
   function requestDraw() {
-    if (!rafId && !destroyed) rafId = requestAnimationFrame(frame);
+    if (!rafId && !destroyed) {
+      rafId = requestAnimationFrame(frame);
+      root.dataset.animating = "true";
+    }
   }
 
   function frame(now) {
@@ -170,7 +175,10 @@ function render({ model, el: host }) {
       root.dataset.fps = String(fpsTimes.length);
     }
     if (play.playing || moving) requestDraw();
-    else lastNow = null;
+    else {
+      lastNow = null;
+      root.dataset.animating = "false";
+    }
   }
 
   function rebuild() {
@@ -270,13 +278,23 @@ function render({ model, el: host }) {
     model.on(`change:${name}`, cb);
     listeners.push([`change:${name}`, cb]);
   };
+  // one message from the kernel may change several data traits: the version counts
+  // messages (Backbone's "change" follows all "change:<trait>" events of one update)
+  let dataChanged = false;
   const markData = () => {
     dataDirty = true;
-    dataVersion++;
-    root.dataset.dataVersion = String(dataVersion);
+    dataChanged = true;
     requestDraw();
   };
   for (const name of DATA_TRAITS) on(name, markData);
+  const countData = () => {
+    if (!dataChanged) return;
+    dataChanged = false;
+    dataVersion++;
+    root.dataset.dataVersion = String(dataVersion);
+  };
+  model.on("change", countData);
+  listeners.push(["change", countData]);
   const shapeChanged = () => {
     shape.update(model.get("shape_info"), model.get("shape_frames"));
     resize();

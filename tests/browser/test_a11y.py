@@ -13,7 +13,8 @@ import re
 from pathlib import Path
 
 import pytest
-from test_app import APP, READY, expected_speed, wait_speed
+from test_app import APP, expected_speed, open_app, wait_speed, wait_view_speed
+from waits import wait_frame_changes, wait_playing, wait_view_idle
 
 from saucer_edu import state as st
 
@@ -36,14 +37,6 @@ def axe_source() -> str:
     return AXE_JS.read_text(encoding="utf8")
 
 
-def open_app(page_factory, url: str, query: str = "", **ctx):
-    ctx.setdefault("viewport", {"width": 1400, "height": 1000})
-    pg = page_factory(**ctx)
-    pg.goto(url + (f"?{query}" if query else ""))
-    pg.wait_for_function(READY, timeout=90_000)
-    return pg
-
-
 def axe_violations(pg, axe_source: str) -> list[dict]:
     """WCAG 2.0/2.1 A and AA violations axe-core finds on the page now."""
     if not pg.evaluate("() => typeof window.axe !== 'undefined'"):
@@ -63,8 +56,7 @@ def assert_no_violations(pg, axe_source: str, where: str) -> None:
     assert v == [], f"axe-core, {where}:\n" + json.dumps(v, indent=1, ensure_ascii=False)
 
 
-def settle(pg, ms: int = 700) -> None:
-    pg.wait_for_timeout(ms)
+CHART_DRAWS = "() => Number(document.querySelector('.saucer-charts')?.dataset.draws || 0)"
 
 
 # ---------------------------------------------------------------------------------- axe-core
@@ -79,14 +71,20 @@ def test_axe_every_gait_panel_and_projector(page_factory, app_url, axe_source, o
     pg.click(".saucer-fourier .lm-TabBar-tab >> nth=1")  # the b_n tab
     pg.wait_for_selector(".saucer-b1")
     assert_no_violations(pg, axe_source, "zigzag, plots and drawing open, b_n tab")
-    for gait, robot in (("tumbling", "ellipse (SI)"), ("smooth start", "masses")):
+    for gait, robot, state in (("tumbling", "ellipse (SI)", st.AppState(gait="tumbling", robot="ellipse")),
+                               ("smooth start", "masses", st.AppState(gait="smooth", robot="physical"))):
+        charts = pg.evaluate(CHART_DRAWS)
         pg.click(f".saucer-gait button:text-is('{gait}')")
         pg.click(f".saucer-robot button:text-is('{robot}')")
-        settle(pg, 1500)
+        # the kernel has applied both (readouts), the view drew them, the charts followed
+        wait_speed(pg, expected_speed(state))
+        wait_view_speed(pg, expected_speed(state))
+        pg.wait_for_function(f"({CHART_DRAWS})() > {charts}")
         assert_no_violations(pg, axe_source, f"gait {gait}, robot {robot}, plots open")
     pg.click(".saucer-projector-toggle input")
-    pg.wait_for_selector(".saucer-app.saucer-projector")
-    settle(pg, 1500)
+    pg.wait_for_selector(".saucer-app.saucer-projector .saucer-view.saucer-projector")
+    pg.wait_for_selector(".saucer-charts.saucer-projector")
+    wait_view_idle(pg)
     assert_no_violations(pg, axe_source, "projector mode")
     pg.focus(".saucer-canvas")
     pg.keyboard.press("?")
@@ -153,10 +151,10 @@ def test_keyboard_alone_operates_the_app(page_factory, app_url, tmp_path):
     # play and step from the view: Tab onwards to the canvas, then its keys
     tab_to(pg, ".saucer-canvas")
     assert focus_ring_px(pg) >= 2
+    f_start = int(pg.get_attribute(".saucer-view", "data-frame"))
     pg.keyboard.press(" ")
-    pg.wait_for_function("() => document.querySelector('.saucer-view').dataset.playing"
-                         " === 'true'")
-    pg.wait_for_timeout(600)
+    wait_playing(pg, True)
+    wait_frame_changes(pg, f_start)  # it plays
     pg.keyboard.press(" ")
     pg.wait_for_function("() => document.querySelector('.saucer-view').dataset.playing"
                          " === 'false'")
@@ -216,35 +214,56 @@ def test_canvas_description_follows_the_state(page_factory, app_url):
     assert f"mean speed of {v:.3g}" in label.replace("\u2212", "-")
     assert "swings" in label and "slides along its rail" in label
     pg.click(".saucer-preset-tumbling")
-    pg.wait_for_function("(old) => document.querySelector('.saucer-canvas')"
-                         ".getAttribute('aria-label') !== old", arg=label)
+    vt = expected_speed(st.preset_state("tumbling"))
+    wait_view_speed(pg, vt)  # the tumbling trajectory is drawn
     tumbling = pg.get_attribute(".saucer-canvas", "aria-label")
     assert "turns clockwise" in tumbling and "circles inside the body" in tumbling
-    vt = expected_speed(st.preset_state("tumbling"))
     assert f"{vt:.3g}" in tumbling
     pg.assert_no_console_errors()
 
 
+SETTLE_MS = 900  # js/view/a11y.js: a text is announced this long after the last change
+
+
 def test_readouts_are_announced_once_they_settle(page_factory, app_url):
+    """A burst of slider steps is announced once, when the readouts have settled.
+
+    The live region speaks SETTLE_MS after the last spoken text arrived from the kernel. The
+    test records when each of the view's updates arrived (the spoken text travels in the
+    view's message) and when the region spoke: every announcement follows a quiet spell of
+    SETTLE_MS, so a burst whose updates arrive closer together than that (however slowly the
+    kernel answers) is spoken exactly once, with the final readout.
+    """
     pg = open_app(page_factory, app_url)
     live = ".saucer-view [role=status][aria-live=polite]"
     pg.wait_for_function(f"() => document.querySelector('{live}').textContent.length > 0")
     assert "mean speed" in pg.inner_text(live)
-    pg.evaluate(f"""() => {{ window.__announced = 0;
-        new MutationObserver(() => window.__announced++).observe(
+    pg.evaluate(f"""() => {{ window.__spoken = []; window.__arrived = [];
+        new MutationObserver(() => window.__spoken.push(performance.now())).observe(
             document.querySelector('{live}'), {{childList: true, characterData: true,
-                                               subtree: true}}); }}""")
+                                               subtree: true}});
+        new MutationObserver(() => window.__arrived.push(performance.now())).observe(
+            document.querySelector('.saucer-view'), {{attributes: true,
+                                                     attributeFilter: ['data-data-version']}});
+        }}""")
     pg.focus(".saucer-phi_hat [role=slider]")
     for _ in range(12):
         pg.keyboard.press("ArrowLeft")
-        pg.wait_for_timeout(60)
     s = st.AppState().replace(phi_hat=1.72)
     wait_speed(pg, expected_speed(s))
-    pg.wait_for_timeout(2500)
-    assert pg.evaluate("window.__announced") == 1  # one announcement, not one per step
-    text = pg.inner_text(live).replace("\u2212", "-")
     shown = pg.inner_text(".saucer-mean-speed")
-    assert shown in text
+    # the final readout is spoken (once the last update has been quiet for SETTLE_MS)
+    pg.wait_for_function(f"(t) => document.querySelector('{live}').textContent"
+                         ".replace(/\u2212/g, '-').includes(t)", arg=shown, timeout=30_000)
+    arrived, spoken = pg.evaluate("[window.__arrived, window.__spoken]")
+    assert arrived, "no update of the view arrived"
+    # at most one announcement per quiet spell of SETTLE_MS in the arrivals (a spell whose
+    # text was already spoken says nothing); a burst that never paused is spoken once
+    gaps = sum(1 for a, b in zip(arrived, arrived[1:], strict=False) if b - a > SETTLE_MS)
+    assert 1 <= len(spoken) <= gaps + 1, (arrived, spoken)
+    for t in spoken:  # each one after a quiet spell, never in the middle of the burst
+        last = max(a for a in arrived if a <= t)
+        assert t - last >= SETTLE_MS - 50, (arrived, spoken)
 
 
 # ----------------------------------------------------------------------------- reduced motion
@@ -252,14 +271,15 @@ def test_reduced_motion_nothing_plays_and_the_camera_jumps(page_factory, app_url
     pg = open_app(page_factory, app_url, reduced_motion="reduce")
     pg.emulate_media(reduced_motion="reduce")
     assert pg.get_attribute(".saucer-view", "data-reduced-motion") == "true"
-    pg.wait_for_timeout(1500)
+    # the frame loop stops by itself (data-animating: no frame is scheduled): nothing plays
+    wait_view_idle(pg)
     assert pg.get_attribute(".saucer-view", "data-playing") in (None, "false")
     d0 = int(pg.get_attribute(".saucer-view", "data-draws"))
-    pg.wait_for_timeout(800)
-    assert int(pg.get_attribute(".saucer-view", "data-draws")) == d0  # nothing animates
     pg.focus(".saucer-canvas")
     pg.keyboard.press("f")  # follow -> whole path: a new camera target
-    pg.wait_for_timeout(1200)
+    pg.wait_for_function("(d) => Number(document.querySelector('.saucer-view').dataset.draws) > d",
+                         arg=d0)
+    wait_view_idle(pg)
     assert int(pg.get_attribute(".saucer-view", "data-draws")) - d0 <= 2  # jumped, no glide
 
 
@@ -267,11 +287,13 @@ def test_without_reduced_motion_the_camera_glides(page_factory, app_url):
     """The control of the test above: the same key makes a glide of many frames."""
     pg = open_app(page_factory, app_url)
     pg.emulate_media(reduced_motion="no-preference")
-    pg.wait_for_timeout(800)
+    wait_view_idle(pg)
     d0 = int(pg.get_attribute(".saucer-view", "data-draws"))
     pg.focus(".saucer-canvas")
     pg.keyboard.press("f")
-    pg.wait_for_timeout(1200)
+    pg.wait_for_function("(d) => Number(document.querySelector('.saucer-view').dataset.draws) > d",
+                         arg=d0)
+    wait_view_idle(pg)  # the glide is over
     assert int(pg.get_attribute(".saucer-view", "data-draws")) - d0 > 5
 
 
@@ -300,7 +322,6 @@ def touch_drag(pg, x0: float, y0: float, x1: float, y1: float, steps: int = 8) -
         x, y = x0 + (x1 - x0) * i / steps, y0 + (y1 - y0) * i / steps
         cdp.send("Input.dispatchTouchEvent", {"type": "touchMove",
                                               "touchPoints": [{"x": x, "y": y}]})
-        pg.wait_for_timeout(30)
     cdp.send("Input.dispatchTouchEvent", {"type": "touchEnd", "touchPoints": []})
 
 
@@ -308,7 +329,7 @@ def touch_drag(pg, x0: float, y0: float, x1: float, y1: float, steps: int = 8) -
 def test_phone_and_tablet(page_factory, app_url, output_dir, width, height):
     pg = open_app(page_factory, app_url, viewport={"width": width, "height": height},
                   has_touch=True, is_mobile=True, device_scale_factor=2)
-    settle(pg, 1200)
+    wait_view_idle(pg)
     pg.screenshot(path=str(output_dir / f"a11y_{width}x{height}.png"))
     pg.screenshot(path=str(output_dir / f"a11y_{width}x{height}_full.png"), full_page=True)
     tops = pg.evaluate("""() => { const top = (s) => document.querySelector(s)
@@ -398,7 +419,7 @@ def test_projector_readable_from_the_back(page_factory, app_url, output_dir):
     pg = open_app(page_factory, app_url, viewport={"width": 1920, "height": 1080})
     pg.click(".saucer-projector-toggle input")
     pg.wait_for_selector(".saucer-app.saucer-projector .saucer-view.saucer-projector")
-    settle(pg, 1500)
+    wait_view_idle(pg)
     pg.screenshot(path=str(output_dir / "a11y_projector_1920.png"), full_page=True)
     m = pg.evaluate(CONTRAST)
     assert m["small"] == [], "text under 24 px in projector mode"

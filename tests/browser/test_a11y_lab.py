@@ -21,6 +21,7 @@ from pathlib import Path
 import nbformat
 import pytest
 from test_a11y import AXE_JS, WCAG
+from waits import wait_view_idle
 
 from saucer_edu.serving import launch
 
@@ -77,6 +78,19 @@ def lab(tmp_path_factory, output_dir):
         log.close()
 
 
+def wait_kernel_idle(base: str, token: str, timeout: float = 120.0) -> None:
+    """Wait until the server reports a session whose kernel is idle (it asks the server)."""
+    deadline = time.monotonic() + timeout
+    while True:
+        with urllib.request.urlopen(f"{base}/api/sessions?token={token}", timeout=10) as r:
+            sessions = json.load(r)
+        if any(x.get("kernel", {}).get("execution_state") == "idle" for x in sessions):
+            return
+        if time.monotonic() > deadline:
+            raise AssertionError(f"no idle kernel after {timeout} s: {sessions}")
+        time.sleep(0.2)  # polling interval of the condition above
+
+
 def test_axe_on_the_dashboard_in_jupyterlab(page_factory, lab, output_dir):
     base, token = lab
     pg = page_factory(viewport={"width": 1400, "height": 1000})
@@ -84,7 +98,7 @@ def test_axe_on_the_dashboard_in_jupyterlab(page_factory, lab, output_dir):
     pg.wait_for_selector(".jp-Notebook .jp-Cell .cm-content", timeout=120_000)
     pg.wait_for_function("() => { const s = document.querySelector('.jp-Notebook-ExecutionIndicator,"
                          " #jp-main-statusbar'); return !!s; }", timeout=120_000)
-    pg.wait_for_timeout(3000)  # the kernel starts
+    wait_kernel_idle(base, token)  # the notebook's kernel has started and waits for input
     accept = pg.locator(".jp-Dialog .jp-mod-accept")  # e.g. a kernel choice: take the default
     if accept.count():
         accept.first.click()
@@ -98,7 +112,7 @@ def test_axe_on_the_dashboard_in_jupyterlab(page_factory, lab, output_dir):
     charts = pg.get_attribute(".saucer-charts", "data-charts")
     assert charts == "speed energy-split sigma energy-budget", charts  # from the view's model
     assert pg.locator(".saucer-charts-message").is_hidden()  # no error: the source was found
-    pg.wait_for_timeout(1500)
+    wait_view_idle(pg)
     pg.screenshot(path=str(output_dir / "a11y_jupyterlab.png"))
     pg.add_script_tag(content=AXE_JS.read_text(encoding="utf8"))
     v = pg.evaluate(

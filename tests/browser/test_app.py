@@ -8,10 +8,12 @@ and the app keeps working. Readouts are compared with saucer_edu.core.
 
 from __future__ import annotations
 
+import math
 import re
 
 import numpy as np
 import pytest
+from waits import wait_frame_changes, wait_playing, wait_view_idle
 
 from saucer_edu import examples
 from saucer_edu import state as st
@@ -26,10 +28,30 @@ READY = """() => {
 }"""
 
 
-def open_app(page_factory, url: str, query: str = ""):
-    pg = page_factory(viewport={"width": 1400, "height": 1000})
+def open_app(page_factory, url: str, query: str = "", **context):
+    """A new page of the app, once it shows the state its link asks for.
+
+    The page is drawn from a preheated kernel before the link's query reaches it; the
+    kernel then applies the query. So with a valid query the page is ready when its share
+    link names the linked state and the view has drawn it (a bad link: when the default
+    state is drawn; the test waits for its message).
+    """
+    context.setdefault("viewport", {"width": 1400, "height": 1000})
+    pg = page_factory(**context)
     pg.goto(url + (f"?{query}" if query else ""))
     pg.wait_for_function(READY, timeout=90_000)
+    try:
+        want = st.AppState.from_query(query) if query else st.AppState()
+    except ValueError:
+        return pg
+    pg.wait_for_function("(q) => { const e = document.querySelector('.saucer-share-query');"
+                         " return !!e && e.textContent.trim() === q; }",
+                         arg="?" + want.to_query(), timeout=60_000)
+    speed = expected_speed(want)
+    if speed > 0:
+        wait_view_speed(pg, speed)
+    else:
+        wait_view_idle(pg)
     return pg
 
 
@@ -51,6 +73,28 @@ def wait_speed(pg, value: float, rel: float = 1e-4, timeout: float = 15_000) -> 
         """([v, rel]) => { const e = document.querySelector('.saucer-mean-speed');
              return e && Math.abs(Number(e.textContent) - v) <= rel * Math.abs(v) + 1e-12; }""",
         arg=[value, rel], timeout=timeout)
+
+
+def fmt_sig(x: float, sig: int = 3) -> str:
+    """``x`` to ``sig`` significant figures as the view's text writes it (js/shared/format.js)."""
+    if x == 0:
+        return "0"
+    d = min(8, max(0, sig - 1 - math.floor(math.log10(abs(x)))))
+    return f"{x:.{d}f}".replace("-", "\u2212")
+
+
+def wait_view_speed(pg, value: float, timeout: float = 30_000) -> None:
+    """Wait until the view has drawn the trajectory whose mean speed is ``value``.
+
+    The view and the readouts are separate widgets, whose messages may be applied in either
+    order: a readout that shows the new state says nothing about the picture. The view's
+    own description names its mean speed; once it does and the view is idle, that
+    trajectory is on screen.
+    """
+    pg.wait_for_function(
+        "(t) => (document.querySelector('.saucer-view').dataset.description || '')"
+        ".includes('mean speed of ' + t)", arg=fmt_sig(value), timeout=timeout)
+    wait_view_idle(pg)
 
 
 def type_value(pg, name: str, text: str) -> None:
@@ -88,8 +132,12 @@ def test_slider_changes_readouts_and_view(page_factory, app_url):
     pg.wait_for_function("() => Math.abs(Number(document.querySelector("
                          "'.saucer-phi_hat-text input').value) - 1.64) < 0.006")
     phi = float(pg.input_value(".saucer-phi_hat-text input"))
-    assert speed_shown(pg) != before
-    wait_speed(pg, expected_speed(st.AppState().replace(phi_hat=phi)))
+    # the box is written by the browser as the slider moves, before the kernel answers:
+    # wait for the kernel's readout of the new value, then for the view's new trajectory
+    want = expected_speed(st.AppState().replace(phi_hat=phi))
+    assert abs(want - before) > 1e-3 * abs(before)  # the move changes the speed
+    wait_speed(pg, want)
+    wait_view_speed(pg, want)
     assert draws(pg) > d0
     pg.assert_no_console_errors()
 
@@ -98,10 +146,11 @@ def test_play_advances_frames(page_factory, app_url):
     pg = open_app(page_factory, app_url)
     f0 = int(pg.get_attribute(".saucer-view", "data-frame"))
     pg.click(".saucer-play")
-    pg.wait_for_timeout(1200)
-    f1 = int(pg.get_attribute(".saucer-view", "data-frame"))
-    assert f1 != f0
+    wait_playing(pg, True)
+    wait_frame_changes(pg, f0)
     pg.click(".saucer-play")
+    wait_playing(pg, False)
+    wait_view_idle(pg)
     assert int(pg.get_attribute(".saucer-view", "data-kernel-msgs")) == 0
 
 
@@ -114,7 +163,7 @@ def test_each_preset_loads(page_factory, app_url, output_dir):
         title = examples.presets()[name].title.split(":")[0]
         pg.wait_for_function("(t) => document.querySelector('.saucer-caption')"
                              ".textContent.includes(t)", arg=title)
-        pg.wait_for_timeout(900)  # the plots are redrawn 0.3 s after the last change
+        wait_view_speed(pg, expected_speed(s))  # the preset's trajectory is on screen
         pg.screenshot(path=str(output_dir / f"app_preset_{name}.png"), full_page=True)
     pg.assert_no_console_errors()
 
@@ -146,7 +195,8 @@ def test_url_query_reproduces_state(page_factory, app_url):
     pg = open_app(page_factory, app_url, q)
     s = st.AppState.from_query(q)
     wait_speed(pg, expected_speed(s))
-    assert float(pg.input_value(".saucer-lambda1-text input")) == 0.3
+    pg.wait_for_function("() => Number(document.querySelector("
+                         "'.saucer-lambda1-text input').value) === 0.3")  # its own widget
     link = pg.get_attribute(".saucer-share-link", "href")
     assert st.AppState.from_query(link.split("?", 1)[1]) == s
     pg2 = open_app(page_factory, app_url, "preset=ex3-smooth")
@@ -164,7 +214,8 @@ def test_bad_typed_values(page_factory, app_url, text, needle):
     assert speed_shown(pg) == good
     type_value(pg, "phi_hat", "1.1")  # the app keeps working
     wait_speed(pg, expected_speed(st.AppState().replace(phi_hat=1.1)))
-    assert pg.inner_text(".saucer-message").strip() == ""
+    pg.wait_for_function("() => document.querySelector('.saucer-message')"
+                         ".textContent.trim() === ''")  # the message is a widget of its own
     pg.assert_no_console_errors()
 
 
@@ -202,13 +253,14 @@ def test_the_number_box_shows_what_the_kernel_holds(page_factory, app_url, outpu
         pg.wait_for_function(f"() => document.querySelector('{box}').value === '1.84'",
                              timeout=15_000)
         assert "not a number" in pg.inner_text(".saucer-message")
-    type_value(pg, "phi_hat", "1.840")
-    pg.wait_for_timeout(500)
-    assert pg.input_value(box) == "1.84"
+    type_value(pg, "phi_hat", "1.840")  # the kernel writes the value as it holds it
+    pg.wait_for_function(f"() => document.querySelector('{box}').value === '1.84'",
+                         timeout=15_000)
     type_value(pg, "M", "100")
     pg.wait_for_function("() => document.querySelector('.saucer-M .slider-handle')"
                          ".getAttribute('aria-valuenow') === '10'", timeout=15_000)
-    pg.wait_for_timeout(500)
+    # the kernel has taken M = 100 (its readouts say so), and the box still says 100
+    wait_speed(pg, expected_speed(st.AppState().replace(robot="physical", M=100.0)))
     assert pg.input_value(".saucer-M-text input") == "100"
     pg.locator(".saucer-phi_hat .slider-handle").focus()
     pg.keyboard.press("ArrowRight")

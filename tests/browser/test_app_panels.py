@@ -13,6 +13,7 @@ import math
 import numpy as np
 import pytest
 from test_app import APP, open_app
+from waits import wait_frame_changes, wait_view_idle
 
 import saucer_edu as se
 from saucer_edu import state as st
@@ -32,6 +33,7 @@ def app_url(voila_server):
 def shape_data(pg) -> dict:
     return pg.evaluate("""() => ({...document.querySelector('.saucer-shape-space').dataset,
         simTime: document.querySelector('.saucer-view').dataset.simTime,
+        frame: document.querySelector('.saucer-view').dataset.frame,
         kernelMsgs: document.querySelector('.saucer-view').dataset.kernelMsgs})""")
 
 
@@ -80,9 +82,10 @@ def test_the_dot_follows_playback(page_factory, app_url):
     pg.locator(".saucer-play").click()
     pg.wait_for_function("() => document.querySelector('.saucer-view').dataset.playing === 'true'")
     seen = []
-    for _ in range(8):
-        pg.wait_for_timeout(350)
-        seen.append(shape_data(pg))
+    for _ in range(8):  # eight different frames of the animation
+        wait_frame_changes(pg, int(seen[-1]["frame"]) if seen else 0)
+        x = shape_data(pg)
+        seen.append(x)
     pg.locator(".saucer-play").click()
     fracs = [float(x["frac"]) for x in seen]
     assert len({round(f, 4) for f in fracs}) >= 6, fracs  # it moves
@@ -98,7 +101,7 @@ def test_the_dot_follows_playback(page_factory, app_url):
         assert x["kernelMsgs"] == "0"  # playback sends nothing to the kernel
     # a step moves the dot with the view
     pg.locator(".saucer-step").click()
-    pg.wait_for_timeout(300)
+    wait_view_idle(pg)  # the step is drawn, the panel with it
     x = shape_data(pg)
     assert float(x["frac"]) == pytest.approx((float(x["simTime"]) / period) % 1.0, abs=1e-9)
 
@@ -147,9 +150,12 @@ def test_projector_mode_enlarges_the_panels(page_factory, app_url, output_dir):
     pg.locator(".saucer-projector-toggle input").check()
     pg.wait_for_function("() => document.querySelector('.saucer-charts')"
                          ".classList.contains('saucer-projector')", timeout=20_000)
-    pg.wait_for_timeout(500)
-    assert pg.locator(".saucer-chart").first.bounding_box()["height"] > h0
-    assert pg.locator(".saucer-shape-canvas").bounding_box()["height"] > s0
+    # the panels grow (a condition: their new size is laid out on the next frames)
+    pg.wait_for_function("""([h0, s0]) =>
+        document.querySelector('.saucer-chart').getBoundingClientRect().height > h0
+        && document.querySelector('.saucer-shape-canvas').getBoundingClientRect().height > s0""",
+        arg=[h0, s0], timeout=20_000)
+    wait_view_idle(pg)
     pg.locator(".saucer-charts").screenshot(path=str(output_dir / "panel_plots_projector.png"))
     pg.locator(".saucer-shape-space").screenshot(path=str(output_dir / "panel_shape_space_projector.png"))
     pg.assert_no_console_errors()

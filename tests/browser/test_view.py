@@ -1,15 +1,20 @@
 """SaucerView served by Voila, driven in headless Chromium.
 
-Run: ``python -m pytest tests/browser -x -q -s`` (``-s`` shows the measured fps).
-Screenshots go to ``tests/browser/output/``.
+Run: ``python -m pytest tests/browser -x -q``. Screenshots go to ``tests/browser/output/``.
+
+Every wait is a condition (a frame has changed, the view is idle). Where a test needs time
+itself to pass -- the playback rate, frames per animation frame -- the page runs on
+Playwright's fake clock (``page.clock``), advanced by exact amounts, so the result does not
+depend on how loaded the machine is. The frame rate on real time is a benchmark
+(``benchmarks/bench_app.py``), not a test.
 """
 
 from __future__ import annotations
 
 import math
-import time
 
 import pytest
+from waits import wait_frame_changes, wait_playing, wait_view_idle
 
 try:
     from playwright.sync_api import expect
@@ -50,19 +55,36 @@ PIXELS_JS = """(root) => {
   return {w: c.width, h: c.height, total, ink, blue, orange, green, vermillion};
 }"""
 
-RATE_JS = """async (root) => {
-  const s0 = Number(root.dataset.simTime), t0 = performance.now();
-  const d0 = Number(root.dataset.draws);
-  await new Promise((r) => setTimeout(r, 1000));
-  const dt = (performance.now() - t0) / 1000;
-  return {rate: (Number(root.dataset.simTime) - s0) / dt,
-          fps: (Number(root.dataset.draws) - d0) / dt, seconds: dt};
-}"""
+FAKE_RUN_MS = 2000  # fake-clock time a rate is measured over [ms]
+FAKE_FRAME_MS = 16  # Playwright's fake clock runs an animation frame every 16 ms
 
 
 @pytest.fixture(scope="module")
 def demo_url(voila_server):
     return voila_server(NOTEBOOK)
+
+
+@pytest.fixture
+def clocked(page_factory, demo_url):
+    """The demo page on Playwright's fake clock, paused once both views are drawn.
+
+    Time then passes only when the test says so (``page.clock.run_for``), which fires every
+    timer and animation frame due in that span, in order.
+    """
+    pg = page_factory()
+    pg.clock.install()
+    pg.goto(demo_url)
+    pg.wait_for_function(READY_JS, timeout=60_000)
+    pg.clock.pause_at(pg.evaluate("Date.now()") + 1000)
+    return pg
+
+
+def sim_rate(pg, root) -> tuple[float, float]:
+    """Simulated time and frames drawn per second of (fake) wall-clock time."""
+    s0, d0 = float(data(root, "sim-time")), int(data(root, "draws"))
+    pg.clock.run_for(FAKE_RUN_MS)
+    s1, d1 = float(data(root, "sim-time")), int(data(root, "draws"))
+    return (s1 - s0) / (FAKE_RUN_MS / 1000), (d1 - d0) / (FAKE_RUN_MS / 1000)
 
 
 @pytest.fixture
@@ -80,18 +102,6 @@ def data(root, key: str) -> str:
 
 def frame(root) -> int:
     return int(data(root, "frame"))
-
-
-def wait_idle(page, root, timeout_ms: int = 5000) -> None:
-    """Wait until the (paused) view stops redrawing (camera glide finished)."""
-    end = time.monotonic() + timeout_ms / 1000
-    last = data(root, "draws")
-    while time.monotonic() < end:
-        page.wait_for_timeout(150)
-        now = data(root, "draws")
-        if now == last:
-            return
-        last = now
 
 
 def click(root, cls: str) -> None:
@@ -137,18 +147,14 @@ def test_renders_without_console_errors(page, view, output_dir):
 
 def test_play_advances_and_pause_stops(page, view, output_dir):
     click(view, "saucer-play")
-    page.wait_for_timeout(1200)
-    f1 = frame(view)
-    assert f1 > 0
+    wait_frame_changes(page, 0)
     assert data(view, "playing") == "true"
     assert view.locator(".saucer-play").get_attribute("aria-pressed") == "true"
     view.screenshot(path=str(output_dir / "view_playing.png"))
     click(view, "saucer-play")  # pause
-    f_paused = frame(view)
-    page.wait_for_timeout(600)
-    assert frame(view) == f_paused
+    wait_view_idle(page)  # the frame loop has stopped: no frame is scheduled any more
     assert data(view, "playing") == "false"
-    assert float(data(view, "sim-time")) > 0
+    assert frame(view) > 0 and float(data(view, "sim-time")) > 0
     page.assert_no_console_errors()
 
 
@@ -176,27 +182,24 @@ def test_step_forward_and_back(page, view):
     page.assert_no_console_errors()
 
 
-def test_speed_select_changes_rate(page, view):
+def test_speed_select_changes_rate(clocked):
+    pg = clocked
+    view = pg.locator(".saucer-view").first
     speed = view.locator(".saucer-speed")
     assert speed.input_value() == "1"
     click(view, "saucer-play")
-    page.wait_for_timeout(300)
-    r1 = view.evaluate(RATE_JS)
-    speed.select_option("4")
-    page.wait_for_timeout(200)
-    r4 = view.evaluate(RATE_JS)
-    speed.select_option("0.25")
-    page.wait_for_timeout(200)
-    rq = view.evaluate(RATE_JS)
-    print(
-        f"\nsim-time rate: 1x {r1['rate']:.3f}/s, 4x {r4['rate']:.3f}/s, "
-        f"0.25x {rq['rate']:.3f}/s (expected {SIM_PER_WALL_S:.3f}/s at 1x)"
-    )
-    assert r1["rate"] == pytest.approx(SIM_PER_WALL_S, rel=0.25)
-    assert r4["rate"] / r1["rate"] == pytest.approx(4.0, rel=0.25)
-    assert rq["rate"] / r1["rate"] == pytest.approx(0.25, rel=0.25)
+    pg.clock.run_for(100)  # the first frame after play has no time step
+    rates = {}
+    for choice in ("1", "4", "0.25"):
+        speed.select_option(choice)
+        pg.clock.run_for(100)
+        rates[choice] = sim_rate(pg, view)[0]
+    # one frame of the fake clock (16 ms) is the whole error of a 2 s measurement
+    assert rates["1"] == pytest.approx(SIM_PER_WALL_S, rel=0.02), rates
+    assert rates["4"] == pytest.approx(4 * SIM_PER_WALL_S, rel=0.02), rates
+    assert rates["0.25"] == pytest.approx(0.25 * SIM_PER_WALL_S, rel=0.02), rates
     assert data(view, "speed") == "0.25"
-    page.assert_no_console_errors()
+    pg.assert_no_console_errors()
 
 
 def test_scrubber_sets_frame(page, view):
@@ -214,8 +217,9 @@ def test_scrubber_sets_frame(page, view):
     expect(view.locator(".saucer-time")).to_contain_text(f"t = {expected_t:.2f} s")
     # playback continues from the scrubbed position and the scrubber follows
     click(view, "saucer-play")
-    page.wait_for_timeout(500)
+    wait_frame_changes(page, 999)
     click(view, "saucer-play")
+    wait_view_idle(page)
     assert frame(view) > 999
     assert int(view.locator(".saucer-scrubber").input_value()) == frame(view)
     page.assert_no_console_errors()
@@ -223,10 +227,12 @@ def test_scrubber_sets_frame(page, view):
 
 def test_no_kernel_messages_during_playback(page, view):
     click(view, "saucer-play")
-    page.wait_for_timeout(300)
+    wait_frame_changes(page, 0)
     n_before = len(page.ws_frames_sent)
-    f0 = frame(view)
-    page.wait_for_timeout(2000)
+    f0, d0 = frame(view), int(data(view, "draws"))
+    # a hundred animation frames of playback
+    page.wait_for_function("(d) => Number(document.querySelector('.saucer-view').dataset.draws)"
+                           " >= d", arg=d0 + 100, timeout=60_000)
     sent = page.ws_frames_sent[n_before:]
     assert frame(view) != f0
     assert data(view, "kernel-msgs") == "0"
@@ -234,18 +240,21 @@ def test_no_kernel_messages_during_playback(page, view):
     page.assert_no_console_errors()
 
 
-def test_fps_during_playback(page, view):
+def test_playback_draws_every_animation_frame(clocked):
+    """While playing, the view draws once per animation frame (the fake clock's one per
+    16 ms); paused, it draws none. The frame rate on real time is measured by
+    ``benchmarks/bench_app.py``."""
+    pg = clocked
+    view = pg.locator(".saucer-view").first
     click(view, "saucer-play")
-    page.wait_for_timeout(300)
-    d0 = int(data(view, "draws"))
-    t0 = time.monotonic()
-    page.wait_for_timeout(2000)
-    d1 = int(data(view, "draws"))
-    fps = (d1 - d0) / (time.monotonic() - t0)
-    in_page = view.evaluate(RATE_JS)
-    print(f"\nplayback: {fps:.1f} fps (wall clock, via data-draws); {in_page['fps']:.1f} fps (in-page clock)")
-    assert fps > 20
-    page.assert_no_console_errors()
+    pg.clock.run_for(100)
+    _, fps = sim_rate(pg, view)
+    assert fps == pytest.approx(1000 / FAKE_FRAME_MS, abs=1)
+    click(view, "saucer-play")
+    pg.clock.run_for(100)
+    assert sim_rate(pg, view)[1] == 0
+    assert data(view, "animating") == "false"
+    pg.assert_no_console_errors()
 
 
 def test_loop_is_seamless(page, view):
@@ -269,7 +278,7 @@ def test_loop_is_seamless(page, view):
 
 def test_new_frames_redraw_keeping_time_fraction(page, view):
     scrub_to(view, 1000)  # fraction 1000/1999 of the 4-period span
-    wait_idle(page, view)
+    wait_view_idle(page)
     draws = int(data(view, "draws"))
     page.get_by_role("button", name="New data").click()  # kernel sends 1500 samples
     page.wait_for_function(
@@ -279,11 +288,14 @@ def test_new_frames_redraw_keeping_time_fraction(page, view):
     assert int(data(view, "draws")) > draws
     assert abs(frame(view) - 1000 / 1999 * 1499) <= 1.0
     assert view.locator(".saucer-scrubber").get_attribute("max") == "1498"
-    # two quick updates: only the latest data ends up on screen
+    # two quick updates (2000 samples, then 1500): only the latest data ends up on screen
+    v0 = int(data(view, "data-version"))
     button = page.get_by_role("button", name="New data")
     button.click()
     button.click()
-    page.wait_for_timeout(1500)
+    page.wait_for_function("(v) => Number(document.querySelector('.saucer-view')"
+                           ".dataset.dataVersion) >= v", arg=v0 + 2, timeout=15_000)
+    wait_view_idle(page)
     assert data(view, "n-samples") == "1500"
     page.assert_no_console_errors()
 
@@ -313,8 +325,7 @@ def test_keyboard_and_focus(page, view):
     )
     assert outline[0] == "solid" and outline[1] >= 2, outline
     page.keyboard.press("Space")
-    page.wait_for_timeout(500)
-    assert data(view, "playing") == "true"
+    wait_playing(page, True)
     page.keyboard.press("Space")
     assert data(view, "playing") == "false"
     # canvas shortcuts: Home resets, right arrow steps
@@ -331,12 +342,12 @@ def test_whole_path_and_projector_views(page, view, output_dir):
     scrub_to(view, 1200)
     follow.click()
     assert follow.get_attribute("aria-pressed") == "false"
-    wait_idle(page, view)
+    wait_view_idle(page)
     view.screenshot(path=str(output_dir / "view_whole_path.png"))
     legend = view.locator(".saucer-legend-toggle")
     legend.click()
     assert legend.get_attribute("aria-pressed") == "false"
-    wait_idle(page, view)
+    wait_view_idle(page)
     view.screenshot(path=str(output_dir / "view_whole_path_no_legend.png"))
     legend.click()
     follow.click()
@@ -345,13 +356,15 @@ def test_whole_path_and_projector_views(page, view, output_dir):
         "() => document.querySelector('.saucer-view').classList.contains('saucer-projector')",
         timeout=10_000,
     )
-    wait_idle(page, view)
+    wait_view_idle(page)
     view.screenshot(path=str(output_dir / "view_projector.png"))
     orbit = page.locator(".saucer-view").nth(1)
     orbit.scroll_into_view_if_needed()
     orbit.locator(".saucer-play").click()
-    page.wait_for_timeout(2500)
+    page.wait_for_function("() => Number(document.querySelectorAll('.saucer-view')[1]"
+                           ".dataset.simTime) > 3")  # half a period of the orbit
     orbit.locator(".saucer-play").click()
+    wait_view_idle(page, 1)
     orbit.screenshot(path=str(output_dir / "view_orbit.png"))
     page.assert_no_console_errors()
 
@@ -388,8 +401,7 @@ def test_kernel_can_start_and_stop_playback(page, view):
     page.wait_for_function(
         "() => document.querySelector('.saucer-view').dataset.playing === 'true'", timeout=10_000
     )
-    page.wait_for_timeout(500)
-    assert frame(view) > 0
+    wait_frame_changes(page, 0)  # it plays
     button.click()  # kernel sets view.playing = False
     page.wait_for_function(
         "() => document.querySelector('.saucer-view').dataset.playing === 'false'", timeout=10_000

@@ -2010,7 +2010,10 @@ function render({ model, el: host }) {
   }) : null;
   if (ro) ro.observe(stage);
   function requestDraw() {
-    if (!rafId && !destroyed) rafId = requestAnimationFrame(frame);
+    if (!rafId && !destroyed) {
+      rafId = requestAnimationFrame(frame);
+      root.dataset.animating = "true";
+    }
   }
   function frame(now) {
     rafId = 0;
@@ -2030,7 +2033,10 @@ function render({ model, el: host }) {
       root.dataset.fps = String(fpsTimes.length);
     }
     if (play.playing || moving) requestDraw();
-    else lastNow = null;
+    else {
+      lastNow = null;
+      root.dataset.animating = "false";
+    }
   }
   function rebuild() {
     dataDirty = false;
@@ -2114,13 +2120,21 @@ function render({ model, el: host }) {
     model.on(`change:${name}`, cb);
     listeners.push([`change:${name}`, cb]);
   };
+  let dataChanged = false;
   const markData = () => {
     dataDirty = true;
-    dataVersion++;
-    root.dataset.dataVersion = String(dataVersion);
+    dataChanged = true;
     requestDraw();
   };
   for (const name of DATA_TRAITS) on(name, markData);
+  const countData = () => {
+    if (!dataChanged) return;
+    dataChanged = false;
+    dataVersion++;
+    root.dataset.dataVersion = String(dataVersion);
+  };
+  model.on("change", countData);
+  listeners.push(["change", countData]);
   const shapeChanged = () => {
     shape.update(model.get("shape_info"), model.get("shape_frames"));
     resize();
