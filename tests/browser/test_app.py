@@ -39,7 +39,9 @@ def open_app(page_factory, url: str, query: str = "", **context):
     context.setdefault("viewport", {"width": 1400, "height": 1000})
     pg = page_factory(**context)
     pg.goto(url + (f"?{query}" if query else ""))
-    pg.wait_for_function(READY, timeout=90_000)
+    # a page after the pool's kernel waits for a kernel to start and run the app: generous
+    # on a loaded machine (it is a condition, so a fast machine does not wait)
+    pg.wait_for_function(READY, timeout=240_000)
     try:
         want = st.AppState.from_query(query) if query else st.AppState()
     except ValueError:
