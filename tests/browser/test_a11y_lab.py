@@ -78,17 +78,43 @@ def lab(tmp_path_factory, output_dir):
         log.close()
 
 
-def wait_kernel_idle(base: str, token: str, timeout: float = 120.0) -> None:
-    """Wait until the server reports a session whose kernel is idle (it asks the server)."""
-    deadline = time.monotonic() + timeout
+LAB_STATE = """() => {
+  if (document.querySelector('.jp-Dialog .jp-mod-accept')) return 'dialog';
+  const v = document.querySelector('.saucer-view');
+  const c = document.querySelector('.saucer-charts');
+  if (!!v && Number(v.dataset.draws) > 0 && !!document.querySelector('.saucer-mean-speed')
+      && !!c && Number(c.dataset.draws) > 0 && !!c.dataset.charts) return 'ready';
+  const prompt = document.querySelector('.jp-Notebook .jp-Cell .jp-InputPrompt');
+  const status = document.querySelector('.jp-Notebook-ExecutionIndicator')?.dataset.status;
+  // the cell never ran (a kernel chosen in a dialog after the first Shift+Enter): run it
+  if (prompt && prompt.textContent.trim() === '[ ]:' && status === 'idle') return 'unrun';
+  return false;
+}"""
+
+
+def run_first_cell_until_drawn(pg, timeout_s: float = 300.0) -> None:
+    """Run the notebook's cell and wait until the dashboard is drawn; accept any dialog
+    JupyterLab shows on the way (e.g. a kernel choice: the default) -- all by condition."""
+    def run() -> None:
+        pg.click(".jp-Notebook .jp-Cell .cm-content")
+        pg.keyboard.press("Shift+Enter")
+
+    run()  # starts the notebook's kernel, then runs the cell
+    deadline = time.monotonic() + timeout_s
     while True:
-        with urllib.request.urlopen(f"{base}/api/sessions?token={token}", timeout=10) as r:
-            sessions = json.load(r)
-        if any(x.get("kernel", {}).get("execution_state") == "idle" for x in sessions):
+        left_ms = max(1000.0, (deadline - time.monotonic()) * 1000)
+        state = pg.wait_for_function(LAB_STATE, timeout=left_ms).json_value()
+        if state == "ready":
             return
+        if state == "dialog":
+            pg.locator(".jp-Dialog .jp-mod-accept").first.click()
+            pg.wait_for_function("() => !document.querySelector('.jp-Dialog .jp-mod-accept')")
+        elif state == "unrun":
+            run()
+            pg.wait_for_function("() => document.querySelector('.jp-Notebook .jp-Cell "
+                                 ".jp-InputPrompt').textContent.trim() !== '[ ]:'")
         if time.monotonic() > deadline:
-            raise AssertionError(f"no idle kernel after {timeout} s: {sessions}")
-        time.sleep(0.2)  # polling interval of the condition above
+            raise AssertionError("the dashboard was not drawn in JupyterLab")
 
 
 def test_axe_on_the_dashboard_in_jupyterlab(page_factory, lab, output_dir):
@@ -98,17 +124,7 @@ def test_axe_on_the_dashboard_in_jupyterlab(page_factory, lab, output_dir):
     pg.wait_for_selector(".jp-Notebook .jp-Cell .cm-content", timeout=120_000)
     pg.wait_for_function("() => { const s = document.querySelector('.jp-Notebook-ExecutionIndicator,"
                          " #jp-main-statusbar'); return !!s; }", timeout=120_000)
-    wait_kernel_idle(base, token)  # the notebook's kernel has started and waits for input
-    accept = pg.locator(".jp-Dialog .jp-mod-accept")  # e.g. a kernel choice: take the default
-    if accept.count():
-        accept.first.click()
-    pg.click(".jp-Notebook .jp-Cell .cm-content")
-    pg.keyboard.press("Shift+Enter")
-    pg.wait_for_function("""() => { const v = document.querySelector('.saucer-view');
-        const c = document.querySelector('.saucer-charts');
-        return !!v && Number(v.dataset.draws) > 0 && !!document.querySelector('.saucer-mean-speed')
-               && !!c && Number(c.dataset.draws) > 0 && !!c.dataset.charts; }""",
-                         timeout=180_000)
+    run_first_cell_until_drawn(pg)
     charts = pg.get_attribute(".saucer-charts", "data-charts")
     assert charts == "speed energy-split sigma energy-budget", charts  # from the view's model
     assert pg.locator(".saucer-charts-message").is_hidden()  # no error: the source was found
