@@ -122,6 +122,9 @@ def page_factory(browser):
         pg.external_requests = external
         pg.assert_no_console_errors = lambda: assert_no_console_errors(pg)
         pg.set_default_timeout(30_000)
+        # a page load waits for a kernel to run the notebook when the pool has none ready:
+        # on a loaded machine that can take minutes (a condition: a fast machine waits less)
+        pg.set_default_navigation_timeout(240_000)
         return pg
 
     yield make
