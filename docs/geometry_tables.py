@@ -110,17 +110,29 @@ def table_energy() -> str:
     return out
 
 
+def mean_spin(robot: se.Robot, gait: se.Gait) -> float:
+    """The mean self-rotation sigma-bar of a gait over a period [rad per time unit]."""
+    tau = 2 * np.pi * np.arange(4096) / 4096
+    return float(np.mean(gait.sigma(robot, tau, 1.0)))
+
+
 def table_cost() -> str:
-    """Speed, the paper's energy ratio, and the cost of transport with and without the spin."""
+    """Speed, the paper's energy ratio, and the kinetic-energy ratio: with L_total = 0, without
+    the spin part, and with the mean spin removed (L_total = -j sigma-bar)."""
     robot = se.examples.default_robot()
     head = ["gait", "mean speed V̄/(ωL)", "energy ratio (paper)", "actuator spin share",
-            "cost of transport", "cost without the spin part"]
+            "kinetic-energy ratio (L = 0)", "without the spin part", "σ̄/ω",
+            "kinetic-energy ratio (L = −jσ̄)"]
     out = "| " + " | ".join(head) + " |\n|" + "---|" * len(head) + "\n"
     for name, (g, b) in _budgets().items():
         ref = 0.5 * b.total_mass * b.mean_speed**2
+        sbar = mean_spin(robot, g)
+        b_l = se.energy_budget(robot, g, L_total=-robot.j * sbar)
         cells = [name, _g(b.mean_speed), _g(g.energy_ratio(robot)),
-                 f"{100 * b.fractions()['actuator_spin']:.4g} %", _g(b.cost_of_transport),
-                 _g((b.total - b.actuator_spin) / ref)]
+                 f"{100 * b.fractions()['actuator_spin']:.4g} %", _g(b.kinetic_energy_ratio),
+                 _g((b.total - b.actuator_spin) / ref),
+                 _g(sbar if abs(sbar) > 1e-9 * robot.J / robot.j else 0.0),
+                 _g(b_l.kinetic_energy_ratio)]
         out += "| " + " | ".join(cells) + " |\n"
     return out
 

@@ -91,7 +91,14 @@ def _tip_ratio_1m() -> float:
 def _tumbling_energy_over_mean() -> float:
     # <T> / (1/2 (M+m) |V|^2): the cost of transport of se.energy_budget, which tests/test_energy.py
     # checks against the kinetic energy along simulate trajectories
-    return se.energy_budget(R, se.Tumbling(xi0=0.4, eta0=-0.25)).cost_of_transport
+    return se.energy_budget(R, se.Tumbling(xi0=0.4, eta0=-0.25)).kinetic_energy_ratio
+
+
+def _tumbling_budget(remove_mean_spin: float) -> se.EnergyBudget:
+    # notebook 2's tumbling, with L_total = 0 or with the mean spin removed (L_total = -j sigma-bar)
+    g = se.Tumbling(xi0=0.4, eta0=-0.25)
+    sbar = float(np.mean(g.sigma(R, np.linspace(0, 2 * np.pi, 4096, endpoint=False))))
+    return se.energy_budget(R, g, L_total=-remove_mean_spin * R.j * sbar)
 
 
 def _bessel_error_6_terms() -> float:
@@ -137,8 +144,14 @@ CLAIMS = [
     Claim("notebooks/03_zigzag.ipynb", "first zero of $J_1$ (about 3.8317)",
           lambda: float(special.jn_zeros(1, 1)[0]), 3.8317, 5e-5),
     # notebook 4
-    Claim("notebooks/04_examples_1_to_3.ipynb", "oscillation along it propels along the other",
-          lambda: float(abs(se.Zigzag(psi=0.0, phi_hat=1.2, b={1: 1.0}).mean_velocity(R)[0])), 0.0, 1e-15),
+    Claim("notebooks/04_examples_1_to_3.ipynb", "sine terms propel along the other axis",
+          lambda: float(abs(se.simulate(R, se.Zigzag(psi=0.0, phi_hat=1.2, b={1: 1.0}), periods=1).mean_velocity()[0])), 0.0, 1e-12),
+    Claim("notebooks/04_examples_1_to_3.ipynb", "and cosine terms along the rail itself",
+          lambda: float(abs(se.simulate(R, se.Zigzag(psi=0.0, phi_hat=2.0, a={2: 1.0}), periods=1).mean_velocity()[1])), 0.0, 1e-12),
+    Claim("notebooks/04_examples_1_to_3.ipynb", "the spin of the other three gaits here has no mean",
+          lambda: max(abs(float(np.mean(g.sigma(R, np.linspace(0, 2 * np.pi, 4096, endpoint=False))))) for g in (
+              se.examples.simplest_zigzag(0.3, _opt().phi_hat, 1.0), se.Zigzag.most_efficient(psi=0.3, phi_hat=1.9),
+              se.examples.smooth_start(0.3, 1.2, 0.5, 3))), 0.0, 1e-9),
     Claim("notebooks/04_examples_1_to_3.ipynb", "$\\hat\\varphi^* = 1.8412$", lambda: _opt().phi_hat, 1.8412, 5e-5),
     Claim("notebooks/04_examples_1_to_3.ipynb", "$|\\overline{\\mathbf V}_*| = 0.5819\\,\\omega|\\Lambda b_1|$",
           _simplest_speed_coefficient, 0.5819, 5e-5),
@@ -209,6 +222,22 @@ CLAIMS = [
           lambda: math.floor(math.log10(se.examples.presets()["ex6-engineering"].robot.M)), 3, 0),
     Claim("notebooks/07_validation_and_errata.ipynb", "$C = 1$ gives 0.698 m/s",
           lambda: se.examples.example6().speed_tumbling, 0.698, 5e-4),
+    # the errata (E18 and the Example 6 convention)
+    Claim("docs/errata.md", "(355.18 → 0.0086 for notebook 2's tumbling",
+          lambda: _tumbling_budget(0.0).actuator_spin, 355.18, 5e-3),
+    Claim("docs/errata.md", "(355.18 → 0.0086 for notebook 2's tumbling",
+          lambda: _tumbling_budget(1.0).actuator_spin, 0.0086, 5e-5),
+    Claim("docs/errata.md", "(radius $\\beta/3 = 0.5$ m)",
+          lambda: _disc(se.examples.example6().robot), 0.5, 1e-12),
+    Claim("docs/errata.md", "the 1 m tumbling orbit keeps the whole disc inside the hull",
+          lambda: se.examples.actuator_clearance(se.examples.example6().robot, se.Tumbling(xi0=0.0, eta0=1.0)), 0.0, 1e-9),
+    Claim("docs/errata.md", "the disc reached 1.417 m from the centre against $\\beta = 1.25$ m",
+          lambda: 1.0 + _disc(se.Robot.from_ellipse(0.5, 2.0, alpha=2.5)), 1.417, 5e-4),
+    Claim("docs/errata.md", "the disc reached 1.417 m from the centre against $\\beta = 1.25$ m",
+          lambda: se.Robot.from_ellipse(0.5, 2.0, alpha=2.5).semi_axes[1], 1.25, 1e-12),
+    Claim("docs/errata.md", "$\\omega\\lvert\\Lambda\\rvert A = 0.698$ m/s",
+          lambda: se.examples.example6().speed_tumbling, 0.698, 5e-4),
+    Claim("docs/errata.md", "$A = \\beta - r \\approx 17$ cm orbit", lambda: 100 * _fit_orbit_1m(), 17, 0.5),
     # README
     Claim("README.md", "# Example 6: Λ = -1/9", lambda: se.Robot.from_ellipse(0.5, 2.0).Lambda, -1 / 9, 1e-12),
     # the lecturer's guide (its own sections; the homework sections are checked by the homework tests)

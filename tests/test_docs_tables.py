@@ -44,17 +44,29 @@ def test_the_comparisons_the_text_makes():
     # almost all the kinetic energy is in the actuator's spin
     assert all(x.fractions()["actuator_spin"] > 0.99 for _, x in b.values())
     # tumbling: cheapest and fastest of the four
-    assert tumb.cost_of_transport == min(x.cost_of_transport for _, x in b.values())
+    assert tumb.kinetic_energy_ratio == min(x.kinetic_energy_ratio for _, x in b.values())
     assert tumb.mean_speed == max(x.mean_speed for _, x in b.values())
     # most efficient: smaller energy ratio, larger cost, larger phi_hat, more turning energy
     simple_g = b["simplest zigzag"][0]
     assert best_g.energy_ratio(robot) < simple_g.energy_ratio(robot)
-    assert best.cost_of_transport > simple.cost_of_transport
+    assert best.kinetic_energy_ratio > simple.kinetic_energy_ratio
     assert best_g.phi_hat > simple_g.phi_hat
     for k in ("body_rotation", "fluid_added_inertia", "actuator_spin"):
         assert getattr(best, k) > getattr(simple, k), k
+    # the free constant L_total = -j sigma-bar: tumbling's spin is mostly its mean, the zigzags'
+    # has none, so only tumbling's ratio changes (and by orders of magnitude)
+    for name, (g, bb) in b.items():
+        sbar = mod.mean_spin(robot, g)
+        bl = se.energy_budget(robot, g, L_total=-robot.j * sbar)
+        if name == "tumbling":
+            assert bl.kinetic_energy_ratio < 1e-2 * bb.kinetic_energy_ratio
+        else:
+            assert abs(sbar) < 1e-9
+            assert bl.kinetic_energy_ratio == pytest.approx(bb.kinetic_energy_ratio, rel=1e-9)
+    # the coasting yardstick of the text: 1.5 along xi, 3 along eta
+    assert se.energy.coasting_ratio(robot) == pytest.approx((1.5, 3.0), rel=1e-12)
     # the smooth start costs most
-    assert smooth.cost_of_transport == max(x.cost_of_transport for _, x in b.values())
+    assert smooth.kinetic_energy_ratio == max(x.kinetic_energy_ratio for _, x in b.values())
     # the even family wins at phi_hat = 3 with all harmonics too
     So, Se = se.bessel_sums(3.0, None)
     assert Se > So

@@ -75,13 +75,13 @@ def test_parts_add_up_to_the_kinetic_energy_along_a_simulation(robot, gait):
 
 
 @pytest.mark.parametrize("name", list(GAITS) + ["most-efficient"])
-def test_exact_gaits_mean_velocity_and_cost_of_transport(name):
+def test_exact_gaits_mean_velocity_and_kinetic_energy_ratio(name):
     robot, gait = ROBOTS["lambdas"], ALL_GAITS[name]
     b = se.energy_budget(robot, gait, omega=2.0)
     np.testing.assert_allclose(b.mean_velocity, gait.mean_velocity(robot, 2.0), atol=1e-14)
-    assert b.cost_of_transport == pytest.approx(b.total / (0.5 * robot.total_mass * b.mean_speed**2),
+    assert b.kinetic_energy_ratio == pytest.approx(b.total / (0.5 * robot.total_mass * b.mean_speed**2),
                                                 rel=1e-15)
-    assert b.cost_of_transport >= 1.0
+    assert b.kinetic_energy_ratio >= 1.0
     # the masses alone: at least the kinetic energy of their centre moving at the mean speed
     masses = b.body_translation_mean + b.body_translation_oscillating + b.actuator_translation
     assert masses >= 0.5 * robot.total_mass * b.mean_speed**2 * (1 - 1e-12)
@@ -95,7 +95,7 @@ def test_energies_scale_with_omega_squared_and_cot_does_not(name):
     b1, b3 = se.energy_budget(robot, gait, 1.0), se.energy_budget(robot, gait, 3.0)
     for k, x in b1.parts().items():
         assert getattr(b3, k) == pytest.approx(9 * x, rel=1e-11, abs=1e-15), k
-    assert b3.cost_of_transport == pytest.approx(b1.cost_of_transport, rel=1e-10)
+    assert b3.kinetic_energy_ratio == pytest.approx(b1.kinetic_energy_ratio, rel=1e-10)
 
 
 def test_whole_periods_give_the_same_means():
@@ -136,12 +136,54 @@ def test_kinetic_energy_series_for_charts():
     assert sum(fr.values()) == pytest.approx(1.0, rel=1e-14)
 
 
-def test_no_mean_motion_gives_infinite_cost():
+def test_no_mean_motion_gives_an_infinite_ratio():
     robot = ROBOTS["lambdas"]
     g = se.Zigzag(psi=0.3, phi_hat=1.84, a={1: 0.5})  # back and forth: no area, no travel
     b = se.energy_budget(robot, g)
     assert b.mean_speed < 1e-15
-    assert math.isinf(b.cost_of_transport) or b.cost_of_transport > 1e20
+    assert math.isinf(b.kinetic_energy_ratio) or b.kinetic_energy_ratio > 1e20
+
+
+@pytest.mark.parametrize("name", ["tumbling-default", "controls-tumbles"])
+def test_L_total_changes_only_the_spin_energy(name):
+    """The same motion with total angular momentum L: the actuator spins at sigma + L/j (eq.
+    L3a), so along a simulated trajectory the rebuilt L1 is L, and only the spin part changes."""
+    robot = ROBOTS["lambdas"]
+    gait = {"tumbling-default": se.Tumbling(xi0=0.4, eta0=-0.25)} | CONTROLS
+    g = gait[name]
+    tr = se.simulate(robot, g, periods=1, samples=4001)
+    c = -float(_mean(tr.sigma, tr.t))                      # removes the mean self-rotation
+    L = se.kinematics.total_angular_momentum(robot, tr.X, tr.Y, tr.phi, tr.U, tr.V, tr.xi, tr.eta,
+                                             tr.xi_t, tr.eta_t, tr.Omega, tr.sigma + c)
+    np.testing.assert_allclose(L, robot.j * c, atol=1e-12 * (1 + abs(robot.j * c)))
+    b0 = se.energy_budget(robot, g)
+    bl = se.energy_budget(robot, g, L_total=robot.j * c)
+    assert bl.L_total == robot.j * c and b0.L_total == 0.0
+    for k in se.ENERGY_PARTS:
+        if k != "actuator_spin":
+            assert getattr(bl, k) == getattr(b0, k), k
+    spin = _mean(0.5 * robot.j * (tr.Omega + tr.sigma + c) ** 2, tr.t)
+    assert bl.actuator_spin == pytest.approx(spin, rel=1e-9)
+
+
+def test_coasting_ratio_is_the_rigid_body_with_its_fluid():
+    """A rigid body coasting along xi (eta): T = 1/2 (M + m) V^2 + 1/2 mu_i V^2 (the fluid's
+    kinetic energy of an added mass), so the ratio is 1 + mu_i / (M + m)."""
+    for robot in ROBOTS.values():
+        V = 0.7
+        T_xi = 0.5 * (robot.M + robot.m) * V**2 + 0.5 * robot.mu1 * V**2
+        T_eta = 0.5 * (robot.M + robot.m) * V**2 + 0.5 * robot.mu2 * V**2
+        ref = 0.5 * robot.total_mass * V**2
+        assert se.energy.coasting_ratio(robot) == pytest.approx((T_xi / ref, T_eta / ref), rel=1e-14)
+    R = se.examples.default_robot()
+    assert se.energy.coasting_ratio(R) == pytest.approx((1.5, 3.0), rel=1e-12)
+    with pytest.raises(ValueError, match="robot must be a saucer_edu.Robot"):
+        se.energy.coasting_ratio("robot")
+
+
+def test_L_total_must_be_finite():
+    with pytest.raises(ValueError, match="L_total must be finite, got nan"):
+        se.energy_budget(ROBOTS["lambdas"], se.Tumbling(xi0=0.4, eta0=-0.25), L_total=float("nan"))
 
 
 @pytest.mark.parametrize("kwargs, match", [

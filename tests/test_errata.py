@@ -102,6 +102,40 @@ def test_E7_rail_psi_signs(case):
                                -v_sim, atol=1e-12)
 
 
+def test_E17_example1_cosine_terms_swim_along_the_rail():
+    """Example 1 over-generalised: oscillating along one body axis propels along the other for
+    sine terms (W1 = 0) only; cosine terms on the same rail swim along the rail."""
+    cosine = se.Zigzag(psi=0.0, phi_hat=2.0, a={2: 1.0})        # W2 = 0, rail along xi
+    sine = se.Zigzag(psi=0.0, phi_hat=2.0, b={1: 1.0})          # W1 = 0, rail along xi
+    for g, along in ((cosine, 0), (sine, 1)):
+        v_sim = se.simulate(R, g, periods=1).mean_velocity()
+        assert abs(v_sim[along]) > 1e3 * abs(v_sim[1 - along]), v_sim
+        np.testing.assert_allclose(g.mean_velocity(R), v_sim, atol=1e-12)
+    W1, _ = cosine.W()
+    np.testing.assert_allclose(se.simulate(R, cosine, periods=1).mean_velocity(),
+                               R.Lambda * W1 * np.array([1.0, 0.0]), atol=1e-12)
+    # rail along eta: again along the rail, omega Lambda W1 (0, -1)
+    v_eta = se.simulate(R, se.Zigzag(psi=math.pi / 2, phi_hat=2.0, a={2: 1.0}), periods=1).mean_velocity()
+    np.testing.assert_allclose(v_eta, R.Lambda * W1 * np.array([0.0, -1.0]), atol=1e-12)
+
+
+def test_E18_removing_the_mean_spin_needs_minus_j_sigma_bar():
+    """sigma -> sigma - sigma_bar at unchanged motion: the rebuilt L1 is -j sigma_bar, not the
+    printed +j sigma_bar; the spin energy falls, the motion (and every other part) stays."""
+    g = se.Tumbling(xi0=0.4, eta0=-0.25)
+    tr = se.simulate(R, g, periods=1, samples=2001)
+    tau = 2 * np.pi * np.arange(4096) / 4096
+    sbar = float(np.mean(g.sigma(R, tau)))
+    assert sbar > 1.0
+    L = kin.total_angular_momentum(R, tr.X, tr.Y, tr.phi, tr.U, tr.V, tr.xi, tr.eta, tr.xi_t,
+                                   tr.eta_t, tr.Omega, tr.sigma - sbar)
+    np.testing.assert_allclose(L, -R.j * sbar, atol=1e-10)
+    assert np.max(np.abs(L - R.j * sbar)) > R.j * sbar      # the printed sign is off by 2 j sigma_bar
+    b0, b1 = se.energy_budget(R, g), se.energy_budget(R, g, L_total=-R.j * sbar)
+    assert b1.actuator_spin < 0.02 * b0.actuator_spin
+    assert b1.total - b1.actuator_spin == pytest.approx(b0.total - b0.actuator_spin, rel=1e-13)
+
+
 def test_E8_example2_zeta_is_the_derivative():
     """Examples 2, 4, 5 print zeta(tau) = b1 sin tau, but eq. V-sin needs zeta_tau = b1 sin tau:
     the literal zeta = b1 sin tau has zeta_tau = b1 cos tau, W1 = W2 = 0 and does not swim."""

@@ -109,8 +109,8 @@ def test_example5_linear_spin_reproduces_linear_speed():
 def test_example6_si_numbers():
     est = ex.example6()
     assert est.omega == pytest.approx(2 * math.pi)
-    assert est.robot.semi_axes == (2.5, 1.25)
-    assert est.robot.total_mass == pytest.approx(1000 * math.pi * 2.5 * 1.25)
+    assert est.robot.semi_axes == (3.0, 1.5)
+    assert est.robot.total_mass == pytest.approx(1000 * math.pi * 3.0 * 1.5)
     assert min(est.robot.semi_axes) > est.amplitude  # a 1 m orbit fits inside the hull
     tr = se.simulate(est.robot, se.Zigzag(psi=0.0, phi_hat=1.8412, b={1: 1.0}),
                      omega=est.omega, periods=1)
@@ -139,12 +139,47 @@ def test_example2_optimum_is_the_first_zero_of_J1_prime_to_round_off():
     assert opt.J1 == pytest.approx(0.5818652, abs=1e-7)
 
 
-def test_example6_orbit_centre_fits_but_the_disc_does_not():
-    """As the docstring of ``example6`` and the ``ex6-engineering`` caption say: the paper's
-    1 m orbit keeps the actuator's centre inside the 5 m x 2.5 m hull, not its disc."""
+def test_example6_robot_carries_its_orbit_and_the_paper_size_does_not():
+    """``example6``'s 6 m x 3 m hull keeps the whole actuator disc inside along the paper's 1 m
+    orbit (touching at the ends of the minor axis); the earlier 5 m x 2.5 m hull, and any
+    smaller one, does not. The speed is the paper's, whatever the size."""
     est = se.examples.example6()
     alpha, beta = est.robot.semi_axes
     disc = math.sqrt(2 * est.robot.j / est.robot.m)  # a uniform disc: j = m r^2 / 2
     assert disc == pytest.approx(alpha / 6, rel=1e-12)
-    assert est.amplitude < beta < est.amplitude + disc
-    assert "disc would reach outside the hull" in se.examples.presets()["ex6-engineering"].description
+    orbit = se.Tumbling(xi0=0.0, eta0=est.amplitude)
+    assert est.amplitude + disc == pytest.approx(beta, rel=1e-12)
+    assert se.examples.actuator_clearance(est.robot, orbit) == pytest.approx(0.0, abs=1e-12)
+    small = se.examples.example6(alpha=2.5)
+    gap = se.examples.actuator_clearance(small.robot, orbit)
+    assert gap == pytest.approx(1.25 - 1.0 - 2.5 / 6, abs=1e-12)
+    assert small.speed_tumbling == pytest.approx(est.speed_tumbling, rel=1e-12)
+    caption = se.examples.presets()["ex6-engineering"].description
+    assert "actuator disc stays inside the hull" in caption
+
+
+@pytest.mark.parametrize("name", list(se.examples.presets()))
+def test_every_preset_is_a_robot_that_can_be_built(name):
+    """The actuator's disc stays inside the hull along the preset's whole orbit."""
+    p = se.examples.presets()[name]
+    size = max(p.robot.semi_axes)
+    assert se.examples.actuator_clearance(p.robot, p.gait) >= -1e-12 * size, name
+
+
+def test_actuator_clearance_against_a_dense_boundary():
+    """The nearest-point computation against brute force over 200 000 boundary points, and a
+    disc that leaves the hull counts negative."""
+    robot = se.Robot.from_ellipse(0.5, 2.0, alpha=1.0)
+    a, b = robot.semi_axes
+    t = np.linspace(0, 2 * np.pi, 200_000, endpoint=False)
+    for g in (se.Zigzag(psi=0.7, phi_hat=1.2, b={1: 0.2, 3: 0.05}), se.Tumbling(xi0=0.1, eta0=-0.2)):
+        tau = 2 * np.pi * np.arange(256) / 256
+        x, y = g.xi(tau), g.eta(tau)
+        brute = min(float(np.min(np.hypot(a * np.cos(t) - xi, b * np.sin(t) - yi)))
+                    for xi, yi in zip(x, y, strict=True))
+        r = math.sqrt(2 * robot.j / robot.m)
+        gap = se.examples.actuator_clearance(robot, g, samples=256)
+        assert gap == pytest.approx(brute - r, abs=1e-9)
+    assert se.examples.actuator_clearance(robot, se.Tumbling(xi0=0.0, eta0=0.6)) < 0
+    with pytest.raises(ValueError, match="samples must be an integer of at least 16, got 3"):
+        se.examples.actuator_clearance(robot, se.Tumbling(xi0=0.0, eta0=0.1), samples=3)

@@ -113,7 +113,7 @@ def test_browser_values_are_untrusted():
     from_browser(w.sliders["phi_hat"], {"value": -0.5})
     assert "between" in w.message.value
     from_browser(w.sliders["phi_hat"], {"max": 1e9})              # only a slider's value may change
-    assert "not allowed" in w.message.value and w.sliders["phi_hat"].max == 6.0
+    assert "not allowed" in w.message.value and w.sliders["phi_hat"].max == lw.PHI_HAT_MAX
     from_browser(w.image, {"value": b"x"})                        # nor anything else of the widget
     assert "not allowed" in w.message.value
     assert (w.values(), w.readout) == before            # nothing changed, still working

@@ -44,7 +44,7 @@ def test_readouts_equal_the_library(query):
     ang = math.degrees(math.atan2(disp[1] + 0.0, disp[0] + 0.0))
     assert deg == pytest.approx(ang, abs=0.06)
     assert (" m at " in text) == (s.units == "SI")
-    cot = energy.energy_budget(robot, gait, s.omega).cost_of_transport
+    cot = energy.energy_budget(robot, gait, s.omega).kinetic_energy_ratio
     assert float(readout(d, "cost-of-transport")) == pytest.approx(cot, rel=1e-4)
     # one period's displacement is the mean velocity times the period (the view's arrow)
     np.testing.assert_allclose(disp, gait.mean_velocity(robot, s.omega) * 2 * np.pi / s.omega,

@@ -4,13 +4,18 @@ The build executes every lecture notebook (MyST-NB, cached by content in
 ``build/site/jupyter_cache``; ``-W`` turns a broken reference or a missing image into a build
 error). Then each page is opened in headless Chromium over HTTP: no request may fail, every
 internal link must lead to a page or file of the site, every image must have loaded, no cell may
-show an error, and on a 390 px wide phone screen the page must not scroll sideways.
+show an error, MathJax must have typeset every formula without an error box (``mjx-merror``), every
+labelled equation of the notebook must carry its label as a link target, no displayed formula may
+be cut off behind a scrollbar on a desktop screen, and on a 390 px wide phone screen the page must
+not scroll sideways.
 """
 
 from __future__ import annotations
 
 import functools
 import http.server
+import json
+import re
 import subprocess
 import sys
 import threading
@@ -72,6 +77,19 @@ def _wait_for_math(page) -> None:
     assert raw == 0, f"{raw} paragraphs still show raw TeX"
 
 
+def _math_errors(page) -> list[str]:
+    """The messages of MathJax's error boxes on the page (after typesetting has finished)."""
+    return page.evaluate("[...document.querySelectorAll('mjx-merror')]"
+                         ".map(e => e.getAttribute('data-mjx-error') || e.textContent)")
+
+
+def _tags(stem: str) -> list[str]:
+    """The equation labels (``\\tag{...}``) of a lecture's markdown."""
+    nb = json.loads((ROOT / "notebooks" / f"{stem}.ipynb").read_text(encoding="utf-8"))
+    text = "\n".join("".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "markdown")
+    return re.findall(r"\\tag\{([^}]*)\}", text)
+
+
 def _pages() -> list[str]:
     return ["index"] + LECTURES
 
@@ -92,6 +110,22 @@ def test_page_opens_without_broken_links_figures_or_errors(site, browser, stem):
         page.goto(site + f"{stem}.html", wait_until="load")
         page.wait_for_load_state("networkidle")
         _wait_for_math(page)
+        assert _math_errors(page) == [], f"{stem}: MathJax error boxes"
+        # every labelled equation is a link target: MathJax gives its tag the id mjx-eqn:<label>,
+        # and a link to it (page.html#mjx-eqn:label) scrolls there
+        ids = set(page.evaluate("[...document.querySelectorAll('mjx-container [id]')].map(e => e.id)"))
+        tags = _tags(stem) if stem != "index" else []
+        missing = [t for t in tags if f"mjx-eqn:{t}" not in ids]
+        assert not missing, f"{stem}: labelled equations without their anchor: {missing}"
+        for t in tags:
+            assert page.evaluate("id => { const e = document.getElementById(id); e.scrollIntoView();"
+                                 " const r = e.getBoundingClientRect();"
+                                 " return r.top >= 0 && r.bottom <= innerHeight; }", f"mjx-eqn:{t}"), t
+        # no displayed formula is cut off behind a scrollbar at a desktop width
+        cut = page.evaluate("[...document.querySelectorAll('article div.math, article mjx-container"
+                            "[display=\"true\"]')].filter(e => e.scrollWidth > e.clientWidth + 1)"
+                            ".map(e => e.textContent.slice(0, 60))")
+        assert cut == [], f"{stem}: formulas wider than the page: {cut}"
         assert not failed, failed
         assert not errors, errors
         assert not outside, outside

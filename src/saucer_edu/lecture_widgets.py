@@ -374,12 +374,17 @@ def rail(psi_deg: float = 30.0) -> LectureWidget:
                          compute_rail, draw, readout, figsize=(4.6, 4.0))
 
 
+#: Largest body swing of the notebook 4 widget [rad]: just past the questions' 4.5 (the second
+#: lobe of J1, a reversed swimmer); beyond pi the body already swings past a half turn each way.
+PHI_HAT_MAX = 4.6
+
+
 def bessel(phi_hat: float = 1.0) -> LectureWidget:
     """Notebook 4: the simplest zigzag's speed ω|Λ|b1 J1(φ̂), its optimum and its reversal."""
 
     def draw(res, fig):
         ax = fig.add_subplot()
-        ph = np.linspace(0, 6.0, 400)
+        ph = np.linspace(0, PHI_HAT_MAX, 400)
         k = res["omega"] * abs(res["robot"].Lambda) * res["b1"]
         ax.plot(ph, k * special.j1(ph), color=plots.PALETTE["body"], lw=2,
                 label="ω|Λ|b₁ J₁(φ̂)")
@@ -388,18 +393,23 @@ def bessel(phi_hat: float = 1.0) -> LectureWidget:
         ax.plot([res["gait"].phi_hat], [-res["along"] if res["robot"].Lambda < 0 else res["along"]],
                 "o", color=plots.PALETTE["actuator"], ms=9, label="this gait")
         ax.axhline(0, color="#999", lw=0.8)
-        ax.set(xlabel="φ̂ [rad]", ylabel="signed mean speed")
+        ax.axvspan(math.pi, PHI_HAT_MAX, color="#ddd", alpha=0.5, lw=0,
+                   label="φ̂ > π: swings past a half turn")
+        ax.set(xlabel="φ̂ [rad]", ylabel="signed mean speed [dimensionless, ω = 1]")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="upper right")
 
     def readout(res):
         backwards = res["along"] * res["robot"].Lambda < 0
-        return (f"φ̂ = {res['gait'].phi_hat:.3f} rad (body swings ±{math.degrees(res['gait'].phi_hat):.0f}°): "
+        over = (" — past a half turn each way: it rocks over, no longer a gentle zigzag"
+                if res["gait"].phi_hat > math.pi else "")
+        swing = math.degrees(res["gait"].phi_hat)
+        return (f"φ̂ = {res['gait'].phi_hat:.3f} rad (body swings ±{swing:.0f}°{over}): "
                 f"speed {res['speed']:.5f}{' — reversed' if backwards else ''}, "
                 f"energy ratio {res['energy_ratio']:.4g}")
 
     return LectureWidget("Example 2: speed ∝ J₁(φ̂) — an optimum, then a reversal",
-                         [Slider("phi_hat", "φ̂ [rad]", 0.0, 6.0, 0.01, phi_hat)],
+                         [Slider("phi_hat", "φ̂ [rad]", 0.0, PHI_HAT_MAX, 0.01, phi_hat)],
                          compute_bessel, draw, readout)
 
 

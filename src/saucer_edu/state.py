@@ -512,9 +512,9 @@ class Summary:
         return float(np.degrees(np.arctan2(d[1], d[0]))) if self.displacement_length > 0 else 0.0
 
     @property
-    def cost_of_transport(self) -> float:
-        """:attr:`core.energy.EnergyBudget.cost_of_transport`, dimensionless (nan if unknown)."""
-        return self.budget.cost_of_transport if self.budget is not None else math.nan
+    def kinetic_energy_ratio(self) -> float:
+        """:attr:`core.energy.EnergyBudget.kinetic_energy_ratio`, dimensionless (nan if unknown)."""
+        return self.budget.kinetic_energy_ratio if self.budget is not None else math.nan
 
     @property
     def length_unit(self) -> str:
@@ -585,8 +585,8 @@ def _displacement_text(s: Summary) -> str:
     return f"{s.displacement_length:.6g}{unit} at {deg:.4g}°"
 
 
-def _cot_text(s: Summary) -> str:
-    c = s.cost_of_transport
+def _ke_ratio_text(s: Summary) -> str:
+    c = s.kinetic_energy_ratio
     if s.speed == 0.0:  # the closed form has no mean motion (the quadrature's is round-off)
         return "∞ (no mean motion)"
     if math.isnan(c):
@@ -606,7 +606,9 @@ READOUTS: tuple[Readout, ...] = (
     Readout("mean-direction", "direction", lambda s: f"{s.direction_deg:.5g}", lambda s: "°"),
     Readout("energy-ratio", "energy ratio ⟨|Ṽ*|²⟩/|V̄*|²", _energy_text),
     Readout("displacement", "displacement per period", _displacement_text),
-    Readout("cost-of-transport", "cost of transport ⟨T⟩/(½(M+m)|V̄|²)", _cot_text),
+    # the key (and so the CSS hook saucer-cost-of-transport) is kept for links and tests; the
+    # quantity is a kinetic-energy ratio, not an engineer's cost of transport (core.energy)
+    Readout("cost-of-transport", "kinetic-energy ratio ⟨T⟩/(½(M+m)|V̄|²)", _ke_ratio_text),
     Readout("lambda1-value", "λ₁", lambda s: f"{s.robot.lambda1:.6g}"),
     Readout("lambda2-value", "λ₂", lambda s: f"{s.robot.lambda2:.6g}"),
     Readout("Lambda", "Λ = λ₂ − λ₁", lambda s: f"{s.robot.Lambda:.6g}"),
@@ -761,7 +763,7 @@ def charts(summary: Summary, samples: int = 240) -> list[Chart]:
             (Series("", np.arange(float(len(parts))), np.array(list(parts.values())), "bar",
                     "blue"),),
             kind="hbars", categories=tuple(core.energy.ENERGY_PARTS.values()), log=True,
-            note=f"cost of transport {_cot_text(s)}"))
+            note=f"kinetic-energy ratio ⟨T⟩/(½(M+m)|V̄|²) {_ke_ratio_text(s)}"))
     return out
 
 

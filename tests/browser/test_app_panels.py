@@ -47,7 +47,7 @@ def test_readouts_and_panels_equal_the_library(page_factory, app_url, output_dir
         assert shown == texts["displacement"]
         assert float(shown.split()[0]) == pytest.approx(math.hypot(*d), rel=1e-5)
         assert shown.endswith(f"at {math.degrees(math.atan2(d[1] + 0.0, d[0] + 0.0)):.4g}°")
-        cot = energy.energy_budget(robot, gait, s.omega).cost_of_transport
+        cot = energy.energy_budget(robot, gait, s.omega).kinetic_energy_ratio
         assert float(pg.inner_text(".saucer-cost-of-transport")) == pytest.approx(cot, rel=1e-4)
         panel = pg.locator(".saucer-shape-space")
         assert panel.is_visible()

@@ -21,18 +21,31 @@ needs the body angle. The mean over a period of the body translation splits into
 :math:`\tfrac12 M^b|\overline{\mathbf V}^b|^2` (the useful part) and
 :math:`\tfrac12 M^b\langle|\mathbf V^b - \overline{\mathbf V}^b|^2\rangle`.
 
-**Cost of transport.** In an ideal fluid nothing is dissipated: over a period the actuator
-puts in as much work as it takes back, and the energy it must keep in motion is
-:math:`\langle T\rangle`. We define the cost of transport as that energy over the kinetic
-energy of the robot's own mass carried at the mean speed,
+**Kinetic-energy ratio.** In an ideal fluid nothing is dissipated: over a period the actuator
+puts in as much work as it takes back, and no power is spent at all (this is *not* an
+engineer's cost of transport, energy per unit weight and distance, which would be zero here).
+What a gait needs is the energy it must keep in motion, :math:`\langle T\rangle`. We compare
+it with the kinetic energy of the robot's own mass carried at the mean speed,
 
 .. math::
-    \mathrm{COT} = \frac{\langle T\rangle}{\tfrac12(M^b+m)\,|\overline{\mathbf V}^b|^2},
+    K = \frac{\langle T\rangle}{\tfrac12(M^b+m)\,|\overline{\mathbf V}^b|^2},
 
-dimensionless (infinite when the robot does not travel). For a periodic gait
-:math:`\mathrm{COT} \ge 1` (the mass centre of body and actuator moves at mean velocity
-:math:`\overline{\mathbf V}^b`, and the kinetic energy of the masses alone is at least that of
-their centre); smaller is better. Energies are per unit span [J/m] for a robot in SI units.
+dimensionless (infinite when the robot does not travel). For a periodic gait :math:`K \ge 1`
+(the mass centre of body and actuator moves at mean velocity :math:`\overline{\mathbf V}^b`,
+and the kinetic energy of the masses alone is at least that of their centre). A rigid body
+coasting at :math:`V` along a body axis carries the fluid's energy too,
+:math:`\tfrac12(M^b+m+\mu_i)V^2`: its ratio is :math:`1 + \mu_i/(M^b+m)`
+(:func:`coasting_ratio`), the fair yardstick for a swimmer. Energies are per unit span
+[J/m] for a robot in SI units.
+
+**The free constant of the spin.** The equations of motion contain the actuator's spin only
+in the combination :math:`j\sigma - L^{\text{total}}` (eq. ``L3a``): adding a constant
+:math:`c` to :math:`\sigma` and :math:`jc` to :math:`L^{\text{total}}` leaves the motion of
+body, actuator centre and fluid unchanged and changes only the actuator-spin energy. The gaits
+are computed with :math:`L^{\text{total}} = 0` (the paper's choice); ``energy_budget(...,
+L_total=...)`` gives the budget of the same motion with another angular momentum, e.g.
+:math:`L^{\text{total}} = -j\bar\sigma`, which removes the mean self-rotation
+:math:`\bar\sigma` of tumbling.
 """
 
 from __future__ import annotations
@@ -109,7 +122,7 @@ def kinetic_energy_parts(
 
 
 def kinetic_energy(
-    robot: Robot, gait: Gait, tau: ArrayLike, omega: float = 1.0
+    robot: Robot, gait: Gait, tau: ArrayLike, omega: float = 1.0, L_total: float = 0.0
 ) -> dict[str, Array]:
     r"""The parts of :func:`kinetic_energy_parts` along a gait, at phases ``tau`` [J/m].
 
@@ -122,6 +135,10 @@ def kinetic_energy(
         Phases :math:`\tau = \omega t` [rad].
     omega : float
         Frequency [rad/s].
+    L_total : float
+        Total angular momentum of the system [kg m/s per unit span, i.e. kg m^2/s per m]:
+        the same motion with the actuator spinning at :math:`\sigma + L^{\text{total}}/j`
+        (see the module docstring). Default 0, the paper's choice and the gaits'.
 
     Returns
     -------
@@ -129,13 +146,18 @@ def kinetic_energy(
         As :func:`kinetic_energy_parts`, plus ``total``.
     """
     w = v.positive("omega", omega)
+    shift = v.finite("L_total", L_total) / robot.j
     t = np.asarray(tau, dtype=float)
     if not np.all(np.isfinite(t)):
         raise ValueError(f"tau must be finite, got {tau!r}")
-    parts = kinetic_energy_parts(
-        robot, gait.xi(t), gait.eta(t), w * gait.xi_tau(t), w * gait.eta_tau(t),
-        gait.sigma(robot, t, w),
-    )
+    xi, eta, xi_t, eta_t = gait.xi(t), gait.eta(t), w * gait.xi_tau(t), w * gait.eta_tau(t)
+    sigma = np.asarray(gait.sigma(robot, t, w), dtype=float)
+    parts = kinetic_energy_parts(robot, xi, eta, xi_t, eta_t, sigma)
+    if shift != 0.0:
+        # the body's rate and velocity are those of L_total = 0 (they depend on j sigma - L
+        # only); the actuator's absolute spin is Omega + sigma + L/j
+        Om = kin.body_rate(robot, xi, eta, xi_t, eta_t, sigma)
+        parts["actuator_spin"] = 0.5 * robot.j * (Om + sigma + shift) ** 2
     total = np.zeros(np.shape(t))
     for part in parts.values():
         total = total + part
@@ -160,6 +182,8 @@ fluid_added_inertia, actuator_translation, actuator_spin : float
         Frequency [rad/s].
     periods : float
         Number of periods averaged over.
+    L_total : float
+        Total angular momentum the budget assumes [kg m^2/s per m]; 0 unless asked for.
     """
 
     body_translation_mean: float
@@ -173,6 +197,7 @@ fluid_added_inertia, actuator_translation, actuator_spin : float
     total_mass: float
     omega: float
     periods: float
+    L_total: float = 0.0
 
     @property
     def total(self) -> float:
@@ -185,10 +210,12 @@ fluid_added_inertia, actuator_translation, actuator_spin : float
         return float(np.hypot(*self.mean_velocity))
 
     @property
-    def cost_of_transport(self) -> float:
+    def kinetic_energy_ratio(self) -> float:
         r""":math:`\langle T\rangle / (\tfrac12(M^b+m)|\overline{\mathbf V}^b|^2)`, dimensionless.
 
-        ``inf`` when the robot does not travel.
+        The mean kinetic energy kept in motion over that of the robot's own mass at the mean
+        speed (module docstring; compare :func:`coasting_ratio`). ``inf`` when the robot does
+        not travel.
         """
         ref = 0.5 * self.total_mass * self.mean_speed**2
         return math.inf if ref == 0.0 else self.total / ref
@@ -201,6 +228,27 @@ fluid_added_inertia, actuator_translation, actuator_spin : float
         """Each part as a fraction of the total, dimensionless."""
         tot = self.total
         return {k: (x / tot if tot > 0 else 0.0) for k, x in self.parts().items()}
+
+
+def coasting_ratio(robot: Robot) -> tuple[float, float]:
+    r"""Kinetic-energy ratio of the robot coasting as one rigid body along each body axis.
+
+    Body and actuator locked together, moving at :math:`V` along :math:`\xi` (or
+    :math:`\eta`) without turning, carry :math:`\tfrac12(M^b + m + \mu_i)V^2` with the fluid:
+    over :math:`\tfrac12(M^b+m)V^2` that is :math:`1 + \mu_i/(M^b+m)`.
+
+    Parameters
+    ----------
+    robot : Robot
+
+    Returns
+    -------
+    tuple of float
+        :math:`(1 + \mu_1/(M^b+m),\ 1 + \mu_2/(M^b+m))`, dimensionless.
+    """
+    if not isinstance(robot, Robot):
+        raise ValueError(f"robot must be a saucer_edu.Robot, got {robot!r}")
+    return (1.0 + robot.mu1 / robot.total_mass, 1.0 + robot.mu2 / robot.total_mass)
 
 
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(24)
@@ -241,9 +289,9 @@ def _mean(
 
 
 def energy_budget(
-    robot: Robot, gait: Gait, omega: float = 1.0, periods: float = 1
+    robot: Robot, gait: Gait, omega: float = 1.0, periods: float = 1, L_total: float = 0.0
 ) -> EnergyBudget:
-    r"""Mean kinetic energy of each part over ``periods`` periods, and the cost of transport.
+    r"""Mean kinetic energy of each part over ``periods`` periods, and the kinetic-energy ratio.
 
     The means are integrals in :math:`\tau` by composite Gauss--Legendre quadrature refined
     to round-off (no ODE solver: :math:`T` depends on the controls only). The mean body
@@ -260,6 +308,10 @@ def energy_budget(
     periods : float
         Number of periods :math:`2\pi/\omega` to average over, 1 to 1000 (whole periods for
         periodic gaits; any one period gives the same numbers).
+    L_total : float
+        Total angular momentum [kg m^2/s per m]: the budget of the same motion with the
+        actuator spinning at :math:`\sigma + L^{\text{total}}/j` (module docstring). Default 0,
+        the choice every gait and the app's budget make.
 
     Returns
     -------
@@ -273,10 +325,11 @@ def energy_budget(
     P = v.positive("periods", periods)
     if not 1.0 <= P <= 1000.0:
         raise ValueError(f"periods must be between 1 and 1000, got {periods!r}")
+    L = v.finite("L_total", L_total)
     names = list(kinetic_energy_parts(robot, 0.0, 0.0, 0.0, 0.0, 0.0))
 
     def parts_at(t: Array) -> Array:
-        p = kinetic_energy(robot, gait, t, w)
+        p = kinetic_energy(robot, gait, t, w, L)
         return np.stack([p[k] for k in names])
 
     means = dict(zip(names, _mean(parts_at, 2.0 * np.pi * P), strict=True))
@@ -303,4 +356,5 @@ def energy_budget(
         total_mass=robot.total_mass,
         omega=w,
         periods=P,
+        L_total=L,
     )

@@ -227,7 +227,60 @@ class Estimate:
     speed_zigzag_max: float  #: J1(1.8412) omega |Lambda| amplitude, C = 0.58 [m/s]
 
 
-def example6(frequency_hz: float = 1.0, amplitude: float = 1.0, alpha: float = 2.5) -> Estimate:
+def actuator_clearance(robot: Robot, gait: ExactGait, samples: int = 1024,
+                       radius: float | None = None) -> float:
+    r"""Least gap between the actuator's disc and the hull along a period [m].
+
+    The hull is the ellipse of ``robot.semi_axes``; the disc of radius :math:`r` is centred at
+    the actuator :math:`(\xi(\tau), \eta(\tau))` in body axes. Positive: the whole disc
+    stays inside along the orbit; zero: it touches the hull; negative: it would cut through
+    it (by that much).
+
+    Parameters
+    ----------
+    robot : Robot
+        With ``semi_axes`` (the hull).
+    gait : ExactGait
+        Its actuator path over one period is checked at ``samples`` phases.
+    samples : int
+        Phases per period, at least 16.
+    radius : float, optional
+        Disc radius [m]; default :math:`\sqrt{2j/m}`, the uniform disc of
+        :meth:`Robot.from_ellipse` and :meth:`Robot.from_lambdas`.
+
+    Returns
+    -------
+    float
+        :math:`\min_\tau` (distance from the actuator's centre to the hull) :math:`- r` [m],
+        the distance counted negative for a centre outside the hull.
+    """
+    if not isinstance(robot, Robot) or robot.semi_axes is None:
+        raise ValueError(f"robot must be a saucer_edu.Robot with semi_axes, got {robot!r}")
+    if not isinstance(gait, ExactGait):
+        raise ValueError(f"gait must be an exact gait (Zigzag, SmoothStart, Tumbling), got {gait!r}")
+    n = int(samples)
+    if n != samples or n < 16:
+        raise ValueError(f"samples must be an integer of at least 16, got {samples!r}")
+    r = math.sqrt(2.0 * robot.j / robot.m) if radius is None else v.positive("radius", radius)
+    a, b = robot.semi_axes
+    tau = 2.0 * math.pi * np.arange(n) / n
+    x, y = np.asarray(gait.xi(tau), dtype=float), np.asarray(gait.eta(tau), dtype=float)
+    # nearest point of the ellipse (a cos t, b sin t): the best of 2048 samples, then Newton on
+    # the stationarity condition d/dt |p(t) - (x, y)|^2 = 0
+    t0 = 2.0 * math.pi * np.arange(2048) / 2048
+    d2 = (a * np.cos(t0)[None, :] - x[:, None]) ** 2 + (b * np.sin(t0)[None, :] - y[:, None]) ** 2
+    t = t0[np.argmin(d2, axis=1)]
+    for _ in range(8):
+        c, s = np.cos(t), np.sin(t)
+        g = (b * b - a * a) * s * c + a * x * s - b * y * c
+        dg = (b * b - a * a) * (c * c - s * s) + a * x * c + b * y * s
+        t = t - np.where(np.abs(dg) > 1e-300, g / np.where(dg == 0.0, 1.0, dg), 0.0)
+    dist = np.hypot(a * np.cos(t) - x, b * np.sin(t) - y)
+    inside = (x / a) ** 2 + (y / b) ** 2 <= 1.0
+    return float(np.min(np.where(inside, dist, -dist)) - r)
+
+
+def example6(frequency_hz: float = 1.0, amplitude: float = 1.0, alpha: float = 3.0) -> Estimate:
     r"""Example 6: a neutrally buoyant ellipse, :math:`g = 1/2`, :math:`h = 2`, in water.
 
     Parameters
@@ -237,11 +290,12 @@ def example6(frequency_hz: float = 1.0, amplitude: float = 1.0, alpha: float = 2
     amplitude : float
         Actuator amplitude :math:`\max(|\xi|, |\eta|)` [m].
     alpha : float
-        Semi-axis of the body along :math:`\xi` [m] (default 2.5 m). A tumbling orbit keeps the
-        actuator's *centre* inside when the smaller semi-axis ``alpha / 2`` exceeds the
-        amplitude; its disc (radius ``alpha / 6`` for the default actuator of
-        :meth:`Robot.from_ellipse`) stays inside only when ``amplitude + alpha / 6 <= alpha / 2``
-        -- not for the paper's 1 m orbit with the default 2.5 m.
+        Semi-axis of the body along :math:`\xi` [m] (default 3 m: a 6 m x 3 m ellipse). A
+        tumbling orbit keeps the actuator's disc (radius ``alpha / 6`` for the default actuator
+        of :meth:`Robot.from_ellipse`) inside the hull when ``amplitude + alpha / 6 <= alpha / 2``:
+        the default is the smallest such ellipse for the paper's 1 m orbit (the disc touches the
+        hull at the ends of the minor axis; :func:`actuator_clearance`). The paper's "robot of
+        size 1 m" cannot carry that orbit; the speed depends on the amplitude only.
     """
     f = v.positive("frequency_hz", frequency_hz)
     A = v.positive("amplitude", amplitude)
@@ -310,8 +364,9 @@ def _presets() -> dict[str, Preset]:
                "φ̂, b1 ≪ 1: speed ∝ ε², spin σ ≈ σ̂ cos τ.", r,
                simplest_zigzag(0.3, 0.2, 0.2), 1.0),
         Preset("ex6-engineering", "Example 6: a robot in water, 1 Hz, 1 m",
-               "Ellipse 5 m × 2.5 m, g = 1/2, tumbling with the paper's 1 m actuator orbit at 1 Hz "
-               "(the orbit's centre fits; the actuator's disc would reach outside the hull): "
+               "Ellipse 6 m × 3 m, g = 1/2, tumbling with the paper's 1 m actuator orbit at 1 Hz "
+               "(the smallest such ellipse whose actuator disc stays inside the hull; the paper's "
+               "'robot of size 1 m' cannot carry this orbit): "
                f"{est.speed_tumbling:.2f} m/s.", est.robot, Tumbling(xi0=0.0, eta0=1.0),
                est.omega, "SI"),
         Preset("tumbling", "Tumbling locomotion",
