@@ -101,6 +101,16 @@ def _tumbling_budget(remove_mean_spin: float) -> se.EnergyBudget:
     return se.energy_budget(R, g, L_total=-remove_mean_spin * R.j * sbar)
 
 
+def _invisible_saucer() -> tuple[float, float]:
+    # notebook 5's 1 m robot, b1 = 1 cm, phi_hat = 0.01 at 50 Hz: the actuator's largest
+    # acceleration along its rail [m/s^2] (from the simulation) and the spin amplitude [rad/s]
+    robot = se.Robot.from_ellipse(mass_ratio=0.5, aspect=2.0, alpha=0.5)
+    g, w = se.examples.simplest_zigzag(0.0, 0.01, 0.01), 2 * math.pi * 50.0
+    tr = se.simulate(robot, g, omega=w, periods=1, samples=801)
+    acc = float(np.max(np.hypot(np.gradient(tr.xi_t, tr.t), np.gradient(tr.eta_t, tr.t))))
+    return acc, float(np.max(np.abs(g.sigma(robot, np.linspace(0, 2 * np.pi, 721), w))))
+
+
 def _bessel_error_6_terms() -> float:
     tau = np.linspace(0, 2 * np.pi, 401)
     s = 2 * sum(special.jv(2 * n - 1, 1.6) * np.sin((2 * n - 1) * tau) for n in range(1, 7))
@@ -189,6 +199,11 @@ CLAIMS = [
           lambda: (1 - special.j1(0.01) / 0.005) / (0.01**2 / 8), 1.0, 1e-3),
     Claim("notebooks/05_small_amplitudes.ipynb", "$b_1 = 1$ cm, $\\hat\\varphi = 0.01$ rad ($0.6°$)",
           lambda: math.degrees(0.01), 0.6, 0.05),
+    Claim("notebooks/05_small_amplitudes.ipynb", "accelerating at about a hundred times gravity",
+          lambda: _invisible_saucer()[0] / 9.81, 100, 5),
+    Claim("notebooks/05_small_amplitudes.ipynb", "swings back and forth at a couple of thousand rpm",
+          lambda: _invisible_saucer()[1] * 60 / (2 * math.pi), 2300, 300),
+    Claim("notebooks/05_small_amplitudes.ipynb", "reversing fifty times a second", lambda: 50.0, 50, 0),
     # notebook 6
     Claim("notebooks/06_engineering_estimates.ipynb", "For $g = 1/2$, $h = 2$: $\\Lambda = -1/9$",
           lambda: se.Robot.from_ellipse(0.5, 2.0).Lambda, -1 / 9, 1e-12),
