@@ -331,6 +331,32 @@ ANSWERS = [
     ("$-0.1071 \\to +0.1071$", "added_mass", {"mu1": 2.0, "mu2": 0.5}, lambda w: w.result["Lambda"], 0.1071, 5e-5),
     ("$-0.1071 \\to +0.1071$", "added_mass", {"mu1": 0.5, "mu2": 2.0}, lambda w: w.result["Lambda"], -0.1071, 5e-5),
     ("so $\\lvert\\Lambda\\rvert = 0.2222$", "added_mass", {"mu1": 0.0, "mu2": 3.0}, lambda w: w.result["Lambda"], -0.2222, 5e-5),
+    ("no: $\\Lambda = 0$, as for a circle", "added_mass", {"mu1": 0.0, "mu2": 0.0}, lambda w: w.result["Lambda"], 0.0, 1e-15),
+    ("$\\lvert\\Lambda\\rvert$ 0.1071 → 0.0556", "added_mass", {"mu1": 0.5, "mu2": 2.0}, lambda w: abs(w.result["Lambda"]), 0.1071, 5e-5),
+    ("$\\lvert\\Lambda\\rvert$ 0.1071 → 0.0556", "added_mass", {"mu1": 1.5, "mu2": 3.0}, lambda w: abs(w.result["Lambda"]), 0.0556, 5e-5),
+    ("heading −58° → 122°", "tumbling", {"xi0": -0.4, "eta0": 0.25},
+     lambda w: math.degrees(math.atan2(w.result["V"][1], w.result["V"][0])), 122, 0.5),
+    ("clockwise, from −90° to 180°", "tumbling", {"xi0": 0.0, "eta0": 0.4},
+     lambda w: abs(math.degrees(math.atan2(w.result["V"][1], w.result["V"][0]))), 180, 0.5),
+    ("no, backwards: heading −90° → 90°", "rail", {"psi_deg": 180.0},
+     lambda w: math.degrees(math.atan2(w.result["V_sim"][1], w.result["V_sim"][0])), 90, 0.5),
+    ("at $\\psi = 45°$ the heading is −135°, along the rail", "rail", {"psi_deg": 45.0},
+     lambda w: math.degrees(math.atan2(w.result["V_sim"][1], w.result["V_sim"][0])), -135, 0.5),
+    ("no: speed 0. Sliding alone", "bessel", {"phi_hat": 0.0}, lambda w: w.result["speed"], 0.0, 1e-15),
+    ("the speed falls from 0.0647 to 0.0069", "bessel", {"phi_hat": 1.84}, lambda w: w.result["speed"], 0.0647, 5e-5),
+    ("the speed falls from 0.0647 to 0.0069", "bessel", {"phi_hat": 3.68}, lambda w: w.result["speed"], 0.0069, 5e-5),
+    ("(5.549e-4 → 5.555e-6", "epsilon", {"log10_eps": -2.0}, lambda w: w.result["speed_sim"], 5.555e-6, 5e-10),
+    ("by 0.13% at 0.1", "epsilon", {"log10_eps": -1.0},
+     lambda w: 100 * (w.result["speed_linear"] / w.result["speed_sim"] - 1), 0.13, 5e-3),
+    ("1.3% at $10^{-0.5}$", "epsilon", {"log10_eps": -0.5},
+     lambda w: 100 * (w.result["speed_linear"] / w.result["speed_sim"] - 1), 1.3, 0.05),
+    ("yes, always (by", "epsilon", {"log10_eps": -3.0}, lambda w: float(w.result["speed_linear"] > w.result["speed_sim"]), 1.0, 0),
+    ("yes: fitting is geometry", "engineering", {"frequency_hz": 2.0, "amplitude_cm": 16.5}, lambda w: float(w.result["fits"]), 1.0, 0),
+    ("the same speed (11.2 cm/s", "engineering", {"frequency_hz": 1.0, "amplitude_cm": 16.0}, lambda w: 100 * w.result["speed"], 11.2, 0.05),
+    ("the same speed (11.2 cm/s", "engineering", {"frequency_hz": 2.0, "amplitude_cm": 8.0}, lambda w: 100 * w.result["speed"], 11.2, 0.05),
+    ("the tips move twice as fast", "engineering", {"frequency_hz": 2.0, "amplitude_cm": 8.0}, lambda w: w.result["tip_speed"] / math.pi, 2.0, 1e-12),
+    ("only the size is wrong (−0.0249 against −0.0392)", "smooth_start_k", {"k": 3},
+     lambda w: float(w.result["printed"] * w.result["simulated"] > 0), 1.0, 0),
     ("$\\overline{\\mathbf V}_* = \\omega\\Lambda(0, 0.4) = (0, -0.0444)$", "tumbling", {"xi0": 0.4, "eta0": 0.0},
      lambda w: w.result["V"][1], -0.0444, 5e-5),
     ("straight down, heading −90°", "tumbling", {"xi0": 0.4, "eta0": 0.0},
@@ -403,7 +429,7 @@ def test_every_lecture_has_three_class_questions():
     guide = _prose("docs/teaching.md")
     for i, nb in enumerate(sorted((ROOT / "notebooks").glob("*.ipynb")), start=1):
         md = _prose(f"notebooks/{nb.name}")
-        section = md.split("## One idea, one widget", 1)[1].split("## Try this", 1)[0]
+        section = md.split("## One idea, one widget", 1)[1].split("\n## ", 1)[0]
         asked = re.findall(r"^\d\. ", section, flags=re.M)
         assert len(asked) >= 3, nb.name
         answers = guide.split(f"### Notebook {i} ", 1)[1].split("###", 1)[0]

@@ -118,9 +118,12 @@ def test_page_opens_without_broken_links_figures_or_errors(site, browser, stem):
         missing = [t for t in tags if f"mjx-eqn:{t}" not in ids]
         assert not missing, f"{stem}: labelled equations without their anchor: {missing}"
         for t in tags:
-            assert page.evaluate("id => { const e = document.getElementById(id); e.scrollIntoView();"
+            # (instant: the theme scrolls smoothly, and the test must not wait for an animation)
+            assert page.evaluate("id => { const e = document.getElementById(id);"
+                                 " e.scrollIntoView({behavior: 'instant', block: 'center'});"
                                  " const r = e.getBoundingClientRect();"
-                                 " return r.top >= 0 && r.bottom <= innerHeight; }", f"mjx-eqn:{t}"), t
+                                 " return r.height > 0 && r.top >= 0 && r.bottom <= innerHeight; }",
+                                 f"mjx-eqn:{t}"), t
         # no displayed formula is cut off behind a scrollbar at a desktop width
         cut = page.evaluate("[...document.querySelectorAll('article div.math, article mjx-container"
                             "[display=\"true\"]')].filter(e => e.scrollWidth > e.clientWidth + 1)"
