@@ -33,6 +33,27 @@ def test_added_mass_widget_gives_the_robots_lambdas():
     assert w.image.value[:4] == b"\x89PNG"
 
 
+@pytest.mark.parametrize("mu1, mu2, shape", [(0.5, 2.0, "long along ξ, aspect 2 : 1"),
+                                             (2.0, 0.5, "long along η, aspect 2 : 1"),
+                                             (0.8, 0.8, "a circle"), (0.0, 3.0, "a flat plate along ξ"),
+                                             (0.0, 0.0, "no fluid")])
+def test_added_mass_widget_draws_the_hull_the_added_masses_imply(mu1, mu2, shape):
+    """An ellipse of semi-axes a (along xi), b (along eta) has mu1 = rho pi b^2 and
+    mu2 = rho pi a^2 (Robot.from_ellipse): the drawn hull has a / b = sqrt(mu2 / mu1)."""
+    w = lw.added_mass()
+    w.set(mu1=mu1, mu2=mu2)
+    assert shape in w.readout
+    hull = w.result["hull"]
+    if mu1 > 0 and mu2 > 0:
+        a, b = hull
+        assert max(a, b) == 1.0 and a / b == pytest.approx(math.sqrt(mu2 / mu1), rel=1e-14)
+        ell = se.Robot.from_ellipse(mass_ratio=0.5, aspect=a / b)
+        assert ell.mu2 / ell.mu1 == pytest.approx(mu2 / mu1, rel=1e-12)
+    elif mu1 == mu2 == 0:
+        assert hull is None
+    assert w.image.value[:4] == b"\x89PNG"
+
+
 @pytest.mark.parametrize("xi0, eta0", [(0.4, -0.25), (0.0, 0.8), (-0.6, 0.1)])
 def test_tumbling_widget_heading_is_lambda_eta0_xi0(xi0, eta0):
     w = lw.tumbling()

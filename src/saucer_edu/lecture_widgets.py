@@ -216,11 +216,28 @@ class LectureWidget(W.VBox):
 # ---------------------------------------------------------------------------------------
 # compute functions: plain functions of the slider values, all physics from core
 # ---------------------------------------------------------------------------------------
+def implied_semi_axes(mu1: float, mu2: float, thinnest: float = 0.02) -> tuple[float, float] | None:
+    """Semi-axes (along ξ, along η) of the elliptic hull whose added masses are ``mu1``, ``mu2``,
+    scaled so that the longer one is 1 [-].
+
+    An ellipse of semi-axes a (along ξ) and b (along η) has μ1 = ρπb², μ2 = ρπa² (Lamb §71):
+    a/b = √(μ2/μ1). ``None`` when both are zero (no fluid: no hull is implied); a zero added
+    mass gives a flat plate, drawn ``thinnest`` thick.
+    """
+    if mu1 == 0.0 and mu2 == 0.0:
+        return None
+    a, b = math.sqrt(mu2), math.sqrt(mu1)
+    big = max(a, b)
+    return (max(a / big, thinnest), max(b / big, thinnest))
+
+
 def compute_added_mass(mu1: float, mu2: float, M: float = 1.0, m: float = 0.5) -> dict:
-    """λ1, λ2, Λ of a robot with added masses ``mu1``, ``mu2`` [kg/m]."""
-    robot = core.Robot(M=M, m=m, mu1=mu1, mu2=mu2, J_body=0.25, J_fluid=0.1, j=0.02)
+    """λ1, λ2, Λ of a robot with added masses ``mu1``, ``mu2`` [kg/m], and the hull they imply."""
+    hull = implied_semi_axes(mu1, mu2)
+    robot = core.Robot(M=M, m=m, mu1=mu1, mu2=mu2, J_body=0.25, J_fluid=0.1, j=0.02,
+                       semi_axes=hull)
     return {"robot": robot, "lambda1": robot.lambda1, "lambda2": robot.lambda2,
-            "Lambda": robot.Lambda}
+            "Lambda": robot.Lambda, "hull": hull}
 
 
 def compute_tumbling(xi0: float, eta0: float, omega: float = 1.0) -> dict:
@@ -310,17 +327,38 @@ def added_mass(mu1: float = 0.5, mu2: float = 2.0) -> LectureWidget:
     """Notebook 1: the added masses set Λ; equal added masses (a circle) give Λ = 0."""
 
     def draw(res, fig):
-        plots.robot_diagram(res["robot"].set(semi_axes=(1.0, 0.5)), ax=fig.add_subplot())
+        grid = fig.add_gridspec(1, 2, width_ratios=(3.2, 1))
+        ax = fig.add_subplot(grid[0])
+        robot = res["robot"] if res["hull"] is not None else res["robot"].set(semi_axes=(1.0, 1.0))
+        plots.robot_diagram(robot, ax=ax)
+        ax.set_title("the hull these added masses imply" if res["hull"] is not None
+                     else "no fluid: no hull is implied (drawn round)", fontsize=9)
+        bars = fig.add_subplot(grid[1])
+        vals = [res["lambda1"], res["lambda2"], res["Lambda"]]
+        bars.bar([0, 1, 2], vals, color=[plots.PALETTE["body"], plots.PALETTE["body"],
+                                         plots.PALETTE["actuator"]])
+        bars.axhline(0, color="#999", lw=0.8)
+        bars.set_xticks([0, 1, 2], ["λ₁", "λ₂", "Λ"])
+        bars.set(ylim=(-0.35, 0.55), ylabel="dimensionless")
+        bars.text(2, res["Lambda"] + (0.03 if res["Lambda"] >= 0 else -0.03),
+                  f"{res['Lambda']:+.3f}", ha="center", va="bottom" if res["Lambda"] >= 0 else "top",
+                  fontsize=8)
+        bars.grid(alpha=0.3, axis="y")
 
     def readout(res):
+        a, b = res["hull"] or (1.0, 1.0)
+        mu1, mu2 = res["robot"].mu1, res["robot"].mu2
+        shape = ("no fluid" if res["hull"] is None else "a circle" if a == b
+                 else f"a flat plate along {'ξ' if mu1 == 0 else 'η'}" if min(mu1, mu2) == 0
+                 else f"long along {'ξ' if a > b else 'η'}, aspect {max(a, b) / min(a, b):.3g} : 1")
         return (f"λ1 = {res['lambda1']:.4f}, λ2 = {res['lambda2']:.4f}, "
-                f"Λ = λ2 − λ1 = {res['Lambda']:+.4f}"
+                f"Λ = λ2 − λ1 = {res['Lambda']:+.4f}; hull: {shape}"
                 + ("  (no swimming: Λ = 0)" if res["Lambda"] == 0 else ""))
 
     return LectureWidget("Λ is the asymmetry of the added mass (M = 1, m = 0.5)",
                          [Slider("mu1", "μ₁ (along ξ)", 0.0, 3.0, 0.05, mu1),
                           Slider("mu2", "μ₂ (along η)", 0.0, 3.0, 0.05, mu2)],
-                         compute_added_mass, draw, readout, figsize=(6.0, 3.8))
+                         compute_added_mass, draw, readout, figsize=(7.0, 3.8))
 
 
 def tumbling(xi0: float = 0.4, eta0: float = -0.25) -> LectureWidget:

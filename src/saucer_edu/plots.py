@@ -160,7 +160,7 @@ def robot_diagram(robot: core.Robot | None = None, phi: float = ROBOT_DIAGRAM_ST
         raise ValueError(f"zeta must be a fraction in (-1, 1) of the body's half-width, got {zeta!r}")
     robot = core.Robot.from_ellipse(0.5, 2.0) if robot is None else robot
     a, b = robot.semi_axes or (1.0, 0.5)
-    a, b = 1.0, b / a                                  # drawn with unit semi-major axis
+    a, b = a / max(a, b), b / max(a, b)                # drawn with unit semi-major axis
     fig, ax = _axes(ax, figsize=(7.2, 4.6))
     ink, body, act = PALETTE["text"], PALETTE["body"], PALETTE["actuator"]
     rail_c, fluid, grey = PALETTE["trail"], PALETTE["inertial"], PALETTE["axis"]
