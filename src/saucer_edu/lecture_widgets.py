@@ -339,7 +339,7 @@ def added_mass(mu1: float = 0.5, mu2: float = 2.0) -> LectureWidget:
                                          plots.PALETTE["actuator"]])
         bars.axhline(0, color="#999", lw=0.8)
         bars.set_xticks([0, 1, 2], ["λ₁", "λ₂", "Λ"])
-        bars.set(ylim=(-0.35, 0.55), ylabel="dimensionless")
+        bars.set(ylim=(-0.35, 0.55), ylabel="λ₁, λ₂, Λ [dimensionless]")
         bars.text(2, res["Lambda"] + (0.03 if res["Lambda"] >= 0 else -0.03),
                   f"{res['Lambda']:+.3f}", ha="center", va="bottom" if res["Lambda"] >= 0 else "top",
                   fontsize=8)
@@ -373,7 +373,7 @@ def tumbling(xi0: float = 0.4, eta0: float = -0.25) -> LectureWidget:
         _arrow(ax, (g.xi0, g.eta0), plots.PALETTE["actuator"], "(ξ₀, η₀)")
         ax.plot([0], [0], "ko", ms=4)
         ax.set_aspect("equal", adjustable="datalim")
-        ax.set(xlabel="X", ylabel="Y")
+        ax.set(xlabel="X [dimensionless]", ylabel="Y [dimensionless]")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="upper left")
 
@@ -398,7 +398,7 @@ def rail(psi_deg: float = 30.0) -> LectureWidget:
                 color=plots.PALETTE["trail"], lw=5, alpha=0.6, label="rail (body at φ = 0)")
         _arrow(ax, 10 * res["V"], plots.PALETTE["mean"], "10 × V̄* (closed form)")
         ax.plot(*(10 * res["V_sim"]), "o", color=plots.PALETTE["actuator"], label="10 × V̄ simulated")
-        ax.set(aspect="equal", xlim=(-1.2, 1.2), ylim=(-1.2, 1.2), xlabel="X", ylabel="Y")
+        ax.set(aspect="equal", xlim=(-1.2, 1.2), ylim=(-1.2, 1.2), xlabel="X [dimensionless]", ylabel="Y [dimensionless]")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="lower left")
 
@@ -461,7 +461,7 @@ def epsilon(log10_eps: float = -1.0) -> LectureWidget:
         ax.loglog(e, k * e**2, color=plots.PALETTE["body"], lw=2, label="½ω|Λ|ε² (linear law)")
         ax.loglog([res["eps"]], [res["speed_sim"]], "o", color=plots.PALETTE["actuator"], ms=9,
                   label="simulated")
-        ax.set(xlabel="ε = φ̂ = b₁", ylabel="mean speed")
+        ax.set(xlabel="ε = φ̂ = b₁ [dimensionless]", ylabel="mean speed [dimensionless, ω = 1]")
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8, loc="upper left")
 
@@ -513,7 +513,7 @@ def smooth_start_k(k: float = 3) -> LectureWidget:
         ax.bar(names, vals, color=[plots.PALETTE["trail"], plots.PALETTE["body"],
                                    plots.PALETTE["actuator"]])
         ax.axhline(0, color="#999", lw=0.8)
-        ax.set(ylabel="mean velocity along (sin ψ, cos ψ)", title=f"k = {res['k']}")
+        ax.set(ylabel="mean velocity along (sin ψ, cos ψ) [dimensionless]", title=f"k = {res['k']}")
         ax.grid(alpha=0.3, axis="y")
 
     def readout(res):

@@ -28,8 +28,11 @@ def _axes(ax: Axes | None, figsize=(6.4, 4.0)) -> tuple[Figure, Axes]:
 
 
 def trajectory(traj: core.Trajectory, ax: Axes | None = None, bodies: int = 6,
-               units: str = "") -> Figure:
-    """Centroid path with snapshots of the body and actuator, and the mean-velocity arrow."""
+               units: str = "dimensionless") -> Figure:
+    """Centroid path with snapshots of the body and actuator, and the mean-velocity arrow.
+
+    ``units`` names the length unit on the axes ("m" for SI, "dimensionless" for the paper's
+    dimensionless form, the default)."""
     fig, ax = _axes(ax)
     ax.plot(traj.X, traj.Y, color=PALETTE["trail"], lw=2, label="centroid path")
     axes = traj.robot.semi_axes or (1.0, 0.5)
@@ -45,7 +48,7 @@ def trajectory(traj: core.Trajectory, ax: Axes | None = None, bodies: int = 6,
                 arrowprops=dict(arrowstyle="-|>", color=PALETTE["mean"], lw=2.5))
     ax.plot([], [], color=PALETTE["mean"], lw=2.5, label="mean velocity × duration")
     ax.set_aspect("equal", adjustable="datalim")
-    unit = f" [{units}]" if units else ""
+    unit = f" [{units or 'dimensionless'}]"
     ax.set_xlabel(f"X{unit}")
     ax.set_ylabel(f"Y{unit}")
     ax.grid(alpha=0.3)
@@ -63,7 +66,7 @@ def speed_vs_phi_hat(robot: core.Robot, gait: core.Zigzag, omega: float = 1.0,
     cur = np.hypot(*gait.mean_velocity(robot, omega))
     ax.plot([gait.phi_hat], [cur], "o", color=PALETTE["actuator"], ms=8, label="current gait")
     ax.set_xlabel("φ̂ [rad]")
-    ax.set_ylabel("mean speed")
+    ax.set_ylabel("mean speed [length unit × ω; m/s in SI]")
     ax.grid(alpha=0.3)
     ax.legend(fontsize="small")
     return fig
@@ -78,7 +81,7 @@ def energy_split(traj: core.Trajectory, ax: Axes | None = None) -> Figure:
     osc2 = mean2 * ratio if np.isfinite(ratio) else float(np.mean(traj.U_star**2 + traj.V_star**2))
     ax.bar(["mean |V̄*|²", "oscillatory ⟨|Ṽ*|²⟩"], [mean2, osc2],
            color=[PALETTE["mean"], PALETTE["vstar"]])
-    ax.set_ylabel("energy per unit mass")
+    ax.set_ylabel("|V|², energy per unit mass [(m/s)² in SI]")
     ax.set_title(f"ratio = {ratio:.4g}", fontsize="medium")
     return fig
 
@@ -90,7 +93,7 @@ def sigma_of_tau(robot: core.Robot, gait: core.Gait, omega: float = 1.0,
     tau = np.linspace(0, 2 * np.pi, 400)
     ax.plot(tau, gait.sigma(robot, tau, omega), color=PALETTE["actuator"], lw=2)
     ax.set_xlabel("τ = ωt [rad]")
-    ax.set_ylabel("σ [rad/s]")
+    ax.set_ylabel("σ [rad/s; rad per time unit 1/ω if dimensionless]")
     ax.set_xticks(np.pi * np.arange(0, 2.01, 0.5), ["0", "π/2", "π", "3π/2", "2π"])
     ax.grid(alpha=0.3)
     return fig
