@@ -47,7 +47,9 @@ def _axes_needing_units(fig):
             out.append((ax.get_title(), name, axis.get_label().get_text()))
     return out
 '''
-exec(AXES_READER)  # noqa: S102 - defines _axes_needing_units here too
+_ns: dict = {}
+exec(AXES_READER, _ns)  # noqa: S102 - our own code, also run inside the notebooks' kernel
+_axes_needing_units = _ns["_axes_needing_units"]
 
 HOOK = AXES_READER + r'''
 import json as _json

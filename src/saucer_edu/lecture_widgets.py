@@ -398,7 +398,8 @@ def rail(psi_deg: float = 30.0) -> LectureWidget:
                 color=plots.PALETTE["trail"], lw=5, alpha=0.6, label="rail (body at φ = 0)")
         _arrow(ax, 10 * res["V"], plots.PALETTE["mean"], "10 × V̄* (closed form)")
         ax.plot(*(10 * res["V_sim"]), "o", color=plots.PALETTE["actuator"], label="10 × V̄ simulated")
-        ax.set(aspect="equal", xlim=(-1.2, 1.2), ylim=(-1.2, 1.2), xlabel="X [dimensionless]", ylabel="Y [dimensionless]")
+        ax.set(aspect="equal", xlim=(-1.2, 1.2), ylim=(-1.2, 1.2),
+               xlabel="X [dimensionless]", ylabel="Y [dimensionless]")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="lower left")
 
