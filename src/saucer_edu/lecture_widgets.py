@@ -355,7 +355,7 @@ def added_mass(mu1: float = 0.5, mu2: float = 2.0) -> LectureWidget:
                 f"Λ = λ2 − λ1 = {res['Lambda']:+.4f}; hull: {shape}"
                 + ("  (no swimming: Λ = 0)" if res["Lambda"] == 0 else ""))
 
-    return LectureWidget("Λ is the asymmetry of the added mass (M = 1, m = 0.5)",
+    return LectureWidget("Added masses, the hull they imply, and Λ (M = 1, m = 0.5)",
                          [Slider("mu1", "μ₁ (along ξ)", 0.0, 3.0, 0.05, mu1),
                           Slider("mu2", "μ₂ (along η)", 0.0, 3.0, 0.05, mu2)],
                          compute_added_mass, draw, readout, figsize=(7.0, 3.8))
@@ -382,7 +382,7 @@ def tumbling(xi0: float = 0.4, eta0: float = -0.25) -> LectureWidget:
         return (f"V̄* = ({V[0]:+.4f}, {V[1]:+.4f}), heading {math.degrees(math.atan2(V[1], V[0])):.0f}°, "
                 f"speed {np.hypot(*V):.4f} (Λ = {res['robot'].Lambda:.4f}, ω = 1)")
 
-    return LectureWidget("Tumbling: the heading follows (η₀, ξ₀), times Λ < 0",
+    return LectureWidget("Tumbling: where does the robot go from offset (ξ₀, η₀)?",
                          [Slider("xi0", "ξ₀", -1.0, 1.0, 0.05, xi0),
                           Slider("eta0", "η₀", -1.0, 1.0, 0.05, eta0)],
                          compute_tumbling, draw, readout)
@@ -408,7 +408,7 @@ def rail(psi_deg: float = 30.0) -> LectureWidget:
         return (f"ψ = {math.degrees(res['gait'].psi):.0f}°: V̄* = ({V[0]:+.5f}, {V[1]:+.5f}), heading "
                 f"{math.degrees(math.atan2(V[1], V[0])):.1f}°; simulated ({Vs[0]:+.5f}, {Vs[1]:+.5f})")
 
-    return LectureWidget("The rail steers: ζ_τ = sin τ, φ = 1.2 sin τ, rail at slope ψ",
+    return LectureWidget("Zigzag on a rail at slope ψ: ζ_τ = sin τ, φ = 1.2 sin τ",
                          [Slider("psi_deg", "ψ [deg]", -180.0, 180.0, 5.0, psi_deg)],
                          compute_rail, draw, readout, figsize=(4.6, 4.0))
 
@@ -447,7 +447,7 @@ def bessel(phi_hat: float = 1.0) -> LectureWidget:
                 f"speed {res['speed']:.5f}{' — reversed' if backwards else ''}, "
                 f"energy ratio {res['energy_ratio']:.4g}")
 
-    return LectureWidget("Example 2: speed ∝ J₁(φ̂) — an optimum, then a reversal",
+    return LectureWidget("Example 2: the simplest zigzag's speed against its rocking φ̂",
                          [Slider("phi_hat", "φ̂ [rad]", 0.0, PHI_HAT_MAX, 0.01, phi_hat)],
                          compute_bessel, draw, readout)
 
@@ -470,7 +470,7 @@ def epsilon(log10_eps: float = -1.0) -> LectureWidget:
         return (f"ε = {res['eps']:.4g}: simulated {res['speed_sim']:.4e}, ½ω|Λ|ε² = "
                 f"{res['speed_linear']:.4e} (ratio {res['speed_sim'] / res['speed_linear']:.4f})")
 
-    return LectureWidget("Example 5: halve ε, the speed quarters",
+    return LectureWidget("Example 5: speed against the amplitude ε = φ̂ = b₁",
                          [Slider("log10_eps", "log₁₀ ε", -3.0, 0.0, 0.05, log10_eps)],
                          compute_epsilon, draw, readout)
 
