@@ -91,7 +91,24 @@ def _tip_ratio_1m() -> float:
 def _tumbling_energy_over_mean() -> float:
     # <T> / (1/2 (M+m) |V|^2): the cost of transport of se.energy_budget, which tests/test_energy.py
     # checks against the kinetic energy along simulate trajectories
-    return se.energy_budget(R, se.Tumbling(xi0=0.4, eta0=-0.25)).cost_of_transport
+    return se.energy_budget(R, se.Tumbling(xi0=0.4, eta0=-0.25)).kinetic_energy_ratio
+
+
+def _tumbling_budget(remove_mean_spin: float) -> se.EnergyBudget:
+    # notebook 2's tumbling, with L_total = 0 or with the mean spin removed (L_total = -j sigma-bar)
+    g = se.Tumbling(xi0=0.4, eta0=-0.25)
+    sbar = float(np.mean(g.sigma(R, np.linspace(0, 2 * np.pi, 4096, endpoint=False))))
+    return se.energy_budget(R, g, L_total=-remove_mean_spin * R.j * sbar)
+
+
+def _invisible_saucer() -> tuple[float, float]:
+    # notebook 5's 1 m robot, b1 = 1 cm, phi_hat = 0.01 at 50 Hz: the actuator's largest
+    # acceleration along its rail [m/s^2] (from the simulation) and the spin amplitude [rad/s]
+    robot = se.Robot.from_ellipse(mass_ratio=0.5, aspect=2.0, alpha=0.5)
+    g, w = se.examples.simplest_zigzag(0.0, 0.01, 0.01), 2 * math.pi * 50.0
+    tr = se.simulate(robot, g, omega=w, periods=1, samples=801)
+    acc = float(np.max(np.hypot(np.gradient(tr.xi_t, tr.t), np.gradient(tr.eta_t, tr.t))))
+    return acc, float(np.max(np.abs(g.sigma(robot, np.linspace(0, 2 * np.pi, 721), w))))
 
 
 def _bessel_error_6_terms() -> float:
@@ -137,8 +154,14 @@ CLAIMS = [
     Claim("notebooks/03_zigzag.ipynb", "first zero of $J_1$ (about 3.8317)",
           lambda: float(special.jn_zeros(1, 1)[0]), 3.8317, 5e-5),
     # notebook 4
-    Claim("notebooks/04_examples_1_to_3.ipynb", "oscillation along it propels along the other",
-          lambda: float(abs(se.Zigzag(psi=0.0, phi_hat=1.2, b={1: 1.0}).mean_velocity(R)[0])), 0.0, 1e-15),
+    Claim("notebooks/04_examples_1_to_3.ipynb", "sine terms propel along the other axis",
+          lambda: float(abs(se.simulate(R, se.Zigzag(psi=0.0, phi_hat=1.2, b={1: 1.0}), periods=1).mean_velocity()[0])), 0.0, 1e-12),
+    Claim("notebooks/04_examples_1_to_3.ipynb", "and cosine terms along the rail itself",
+          lambda: float(abs(se.simulate(R, se.Zigzag(psi=0.0, phi_hat=2.0, a={2: 1.0}), periods=1).mean_velocity()[1])), 0.0, 1e-12),
+    Claim("notebooks/04_examples_1_to_3.ipynb", "the spin of the other three gaits here has no mean",
+          lambda: max(abs(float(np.mean(g.sigma(R, np.linspace(0, 2 * np.pi, 4096, endpoint=False))))) for g in (
+              se.examples.simplest_zigzag(0.3, _opt().phi_hat, 1.0), se.Zigzag.most_efficient(psi=0.3, phi_hat=1.9),
+              se.examples.smooth_start(0.3, 1.2, 0.5, 3))), 0.0, 1e-9),
     Claim("notebooks/04_examples_1_to_3.ipynb", "$\\hat\\varphi^* = 1.8412$", lambda: _opt().phi_hat, 1.8412, 5e-5),
     Claim("notebooks/04_examples_1_to_3.ipynb", "$|\\overline{\\mathbf V}_*| = 0.5819\\,\\omega|\\Lambda b_1|$",
           _simplest_speed_coefficient, 0.5819, 5e-5),
@@ -176,6 +199,11 @@ CLAIMS = [
           lambda: (1 - special.j1(0.01) / 0.005) / (0.01**2 / 8), 1.0, 1e-3),
     Claim("notebooks/05_small_amplitudes.ipynb", "$b_1 = 1$ cm, $\\hat\\varphi = 0.01$ rad ($0.6°$)",
           lambda: math.degrees(0.01), 0.6, 0.05),
+    Claim("notebooks/05_small_amplitudes.ipynb", "accelerating at about a hundred times gravity",
+          lambda: _invisible_saucer()[0] / 9.81, 100, 5),
+    Claim("notebooks/05_small_amplitudes.ipynb", "swings back and forth at a couple of thousand rpm",
+          lambda: _invisible_saucer()[1] * 60 / (2 * math.pi), 2300, 300),
+    Claim("notebooks/05_small_amplitudes.ipynb", "reversing fifty times a second", lambda: 50.0, 50, 0),
     # notebook 6
     Claim("notebooks/06_engineering_estimates.ipynb", "For $g = 1/2$, $h = 2$: $\\Lambda = -1/9$",
           lambda: se.Robot.from_ellipse(0.5, 2.0).Lambda, -1 / 9, 1e-12),
@@ -209,6 +237,22 @@ CLAIMS = [
           lambda: math.floor(math.log10(se.examples.presets()["ex6-engineering"].robot.M)), 3, 0),
     Claim("notebooks/07_validation_and_errata.ipynb", "$C = 1$ gives 0.698 m/s",
           lambda: se.examples.example6().speed_tumbling, 0.698, 5e-4),
+    # the errata (E18 and the Example 6 convention)
+    Claim("docs/errata.md", "(355.18 → 0.0086 for notebook 2's tumbling",
+          lambda: _tumbling_budget(0.0).actuator_spin, 355.18, 5e-3),
+    Claim("docs/errata.md", "(355.18 → 0.0086 for notebook 2's tumbling",
+          lambda: _tumbling_budget(1.0).actuator_spin, 0.0086, 5e-5),
+    Claim("docs/errata.md", "(radius $\\beta/3 = 0.5$ m)",
+          lambda: _disc(se.examples.example6().robot), 0.5, 1e-12),
+    Claim("docs/errata.md", "the 1 m tumbling orbit keeps the whole disc inside the hull",
+          lambda: se.examples.actuator_clearance(se.examples.example6().robot, se.Tumbling(xi0=0.0, eta0=1.0)), 0.0, 1e-9),
+    Claim("docs/errata.md", "the disc reached 1.417 m from the centre against $\\beta = 1.25$ m",
+          lambda: 1.0 + _disc(se.Robot.from_ellipse(0.5, 2.0, alpha=2.5)), 1.417, 5e-4),
+    Claim("docs/errata.md", "the disc reached 1.417 m from the centre against $\\beta = 1.25$ m",
+          lambda: se.Robot.from_ellipse(0.5, 2.0, alpha=2.5).semi_axes[1], 1.25, 1e-12),
+    Claim("docs/errata.md", "$\\omega\\lvert\\Lambda\\rvert A = 0.698$ m/s",
+          lambda: se.examples.example6().speed_tumbling, 0.698, 5e-4),
+    Claim("docs/errata.md", "$A = \\beta - r \\approx 17$ cm orbit", lambda: 100 * _fit_orbit_1m(), 17, 0.5),
     # README
     Claim("README.md", "# Example 6: Λ = -1/9", lambda: se.Robot.from_ellipse(0.5, 2.0).Lambda, -1 / 9, 1e-12),
     # the lecturer's guide (its own sections; the homework sections are checked by the homework tests)
@@ -287,6 +331,32 @@ ANSWERS = [
     ("$-0.1071 \\to +0.1071$", "added_mass", {"mu1": 2.0, "mu2": 0.5}, lambda w: w.result["Lambda"], 0.1071, 5e-5),
     ("$-0.1071 \\to +0.1071$", "added_mass", {"mu1": 0.5, "mu2": 2.0}, lambda w: w.result["Lambda"], -0.1071, 5e-5),
     ("so $\\lvert\\Lambda\\rvert = 0.2222$", "added_mass", {"mu1": 0.0, "mu2": 3.0}, lambda w: w.result["Lambda"], -0.2222, 5e-5),
+    ("no: $\\Lambda = 0$, as for a circle", "added_mass", {"mu1": 0.0, "mu2": 0.0}, lambda w: w.result["Lambda"], 0.0, 1e-15),
+    ("$\\lvert\\Lambda\\rvert$ 0.1071 → 0.0556", "added_mass", {"mu1": 0.5, "mu2": 2.0}, lambda w: abs(w.result["Lambda"]), 0.1071, 5e-5),
+    ("$\\lvert\\Lambda\\rvert$ 0.1071 → 0.0556", "added_mass", {"mu1": 1.5, "mu2": 3.0}, lambda w: abs(w.result["Lambda"]), 0.0556, 5e-5),
+    ("heading −58° → 122°", "tumbling", {"xi0": -0.4, "eta0": 0.25},
+     lambda w: math.degrees(math.atan2(w.result["V"][1], w.result["V"][0])), 122, 0.5),
+    ("clockwise, from −90° to 180°", "tumbling", {"xi0": 0.0, "eta0": 0.4},
+     lambda w: abs(math.degrees(math.atan2(w.result["V"][1], w.result["V"][0]))), 180, 0.5),
+    ("no, backwards: heading −90° → 90°", "rail", {"psi_deg": 180.0},
+     lambda w: math.degrees(math.atan2(w.result["V_sim"][1], w.result["V_sim"][0])), 90, 0.5),
+    ("at $\\psi = 45°$ the heading is −135°, along the rail", "rail", {"psi_deg": 45.0},
+     lambda w: math.degrees(math.atan2(w.result["V_sim"][1], w.result["V_sim"][0])), -135, 0.5),
+    ("no: speed 0. Sliding alone", "bessel", {"phi_hat": 0.0}, lambda w: w.result["speed"], 0.0, 1e-15),
+    ("the speed falls from 0.0647 to 0.0069", "bessel", {"phi_hat": 1.84}, lambda w: w.result["speed"], 0.0647, 5e-5),
+    ("the speed falls from 0.0647 to 0.0069", "bessel", {"phi_hat": 3.68}, lambda w: w.result["speed"], 0.0069, 5e-5),
+    ("(5.549e-4 → 5.555e-6", "epsilon", {"log10_eps": -2.0}, lambda w: w.result["speed_sim"], 5.555e-6, 5e-10),
+    ("by 0.13% at 0.1", "epsilon", {"log10_eps": -1.0},
+     lambda w: 100 * (w.result["speed_linear"] / w.result["speed_sim"] - 1), 0.13, 5e-3),
+    ("1.3% at $10^{-0.5}$", "epsilon", {"log10_eps": -0.5},
+     lambda w: 100 * (w.result["speed_linear"] / w.result["speed_sim"] - 1), 1.3, 0.05),
+    ("yes, always (by", "epsilon", {"log10_eps": -3.0}, lambda w: float(w.result["speed_linear"] > w.result["speed_sim"]), 1.0, 0),
+    ("yes: fitting is geometry", "engineering", {"frequency_hz": 2.0, "amplitude_cm": 16.5}, lambda w: float(w.result["fits"]), 1.0, 0),
+    ("the same speed (11.2 cm/s", "engineering", {"frequency_hz": 1.0, "amplitude_cm": 16.0}, lambda w: 100 * w.result["speed"], 11.2, 0.05),
+    ("the same speed (11.2 cm/s", "engineering", {"frequency_hz": 2.0, "amplitude_cm": 8.0}, lambda w: 100 * w.result["speed"], 11.2, 0.05),
+    ("the tips move twice as fast", "engineering", {"frequency_hz": 2.0, "amplitude_cm": 8.0}, lambda w: w.result["tip_speed"] / math.pi, 2.0, 1e-12),
+    ("only the size is wrong (−0.0249 against −0.0392)", "smooth_start_k", {"k": 3},
+     lambda w: float(w.result["printed"] * w.result["simulated"] > 0), 1.0, 0),
     ("$\\overline{\\mathbf V}_* = \\omega\\Lambda(0, 0.4) = (0, -0.0444)$", "tumbling", {"xi0": 0.4, "eta0": 0.0},
      lambda w: w.result["V"][1], -0.0444, 5e-5),
     ("straight down, heading −90°", "tumbling", {"xi0": 0.4, "eta0": 0.0},
@@ -359,7 +429,7 @@ def test_every_lecture_has_three_class_questions():
     guide = _prose("docs/teaching.md")
     for i, nb in enumerate(sorted((ROOT / "notebooks").glob("*.ipynb")), start=1):
         md = _prose(f"notebooks/{nb.name}")
-        section = md.split("## One idea, one widget", 1)[1].split("## Try this", 1)[0]
+        section = md.split("## One idea, one widget", 1)[1].split("\n## ", 1)[0]
         asked = re.findall(r"^\d\. ", section, flags=re.M)
         assert len(asked) >= 3, nb.name
         answers = guide.split(f"### Notebook {i} ", 1)[1].split("###", 1)[0]

@@ -216,11 +216,28 @@ class LectureWidget(W.VBox):
 # ---------------------------------------------------------------------------------------
 # compute functions: plain functions of the slider values, all physics from core
 # ---------------------------------------------------------------------------------------
+def implied_semi_axes(mu1: float, mu2: float, thinnest: float = 0.02) -> tuple[float, float] | None:
+    """Semi-axes (along ξ, along η) of the elliptic hull whose added masses are ``mu1``, ``mu2``,
+    scaled so that the longer one is 1 [-].
+
+    An ellipse of semi-axes a (along ξ) and b (along η) has μ1 = ρπb², μ2 = ρπa² (Lamb §71):
+    a/b = √(μ2/μ1). ``None`` when both are zero (no fluid: no hull is implied); a zero added
+    mass gives a flat plate, drawn ``thinnest`` thick.
+    """
+    if mu1 == 0.0 and mu2 == 0.0:
+        return None
+    a, b = math.sqrt(mu2), math.sqrt(mu1)
+    big = max(a, b)
+    return (max(a / big, thinnest), max(b / big, thinnest))
+
+
 def compute_added_mass(mu1: float, mu2: float, M: float = 1.0, m: float = 0.5) -> dict:
-    """λ1, λ2, Λ of a robot with added masses ``mu1``, ``mu2`` [kg/m]."""
-    robot = core.Robot(M=M, m=m, mu1=mu1, mu2=mu2, J_body=0.25, J_fluid=0.1, j=0.02)
+    """λ1, λ2, Λ of a robot with added masses ``mu1``, ``mu2`` [kg/m], and the hull they imply."""
+    hull = implied_semi_axes(mu1, mu2)
+    robot = core.Robot(M=M, m=m, mu1=mu1, mu2=mu2, J_body=0.25, J_fluid=0.1, j=0.02,
+                       semi_axes=hull)
     return {"robot": robot, "lambda1": robot.lambda1, "lambda2": robot.lambda2,
-            "Lambda": robot.Lambda}
+            "Lambda": robot.Lambda, "hull": hull}
 
 
 def compute_tumbling(xi0: float, eta0: float, omega: float = 1.0) -> dict:
@@ -310,17 +327,38 @@ def added_mass(mu1: float = 0.5, mu2: float = 2.0) -> LectureWidget:
     """Notebook 1: the added masses set Λ; equal added masses (a circle) give Λ = 0."""
 
     def draw(res, fig):
-        plots.robot_diagram(res["robot"].set(semi_axes=(1.0, 0.5)), ax=fig.add_subplot())
+        grid = fig.add_gridspec(1, 2, width_ratios=(3.2, 1))
+        ax = fig.add_subplot(grid[0])
+        robot = res["robot"] if res["hull"] is not None else res["robot"].set(semi_axes=(1.0, 1.0))
+        plots.robot_diagram(robot, ax=ax)
+        ax.set_title("the hull these added masses imply" if res["hull"] is not None
+                     else "no fluid: no hull is implied (drawn round)", fontsize=9)
+        bars = fig.add_subplot(grid[1])
+        vals = [res["lambda1"], res["lambda2"], res["Lambda"]]
+        bars.bar([0, 1, 2], vals, color=[plots.PALETTE["body"], plots.PALETTE["body"],
+                                         plots.PALETTE["actuator"]])
+        bars.axhline(0, color="#999", lw=0.8)
+        bars.set_xticks([0, 1, 2], ["λ₁", "λ₂", "Λ"])
+        bars.set(ylim=(-0.35, 0.55), ylabel="λ₁, λ₂, Λ [dimensionless]")
+        bars.text(2, res["Lambda"] + (0.03 if res["Lambda"] >= 0 else -0.03),
+                  f"{res['Lambda']:+.3f}", ha="center", va="bottom" if res["Lambda"] >= 0 else "top",
+                  fontsize=8)
+        bars.grid(alpha=0.3, axis="y")
 
     def readout(res):
+        a, b = res["hull"] or (1.0, 1.0)
+        mu1, mu2 = res["robot"].mu1, res["robot"].mu2
+        shape = ("no fluid" if res["hull"] is None else "a circle" if a == b
+                 else f"a flat plate along {'ξ' if mu1 == 0 else 'η'}" if min(mu1, mu2) == 0
+                 else f"long along {'ξ' if a > b else 'η'}, aspect {max(a, b) / min(a, b):.3g} : 1")
         return (f"λ1 = {res['lambda1']:.4f}, λ2 = {res['lambda2']:.4f}, "
-                f"Λ = λ2 − λ1 = {res['Lambda']:+.4f}"
+                f"Λ = λ2 − λ1 = {res['Lambda']:+.4f}; hull: {shape}"
                 + ("  (no swimming: Λ = 0)" if res["Lambda"] == 0 else ""))
 
-    return LectureWidget("Λ is the asymmetry of the added mass (M = 1, m = 0.5)",
+    return LectureWidget("Added masses, the hull they imply, and Λ (M = 1, m = 0.5)",
                          [Slider("mu1", "μ₁ (along ξ)", 0.0, 3.0, 0.05, mu1),
                           Slider("mu2", "μ₂ (along η)", 0.0, 3.0, 0.05, mu2)],
-                         compute_added_mass, draw, readout, figsize=(6.0, 3.8))
+                         compute_added_mass, draw, readout, figsize=(7.0, 3.8))
 
 
 def tumbling(xi0: float = 0.4, eta0: float = -0.25) -> LectureWidget:
@@ -335,7 +373,7 @@ def tumbling(xi0: float = 0.4, eta0: float = -0.25) -> LectureWidget:
         _arrow(ax, (g.xi0, g.eta0), plots.PALETTE["actuator"], "(ξ₀, η₀)")
         ax.plot([0], [0], "ko", ms=4)
         ax.set_aspect("equal", adjustable="datalim")
-        ax.set(xlabel="X", ylabel="Y")
+        ax.set(xlabel="X [dimensionless]", ylabel="Y [dimensionless]")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="upper left")
 
@@ -344,7 +382,7 @@ def tumbling(xi0: float = 0.4, eta0: float = -0.25) -> LectureWidget:
         return (f"V̄* = ({V[0]:+.4f}, {V[1]:+.4f}), heading {math.degrees(math.atan2(V[1], V[0])):.0f}°, "
                 f"speed {np.hypot(*V):.4f} (Λ = {res['robot'].Lambda:.4f}, ω = 1)")
 
-    return LectureWidget("Tumbling: the heading follows (η₀, ξ₀), times Λ < 0",
+    return LectureWidget("Tumbling: where does the robot go from offset (ξ₀, η₀)?",
                          [Slider("xi0", "ξ₀", -1.0, 1.0, 0.05, xi0),
                           Slider("eta0", "η₀", -1.0, 1.0, 0.05, eta0)],
                          compute_tumbling, draw, readout)
@@ -360,7 +398,8 @@ def rail(psi_deg: float = 30.0) -> LectureWidget:
                 color=plots.PALETTE["trail"], lw=5, alpha=0.6, label="rail (body at φ = 0)")
         _arrow(ax, 10 * res["V"], plots.PALETTE["mean"], "10 × V̄* (closed form)")
         ax.plot(*(10 * res["V_sim"]), "o", color=plots.PALETTE["actuator"], label="10 × V̄ simulated")
-        ax.set(aspect="equal", xlim=(-1.2, 1.2), ylim=(-1.2, 1.2), xlabel="X", ylabel="Y")
+        ax.set(aspect="equal", xlim=(-1.2, 1.2), ylim=(-1.2, 1.2),
+               xlabel="X [dimensionless]", ylabel="Y [dimensionless]")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="lower left")
 
@@ -369,9 +408,14 @@ def rail(psi_deg: float = 30.0) -> LectureWidget:
         return (f"ψ = {math.degrees(res['gait'].psi):.0f}°: V̄* = ({V[0]:+.5f}, {V[1]:+.5f}), heading "
                 f"{math.degrees(math.atan2(V[1], V[0])):.1f}°; simulated ({Vs[0]:+.5f}, {Vs[1]:+.5f})")
 
-    return LectureWidget("The rail steers: ζ_τ = sin τ, φ = 1.2 sin τ, rail at slope ψ",
+    return LectureWidget("Zigzag on a rail at slope ψ: ζ_τ = sin τ, φ = 1.2 sin τ",
                          [Slider("psi_deg", "ψ [deg]", -180.0, 180.0, 5.0, psi_deg)],
                          compute_rail, draw, readout, figsize=(4.6, 4.0))
+
+
+#: Largest body swing of the notebook 4 widget [rad]: just past the questions' 4.5 (the second
+#: lobe of J1, a reversed swimmer); beyond pi the body already swings past a half turn each way.
+PHI_HAT_MAX = 4.6
 
 
 def bessel(phi_hat: float = 1.0) -> LectureWidget:
@@ -379,7 +423,7 @@ def bessel(phi_hat: float = 1.0) -> LectureWidget:
 
     def draw(res, fig):
         ax = fig.add_subplot()
-        ph = np.linspace(0, 6.0, 400)
+        ph = np.linspace(0, PHI_HAT_MAX, 400)
         k = res["omega"] * abs(res["robot"].Lambda) * res["b1"]
         ax.plot(ph, k * special.j1(ph), color=plots.PALETTE["body"], lw=2,
                 label="ω|Λ|b₁ J₁(φ̂)")
@@ -388,18 +432,23 @@ def bessel(phi_hat: float = 1.0) -> LectureWidget:
         ax.plot([res["gait"].phi_hat], [-res["along"] if res["robot"].Lambda < 0 else res["along"]],
                 "o", color=plots.PALETTE["actuator"], ms=9, label="this gait")
         ax.axhline(0, color="#999", lw=0.8)
-        ax.set(xlabel="φ̂ [rad]", ylabel="signed mean speed")
+        ax.axvspan(math.pi, PHI_HAT_MAX, color="#ddd", alpha=0.5, lw=0,
+                   label="φ̂ > π: swings past a half turn")
+        ax.set(xlabel="φ̂ [rad]", ylabel="signed mean speed [dimensionless, ω = 1]")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="upper right")
 
     def readout(res):
         backwards = res["along"] * res["robot"].Lambda < 0
-        return (f"φ̂ = {res['gait'].phi_hat:.3f} rad (body swings ±{math.degrees(res['gait'].phi_hat):.0f}°): "
+        over = (" — past a half turn each way: it rocks over, no longer a gentle zigzag"
+                if res["gait"].phi_hat > math.pi else "")
+        swing = math.degrees(res["gait"].phi_hat)
+        return (f"φ̂ = {res['gait'].phi_hat:.3f} rad (body swings ±{swing:.0f}°{over}): "
                 f"speed {res['speed']:.5f}{' — reversed' if backwards else ''}, "
                 f"energy ratio {res['energy_ratio']:.4g}")
 
-    return LectureWidget("Example 2: speed ∝ J₁(φ̂) — an optimum, then a reversal",
-                         [Slider("phi_hat", "φ̂ [rad]", 0.0, 6.0, 0.01, phi_hat)],
+    return LectureWidget("Example 2: the simplest zigzag's speed against its rocking φ̂",
+                         [Slider("phi_hat", "φ̂ [rad]", 0.0, PHI_HAT_MAX, 0.01, phi_hat)],
                          compute_bessel, draw, readout)
 
 
@@ -413,7 +462,7 @@ def epsilon(log10_eps: float = -1.0) -> LectureWidget:
         ax.loglog(e, k * e**2, color=plots.PALETTE["body"], lw=2, label="½ω|Λ|ε² (linear law)")
         ax.loglog([res["eps"]], [res["speed_sim"]], "o", color=plots.PALETTE["actuator"], ms=9,
                   label="simulated")
-        ax.set(xlabel="ε = φ̂ = b₁", ylabel="mean speed")
+        ax.set(xlabel="ε = φ̂ = b₁ [dimensionless]", ylabel="mean speed [dimensionless, ω = 1]")
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8, loc="upper left")
 
@@ -421,7 +470,7 @@ def epsilon(log10_eps: float = -1.0) -> LectureWidget:
         return (f"ε = {res['eps']:.4g}: simulated {res['speed_sim']:.4e}, ½ω|Λ|ε² = "
                 f"{res['speed_linear']:.4e} (ratio {res['speed_sim'] / res['speed_linear']:.4f})")
 
-    return LectureWidget("Example 5: halve ε, the speed quarters",
+    return LectureWidget("Example 5: speed against the amplitude ε = φ̂ = b₁",
                          [Slider("log10_eps", "log₁₀ ε", -3.0, 0.0, 0.05, log10_eps)],
                          compute_epsilon, draw, readout)
 
@@ -465,7 +514,7 @@ def smooth_start_k(k: float = 3) -> LectureWidget:
         ax.bar(names, vals, color=[plots.PALETTE["trail"], plots.PALETTE["body"],
                                    plots.PALETTE["actuator"]])
         ax.axhline(0, color="#999", lw=0.8)
-        ax.set(ylabel="mean velocity along (sin ψ, cos ψ)", title=f"k = {res['k']}")
+        ax.set(ylabel="mean velocity along (sin ψ, cos ψ) [dimensionless]", title=f"k = {res['k']}")
         ax.grid(alpha=0.3, axis="y")
 
     def readout(res):
