@@ -4,7 +4,7 @@ Pure numerics for V. A. Vladimirov, *A theory of flying/swimming saucers. Exact 
 for rectilinear locomotion*. Nothing here imports a plotting or widget library.
 """
 
-from . import energy, examples, kinematics, optimal, shape_space
+from . import energy, examples, kinematics, optimal, routes, shape_space
 from .controls import Controls
 from .energy import (
     ENERGY_PARTS,
@@ -29,6 +29,7 @@ from .optimal import (
     most_efficient_coefficients,
 )
 from .robot import Robot
+from .routes import Route, plan_route
 from .shape_space import (
     ShapeField,
     ShapeLoop,
@@ -52,6 +53,7 @@ __all__ = [
     "ExactGait",
     "Gait",
     "Robot",
+    "Route",
     "ShapeField",
     "ShapeLoop",
     "SmoothStart",
@@ -78,6 +80,8 @@ __all__ = [
     "most_efficient_coefficients",
     "optimal",
     "periodic_integral",
+    "plan_route",
+    "routes",
     "shape_loop",
     "shape_space",
     "shape_space_field",
