@@ -418,12 +418,12 @@ def _waypoints(waypoints: object) -> Array:
         raise ValueError(
             f"waypoints must be a list of (X, Y) points, got {waypoints!r}"
         ) from None
+    if w.size == 0:
+        raise ValueError("waypoints must hold at least one (X, Y) point, got an empty list")
     if w.ndim == 1 and w.size == 2:
         w = w.reshape(1, 2)
     if w.ndim != 2 or w.shape[1] != 2:
         raise ValueError(f"waypoints must be a list of (X, Y) points, got {waypoints!r}")
-    if w.shape[0] == 0:
-        raise ValueError("waypoints must hold at least one (X, Y) point, got an empty list")
     if w.shape[0] > MAX_WAYPOINTS:
         raise ValueError(f"waypoints may hold at most {MAX_WAYPOINTS} points, got {w.shape[0]}")
     bad = np.argwhere(~np.isfinite(w))
