@@ -103,7 +103,8 @@ def test_everything_is_at_rest_at_the_joins(case):
             assert abs(getattr(tr, name)[k]) <= 1e-12 * size, (name, k)
         for name in ("xi_t", "eta_t", "U", "V"):
             assert abs(getattr(tr, name)[k]) <= 1e-12 * size * route.omega, (name, k)
-        assert abs(tr.sigma[k]) <= 1e-12 * np.max(np.abs(tr.sigma)) and abs(tr.Omega[k]) <= 1e-12 * route.omega
+        assert abs(tr.sigma[k]) <= 1e-12 * np.max(np.abs(tr.sigma))
+        assert abs(tr.Omega[k]) <= 1e-12 * route.omega
     # the controls and their derivatives are continuous across the joins (C^1 in xi, eta)
     c, eps = route.controls, 1e-7
     for leg in route.legs[1:]:
