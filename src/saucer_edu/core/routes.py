@@ -338,9 +338,12 @@ class _Schedule:
         flat = np.ravel(t)
         out = np.zeros_like(flat)
         i = np.searchsorted(self.starts, flat, side="right") - 1
+        i[(i >= 0) & (flat > self.ends[np.maximum(i, 0)])] = -1  # after the route: at rest
+        order = np.argsort(i, kind="stable")  # group the phases by leg: O(N log N), not O(N legs)
+        bounds = np.searchsorted(i[order], np.arange(len(self.gaits) + 1))
         for k, g in enumerate(self.gaits):
-            sel = (i == k) & (flat <= self.ends[k])
-            if not np.any(sel):
+            sel = order[bounds[k]:bounds[k + 1]]
+            if sel.size == 0:
                 continue
             local = flat[sel] - self.starts[k]
             if name == "sigma":
@@ -608,8 +611,16 @@ def plan_route(
     legs: list[Leg] = []
     sched: list[tuple[int, int, Gait]] = []
     start = 0
+    unit_turn: EnergyBudget | None = None
     for j, (kind, n, gait, dphi, _zh) in enumerate(plan):
-        budget = energy_budget(robot, gait, omega=w, periods=1)
+        if kind == "turn":
+            # every kinetic energy of a turn is quadratic in the spin, hence in dphi
+            if unit_turn is None:
+                unit_turn = energy_budget(robot, _turn_controls(robot, w, 1.0, 0.0), w, 1)
+            budget = dataclasses.replace(unit_turn, **{
+                name: value * dphi * dphi for name, value in unit_turn.parts().items()})
+        else:
+            budget = energy_budget(robot, gait, omega=w, periods=1)
         disp = np.array(poses[j + 1][:2]) - np.array(poses[j][:2])
         budget = dataclasses.replace(budget, mean_velocity=disp / (n * _TWO_PI / w),
                                      periods=float(n))
