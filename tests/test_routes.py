@@ -285,6 +285,21 @@ def test_the_independent_integrator_agrees():
     assert math.hypot(b.X[-1] - 0.8, b.Y[-1] - 0.5) < 1e-7 * size
 
 
+def test_joins_fall_on_panel_boundaries_whatever_the_round_off():
+    """13 periods at omega = 1: 4 * t_end / T rounds to just above 52, which once added a panel,
+    put the join inside one and cost the integrator thousands of panels and digits."""
+    robot = se.examples.default_robot()
+    r = math.sqrt(2 * robot.j / robot.m)
+    per_period = (routes.hull_stroke_limit(robot.semi_axes, 0.0, r) / routes._stroke_shape(3)
+                  * float(np.hypot(*routes._unit_displacement(robot, 0.0, 1.2, 3))))
+    D = 11.5 * per_period
+    route = se.plan_route(robot, [(D * math.cos(0.3), D * math.sin(0.3))])
+    assert route.periods == 13 and [leg.periods for leg in route.legs] == [1, 12]
+    tr = route.trajectory()
+    assert tr.info["panels"] % (4 * 13) == 0 and tr.info["tail"] < 1e-12
+    assert math.hypot(tr.X[-1] - D * math.cos(0.3), tr.Y[-1] - D * math.sin(0.3)) < 1e-12 * D
+
+
 def test_heading_tolerance_and_rest():
     robot = se.Robot.from_ellipse(mass_ratio=0.5, aspect=2.0)
     route = se.plan_route(robot, [(2, -1), (2.5, 1.5)], omega=1.0, tolerance=0.1, heading=1.0)

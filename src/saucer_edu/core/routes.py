@@ -74,6 +74,7 @@ import dataclasses
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -612,21 +613,22 @@ def plan_route(
     sched: list[tuple[int, int, Gait]] = []
     start = 0
     unit_turn: EnergyBudget | None = None
-    for j, (kind, n, gait, dphi, _zh) in enumerate(plan):
+    for j, (kind, n, leg_gait, dphi, _zh) in enumerate(plan):
         if kind == "turn":
             # every kinetic energy of a turn is quadratic in the spin, hence in dphi
             if unit_turn is None:
                 unit_turn = energy_budget(robot, _turn_controls(robot, w, 1.0, 0.0), w, 1)
-            budget = dataclasses.replace(unit_turn, **{
-                name: value * dphi * dphi for name, value in unit_turn.parts().items()})
+            scaled: dict[str, Any] = {
+                name: value * dphi * dphi for name, value in unit_turn.parts().items()}
+            budget = dataclasses.replace(unit_turn, **scaled)
         else:
-            budget = energy_budget(robot, gait, omega=w, periods=1)
+            budget = energy_budget(robot, leg_gait, omega=w, periods=1)
         disp = np.array(poses[j + 1][:2]) - np.array(poses[j][:2])
         budget = dataclasses.replace(budget, mean_velocity=disp / (n * _TWO_PI / w),
                                      periods=float(n))
-        legs.append(Leg(kind=kind, gait=gait, start_period=start, periods=n, start=poses[j],
+        legs.append(Leg(kind=kind, gait=leg_gait, start_period=start, periods=n, start=poses[j],
                         end=poses[j + 1], turn=dphi, energy=budget))
-        sched.append((start, n, gait))
+        sched.append((start, n, leg_gait))
         start += n
     schedule = _Schedule(robot, w, sched)
     controls = Controls(xi=schedule.xi, eta=schedule.eta, sigma=schedule.sigma,

@@ -107,7 +107,9 @@ def _simulate_chebyshev(
 ) -> dict[str, Any]:
     x, Vinv, Q, w = _cheb(degree)
     T = 2.0 * np.pi / omega
-    n = max(2, int(math.ceil(4 * t_end / T)))
+    # four panels a period, so that whole periods fall on panel boundaries (a route joins its
+    # legs there); the round-off in t_end / T must not add a panel
+    n = max(2, int(math.ceil(4 * t_end / T * (1.0 - 1e-12))))
     while True:
         h = t_end / n
         tn = (np.arange(n)[:, None] + (x[None, :] + 1.0) / 2.0) * h
