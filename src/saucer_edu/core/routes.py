@@ -255,8 +255,8 @@ class Route:
         In order; each starts and ends at rest.
     controls : Controls
         :math:`\xi(\tau), \eta(\tau), \sigma(\tau)` of the whole route, with their exact
-        :math:`\tau`-derivatives; at rest (all zero) outside :math:`[0, 2\pi\,` ``periods``:math:`]`.
-        ``controls.phi0 = 0``.
+        :math:`\tau`-derivatives; all zero (at rest) before :math:`\tau = 0` and after
+        :math:`\tau = 2\pi N`, :math:`N` = ``periods``. ``controls.phi0 = 0``.
     periods : int
         Duration in periods :math:`2\pi/\omega`.
     arrivals : ndarray
