@@ -22,7 +22,8 @@ def test_core_imports_no_gui_or_plotting():
 SRC = Path(__file__).resolve().parents[1] / "src" / "saucer_edu"
 
 #: Each core module may import only modules before it (at the top or inside a function).
-CORE_ORDER = ("_validate", "robot", "kinematics", "optimal", "gaits", "trajectory", "simulate",
+CORE_ORDER = ("_validate", "robot", "kinematics", "optimal", "gaits", "trajectory", "drag",
+              "simulate",
               "controls", "shape_space", "energy", "examples")
 
 

@@ -4,8 +4,9 @@ Pure numerics for V. A. Vladimirov, *A theory of flying/swimming saucers. Exact 
 for rectilinear locomotion*. Nothing here imports a plotting or widget library.
 """
 
-from . import energy, examples, kinematics, optimal, shape_space
+from . import drag, energy, examples, kinematics, optimal, shape_space
 from .controls import Controls
+from .drag import LinearDrag, mean_velocity_per_period, period_maps, steady_mean_velocity
 from .energy import (
     ENERGY_PARTS,
     EnergyBudget,
@@ -51,6 +52,7 @@ __all__ = [
     "EnergyBudget",
     "ExactGait",
     "Gait",
+    "LinearDrag",
     "Robot",
     "ShapeField",
     "ShapeLoop",
@@ -64,6 +66,7 @@ __all__ = [
     "displacement_area_integral",
     "displacement_line_integral",
     "displacement_per_period",
+    "drag",
     "enclosed_area",
     "energy",
     "energy_budget",
@@ -75,13 +78,16 @@ __all__ = [
     "kinetic_energy_parts",
     "least_energy_ratio",
     "loop_moment",
+    "mean_velocity_per_period",
     "most_efficient_coefficients",
     "optimal",
+    "period_maps",
     "periodic_integral",
     "shape_loop",
     "shape_space",
     "shape_space_field",
     "simulate",
+    "steady_mean_velocity",
     "winding_number",
     "zigzag_mean_velocity",
 ]

@@ -34,6 +34,7 @@ from numpy.typing import NDArray
 
 from . import _validate as v
 from . import kinematics as kin
+from .drag import LinearDrag, check_steer, simulate_drag
 from .gaits import Gait
 from .robot import Robot
 from .trajectory import Trajectory
@@ -167,6 +168,8 @@ def simulate(
     *,
     method: str = "chebyshev",
     rtol: float = 1e-12,
+    drag: LinearDrag | None = None,
+    steer: str | None = None,
 ) -> Trajectory:
     r"""Integrate the equations of motion for the controls of ``gait``.
 
@@ -187,17 +190,31 @@ def simulate(
         Integrator (see module docstring).
     rtol : float
         Relative accuracy target, in (0, 1e-3].
+    drag : LinearDrag, optional
+        A linear drag on the hull (beyond the paper; :mod:`saucer_edu.core.drag`). Then the
+        total momentum obeys :math:`d\mathbf P/dt = -\mathbb C(\varphi)\dot{\mathbf X}`
+        from :math:`\mathbf P(0) = 0` and the angular momentum about the centroid
+        :math:`d\ell/dt = -c_\varphi\dot\varphi - (\dot{\mathbf X}\times\mathbf P)_z`; the
+        system no longer separates into stages, so it is integrated by DOP853 whatever
+        ``method`` says. ``None`` (default): the ideal fluid, exactly as without the argument.
+    steer : {"angle", "spin"}, optional
+        With drag only: ``"angle"`` holds the body angle to the gait's :math:`\varphi(\tau)`
+        (the spin is what that takes; default for Zigzag, SmoothStart, Tumbling), ``"spin"``
+        plays the gait's ideal-fluid spin :math:`\sigma(\tau)` as it is and lets
+        :math:`\varphi` follow (default, and the only choice, for Controls).
 
     Returns
     -------
     Trajectory
-        With :math:`\mathbf X(0) = 0` and :math:`\varphi(0)` = ``gait.phi0``.
+        With :math:`\mathbf X(0) = 0` and :math:`\varphi(0)` = ``gait.phi0``. With drag,
+        ``info`` holds ``"P"`` (momentum, shape (2, samples)), ``"ell"``, ``"drag"`` and
+        ``"steer"``.
 
     Raises
     ------
     ValueError
         For a non-positive or non-finite ``omega``/``periods``, too few samples, an
-        unknown method or a bad ``rtol``.
+        unknown method or a bad ``rtol``, ``drag`` or ``steer``.
     """
     if not isinstance(robot, Robot):
         raise ValueError(f"robot must be a saucer_edu.Robot, got {robot!r}")
@@ -215,12 +232,19 @@ def simulate(
         raise ValueError(f"rtol must be at most 1e-3, got {rtol!r}")
     t_end = P * 2.0 * np.pi / w
     t = _sample_times(P, w, n)
+    if method not in ("chebyshev", "ivp"):
+        raise ValueError(f"method must be 'chebyshev' or 'ivp', got {method!r}")
+    if drag is not None:
+        if not isinstance(drag, LinearDrag):
+            raise ValueError(f"drag must be a saucer_edu.LinearDrag or None, got {drag!r}")
+        return simulate_drag(robot, gait, w, t, drag, check_steer(gait, steer),
+                             max(tol, 1e-13))
+    if steer is not None:
+        raise ValueError(f"steer is for simulations with drag, got steer={steer!r} and no drag")
     if method == "chebyshev":
         res = _simulate_chebyshev(robot, gait, w, t_end, t, max(tol, 1e-15))
-    elif method == "ivp":
-        res = _simulate_ivp(robot, gait, w, t_end, t, max(tol, 1e-13))
     else:
-        raise ValueError(f"method must be 'chebyshev' or 'ivp', got {method!r}")
+        res = _simulate_ivp(robot, gait, w, t_end, t, max(tol, 1e-13))
     tau = w * t
     xi, eta, xi_t, eta_t, sigma = _controls(gait, robot, tau, w)
     phi = res["phi"]
