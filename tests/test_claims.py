@@ -109,6 +109,63 @@ def _example6_min_beta() -> float:
     return big.semi_axes[1]
 
 
+# --- docs/drag.md: the saucer with drag (beyond the paper) -------------------------------
+_DRAG_ROBOT = se.Robot(M=1.0, m=0.5, mu1=0.3, mu2=1.2, J_body=0.2, J_fluid=0.1, j=0.05)
+_DRAG_GAIT = se.Zigzag(psi=0.3, phi_hat=1.84, b={1: 1.0})
+
+
+def _steady(cx: float, ce: float) -> float:
+    return float(np.linalg.norm(se.steady_mean_velocity(_DRAG_ROBOT, _DRAG_GAIT, 1.0,
+                                                        se.LinearDrag(cx, ce))))
+
+
+def _per_period(cx: float, ce: float, k: int) -> float:
+    v = se.mean_velocity_per_period(_DRAG_ROBOT, _DRAG_GAIT, 1.0, se.LinearDrag(cx, ce), k)
+    return float(np.linalg.norm(v[k - 1]))
+
+
+def _open_loop_turn(cx: float, ce: float) -> float:
+    """Body turn over the 20th period with the ideal spin played open loop [rad]."""
+    tr = se.simulate(_DRAG_ROBOT, _DRAG_GAIT, periods=20, samples=161, drag=se.LinearDrag(cx, ce),
+                     steer="spin", rtol=1e-9)
+    return float(tr.phi[-1] - tr.phi[-9])
+
+
+def _quadratic(kind: str) -> float:
+    from drag_support import quadratic_drag_speeds, quadratic_small_drag_speed
+
+    if kind == "limit":
+        return quadratic_small_drag_speed(_DRAG_ROBOT, _DRAG_GAIT)
+    return float(quadratic_drag_speeds(_DRAG_ROBOT, _DRAG_GAIT, 1.0, 20)[-1])
+
+
+DRAG_CLAIMS = [
+    Claim("docs/drag.md", "ω = 1; its ideal speed is 0.0539",
+          lambda: float(np.linalg.norm(_DRAG_GAIT.mean_velocity(_DRAG_ROBOT))), 0.0539, 5e-5),
+    Claim("docs/drag.md", "c = 0.05 it is 0.047 in the first period", lambda: _per_period(0.05, 0.05, 1), 0.047, 5e-4),
+    Claim("docs/drag.md", "and 6.0e-6 in the 60th", lambda: _per_period(0.05, 0.05, 60), 6.0e-6, 5e-8),
+    Claim("docs/drag.md", "(c_ξ = 0.05) it settles at 0.2103", lambda: _steady(0.05, 0.2), 0.2103, 5e-5),
+    Claim("docs/drag.md", "with 4 : 1 (c_η = 0.05) at 0.1178", lambda: _steady(0.2, 0.05), 0.1178, 5e-5),
+    Claim("docs/drag.md", "c_ξ = 10⁻⁴ and 0.05 differ by less than 0.1 %",
+          lambda: float(abs(_steady(1e-4, 4e-4) / _steady(0.05, 0.2) - 1) < 1e-3), 1.0, 0),
+    Claim("docs/drag.md", "(the limit is 0.2103 and, at 4 : 1, 0.1179)", lambda: _steady(1e-6, 4e-6), 0.2103, 5e-5),
+    Claim("docs/drag.md", "(the limit is 0.2103 and, at 4 : 1, 0.1179)", lambda: _steady(4e-6, 1e-6), 0.1179, 5e-5),
+    Claim("docs/drag.md", "(1 : 4 with c_ξ = 0.5: 0.2047)", lambda: _steady(0.5, 2.0), 0.2047, 5e-5),
+    Claim("docs/drag.md", "the body turns by about −3.0 rad a period after 20 periods",
+          lambda: _open_loop_turn(0.25, 1.0), -3.0, 0.05),
+    Claim("docs/drag.md", "it turns by −0.073 rad a period", lambda: _open_loop_turn(1.0, 0.25), -0.073, 5e-4),
+    Claim("docs/drag.md", "leaves a steady speed of 0.0332 in the small-drag limit", lambda: _quadratic("limit"), 0.0332, 5e-5),
+    Claim("docs/drag.md", "with k = 1 it settles at 0.0330 within 20 periods", lambda: _quadratic("ode"), 0.0330, 5e-5),
+]
+
+
+@pytest.mark.parametrize("claim", DRAG_CLAIMS, ids=[f"drag:{c.text[:40]}" for c in DRAG_CLAIMS])
+def test_drag_claim(claim: Claim):
+    assert _squash(claim.text) in _squash(_prose(claim.where)), (
+        f"the text is no longer in {claim.where}; update tests/test_claims.py with the new wording")
+    assert claim.value() == pytest.approx(claim.expected, abs=claim.tol)
+
+
 _G, _H = np.meshgrid(np.logspace(-3, 3, 120), np.logspace(-3, 3, 120))   # mass ratios, aspect ratios
 
 CLAIMS = [

@@ -237,3 +237,27 @@ def test_isotropic_drag_stops_it_and_anisotropic_drag_settles():
     ani = np.linalg.norm(se.mean_velocity_per_period(ROBOT, GAIT, 1.0, se.LinearDrag(0.05, 0.2),
                                                      60), axis=1)
     assert abs(ani[-1] - ani[-2]) < 1e-7 and ani[-1] > 3 * np.linalg.norm(GAIT.mean_velocity(ROBOT))
+
+
+# ---- the issue's independent figures, and quadratic drag (docs/drag.md) -------------------
+def test_the_independent_figures_are_reproduced():
+    ideal = np.linalg.norm(GAIT.mean_velocity(ROBOT))
+    assert ideal == pytest.approx(0.0539, abs=5e-5)
+    iso = np.linalg.norm(se.mean_velocity_per_period(ROBOT, GAIT, 1.0, se.LinearDrag(0.05, 0.05),
+                                                     60), axis=1)
+    assert iso[59] == pytest.approx(6.0e-6, abs=5e-8)   # the 60th period (index 59)
+    assert np.linalg.norm(se.steady_mean_velocity(ROBOT, GAIT, 1.0, se.LinearDrag(0.05, 0.2))) \
+        == pytest.approx(0.2103, abs=5e-5)   # the issue printed 0.2104 (0.21028 here)
+    assert np.linalg.norm(se.steady_mean_velocity(ROBOT, GAIT, 1.0, se.LinearDrag(0.2, 0.05))) \
+        == pytest.approx(0.1178, abs=5e-5)   # the issue printed 0.1179 (the c -> 0 limit)
+
+
+def test_quadratic_isotropic_drag_does_not_stop_it():
+    from drag_support import quadratic_drag_speeds, quadratic_small_drag_speed
+
+    speeds = quadratic_drag_speeds(ROBOT, GAIT, k=1.0, periods=20)
+    assert abs(speeds[-1] - speeds[-2]) < 1e-7            # settled
+    assert speeds[-1] == pytest.approx(0.0330, abs=5e-5)
+    limit = quadratic_small_drag_speed(ROBOT, GAIT)
+    assert limit == pytest.approx(0.0332, abs=5e-5)
+    assert abs(speeds[-1] - limit) < 0.01 * limit         # k = 1 is already close to the limit
