@@ -147,3 +147,22 @@ def test_static_snapshot_for_pages_without_a_kernel():
     html = bundle["text/html"]
     assert "φ̂ [rad] = 2.5" in html and "data:image/png;base64," in html
     assert "energy ratio" in html and "static snapshot" in html
+
+
+def test_drag_widget_shows_the_library_and_says_what_happens():
+    w = lw.drag()
+    robot = se.examples.default_robot()
+    gait = se.examples.simplest_zigzag(0.3, se.examples.simplest_optimum().phi_hat, 1.0)
+    ideal = float(np.hypot(*gait.mean_velocity(robot)))
+    assert w.result["steady"] is None and "no drag" in w.readout     # starts without drag
+    assert np.allclose(w.result["speeds"], ideal, rtol=1e-8)
+    w.set(c_xi=0.05, c_eta=0.05)                                    # isotropic: it stops
+    assert w.result["speeds"][-1] < 1e-4 * ideal and w.result["steady"] == pytest.approx(0, abs=1e-12)
+    w.set(c_xi=0.05, c_eta=0.2)                                     # anisotropic: it drifts
+    steady = np.hypot(*se.steady_mean_velocity(robot, gait, 1.0, se.LinearDrag(0.05, 0.2)))
+    assert w.result["steady"] == pytest.approx(steady, rel=1e-12)
+    assert _number_after(w.readout, "after long times") == pytest.approx(steady, abs=1e-4)
+    per = se.mean_velocity_per_period(robot, gait, 1.0, se.LinearDrag(0.05, 0.2), lw.DRAG_PERIODS)
+    assert np.allclose(w.result["speeds"], np.hypot(per[:, 0], per[:, 1]), rtol=1e-12)
+    from_browser(w.sliders["c_eta"], {"value": -0.1})                 # refused, still working
+    assert "between" in w.message.value and w.values() == {"c_xi": 0.05, "c_eta": 0.2}

@@ -22,6 +22,8 @@ widget                  notebook    the idea
 :func:`engineering`     06          speed :math:`= 2\pi f|\Lambda|A` and whether the
                                     actuator fits in the body
 :func:`smooth_start_k`  07          the sign :math:`(-1)^{(k-1)/2}` of erratum E11
+:func:`drag`            05, 06      beyond the paper: a linear drag stops the saucer
+                                    (isotropic) or sets its speed (anisotropic)
 ======================  ==========  ================================================
 
 Values arriving from a browser are untrusted: the sliders refuse (not clamp) values out of
@@ -46,7 +48,7 @@ from . import core, plots
 from .dashboards import BrowserGuard
 
 __all__ = [
-    "LectureWidget", "Slider", "added_mass", "bessel", "engineering", "epsilon", "rail",
+    "LectureWidget", "Slider", "added_mass", "bessel", "drag", "engineering", "epsilon", "rail",
     "smooth_start_k", "tumbling",
 ]
 
@@ -298,6 +300,25 @@ def compute_smooth_start_k(k: float, phi_hat: float = 2.0, zeta_hat: float = 0.5
     return {"k": kk, "corrected": corrected, "printed": printed, "simulated": sim}
 
 
+DRAG_PERIODS = 60  #: periods the drag widget follows from rest
+
+
+def compute_drag(c_xi: float, c_eta: float, periods: int = DRAG_PERIODS) -> dict:
+    """Beyond the paper: Example 2's fastest simplest zigzag with a linear drag on the hull.
+
+    The body angle is held to the gait's (``steer="angle"``, see :mod:`saucer_edu.core.drag`);
+    the speed of each period from rest, and that of the periodic state reached after long times.
+    """
+    robot = core.examples.default_robot()
+    gait = core.examples.simplest_zigzag(0.3, core.examples.simplest_optimum().phi_hat, 1.0)
+    drag = core.LinearDrag(xi=c_xi, eta=c_eta)
+    per = core.mean_velocity_per_period(robot, gait, 1.0, drag, periods)
+    steady = (float(np.hypot(*core.steady_mean_velocity(robot, gait, 1.0, drag)))
+              if c_xi + c_eta > 0 else None)
+    return {"robot": robot, "gait": gait, "drag": drag, "speeds": np.hypot(per[:, 0], per[:, 1]),
+            "steady": steady, "ideal": float(np.hypot(*gait.mean_velocity(robot)))}
+
+
 # ---------------------------------------------------------------------------------------
 # the widgets
 # ---------------------------------------------------------------------------------------
@@ -479,6 +500,35 @@ def smooth_start_k(k: float = 3) -> LectureWidget:
     return LectureWidget("Erratum E11: for which k is the printed WJ right?",
                          [Slider("k", "k (odd)", 3, 11, 2, k)],
                          compute_smooth_start_k, draw, readout, figsize=(5.2, 3.4))
+
+
+def drag(c_xi: float = 0.0, c_eta: float = 0.0) -> LectureWidget:
+    """Notebooks 5 and 6 (beyond the paper): speed per period with a linear drag."""
+
+    def draw(res, fig):
+        ax = fig.add_subplot()
+        k = np.arange(1, res["speeds"].size + 1)
+        ax.plot(k, res["speeds"], "o-", ms=3, color=plots.PALETTE["actuator"],
+                label="speed over each period")
+        ax.axhline(res["ideal"], color=plots.PALETTE["body"], ls="--", label="ideal fluid")
+        if res["steady"] is not None:
+            ax.axhline(res["steady"], color="#555", ls=":", label="after long times")
+        ax.set(xlabel="period", ylabel="speed [dimensionless]", ylim=(0, None))
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="best")
+
+    def readout(res):
+        s = res["speeds"]
+        if res["steady"] is None:
+            return f"no drag: the ideal speed {res['ideal']:.4f} in every period"
+        return (f"c_ξ = {res['drag'].xi:g}, c_η = {res['drag'].eta:g}: speed {s[0]:.4f} in period 1, "
+                f"{s[-1]:.3g} in period {s.size}\nafter long times {res['steady']:.4f} "
+                f"(ideal fluid {res['ideal']:.4f})")
+
+    return LectureWidget("Beyond the paper: a linear drag on the hull",
+                         [Slider("c_xi", "c_ξ", 0.0, 0.5, 0.01, c_xi),
+                          Slider("c_eta", "c_η", 0.0, 0.5, 0.01, c_eta)],
+                         compute_drag, draw, readout)
 
 
 #: The widget of each lecture notebook, by notebook number.
