@@ -407,3 +407,30 @@ def test_a_move_whose_box_text_is_not_its_value_is_put_right(dash):
     c = dash.controls["phi_hat"]
     from_browser(c.slider, {"value": c.slider.value, "text": "x" * 100_000})
     assert c.text == f"{dash.state.phi_hat:.6g}"
+
+
+def test_drag_control_is_off_by_default_and_shows_the_speed_per_period(dash):
+    """Beyond the paper: the drag sliders (0 = ideal fluid) and the readout they bring."""
+    assert dash.controls["drag_xi"].slider.value == 0.0 and dash.controls["drag_eta"].value == 0.0
+    assert "saucer-drag-speed" not in dash.readouts.value
+    left = next(w for w in dash.children[2].children if "saucer-left" in w._dom_classes)
+    drag_box = next(w for w in left.children if "saucer-drag" in w._dom_classes)
+    assert dash.controls["drag_xi"] in drag_box.children and dash.controls["drag_eta"] in drag_box.children
+    dash.controls["drag_xi"].slider.value = 0.05
+    dash.controls["drag_eta"].slider.value = 0.2
+    assert (dash.state.drag_xi, dash.state.drag_eta) == (0.05, 0.2)
+    check_against_core(dash)                           # the ideal-fluid readouts are unchanged
+    s = dash.state
+    robot, gait = s.build_robot()[0], s.build_gait()
+    drag = se.LinearDrag(0.05, 0.2)
+    per = np.hypot(*se.mean_velocity_per_period(robot, gait, s.omega, drag, st.DRAG_PERIODS).T)
+    steady = float(np.hypot(*se.steady_mean_velocity(robot, gait, s.omega, drag)))
+    shown = numbers(readout(dash, "saucer-drag-speed"))
+    assert shown[0] == pytest.approx(per[0], rel=1e-3) and shown[-1] == pytest.approx(steady, rel=1e-3)
+    assert "drag_xi=0.05" in dash._share_html() and "drag_eta=0.2" in dash._share_html()
+    dash.plots_toggle.value = True
+    assert "drag" in dash.charts_view.charts()
+    typed(dash.controls["drag_eta"], "-1")             # refused with a message, app still working
+    assert "drag c_η" in dash.message.value and dash.state.drag_eta == 0.2
+    dash.set(drag_xi=0.0, drag_eta=0.0)
+    assert "saucer-drag-speed" not in dash.readouts.value

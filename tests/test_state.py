@@ -6,10 +6,12 @@ import dataclasses
 import math
 import re
 
+import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as hs
 
+import saucer_edu as se
 from saucer_edu import state as st
 
 
@@ -26,7 +28,7 @@ def test_everything_derives_from_the_registry():
     assert d.a == (0.0,) * st.HARMONICS and d.b == (1.0,) + (0.0,) * (st.HARMONICS - 1)
     assert d.to_query() == "gait=zigzag"
     groups = {g for p in st.PARAMS.values() for g in p.groups}
-    assert groups == {"common", "fourier"} | {f"robot:{m}" for m in st.ROBOT_MODES} | {
+    assert groups == {"common", "fourier", "drag"} | {f"robot:{m}" for m in st.ROBOT_MODES} | {
         f"gait:{g}" for g in st.GAITS
     }
 
@@ -183,3 +185,42 @@ def test_every_preset_has_a_plain_name_and_a_one_line_tooltip():
         assert len(label) <= 32 and "\n" not in tip and len(tip) <= 80
     assert st.preset_label("ex2-simplest") == "Ex. 2 · simplest zigzag"
     assert len(set(map(st.preset_label, names))) == len(names)
+
+
+# ---- drag (beyond the paper) --------------------------------------------------------------
+def test_drag_is_off_by_default_and_old_links_still_mean_the_ideal_fluid():
+    d = st.AppState()
+    assert d.drag_xi == 0.0 and d.drag_eta == 0.0
+    s = st.evaluate(d)
+    assert s.drag is None and s.drag_speeds is None and s.drag_steady is None
+    assert "drag-speed" not in st.readout_texts(s)
+    assert "drag" not in [c.key for c in st.charts(s)]
+    old = "gait=zigzag&psi=0.3&phi_hat=1.84&b1=1&omega=1"      # a link from before the control
+    assert st.AppState.from_query(old).drag_xi == 0.0
+    assert st.AppState.from_query(old).to_query() == st.AppState.from_query(old + "&drag_xi=0").to_query()
+
+
+def test_drag_state_round_trips_and_is_validated():
+    s = st.AppState().replace(drag_xi=0.05, drag_eta=0.2)
+    assert s.to_query() == "gait=zigzag&drag_xi=0.05&drag_eta=0.2"
+    assert st.AppState.from_query(s.to_query()) == s
+    for bad in (-0.1, "x", math.inf):
+        with pytest.raises(ValueError, match="drag c_ξ"):
+            s.replace(drag_xi=bad)
+
+
+def test_drag_readout_and_chart_are_the_library():
+    s = st.evaluate(st.AppState().replace(drag_xi=0.05, drag_eta=0.2))
+    robot, gait = s.robot, s.gait
+    drag = se.LinearDrag(0.05, 0.2)
+    per = np.hypot(*se.mean_velocity_per_period(robot, gait, 1.0, drag, st.DRAG_PERIODS).T)
+    steady = float(np.hypot(*se.steady_mean_velocity(robot, gait, 1.0, drag)))
+    assert np.allclose(s.drag_speeds, per, rtol=1e-12) and s.drag_steady == pytest.approx(steady)
+    text = st.readout_texts(s)["drag-speed"]
+    assert f"{per[0]:.4g} (period 1)" in text and f"{per[-1]:.4g} (60)" in text
+    assert "settled" in text and f"after long times {steady:.4g}" in text
+    chart = next(c for c in st.charts(s) if c.key == "drag")
+    assert np.array_equal(chart.series[0].y, s.drag_speeds)
+    assert chart.series[1].y[0] == pytest.approx(s.speed)
+    iso = st.readout_texts(st.evaluate(st.AppState().replace(drag_xi=0.05, drag_eta=0.05)))
+    assert "decaying" in iso["drag-speed"] and iso["drag-speed"].endswith("after long times 0")

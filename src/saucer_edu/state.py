@@ -117,6 +117,11 @@ PARAMS: dict[str, Param] = {p.name: p for p in (
     *(Param(f"{c}{n}", f"{c}{_SUB[n]}", 1.0 if (c, n) == ("b", 1) else 0.0, (-2.0, 2.0),
             groups=("fourier",), unit="m")
       for c in "ab" for n in range(1, HARMONICS + 1)),
+    # beyond the paper: a linear drag on the hull (0 = the ideal fluid, the default)
+    Param("drag_xi", "drag c_ξ", 0.0, (0.0, 100.0), groups=("drag",), unit="kg/(m s)",
+          slider=(0.0, 0.5)),
+    Param("drag_eta", "drag c_η", 0.0, (0.0, 100.0), groups=("drag",), unit="kg/(m s)",
+          slider=(0.0, 0.5)),
 )}
 
 #: The choices (not numbers) of a state: name -> accepted values.
@@ -498,6 +503,16 @@ class Summary:
     displacement: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(2))
     #: the whole kinetic-energy budget (:func:`core.energy.energy_budget`); None if it failed
     budget: core.energy.EnergyBudget | None = None
+    #: with drag (beyond the paper): the speed over each of :data:`DRAG_PERIODS` periods from
+    #: rest, body angle held (:func:`core.drag.mean_velocity_per_period`); None without drag
+    drag_speeds: np.ndarray | None = None
+    #: with drag: the speed after long times (:func:`core.steady_mean_velocity`); None if none
+    drag_steady: float | None = None
+
+    @property
+    def drag(self) -> core.LinearDrag | None:
+        """The drag of the state (None for the ideal fluid)."""
+        return _drag_of(self.state)
 
     @property
     def displacement_length(self) -> float:
@@ -525,6 +540,28 @@ class Summary:
         return "m/s" if self.state.units == "SI" else ""
 
 
+DRAG_PERIODS = 60  #: periods from rest the drag readout and chart follow
+
+
+def _drag_of(state: AppState) -> core.LinearDrag | None:
+    if state.drag_xi == 0.0 and state.drag_eta == 0.0:
+        return None
+    return core.LinearDrag(xi=state.drag_xi, eta=state.drag_eta)
+
+
+def _with_drag(robot: core.Robot, gait: core.ExactGait, omega: float,
+               drag: core.LinearDrag | None) -> tuple[np.ndarray | None, float | None]:
+    if drag is None:
+        return None, None
+    per = core.mean_velocity_per_period(robot, gait, omega, drag, DRAG_PERIODS)
+    try:
+        steady: float | None = float(np.hypot(*core.steady_mean_velocity(robot, gait, omega,
+                                                                          drag)))
+    except ValueError:  # the drag does not damp every direction along this gait
+        steady = None
+    return np.hypot(per[:, 0], per[:, 1]), steady
+
+
 def evaluate(state: AppState, periods: int = 1, samples: int = 501) -> Summary:
     """Compute what the dashboard shows for ``state`` (``ValueError`` for bad input).
 
@@ -546,6 +583,7 @@ def evaluate(state: AppState, periods: int = 1, samples: int = 501) -> Summary:
         budget: core.energy.EnergyBudget | None = core.energy.energy_budget(robot, gait, w)
     except ValueError:  # a quadrature that does not converge: the readout says "not known"
         budget = None
+    drag_speeds, drag_steady = _with_drag(robot, gait, w, _drag_of(state))
     return Summary(
         state=state, robot=robot, gait=gait, trajectory=traj, mean_velocity=v, speed=speed,
         direction_deg=float(np.degrees(np.arctan2(v[1], v[0]))) if speed > 0 else 0.0,
@@ -553,7 +591,7 @@ def evaluate(state: AppState, periods: int = 1, samples: int = 501) -> Summary:
         inertial_radius=float(np.max(np.hypot(traj.X0, traj.Y0))), note=note,
         displacement=np.asarray(core.shape_space.displacement_per_period(robot, gait, w),
                                 dtype=float),
-        budget=budget,
+        budget=budget, drag_speeds=drag_speeds, drag_steady=drag_steady,
     )
 
 
@@ -594,6 +632,23 @@ def _cot_text(s: Summary) -> str:
     return "∞ (no mean motion)" if math.isinf(c) else f"{c:.5g}"
 
 
+def _drag_text(s: Summary) -> str:
+    v = s.drag_speeds
+    if v is None:
+        return ""
+    n = v.size
+    trend = ("settled" if abs(v[-1] - v[-2]) <= 1e-3 * max(v[-1], 1e-300)
+             else "decaying" if v[-1] < v[-2] else "growing")
+    if s.drag_steady is None:
+        steady = "none"
+    elif s.drag_steady <= 1e-12 * max(float(v[0]), s.speed):  # isotropic drag: round-off
+        steady = "0"
+    else:
+        steady = f"{s.drag_steady:.4g}"
+    return (f"{v[0]:.4g} (period 1) → {v[9]:.4g} (10) → {v[-1]:.4g} ({n}), {trend}; "
+            f"after long times {steady}")
+
+
 def _velocity_text(s: Summary) -> str:
     v = s.mean_velocity + 0.0  # no "-0" on screen
     return f"({v[0]:.6g}, {v[1]:.6g})"
@@ -614,6 +669,8 @@ READOUTS: tuple[Readout, ...] = (
             lambda s: "relative"),
     Readout("frequency", "frequency f = ω/2π", lambda s: f"{s.state.omega / (2 * math.pi):.5g}",
             lambda s: "Hz", lambda s: s.state.units == "SI"),
+    Readout("drag-speed", "with drag: speed over each period", _drag_text,
+            lambda s: s.velocity_unit, lambda s: s.drag_speeds is not None),
 )
 
 
@@ -753,6 +810,18 @@ def charts(summary: Summary, samples: int = 240) -> list[Chart]:
         "σ" + (" [rad/s]" if si else " [rad per time unit]"),
         (Series("σ(τ)", tau, np.asarray(g.sigma(s.robot, tau, s.state.omega), dtype=float),
                 color="vermillion"),), xticks=_TAU_TICKS))
+    if s.drag_speeds is not None:
+        k = np.arange(1.0, s.drag_speeds.size + 1)
+        ends = np.array([1.0, float(s.drag_speeds.size)])
+        lines = [Series("with drag", k, s.drag_speeds, color="vermillion"),
+                 Series("ideal fluid", ends, np.full(2, s.speed), color="blue")]
+        if s.drag_steady is not None:
+            lines.append(Series("after long times", ends, np.full(2, s.drag_steady),
+                                color="green"))
+        out.append(Chart(
+            "drag", "with drag (beyond the paper): speed over each period from rest", "period",
+            "speed over the period" + _unit(s.velocity_unit), tuple(lines),
+            note=f"c_ξ = {s.state.drag_xi:g}, c_η = {s.state.drag_eta:g}; body angle held"))
     if s.budget is not None:
         parts = s.budget.parts()
         out.append(Chart(

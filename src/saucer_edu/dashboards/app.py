@@ -118,6 +118,7 @@ class Dashboard(W.VBox):
             *st.params_in(f"robot:{s.robot}"),
             *st.params_in("common"),
             *st.params_in(f"gait:{s.gait}"),
+            *st.params_in("drag"),
         ):
             self.controls[name]  # noqa: B018 - create what is on screen at start
         self.robot_mode = W.ToggleButtons(
@@ -236,6 +237,7 @@ class Dashboard(W.VBox):
                 html_widget("<b>Gait</b>"),
                 self.gait_mode,
                 self.gait_box,
+                self._drag_box(),
             ],
             layout=W.Layout(width="350px"),
         )
@@ -327,6 +329,19 @@ class Dashboard(W.VBox):
         tab.observe(fill, "selected_index")
         fill()
         return tab
+
+    def _drag_box(self) -> W.VBox:
+        """Beyond the paper: the drag's controls (0 = the ideal fluid, the default)."""
+        drag = box(W.VBox, [
+            html_widget("<b>Drag</b> <i>(beyond the paper)</i>"),
+            html_widget("A linear drag on the hull, off at 0. The picture stays the ideal "
+                        "fluid; the readout and the plot <i>with drag</i> show the speed over "
+                        "each period from rest, the body angle held to the gait's.",
+                        cls="saucer-drag-note"),
+            *(self.controls[n] for n in st.params_in("drag")),
+        ])
+        drag.add_class("saucer-drag")
+        return drag
 
     def _relayout(self) -> None:
         self.robot_box.children = [self.controls[n] for n in st.params_in(f"robot:{self.robot_mode.value}")]
