@@ -216,3 +216,29 @@ def test_the_number_box_shows_what_the_kernel_holds(page_factory, app_url, outpu
     assert pg.input_value(box) == "1.85"
     pg.locator(".saucer-left").screenshot(path=str(output_dir / "app_number_boxes.png"))
     pg.assert_no_console_errors()
+
+
+def test_drag_control_shows_the_speed_per_period(page_factory, app_url):
+    """Beyond the paper: typing drag coefficients brings the drag readout; a link keeps them."""
+    from saucer_edu import core
+
+    pg = open_app(page_factory, app_url)
+    assert pg.locator(".saucer-drag").count() == 1 and pg.locator(".saucer-drag-speed").count() == 0
+    type_value(pg, "drag_xi", "0.05")
+    pg.wait_for_function("() => Number(document.querySelector('.saucer-drag_xi-text input').value)"
+                         " === 0.05")
+    type_value(pg, "drag_eta", "0.2")
+    pg.wait_for_function("() => { const e = document.querySelector('.saucer-drag-speed');"
+                         " return !!e && e.textContent.includes('settled'); }", timeout=60_000)
+    s = st.AppState().replace(drag_xi=0.05, drag_eta=0.2)
+    robot, gait = s.build_robot()[0], s.build_gait()
+    steady = float(np.hypot(*core.steady_mean_velocity(robot, gait, 1.0, core.LinearDrag(0.05, 0.2))))
+    assert f"after long times {steady:.4g}" in pg.inner_text(".saucer-drag-speed")
+    assert speed_shown(pg) == pytest.approx(expected_speed(s), rel=1e-5)  # ideal readouts stay
+    link = pg.get_attribute(".saucer-share-link", "href")
+    assert st.AppState.from_query(link.split("?", 1)[1]) == s
+    pg.assert_no_console_errors()
+    pg2 = open_app(page_factory, app_url, "gait=zigzag&drag_xi=0.05&drag_eta=0.05")
+    pg2.wait_for_function("() => { const e = document.querySelector('.saucer-drag-speed');"
+                          " return !!e && e.textContent.includes('decaying'); }", timeout=60_000)
+    pg2.assert_no_console_errors()

@@ -207,8 +207,10 @@ def simulate(
     -------
     Trajectory
         With :math:`\mathbf X(0) = 0` and :math:`\varphi(0)` = ``gait.phi0``. With drag,
-        ``info`` holds ``"P"`` (momentum, shape (2, samples)), ``"ell"``, ``"drag"`` and
-        ``"steer"``.
+        ``info`` holds ``"P"`` (momentum, shape (2, samples)), ``"ell"`` (angular momentum
+        about the centroid), ``"drag"`` and ``"steer"``; ``X0``, ``U_star``, ``V_star`` are
+        then the kinematic formulas of eqs. ``XYdot1``, ``XYdot2`` only (with
+        :math:`\mathbf P \ne 0` the velocity is no longer :math:`\dot{\mathbf X}_0 + \mathbf V_*`).
 
     Raises
     ------
