@@ -186,6 +186,18 @@ def test_speed_per_period_from_the_period_maps_is_the_simulation(drag):
     assert np.allclose(per, sim, rtol=0, atol=1e-8)
 
 
+@pytest.mark.parametrize("gait", [se.Tumbling(xi0=0.4, eta0=-0.25),
+                                  se.SmoothStart(psi=0.3, phi_hat=1.2, zeta_hat=0.5, k=3)])
+def test_period_maps_hold_for_the_other_exact_gaits(gait):
+    drag = se.LinearDrag(0.4, 0.1, turn=0.3)
+    n = 4
+    per = se.mean_velocity_per_period(ROBOT, gait, 1.3, drag, n)
+    tr = se.simulate(ROBOT, gait, omega=1.3, periods=n, samples=n * 8 + 1, drag=drag, rtol=1e-11)
+    sim = np.diff(np.array([tr.X[::8], tr.Y[::8]]), axis=1).T / (2 * math.pi / 1.3)
+    assert np.allclose(per, sim, rtol=0, atol=1e-8)
+    assert np.allclose(tr.phi, gait.phi(tr.tau), rtol=0, atol=1e-12)   # the heading is held
+
+
 def test_steady_mean_velocity_is_where_a_long_simulation_settles():
     drag = se.LinearDrag(xi=1.2, eta=0.3)  # settles in a few (M + m + mu)/c ~ 2 periods
     steady = se.steady_mean_velocity(ROBOT, GAIT, 1.0, drag)
