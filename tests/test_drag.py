@@ -198,6 +198,18 @@ def test_period_maps_hold_for_the_other_exact_gaits(gait):
     assert np.allclose(tr.phi, gait.phi(tr.tau), rtol=0, atol=1e-12)   # the heading is held
 
 
+@pytest.mark.parametrize(("omega", "drag"), [(1.0, se.LinearDrag(0.05, 0.2)), (20.0, se.LinearDrag(3.0, 0.0)),
+                                           (0.1, se.LinearDrag(100.0, 100.0))])
+def test_spectral_period_maps_equal_the_step_by_step_integration(omega, drag):
+    gait = se.Zigzag(psi=0.3, phi_hat=2.5, a={2: 0.5}, b={1: 1.0, 3: -0.4})
+    fast = se.period_maps(ROBOT, gait, omega, drag)
+    slow = se.period_maps(ROBOT, gait, omega, drag, method="ivp")
+    for a, b in zip(fast, slow, strict=True):
+        assert np.allclose(a, b, rtol=0, atol=1e-9)
+    with pytest.raises(ValueError, match="method"):
+        se.period_maps(ROBOT, gait, omega, drag, method="euler")
+
+
 def test_steady_mean_velocity_is_where_a_long_simulation_settles():
     drag = se.LinearDrag(xi=1.2, eta=0.3)  # settles in a few (M + m + mu)/c ~ 2 periods
     steady = se.steady_mean_velocity(ROBOT, GAIT, 1.0, drag)

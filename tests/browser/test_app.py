@@ -225,8 +225,8 @@ def test_drag_control_shows_the_speed_per_period(page_factory, app_url):
     pg = open_app(page_factory, app_url)
     assert pg.locator(".saucer-drag").count() == 1 and pg.locator(".saucer-drag-speed").count() == 0
     type_value(pg, "drag_xi", "0.05")
-    pg.wait_for_function("() => Number(document.querySelector('.saucer-drag_xi-text input').value)"
-                         " === 0.05")
+    # the kernel has taken the first value when the drag readout appears; then the second
+    pg.wait_for_function("() => !!document.querySelector('.saucer-drag-speed')", timeout=60_000)
     type_value(pg, "drag_eta", "0.2")
     pg.wait_for_function("() => { const e = document.querySelector('.saucer-drag-speed');"
                          " return !!e && e.textContent.includes('settled'); }", timeout=60_000)

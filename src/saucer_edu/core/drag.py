@@ -74,6 +74,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -263,8 +264,73 @@ def _check(robot: Robot, gait: Gait, omega: float, drag: LinearDrag) -> float:
     return v.positive("omega", omega)
 
 
+@lru_cache(maxsize=4)
+def _lobatto(p: int) -> tuple[Array, Array]:
+    """Chebyshev-Lobatto nodes on [-1, 1] (ascending) and the matrix taking values at them
+    to the integral from -1 at them (spectral cumulative quadrature)."""
+    from numpy.polynomial import chebyshev as C
+
+    x = -np.cos(np.pi * np.arange(p + 1) / p)
+    Vinv = np.linalg.inv(C.chebvander(x, p))
+    Iv = np.stack([C.chebval(x, C.chebint(np.eye(p + 1)[k], lbnd=-1.0)) for k in range(p + 1)],
+                  axis=1)
+    return x, Iv @ Vinv
+
+
+def _coefficients(robot: Robot, gait: ExactGait, omega: float, drag: LinearDrag, t: Array):
+    r"""dP/dt = -B P + f and dX/dt = H P + g at times ``t`` (body angle held)."""
+    tau = omega * t
+    phi, phi_t = gait.phi(tau), omega * gait.phi_tau(tau)
+    xi, eta = gait.xi(tau), gait.eta(tau)
+    xi_t, eta_t = omega * gait.xi_tau(tau), omega * gait.eta_tau(tau)
+    c, s = np.cos(phi), np.sin(phi)
+    A = np.array([[c, -s], [s, c]])                                    # (2, 2, ...)
+    k1, k2 = 1.0 / (robot.m + robot.M1), 1.0 / (robot.m + robot.M2)
+    AK = np.array([[c * k1, -s * k2], [s * k1, c * k2]])               # A K^-1
+    H = np.einsum("ij...,kj...->ik...", AK, A)                         # A K^-1 A^T
+    D = np.array([drag.xi, drag.eta]).reshape((1, 2) + (1,) * np.ndim(t))
+    B = np.einsum("ij...,kj...->ik...", AK * D, A)                     # A D K^-1 A^T
+    w = robot.m * np.array([xi_t - eta * phi_t, eta_t + xi * phi_t])   # m x_rel, body axes
+    g = -np.einsum("ij...,j...->i...", AK, w)
+    f = np.einsum("ij...,j...->i...", AK * D, w)
+    return B, f, H, g
+
+
+def _period_maps_spectral(robot, gait, omega, drag, panels: int = 32, degree: int = 24):
+    """Chebyshev collocation of the linear system on ``panels`` panels of one period."""
+    x, Q = _lobatto(degree)
+    T = 2.0 * math.pi / omega
+    h = T / panels
+    t = (np.arange(panels)[:, None] + (x[None, :] + 1.0) / 2.0) * h     # (panels, nodes)
+    B, f, H, g = _coefficients(robot, gait, omega, drag, t)
+    n = degree + 1
+    eye = np.eye(2 * n)
+    Phi, p, G, q = np.eye(2), np.zeros(2), np.zeros((2, 2)), np.zeros(2)
+    wts = Q[-1] * (h / 2.0)                                            # Clenshaw-Curtis
+    for k in range(panels):
+        # P_j = P0 + (h/2) sum_l Q_jl (-B_l P_l + f_l): one linear solve, three right sides
+        M = eye + (h / 2.0) * np.block([[Q * B[0, 0, k], Q * B[0, 1, k]],
+                                        [Q * B[1, 0, k], Q * B[1, 1, k]]])
+        rhs = np.zeros((2 * n, 3))
+        rhs[:n, 0] = 1.0
+        rhs[n:, 1] = 1.0
+        rhs[:, 2] = (h / 2.0) * np.concatenate([Q @ f[0, k], Q @ f[1, k]])
+        Y = np.linalg.solve(M, rhs)
+        Px, Py = Y[:n], Y[n:]                                          # (nodes, 3)
+        phi_k = np.array([[Px[-1, 0], Px[-1, 1]], [Py[-1, 0], Py[-1, 1]]])
+        p_k = np.array([Px[-1, 2], Py[-1, 2]])
+        Xd = H[:, 0, k][:, :, None] * Px[None] + H[:, 1, k][:, :, None] * Py[None]   # (2, n, 3)
+        dX = np.einsum("n,inc->ic", wts, Xd)
+        gam, kap = dX[:, :2], dX[:, 2] + np.array([wts @ g[0, k], wts @ g[1, k]])
+        G = G + gam @ Phi
+        q = q + gam @ p + kap
+        Phi, p = phi_k @ Phi, phi_k @ p + p_k
+    return Phi, p, G, q
+
+
 def period_maps(
-    robot: Robot, gait: ExactGait, omega: float, drag: LinearDrag, rtol: float = 1e-11
+    robot: Robot, gait: ExactGait, omega: float, drag: LinearDrag, *,
+    method: str = "spectral", rtol: float = 1e-11,
 ) -> tuple[Array, Array, Array, Array]:
     r"""One period of the heading-held experiment as affine maps.
 
@@ -276,6 +342,19 @@ def period_maps(
         \mathbf P_{k+1} = \Phi\,\mathbf P_k + \mathbf p,\qquad
         \mathbf X_{k+1} - \mathbf X_k = G\,\mathbf P_k + \mathbf q .
 
+    Parameters
+    ----------
+    robot : Robot
+    gait : ExactGait
+    omega : float
+        Frequency [rad/s].
+    drag : LinearDrag
+    method : {"spectral", "ivp"}
+        ``"spectral"``: Chebyshev collocation on 32 panels of degree 24 (a few milliseconds);
+        ``"ivp"``: DOP853 at ``rtol`` (slow, independent; the cross-check).
+    rtol : float
+        Accuracy of ``"ivp"``.
+
     Returns
     -------
     Phi, p, G, q : ndarray
@@ -283,6 +362,10 @@ def period_maps(
         per unit span [kg/s], ``G`` [m s/kg], ``q`` [m].
     """
     w = _check(robot, gait, omega, drag)
+    if method == "spectral":
+        return _period_maps_spectral(robot, gait, w, drag)
+    if method != "ivp":
+        raise ValueError(f"method must be 'spectral' or 'ivp', got {method!r}")
     from scipy.integrate import solve_ivp
 
     def rhs(t: float, y: Array) -> Array:
