@@ -224,3 +224,6 @@ def test_drag_readout_and_chart_are_the_library():
     assert chart.series[1].y[0] == pytest.approx(s.speed)
     iso = st.readout_texts(st.evaluate(st.AppState().replace(drag_xi=0.05, drag_eta=0.05)))
     assert "decaying" in iso["drag-speed"] and iso["drag-speed"].endswith("after long times 0")
+    # 1 % below its long-time speed after 60 periods: still growing, not "settled"
+    slow = st.readout_texts(st.evaluate(st.AppState().replace(drag_xi=0.05)))["drag-speed"]
+    assert "growing" in slow and "settled" not in slow

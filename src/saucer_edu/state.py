@@ -637,8 +637,9 @@ def _drag_text(s: Summary) -> str:
     if v is None:
         return ""
     n = v.size
-    trend = ("settled" if abs(v[-1] - v[-2]) <= 1e-3 * max(v[-1], 1e-300)
-             else "decaying" if v[-1] < v[-2] else "growing")
+    near = s.drag_steady is not None and abs(v[-1] - s.drag_steady) <= 1e-3 * max(
+        s.drag_steady, 1e-12 * float(v[0]))
+    trend = "settled" if near else "decaying" if v[-1] < v[-2] else "growing"
     if s.drag_steady is None:
         steady = "none"
     elif s.drag_steady <= 1e-12 * max(float(v[0]), s.speed):  # isotropic drag: round-off

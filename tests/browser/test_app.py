@@ -228,12 +228,12 @@ def test_drag_control_shows_the_speed_per_period(page_factory, app_url):
     # the kernel has taken the first value when the drag readout appears; then the second
     pg.wait_for_function("() => !!document.querySelector('.saucer-drag-speed')", timeout=60_000)
     type_value(pg, "drag_eta", "0.2")
-    pg.wait_for_function("() => { const e = document.querySelector('.saucer-drag-speed');"
-                         " return !!e && e.textContent.includes('settled'); }", timeout=60_000)
     s = st.AppState().replace(drag_xi=0.05, drag_eta=0.2)
     robot, gait = s.build_robot()[0], s.build_gait()
     steady = float(np.hypot(*core.steady_mean_velocity(robot, gait, 1.0, core.LinearDrag(0.05, 0.2))))
-    assert f"after long times {steady:.4g}" in pg.inner_text(".saucer-drag-speed")
+    pg.wait_for_function("""(t) => { const e = document.querySelector('.saucer-drag-speed');
+                                    return !!e && e.textContent.includes(t); }""",
+                         arg=f"settled; after long times {steady:.4g}", timeout=60_000)
     assert speed_shown(pg) == pytest.approx(expected_speed(s), rel=1e-5)  # ideal readouts stay
     link = pg.get_attribute(".saucer-share-link", "href")
     assert st.AppState.from_query(link.split("?", 1)[1]) == s
