@@ -241,4 +241,7 @@ def test_drag_control_shows_the_speed_per_period(page_factory, app_url):
     pg2 = open_app(page_factory, app_url, "gait=zigzag&drag_xi=0.05&drag_eta=0.05")
     pg2.wait_for_function("() => { const e = document.querySelector('.saucer-drag-speed');"
                           " return !!e && e.textContent.includes('decaying'); }", timeout=60_000)
+    pg2.click(".saucer-plots-toggle")               # the plots panel draws the drag chart too
+    pg2.wait_for_function("""() => [...document.querySelectorAll('.saucer-chart')].some(
+        c => (c.getAttribute('aria-label') || '').includes('with drag'))""", timeout=30_000)
     pg2.assert_no_console_errors()
