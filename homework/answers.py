@@ -200,11 +200,19 @@ def _hw1_q8(p: dict) -> Answers:
 # ---- hw2 --------------------------------------------------------------------------------
 def _simplest(psi: float, phi_hat: float, b1: float, lam: float, w: float, *, order: int = 1,
               derivative: bool = False, deg: str = "") -> np.ndarray:
-    """ωΛb₁J(φ̂)(sin ψ, cos ψ) with one slip: the Bessel order, J′ for J, angles in degrees."""
+    """ωΛb₁J(φ̂)(sin ψ, cos ψ) with one slip: the Bessel order, J′ for J, angles in degrees.
+
+    ``deg``: "mode"/"fed" for ψ (a calculator in degrees; degrees fed to numpy), "phi_mode" /
+    "phi_fed" for the rocking amplitude φ̂ inside the Bessel function.
+    """
     if deg == "mode":
         psi = math.radians(psi)
     elif deg == "fed":
         psi = math.degrees(psi)
+    elif deg == "phi_mode":
+        phi_hat = math.radians(phi_hat)
+    elif deg == "phi_fed":
+        phi_hat = math.degrees(phi_hat)
     j = special.jvp(order, phi_hat) if derivative else special.jv(order, phi_hat)
     return w * lam * b1 * j * np.array([math.sin(psi), math.cos(psi)])
 
@@ -223,6 +231,8 @@ def _hw2_q1(p: dict) -> Answers:
     a.add("bessel_derivative", _simplest(psi, ph, b1, r.Lambda, w, derivative=True))
     a.add("deg", _simplest(psi, ph, b1, r.Lambda, w, deg="mode"))
     a.add("deg_fed", _simplest(psi, ph, b1, r.Lambda, w, deg="fed"))
+    a.add("deg_phi_mode", _simplest(psi, ph, b1, r.Lambda, w, deg="phi_mode"))
+    a.add("deg_phi_fed", _simplest(psi, ph, b1, r.Lambda, w, deg="phi_fed"))
     # zeta for zeta_tau (erratum E8): zeta~ = b1 sin tau taken literally has a1 = -b1 in zeta_tau
     literal = core.Zigzag(psi=psi, phi_hat=ph, a={1: b1})
     a.add("zeta", mean_velocity(r, literal, w))
@@ -333,6 +343,9 @@ def _hw2_q3(p: dict) -> Answers:
     a.add("example2", 1 / (2 * float(special.j1(p1)) ** 2) - 1)       # Example 2's ratio copied
     x3 = _smooth_argmax(3, -1.0)
     a.add("bessel_order_3", 1 / _smooth_speed_factor(x3, 3, -1.0) ** 2 - 1)
+    x3m = _smooth_argmax(3, 1.0)                                       # J1 - J3 at its maximum
+    a.add("bessel_order_3m", 1 / _smooth_speed_factor(x3m, 3, 1.0) ** 2 - 1)
+    a.add("bessel_order_3m_at", 1 / _smooth_speed_factor(ph, 3, 1.0) ** 2 - 1)   # at φ̂* itself
     x4 = _smooth_argmax(4, 1.0)
     a.add("bessel_order_4", 1 / _smooth_speed_factor(x4, 4, 1.0) ** 2 - 1)
     return a
@@ -395,6 +408,7 @@ def _hw2_q6(p: dict) -> Answers:
     a = Answers(np.asarray(speed(r, zigzag_of(p), w)))
     a.standard(factors=("twice", "half", "2pi_big", "2pi_small"))
     a.add("omega", a.reference / w)
+    a.add("omega_squared", a.reference * w)
     a.add("all_terms", w * abs(r.Lambda) * float(np.hypot(*_W(p, keep=lambda k, n: True))))
     return a
 
@@ -486,6 +500,8 @@ def _hw3_q6(p: dict) -> Answers:
     a.add("no_two", w * (r.J + nu0) / r.j)
     a.add("nu_no_half", w * (r.J + 2 * 2 * nu0) / r.j)
     a.add("delta_minus", w * (r.J + rho2 * (r.delta2 - r.delta1)) / r.j)
+    a.add("no_inertia", w * r.J / r.j)                          # the inertia term left out
+    a.add("actuator_inertia", w * (r.J_body + r.J_fluid + 2 * nu0) / r.j)   # J^b + J^f for J
     a.add("omega", a.reference / w)
     return a
 
@@ -543,10 +559,29 @@ NUMERIC = [q for q in QUESTIONS.values() if q.kind != "design"]
 def _label_of(label: str) -> str:
     """Table label: variants of one slip ("bessel_order_2", "deg_fed") share its message."""
     base, _, extra = label.partition("+")
-    for prefix in ("bessel_order", "deg", "too_few"):
+    for prefix in ("bessel_order", "deg", "too_few", "omega"):
         if base.startswith(prefix):
             base = prefix
     return base + ("+" + extra if extra else "")
+
+
+def same_value_groups(question: str) -> tuple[tuple[str, ...], ...]:
+    """Groups of table labels whose modelled wrong answers are one and the same value.
+
+    Naming every slip of such a group is safe (correcting any of them gives the answer);
+    labels that are found together without being in one group are a coincidence, and the
+    checker then names none of them (:func:`saucer_edu.homework._feedback.explain`).
+    """
+    ans = compute(question)
+    groups: list[tuple[np.ndarray, set[str]]] = []
+    for label, t in ans.mistakes.items():
+        for value, members in groups:
+            if value.shape == t.value.shape and np.allclose(value, t.value, rtol=1e-12, atol=0):
+                members.add(_label_of(label))
+                break
+        else:
+            groups.append((t.value, {_label_of(label)}))
+    return tuple(tuple(sorted(m)) for _, m in groups if len(m) > 1)
 
 
 def table_of(question: str) -> tuple[tuple[float, ...], dict[str, tuple[str, ...]]]:
@@ -604,6 +639,12 @@ def render_table() -> str:
     tables = {q.id: table_of(q.id) for q in NUMERIC}
     for qid, (lv, _) in tables.items():
         lines.append(f"    {qid!r}: {lv!r},")
+    lines += ["}", "", "#: Labels that stand for one and the same wrong value (all are named).",
+              "SAME: dict[str, tuple[tuple[str, ...], ...]] = {"]
+    for qid in tables:
+        groups = same_value_groups(qid)
+        if groups:
+            lines.append(f"    {qid!r}: {groups!r},")
     lines += ["}", "", "TABLE: dict[str, dict[str, tuple[str, ...]]] = {"]
     for qid, (_, table) in tables.items():
         lines.append(f"    {qid!r}: {{")

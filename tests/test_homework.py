@@ -122,19 +122,159 @@ def test_reference_is_accepted(q):
     assert bool(fb)
 
 
+COINCIDENCE = "This value arises from more than one typical mistake"
+
+
+def _same_value(a, b) -> bool:
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    return a.shape == b.shape and bool(np.allclose(a, b, rtol=1e-12, atol=0))
+
+
+def _correction(target: np.ndarray, ref: np.ndarray):
+    """The correction that turns a modelled slip's value into the reference: a factor for
+    numbers (per sample point for functions), a rotation and scaling for vectors; None for a
+    slip whose value is zero (no correction undoes it)."""
+    target, ref = np.asarray(target, float), np.asarray(ref, float)
+    if np.any(np.abs(target) <= 1e-12):
+        return None
+    if target.shape == (2,):
+        z = complex(*ref) / complex(*target)
+        return lambda v: np.array([(complex(*v) * z).real, (complex(*v) * z).imag])
+    return lambda v: np.asarray(v, float) * (ref / target)
+
+
 @pytest.mark.parametrize("q", GRADED, ids=[q.id for q in GRADED])
 def test_each_modelled_slip_is_named(q):
-    """Every modelled mistake gets its own slip's words (and, if another slip explains the same
-    answer, those too): never another slip alone, never "correct"."""
+    """Every modelled mistake gets its own slip's words (with those of a slip that gives exactly
+    the same value), or, where a different slip lies close by, the coincidence message: never
+    another slip alone, never "correct", never a message longer than MAX_SLIP_MESSAGE."""
     ans = answers.compute(q.id)
     assert {"sign"} <= set(ans.mistakes) or q.id in ("hw2.q2", "hw2.q3", "hw2.q5"), q.id
     for label, target in ans.mistakes.items():
         fb = _check(q, target.value)
         own = _feedback.slip_of(answers._label_of(label), q.slips)
         assert not fb.correct, (q.id, label)
+        assert len(fb.message) <= _feedback.MAX_SLIP_MESSAGE, (q.id, label, fb)
+        if fb.message.startswith(COINCIDENCE):
+            assert fb.status == "ambiguous"
+            near = [m for m, t in ans.mistakes.items() if not _same_value(t.value, target.value)
+                    and np.linalg.norm(t.value - target.value)
+                    <= 2 * q.loose * np.linalg.norm(target.value)]
+            assert near, (q.id, label, "a coincidence needs a different slip close by")
+            continue
         assert own.message in fb.message, (q.id, label, fb)
         if fb.status != "ambiguous":
             assert fb.status == own.status, (q.id, label, fb)
+
+
+@pytest.mark.parametrize("q", GRADED, ids=[q.id for q in GRADED])
+def test_every_pair_of_slips(q):
+    """For every pair (M, L) of modelled slips of the question: the answer M gives never has
+    L named unless L gives exactly the same value, so that a student who made slip M is never
+    told to apply L's correction; and where L's correction applied to M's value would pass or
+    be "close" (a coincidence that would hand over the answer), L is not named. A coincidence
+    message names no slip and gives no recipe."""
+    ans = answers.compute(q.id)
+    ref = ans.reference
+    all_messages = {s.message for s in q.slips.values()} | {s.message for s in _feedback.STANDARD.values()}
+    dangerous = 0
+    for m, tm in ans.mistakes.items():
+        fb = _check(q, tm.value)
+        own_m = _feedback.slip_of(answers._label_of(m), q.slips).message
+        if fb.message.startswith(COINCIDENCE):
+            assert not any(text in fb.message for text in all_messages), (q.id, m, fb)
+            assert not re.search(r"\d", fb.message), fb
+        for lab, tl in ans.mistakes.items():
+            kin = [t for x, t in ans.mistakes.items() if answers._label_of(x) == answers._label_of(lab)]
+            if any(_same_value(t.value, tm.value) for t in kin):   # one slip, one value, one message
+                continue
+            own_l = _feedback.slip_of(answers._label_of(lab), q.slips).message
+            named = own_l in fb.message and own_l not in own_m
+            assert not named, (q.id, f"the value of {m!r} is said to be {lab!r}", fb)
+            fix = _correction(tl.value, ref)
+            if fix is None:
+                continue
+            after = _check(q, fix(tm.value))
+            if after.status in ("correct", "close"):
+                dangerous += 1
+                assert not named, (q.id, m, lab)
+    if q.id == "hw2.q2":     # the coincidences of the issue: S(φ̂*) against φ̂*/π, 2 × the zero
+        assert dangerous >= 2
+
+
+def test_coincidences_of_the_issue_are_said_as_such():
+    """hw2.q2: the peak value S(φ̂*) for φ̂* lies within 0.1% of φ̂*/π, and the zero of J₁ − J₅
+    within 1% of 2φ̂*: neither "units of π" nor "a factor of 2" is said (each correction would
+    pass or be close); the message says the value arises from more than one mistake."""
+    from scipy import special
+
+    star = float(reference("hw2.q2"))
+    peak = float(special.j1(star) - special.jv(5, star))
+    assert abs(peak / (star / np.pi) - 1) < 1e-3                     # the coincidence itself
+    zero = answers._first_root(lambda x: special.j1(x) - special.jv(5, x), 1.0, 6.0)
+    assert abs(zero / (2 * star) - 1) < 1e-2
+    for value in (peak, zero):
+        fb = homework.check("hw2.q2", value)
+        assert fb.message.startswith(COINCIDENCE) and fb.status == "ambiguous", fb
+        assert "π" not in fb.message and "factor of 2" not in fb.message, fb
+    assert homework.check("hw2.q2", peak * np.pi).status in ("correct", "close")   # why not say it
+
+
+def test_listed_slips_of_the_issue_are_recognised():
+    from scipy import special
+
+    lam = se.Robot.from_lambdas(2 / 9, 1 / 9).Lambda
+    psi, ph = 0.3, 1.2
+    for x in (np.degrees(ph), np.radians(ph)):                  # hw2.q1: φ̂ in degrees
+        fb = homework.check("hw2.q1", lam * special.j1(x) * np.array([np.sin(psi), np.cos(psi)]))
+        assert fb.status == "units" and "degrees" in fb.message, fb
+    star = float(reference("hw2.q2"))                            # hw2.q3: J₁ − J₃ for J₁ − J₅
+    x3 = answers._first_root(lambda x: special.jvp(1, x) - special.jvp(3, x), 0.5, 3.5)
+    for x in (x3, star):
+        fb = homework.check("hw2.q3", 1 / (special.j1(x) - special.jv(3, x)) ** 2 - 1)
+        assert fb.status == "bessel" and "wrong order" in fb.message, fb
+    w = _questions.num(QUESTIONS["hw2.q6"].params["omega"])     # hw2.q6: ω² for ω
+    fb = homework.check("hw2.q6", float(reference("hw2.q6")) * w)
+    assert fb.status == "factor" and "power" in fb.message, fb
+
+
+def test_misdiagnoses_of_the_issue():
+    r, w, rho2 = se.Robot.from_lambdas(2 / 9, 1 / 9), 1.5, 0.3**2 + 0.4**2
+    nu0 = rho2 * (r.delta1 + r.delta2) / 2
+    # hw3.q6 without the inertia term: as close to δ⁻ for δ⁺ as the data allow (0.3% of J):
+    # said to be a coincidence, not blamed on δ⁻
+    assert abs(rho2 * (r.delta2 - r.delta1)) < 4e-3 * r.J
+    fb = homework.check("hw3.q6", w * r.J / r.j)
+    assert fb.message.startswith(COINCIDENCE) and "δ⁻" not in fb.message, fb
+    # J^b + J^f for J (0.46% off): named, not blamed on rounding
+    fb = homework.check("hw3.q6", w * (r.J_body + r.J_fluid + 2 * nu0) / r.j)
+    assert fb.status == "trap" and "actuator's own moment of inertia" in fb.message, fb
+    assert "Rounded" not in fb.message
+    # hw2.q7 with a₁ where b₁ belongs: it does not swim, and no "direction" is claimed
+    fb = homework.check("hw2.q7", se.Zigzag(psi=np.pi / 2, phi_hat=1.0, a={1: -0.5}))
+    assert fb.status == "wrong" and "does not swim" in fb.message and "direction" not in fb.message, fb
+
+
+def test_named_slips_are_short_and_leave_the_ladder_for_later():
+    """After three different named slips the fourth, unexplained answer shows the ladder; the
+    named ones never do, and none is longer than MAX_SLIP_MESSAGE."""
+    q = QUESTIONS["hw2.q3"]
+    ans = answers.compute("hw2.q3")
+    for label in ("total", "misprint", "example2", "no_parseval_half"):
+        fb = homework.check("hw2.q3", ans.mistakes[label].value)
+        assert q.ladder.concept not in fb.message and len(fb.message) <= _feedback.MAX_SLIP_MESSAGE
+    fb = homework.check("hw2.q3", 3.0 * float(ans.reference))
+    assert fb.status == "wrong" and q.ladder.step in fb.message, fb
+
+
+def test_hints_state_concepts_not_recipes():
+    texts = [t for q in QUESTIONS.values() for t in _all_texts(q)]
+    for recipe in ("order of the second term is k", "sign in front of the second Bessel term",
+                   "from δ⁺ and the orbit radius"):
+        assert not any(recipe in t for t in texts), recipe
+    steps = {qid: QUESTIONS[qid].ladder.step for qid in ("hw3.q7", "hw3.q8", "hw3.q9")}
+    assert len(set(steps.values())) == 3 and "m/s" not in steps["hw3.q9"].split(",")[-1]
+    assert "time" in steps["hw3.q8"] and "hertz" in steps["hw3.q9"]
 
 
 @pytest.mark.parametrize("q", GRADED, ids=[q.id for q in GRADED])
@@ -146,14 +286,17 @@ def test_no_feedback_reveals_the_reference(q):
         msg = homework.check(q.id, _answer(q, target.value)).message
         for s in refs:
             assert s not in msg, (q.id, s, msg)
-    if len(answers.compute(q.id).mistakes) >= homework.LADDER_AFTER[-1]:
-        assert q.ladder.step in msg
+    if len(answers.compute(q.id).mistakes) >= homework.LADDER_AFTER[-1] and q.kind != "function":
+        msg = homework.check(q.id, _answer(q, 1.57 * _ref(q) + 0.0123)).message   # unexplained
+        assert q.ladder.step in msg, msg
+        for s in refs:
+            assert s not in msg, (q.id, s, msg)
 
 
 @pytest.mark.parametrize("q", NUMERIC, ids=[q.id for q in NUMERIC])
 def test_close_and_wrong(q):
     r = _ref(q)
-    free = [f for f in (1.03, 0.965, 1.015, 0.988, 1.045)
+    free = [f for f in (1.03, 0.965, 1.015, 0.988, 1.045, 1.02)
             if abs(f - 1) > 1.4 * q.rtol and not _hits_mistake(q, r * f)]
     assert free, q.id
     for f in free:
@@ -217,8 +360,10 @@ def test_degrees_inside_vectors_are_recognised():
     fb = homework.check("hw1.q8", x0(np.degrees(phi)))          # 28.6 fed to cos and sin
     assert fb.status == "units" and "degrees" in fb.message, fb
     fb = homework.check("hw1.q8", x0(np.radians(phi)))          # a calculator in degree mode
-    assert "degrees" in fb.message and "body axes" in fb.message, fb   # both explain it: both named
-    assert fb.status == "ambiguous"
+    # a rotation by half a degree is within 1% of none: body axes explain it as well, so this
+    # is a coincidence, said as such, naming the units and the axes to look at
+    assert fb.message.startswith(COINCIDENCE) and fb.status == "ambiguous", fb
+    assert "units" in fb.message and "axes" in fb.message, fb
     lam = se.Robot.from_lambdas(2 / 9, 1 / 9).Lambda
     from scipy import special
 

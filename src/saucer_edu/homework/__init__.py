@@ -7,9 +7,11 @@
 :func:`check` never raises on a student's answer and never prints the reference value or the
 formula a question asks for. It says whether the answer is right and, if not, which *kind* of
 slip explains it (the sign, a factor of 2, a unit, degrees for radians, the wrong Bessel order,
-J for J′, ζ for ζ_τ, |Λ| for Λ, a misprint of the paper, ...); when two slips explain the same
-answer it names both. After repeated wrong tries it adds a hint ladder: the concept, then the
-equation label in the paper, then the step to take.
+J for J′, ζ for ζ_τ, |Λ| for Λ, a misprint of the paper, ...). When two slips give exactly the
+same value it names both; when two different slips merely happen to give nearly the same value
+it names neither (the correction of one could land on the answer) and says that the value
+arises from more than one mistake. After repeated wrong tries that no slip explains it adds a
+hint ladder: the concept, then the equation label in the paper, then the step to take.
 
 How answers stay hidden: the package holds no reference answer and computes none. The
 maintainer script ``homework/answers.py`` (in the repository, not installed) computes each
@@ -40,6 +42,9 @@ LADDER_AFTER = (2, 3, 4)
 #: waits :data:`THROTTLE_SECONDS` (a student never gets there; a search loop does).
 THROTTLE_AFTER = 40
 THROTTLE_SECONDS = 2.0
+#: Verdicts that name no slip: only these carry the hint ladder (a named slip says what to
+#: look at; its try still counts, so the ladder is there at the next unexplained answer).
+UNNAMED = ("wrong", "close", "direction", "magnitude")
 
 _tries: dict[str, set[str]] = {}  # question -> fingerprints of the distinct wrong answers
 _seen: dict[str, set[str]] = {}   # question -> fingerprints of every distinct answer checked
@@ -114,7 +119,7 @@ def _judge(q: Question, answer: object) -> tuple[str, str, np.ndarray | None]:
     if a is None:
         return "invalid", why, None
     status, message = diagnose(_table.TABLE[q.id], _table.LEVELS[q.id], q.id,
-                               items_of(a, q.kind), q.rtol, q.slips)
+                               items_of(a, q.kind), q.rtol, q.slips, _table.SAME.get(q.id, ()))
     return status, message, a
 
 
@@ -154,6 +159,8 @@ def _check(question: str, answer: object, count: bool) -> Feedback:
         return Feedback(question, status, message)
     tries = _tries.setdefault(question, set())
     tries.add(fp)
+    if status not in UNNAMED:
+        return Feedback(question, status, message)      # a named slip: short, no ladder
     rungs = sum(len(tries) >= n for n in LADDER_AFTER)
     hints = q.ladder.upto(rungs)
     if hints:

@@ -13,8 +13,11 @@ package.
 
 from __future__ import annotations
 
-#: The robot of homework 1 (the design guide's robot), SI-like units [kg/m, kg m].
-ROBOT_HW1 = {"M": 1.0, "m": 0.5, "mu1": 0.3, "mu2": 1.2, "J_body": 0.2, "J_fluid": 0.1, "j": 0.05}
+#: The robot of homework 1, SI-like units [kg/m, kg m]. Not the robot of any lecture: the
+#: lectures (notebook 7's check of the design guide, notebook 1's widget) compute λ₁, λ₂, Λ
+#: and δ₂ of theirs and print them.
+ROBOT_HW1 = {"M": 1.2, "m": 0.4, "mu1": 0.5, "mu2": 1.5, "J_body": 0.25, "J_fluid": 0.15,
+             "j": 0.04}
 
 #: The dimensionless robot of homeworks 2 and 3: ``Robot.from_lambdas(2/9, 1/9)``.
 LAMBDAS_HW23 = ("2/9", "1/9")
@@ -48,7 +51,7 @@ PARAMS: dict[str, dict] = {
     # ---- hw3: small amplitudes, tumbling, Example 6 -------------------------------------
     "hw3.q1": {"lambdas": LAMBDAS_HW23, "omega": "1", "psi": "3/10", "phi_hat": "1/10",
                "b1": "1/5"},
-    "hw3.q2": {"phi_hat": "3/10"},
+    "hw3.q2": {"phi_hat": "9/20"},       # not notebook 5's 0.3, whose error it prints
     "hw3.q3": {"mass_ratio": "1/2", "aspect": "1 + 2 eps", "phi_hat": "eps", "b1": "eps"},
     "hw3.q4": {"lambdas": LAMBDAS_HW23, "xi0": "3/10", "eta0": "2/5", "omega": "3/2"},
     "hw3.q5": {"xi0": "3/10", "eta0": "2/5", "omega": "3/2"},

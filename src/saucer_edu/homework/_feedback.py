@@ -247,16 +247,42 @@ def slip_of(label: str, slips: dict[str, Slip]) -> Slip:
     return s
 
 
-def explain(labels: Iterable[str], slips: dict[str, Slip]) -> tuple[str, str]:
-    """(status, message) naming every slip that explains an answer: one, or all of them."""
-    found = [slip_of(x, slips) for x in sorted(labels)]
+#: What to look at again, by the kind of slip: a coincidence names these, never a correction.
+_TOPICS = {
+    "sign": "the signs", "factor": "the factors", "units": "the units", "bessel": "the Bessel "
+    "functions", "frame": "the axes", "misprint": "the paper's formulas against the errata",
+    "trap": "the definitions", "swapped": "the order of the components",
+}
+
+#: The longest message that names a slip (the hint ladder waits for the next try).
+MAX_SLIP_MESSAGE = 300
+
+
+def explain(labels: Iterable[str], slips: dict[str, Slip],
+            same: Sequence[Sequence[str]] = ()) -> tuple[str, str]:
+    """(status, message) of an answer that fits the modelled slips ``labels``.
+
+    One slip: its words. Several slips that stand for one and the same wrong value (``same``
+    lists such groups of labels, e.g. |Λ| for Λ and a plain sign slip): all of them, since
+    correcting either gives the same answer. Several slips with different values that happen
+    to lie close together: a *coincidence*. Then no slip is named, because the correction of
+    one, applied to the value of another, may land on the answer; the message says that the
+    value arises from more than one mistake and what to look at again, without a recipe.
+    """
+    labels = sorted(set(labels))
+    found = [slip_of(x, slips) for x in labels]
     unique = list(dict.fromkeys(found))
     if len(unique) == 1:
         return unique[0].status, unique[0].message
-    statuses = {s.status for s in unique}
-    status = statuses.pop() if len(statuses) == 1 else "ambiguous"
-    body = " ".join(f"({i}) {s.message}" for i, s in enumerate(unique, 1))
-    return status, f"Your answer fits more than one typical slip, so here are all of them: {body}"
+    if any(set(labels) <= set(g) for g in same):
+        statuses = {s.status for s in unique}
+        status = statuses.pop() if len(statuses) == 1 else "ambiguous"
+        body = " ".join(f"({i}) {s.message}" for i, s in enumerate(unique, 1))
+        return status, f"Two typical slips give exactly this value: {body}"
+    topics = list(dict.fromkeys(_TOPICS.get(s.status, "each step") for s in unique))
+    where = ", ".join(topics[:-1]) + (" and " if len(topics) > 1 else "") + topics[-1]
+    return "ambiguous", ("This value arises from more than one typical mistake, so no single "
+                         f"correction is safe: check {where} in your working, step by step.")
 
 
 def _pct(x: float) -> str:
@@ -264,11 +290,12 @@ def _pct(x: float) -> str:
 
 
 def diagnose(table: dict[str, Sequence[str]], levels: Sequence[float], question: str,
-             items: Sequence[np.ndarray], rtol: float, slips: dict[str, Slip]) -> tuple[str, str]:
+             items: Sequence[np.ndarray], rtol: float, slips: dict[str, Slip],
+             same: Sequence[Sequence[str]] = ()) -> tuple[str, str]:
     """Classify an answer from the hashed table; return ``(status, message)``.
 
-    Order: pass; modelled slips (all of those that fit); close; for vectors, right magnitude
-    or right direction; wrong.
+    Order: pass; modelled slips (see :func:`explain`; ``same`` lists the groups of labels that
+    stand for one value); close; for vectors, right magnitude or right direction; wrong.
     """
     labels: set[str] = set()
     for tol in levels:
@@ -277,7 +304,7 @@ def diagnose(table: dict[str, Sequence[str]], levels: Sequence[float], question:
         return "correct", "Correct."
     mistakes = labels - {"close", "ref_loose"}
     if mistakes:
-        return explain(mistakes, slips)
+        return explain(mistakes, slips, same)
     if "close" in labels:
         return "close", (f"Close (within {_pct(CLOSE_RTOL)}) but not within the {_pct(rtol)} "
                          "tolerance. Rounded intermediate values, or an approximation? Give at "

@@ -190,13 +190,12 @@ _q("hw2.q1", "mean velocity of the simplest zigzag (two components)", "vector", 
           "swapped": S("swapped", "Both components are right but in the wrong order: which of "
                        "sin ψ and cos ψ goes with X?")})
 
-_SIGN_JK = S("bessel", "The sign in front of the second Bessel term is wrong for this k: expand "
-             "sin(φ̂ cos τ) term by term and keep the sign each odd harmonic carries (erratum E11 "
-             "is about this sign).")
+_SIGN_JK = S("bessel", "A sign slip in the Bessel combination: the sign an odd harmonic carries "
+             "in the series of sin(φ̂ cos τ) depends on its order (erratum E11).")
 _DROPPED = S("trap", "That is Example 2's simplest zigzag: the cos kτ part of this gait's "
              "velocity contributes to the mean as well.")
-_ORDER = S("bessel", "A Bessel function of the wrong order: this gait has k equal to five, "
-           "and the order of the second term is k.")
+_ORDER = S("bessel", "A Bessel function of the wrong order: the orders in the combination come "
+           "from the harmonics of this gait's ζ̃_τ.")
 _q("hw2.q2", "the φ̂ of the fastest smooth start with k = 5", "number", "rad",
    Ladder("The mean speed of the smooth start is proportional to a combination of two Bessel "
           "functions of φ̂: find its first maximum.",
@@ -305,6 +304,9 @@ def _design_velocity(gait: object, p: dict) -> tuple[str, str]:
     if np.linalg.norm(v[::-1] - target) <= DIAGNOSIS_RTOL * nt:
         return "swapped", say + "your robot swims along the wrong axis: the rail slope ψ sets it."
     nv = float(np.linalg.norm(v))
+    if nv <= 1e-9 * nt:             # zero up to round-off: its "direction" is noise
+        return "wrong", say + ("your robot does not swim at all: every term of your gait "
+                               "averages out over a period. Which terms propel (eq. V-final)?")
     if abs(nv - nt) <= DIAGNOSIS_RTOL * nt:
         return "direction", say + "the speed is right but the direction is not: set it with ψ."
     if nv > 0 and np.dot(v, target) / (nv * nt) > 1 - DIAGNOSIS_RTOL**2:
@@ -362,7 +364,7 @@ _q("hw3.q1", "linearised mean speed (Example 4)", "number", "",
                      "linearised law of Example 4."),
           "sign": S("sign", "A speed is a magnitude: it cannot be negative (Λ < 0 here).")})
 
-_q("hw3.q2", "relative error of the linear law at φ̂ = 0.3", "number", "",
+_q("hw3.q2", "relative error of the linear law at φ̂ = 0.45", "number", "",
    Ladder("The relative error compares the linear law with the exact one: every other factor "
           "cancels.",
           "Eq. linear-phi against eq. V-sin; erratum E13 on the size of the remainder.",
@@ -404,19 +406,30 @@ _q("hw3.q5", "the actuator's orbital angular velocity in the lab", "number", "ra
 _q("hw3.q6", "mean actuator spin σ̄ of the tumbling gait", "number", "rad/s",
    Ladder("The actuator's spin balances the angular momentum of the tumbling body and fluid.",
           "Eq. V-tumbl (with eq. dotphi).",
-          "Average the spin over a period: the inertia term has a constant mean, which you "
-          "compute from δ⁺ and the orbit radius."),
+          "Average the angular momentum balance over one period: along the orbit the inertia "
+          "term keeps a constant mean, so work that mean out first."),
    slips={"no_two": S("trap", "The inertia term enters the spin with a factor you dropped "
                       "(eq. V-tumbl)."),
           "nu_no_half": S("factor", "Your ⟨ν⟩ is off by a factor of 2: check the mean of the "
                           "inertia term over a period."),
           "delta_minus": S("trap", "δ⁻ where δ⁺ belongs: the mean of the inertia term over an "
-                           "orbit involves the sum of the δ's.")})
+                           "orbit involves the sum of the δ's."),
+          "no_inertia": S("trap", "Your spin leaves out the inertia term: the orbiting actuator "
+                          "adds angular momentum that the spin must balance as well."),
+          "actuator_inertia": S("trap", "Your total moment of inertia leaves out a part: the "
+                                "actuator's own moment of inertia belongs in it too.")})
 
-_EX6 = Ladder("Example 6 in SI units: a real robot, a real frequency.",
-              "Example 6 (eqs. V-tumbl, V-sin and eq. Lambda for the ellipse); erratum E14.",
+_EX6_CONCEPT = "Example 6 in SI units: a real robot, a real frequency."
+_EX6_PAPER = "Example 6 (eqs. V-tumbl, V-sin and eq. Lambda for the ellipse); erratum E14."
+_EX6 = Ladder(_EX6_CONCEPT, _EX6_PAPER,
               "Convert the frequency to an angular frequency, compute Λ of the ellipse, then the "
               "speed in m/s.")
+_EX6_TIME = Ladder(_EX6_CONCEPT, _EX6_PAPER,
+                   "Find the zigzag's speed in m/s at its best rocking amplitude, then the time "
+                   "the distance takes at that speed.")
+_EX6_FREQUENCY = Ladder(_EX6_CONCEPT, _EX6_PAPER,
+                        "The speed grows in proportion to the angular frequency: find the one "
+                        "that gives the wanted speed, then convert it to hertz.")
 _q("hw3.q7", "Example 6: speed of the 1 m robot", "number", "m/s", _EX6,
    slips={"rounded": S("misprint", "You rounded the angular frequency per hertz as the paper "
                        "does (erratum E14): use the exact conversion."),
@@ -425,14 +438,14 @@ _q("hw3.q7", "Example 6: speed of the 1 m robot", "number", "m/s", _EX6,
                      "its radius belongs?"),
           "mass_share": _MASS_SHARE})
 
-_q("hw3.q8", "Example 6: time to swim 10 m with the optimal zigzag", "number", "s", _EX6,
+_q("hw3.q8", "Example 6: time to swim 10 m with the optimal zigzag", "number", "s", _EX6_TIME,
    slips={"tumbling": S("trap", "That time uses the tumbling speed; the zigzag at its optimum is "
                         "slower by a Bessel factor."),
           "rounded": S("misprint", "You rounded the angular frequency per hertz as the paper "
                        "does (erratum E14): use the exact conversion."),
           "sign": S("sign", "A time to cover a distance is positive.")})
 
-_q("hw3.q9", "Example 6: frequency for 0.5 m/s", "number", "Hz", _EX6,
+_q("hw3.q9", "Example 6: frequency for 0.5 m/s", "number", "Hz", _EX6_FREQUENCY,
    slips={"2pi_big": S("units", "Off by a factor of 2π, too large: the question asks for f in Hz, "
                        "not the angular frequency in rad/s."),
           "rounded": S("misprint", "You rounded the angular frequency per hertz as the paper "
