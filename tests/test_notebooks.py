@@ -79,6 +79,10 @@ def test_notebook_executes(path):
     errors = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs
               if o.output_type == "error"]
     assert not errors
+    if path in LECTURES:      # what the lectures print, for tests/test_secrecy_of_outputs.py
+        from executed import store
+
+        store(path, nb)
     if path in STUDENT:
         text = _plain_outputs(nb)
         assert "Not answered yet" in text

@@ -41,21 +41,32 @@ def stage() -> Path:
     return src
 
 
+def library_key() -> str:
+    """A hash of the library's code: executed outputs are valid only for the code that made them."""
+    import hashlib
+
+    h = hashlib.sha256()
+    for f in sorted((ROOT / "src" / "saucer_edu").rglob("*")):
+        if f.is_file() and f.suffix in (".py", ".js", ".css", ".json", ".svg"):
+            h.update(f.relative_to(ROOT).as_posix().encode() + b"\0" + f.read_bytes())
+    return h.hexdigest()[:12]
+
+
+def cache_path() -> Path:
+    """The execution cache of the site for the current library (also read by the tests)."""
+    return SITE / f"jupyter_cache-{library_key()}"
+
+
 def main(argv: list[str]) -> int:
+    import os
+
     from sphinx.cmd.build import build_main
 
     out = Path(argv[0]) if argv else SITE / "html"
     src = stage()
     # the cache is keyed by notebook content; key it by the library's code too, so that a
     # change to saucer_edu re-runs the lectures instead of showing stale outputs
-    import hashlib
-    import os
-
-    h = hashlib.sha256()
-    for f in sorted((ROOT / "src" / "saucer_edu").rglob("*")):
-        if f.is_file() and f.suffix in (".py", ".js", ".css", ".json", ".svg"):
-            h.update(f.relative_to(ROOT).as_posix().encode() + b"\0" + f.read_bytes())
-    os.environ.setdefault("SAUCER_SITE_CACHE", str(SITE / f"jupyter_cache-{h.hexdigest()[:12]}"))
+    os.environ.setdefault("SAUCER_SITE_CACHE", str(cache_path()))
     return build_main(["-b", "html", "-W", "--keep-going", "-q", str(src), str(out)])
 
 
