@@ -442,6 +442,33 @@ def test_search_loops_are_slowed(monkeypatch):
     assert len(slept) == 3 and all(s == homework.THROTTLE_SECONDS for s in slept)
     homework.report("hw1", {"answer_q1": 99.0})                 # report() is throttled as well
     assert len(slept) == 4
+    homework.reset()            # ... and reset(), which starts the hint ladder again, lifts it
+    homework.check("hw1.q1", 200.0)                              # (as homework/README.md says)
+    assert len(slept) == 4
+
+
+def test_the_table_inverts_offline():
+    """What homework/README.md says a self-check cannot hide: the salted table gives up every
+    numeric answer to a short loop over grid cells, without calling check (the salt and the
+    grid ship with the package). Marks therefore come only from the graded path."""
+    from saucer_edu.homework import _table
+
+    def cells(q, tol, label, lo, hi):
+        step = tol / _feedback.CELLS_PER_TOL
+        return [(k * step, sgn) for sgn in (1, -1) for k in range(math.floor(lo / step), math.ceil(hi / step))
+                if label in _table.TABLE[q.id].get(_feedback.digest(q.id, tol, 0, (k, sgn)), ())]
+
+    recovered = 0
+    for q in (q for q in NUMERIC if q.kind == "number"):
+        coarse = cells(q, _feedback.CLOSE_RTOL, "close", -12.0, 8.0)     # where it is, roughly
+        assert coarse, q.id
+        centre, sgn = coarse[len(coarse) // 2]
+        fine = [c for c in cells(q, q.rtol, "ref", centre - 0.1, centre + 0.1) if c[1] == sgn]
+        ln, _ = fine[len(fine) // 2]
+        guess = sgn * math.exp(ln + q.rtol / _feedback.CELLS_PER_TOL / 2)
+        assert guess == pytest.approx(float(reference(q.id)), rel=2 * q.rtol), q.id
+        recovered += 1
+    assert recovered >= 15
 
 
 def test_function_question():
