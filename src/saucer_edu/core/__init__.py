@@ -4,7 +4,7 @@ Pure numerics for V. A. Vladimirov, *A theory of flying/swimming saucers. Exact 
 for rectilinear locomotion*. Nothing here imports a plotting or widget library.
 """
 
-from . import energy, examples, kinematics, optimal, shape_space
+from . import energy, examples, flow, kinematics, optimal, shape_space
 from .controls import Controls
 from .energy import (
     ENERGY_PARTS,
@@ -12,6 +12,16 @@ from .energy import (
     energy_budget,
     kinetic_energy,
     kinetic_energy_parts,
+)
+from .flow import (
+    FlowSeries,
+    Hull,
+    HullFlow,
+    TracerPaths,
+    flow_along,
+    hull_flow,
+    hull_of,
+    tracer_paths,
 )
 from .gaits import (
     ExactGait,
@@ -50,11 +60,15 @@ __all__ = [
     "ENERGY_PARTS",
     "EnergyBudget",
     "ExactGait",
+    "FlowSeries",
     "Gait",
+    "Hull",
+    "HullFlow",
     "Robot",
     "ShapeField",
     "ShapeLoop",
     "SmoothStart",
+    "TracerPaths",
     "Trajectory",
     "Tumbling",
     "Zigzag",
@@ -69,6 +83,10 @@ __all__ = [
     "energy_budget",
     "exact_trajectory",
     "examples",
+    "flow",
+    "flow_along",
+    "hull_flow",
+    "hull_of",
     "inverse_sigma",
     "kinematics",
     "kinetic_energy",
@@ -82,6 +100,7 @@ __all__ = [
     "shape_space",
     "shape_space_field",
     "simulate",
+    "tracer_paths",
     "winding_number",
     "zigzag_mean_velocity",
 ]
