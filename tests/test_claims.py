@@ -109,9 +109,53 @@ def _example6_min_beta() -> float:
     return big.semi_axes[1]
 
 
+def _robot_water() -> se.Robot:
+    """Lecture 0's robot: the 1 m x 0.5 m Example 6 ellipse in water."""
+    return se.Robot.from_ellipse(mass_ratio=0.5, aspect=2.0, alpha=0.5)
+
+
+def _ring_drift(radius: float, steps: int = 400) -> float:
+    """Mean drift per period [m] of 16 tracers on a ring round lecture 0's robot (3 periods)."""
+    th = np.linspace(0, 2 * np.pi, 16, endpoint=False)
+    zig = se.examples.simplest_zigzag(0.3, _opt().phi_hat, 0.15)
+    p = se.tracer_paths(_robot_water(), zig, 2 * math.pi,
+                        np.stack([radius * np.cos(th), radius * np.sin(th)], axis=1), periods=3,
+                        steps_per_period=steps)
+    return float(np.mean(np.hypot(p.drift[:, 0], p.drift[:, 1])))
+
+
+def _slender_tip_speed() -> float:
+    f = se.hull_flow(se.Robot.from_ellipse(aspect=10.0, alpha=0.5), 0.0, 1.0, 0.0)
+    xi, eta, _, _ = f.boundary(2000)
+    return float(np.max(np.hypot(*f.velocity(xi, eta))))
+
+
 _G, _H = np.meshgrid(np.logspace(-3, 3, 120), np.logspace(-3, 3, 120))   # mass ratios, aspect ratios
 
 CLAIMS = [
+    # notebook 0
+    Claim("notebooks/00_added_mass_and_the_fluid.ipynb", "Example 6 ellipse, 1 m long and 0.5 m wide, in water",
+          lambda: 2 * _robot_water().semi_axes[0] + 10 * 2 * _robot_water().semi_axes[1], 6.0, 1e-12),
+    Claim("notebooks/00_added_mass_and_the_fluid.ipynb", "$\\mu_2/\\mu_1 = (\\alpha/\\beta)^2 = 4$",
+          lambda: (r := _robot_water()).mu2 / r.mu1, 4.0, 1e-12),
+    Claim("notebooks/00_added_mass_and_the_fluid.ipynb", "the broadside motion hands the fluid four times the energy",
+          lambda: se.hull_flow(_robot_water(), 0, 1, 0).kinetic_energy()
+          / se.hull_flow(_robot_water(), 1, 0, 0).kinetic_energy(), 4.0, 1e-10),
+    Claim("notebooks/00_added_mass_and_the_fluid.ipynb", "the optimal swing $\\hat\\varphi = 1.8412$ rad",
+          lambda: _opt().phi_hat, 1.8412, 5e-5),
+    Claim("notebooks/00_added_mass_and_the_fluid.ipynb", "highest, $\\tfrac12\\rho|\\mathbf U|^2$ above the far pressure",
+          lambda: (lambda f: float(np.max(0.5 * f.density * (1.0 - np.hypot(*f.velocity(*f.boundary(200_000)[:2], frame="body")) ** 2))))(
+              se.hull_flow(_robot_water(), 0.6, 0.8, 0.0)), 500.0, 1e-5),
+    Claim("docs/teaching.md", "$\\mu_2 = 785.4$ kg/m is unchanged", lambda: se.Robot.from_ellipse(aspect=10.0, alpha=0.5).mu2, 785.4, 0.05),
+    Claim("docs/teaching.md", "$\\mu_1$ drops to 7.854 kg/m (100 times less", lambda: se.Robot.from_ellipse(aspect=10.0, alpha=0.5).mu1, 7.854, 5e-4),
+    Claim("docs/teaching.md", "$J^f$ rises to 24.06 kg m", lambda: se.Robot.from_ellipse(aspect=10.0, alpha=0.5).J_fluid, 24.06, 5e-3),
+    Claim("docs/teaching.md", "10 m/s at 1 m/s ($\\alpha/\\beta$ times", _slender_tip_speed, 10.0, 1e-9),
+    Claim("docs/teaching.md", "largest at 45° (294.5 N per m of span at 1 m/s)",
+          lambda: 0.5 * ((r := _robot_water()).mu2 - r.mu1), 294.5, 0.05),
+    Claim("docs/teaching.md", "the 0.55 m ring is 0.034 m against 0.0063 m", lambda: _ring_drift(0.55), 0.034, 5e-4),
+    Claim("docs/teaching.md", "the 0.55 m ring is 0.034 m against 0.0063 m", lambda: _ring_drift(0.75), 0.0063, 5e-5),
+    Claim("docs/teaching.md", "halving the step changes neither in the digits shown",
+          lambda: abs(_ring_drift(0.55, 200) - _ring_drift(0.55)) + abs(_ring_drift(0.75, 200) - _ring_drift(0.75)), 0.0, 5e-6),
     # notebook 1
     Claim("notebooks/01_equations_of_motion.ipynb", "which has $\\mu_1 = 0.75M$",
           lambda: (r := se.Robot.from_ellipse(0.5, 2.0)).mu1 / r.M, 0.75, 1e-12),
@@ -282,6 +326,14 @@ def _w(factory, **setting):
 
 
 ANSWERS = [
+    ("98.17 J/m → 392.7 J/m", "flow", {"U": 1.0, "V": 0.0}, lambda w: w.result["energy"], 98.17, 5e-3),
+    ("98.17 J/m → 392.7 J/m", "flow", {"U": 0.0, "V": 1.0}, lambda w: w.result["energy"], 392.7, 0.05),
+    ("it points at 76° to $\\xi$ (atan 4)", "flow", {"U": 0.7, "V": 0.7},
+     lambda w: math.degrees(math.atan2(w.result["impulse"][1], w.result["impulse"][0])), 76, 0.5),
+    ("$\\tfrac12J^f\\Omega^2 = 6.903$ J/m", "flow", {"U": 0.0, "V": 0.0, "Omega": 1.0}, lambda w: w.result["energy"], 6.903, 5e-4),
+    ("the circle none at all", "flow", {"U": 0.0, "V": 0.0, "Omega": 1.0, "aspect": 1.0},
+     lambda w: w.result["energy"] + float("no fluid moves" not in w.readout), 0.0, 0),
+    ("24.54 → 98.17 J/m", "flow", {"U": 0.5, "V": 0.0, "Omega": 0.0}, lambda w: w.result["energy"], 24.54, 5e-3),
     # (the answer's words in docs/teaching.md, widget, setting, the library's number, as written, tolerance)
     ("$\\lambda_1 = \\lambda_2 = 0.25$", "added_mass", {"mu1": 0.5, "mu2": 0.5}, lambda w: w.result["lambda1"], 0.25, 1e-12),
     ("$-0.1071 \\to +0.1071$", "added_mass", {"mu1": 2.0, "mu2": 0.5}, lambda w: w.result["Lambda"], 0.1071, 5e-5),
@@ -357,7 +409,8 @@ def test_class_answer(answer):
 def test_every_lecture_has_three_class_questions():
     """Each notebook's widget section asks at least three questions; the guide answers each."""
     guide = _prose("docs/teaching.md")
-    for i, nb in enumerate(sorted((ROOT / "notebooks").glob("*.ipynb")), start=1):
+    for nb in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        i = int(nb.name[:2])
         md = _prose(f"notebooks/{nb.name}")
         section = md.split("## One idea, one widget", 1)[1].split("## Try this", 1)[0]
         asked = re.findall(r"^\d\. ", section, flags=re.M)

@@ -133,7 +133,8 @@ def test_every_lecture_has_its_widget_and_notebook_uses_it():
 
     LECTURES = sorted((Path(__file__).resolve().parents[1] / "notebooks").glob("*.ipynb"))
     assert len(LECTURES) == len(lw.BY_LECTURE)
-    for n, path in enumerate(LECTURES, start=1):
+    for path in LECTURES:
+        n = int(path.name[:2])
         code = "\n".join(c.source for c in nbformat.read(path, as_version=4).cells if c.cell_type == "code")
         assert f"lecture_widgets.{lw.BY_LECTURE[n].__name__}(" in code, path.name
 
@@ -147,3 +148,46 @@ def test_static_snapshot_for_pages_without_a_kernel():
     html = bundle["text/html"]
     assert "φ̂ [rad] = 2.5" in html and "data:image/png;base64," in html
     assert "energy ratio" in html and "static snapshot" in html
+
+
+def test_flow_widget_energy_is_computed_from_the_flow_and_equals_the_added_masses():
+    w = lw.flow()
+    for setting in ({"U": 1.0, "V": 0.0, "Omega": 0.0}, {"U": 0.0, "V": 1.0}, {"U": 0.3, "V": -0.7, "Omega": 1.3},
+                    {"aspect": 3.5}):
+        w.set(**setting)
+        v = w.values()
+        r = se.Robot.from_ellipse(mass_ratio=0.5, aspect=v["aspect"], alpha=0.5)
+        T = 0.5 * (r.mu1 * v["U"] ** 2 + r.mu2 * v["V"] ** 2 + r.J_fluid * v["Omega"] ** 2)
+        assert w.result["energy"] == pytest.approx(T, rel=1e-10)
+        assert w.result["energy"] == pytest.approx(w.result["flow"].kinetic_energy(), rel=1e-14)
+        assert _number_after(w.readout, "T =") == pytest.approx(T, rel=1e-3)
+        assert w.image.value[:4] == b"\x89PNG"
+    w.set(U=0.0, V=0.0, Omega=1.0, aspect=1.0)               # a turning circle
+    assert w.result["energy"] == 0.0 and "no fluid moves" in w.readout
+    w.set(U=0.7, V=0.7, Omega=0.0, aspect=2.0)
+    assert _number_after(w.readout, "impulse points at") == pytest.approx(math.degrees(math.atan(4.0)), abs=0.5)
+    from_browser(w.sliders["aspect"], {"value": 0.2})        # below the slider: refused, still working
+    assert "between" in w.message.value and w.values()["aspect"] == 2.0
+
+
+def test_flow_pictures_draw_what_the_library_computes():
+    from matplotlib.figure import Figure
+
+    from saucer_edu import plots
+
+    robot = se.Robot.from_ellipse(mass_ratio=0.5, aspect=2.0, alpha=0.5)
+    fig = Figure()
+    ax = fig.add_subplot()
+    plots.flow_field(se.hull_flow(robot, 1.0, 0.0, 0.0), ax=ax, frame="body")
+    mesh = ax.collections[0]
+    speed = mesh.get_array()
+    assert np.ma.count_masked(speed) > 0                     # inside the hull: no colour
+    # seen from the body, the fluid is fastest beside the hull: U (1 + β/α) = 1.5 m/s exactly there
+    assert 0.97 * 1.5 < float(speed.max()) <= 1.5 * (1 + 1e-12)
+    circle = se.Robot.from_ellipse(mass_ratio=0.5, aspect=1.0, alpha=0.5)
+    plots.flow_field(se.hull_flow(circle, 0.0, 0.0, 2.0), ax=Figure().add_subplot())  # no flow, no streamlines
+    g = se.examples.simplest_zigzag(0.3, 1.84, 0.15)
+    fig = plots.one_period(robot, g, omega=2 * math.pi, instants=4)
+    assert len(fig.axes) == 2 * 4 + 1 + 1                   # flow row, shape row, impulse, colour bar
+    with pytest.raises(ValueError, match="instants"):
+        plots.one_period(robot, g, instants=3)

@@ -30,7 +30,7 @@ ALL = LECTURES + STUDENT + INSTRUCTOR + APPS
 STORED_CLEAN = LECTURES + STUDENT + INSTRUCTOR + sorted((ROOT / "homework" / "source").glob("*.ipynb"))
 
 EXPECTED_LECTURES = [
-    "01_equations_of_motion", "02_tumbling", "03_zigzag", "04_examples_1_to_3",
+    "00_added_mass_and_the_fluid", "01_equations_of_motion", "02_tumbling", "03_zigzag", "04_examples_1_to_3",
     "05_small_amplitudes", "06_engineering_estimates", "07_validation_and_errata",
 ]
 #: Equation labels of the paper's LaTeX source.

@@ -10,6 +10,8 @@ directly and compare with what the widget shows.
 ======================  ==========  ================================================
 widget                  notebook    the idea
 ======================  ==========  ================================================
+:func:`flow`            00          moving the body moves the fluid: its energy is
+                                    :math:`\tfrac12(\mu_1U^2 + \mu_2V^2 + J^f\Omega^2)`
 :func:`added_mass`      01          :math:`\Lambda = \lambda_2 - \lambda_1` comes from
                                     the asymmetry of the added masses
 :func:`tumbling`        02          the heading is :math:`(\eta_0, \xi_0)`, not the
@@ -46,7 +48,7 @@ from . import core, plots
 from .dashboards import BrowserGuard
 
 __all__ = [
-    "LectureWidget", "Slider", "added_mass", "bessel", "engineering", "epsilon", "rail",
+    "LectureWidget", "Slider", "added_mass", "bessel", "engineering", "epsilon", "flow", "rail",
     "smooth_start_k", "tumbling",
 ]
 
@@ -216,6 +218,23 @@ class LectureWidget(W.VBox):
 # ---------------------------------------------------------------------------------------
 # compute functions: plain functions of the slider values, all physics from core
 # ---------------------------------------------------------------------------------------
+def compute_flow(U: float, V: float, Omega: float, aspect: float = 2.0,
+                 length_m: float = 1.0) -> dict:
+    """The flow round a neutrally buoyant ellipse in water moved by hand.
+
+    Body velocity ``U``, ``V`` [m/s] along the body axes ξ (the long axis for ``aspect > 1``)
+    and η, angular velocity ``Omega`` [rad/s]; the ellipse is ``length_m`` long along ξ with
+    semi-axis ratio ``aspect``. The fluid's energy and impulse are computed from the flow on
+    the hull and, beside them, from the robot's added masses.
+    """
+    robot = core.Robot.from_ellipse(mass_ratio=0.5, aspect=aspect, alpha=length_m / 2)
+    flow = core.hull_flow(robot, U, V, Omega)
+    return {"robot": robot, "flow": flow, "energy": flow.kinetic_energy(),
+            "energy_added_masses": 0.5 * (robot.mu1 * U**2 + robot.mu2 * V**2
+                                          + robot.J_fluid * Omega**2),
+            "impulse": flow.impulse(), "angular_impulse": flow.angular_impulse()}
+
+
 def compute_added_mass(mu1: float, mu2: float, M: float = 1.0, m: float = 0.5) -> dict:
     """λ1, λ2, Λ of a robot with added masses ``mu1``, ``mu2`` [kg/m]."""
     robot = core.Robot(M=M, m=m, mu1=mu1, mu2=mu2, J_body=0.25, J_fluid=0.1, j=0.02)
@@ -304,6 +323,39 @@ def compute_smooth_start_k(k: float, phi_hat: float = 2.0, zeta_hat: float = 0.5
 def _arrow(ax, v, color, label):
     ax.annotate("", xy=v, xytext=(0, 0), arrowprops=dict(arrowstyle="-|>", color=color, lw=2.5))
     ax.plot([], [], color=color, lw=2.5, label=label)
+
+
+def flow(U: float = 1.0, V: float = 0.0, Omega: float = 0.0, aspect: float = 2.0) -> LectureWidget:
+    """Notebook 0: move and turn the ellipse by hand; see the streamlines and the fluid's energy."""
+
+    def draw(res, fig):
+        ax1, ax2 = fig.subplots(1, 2)
+        plots.flow_field(res["flow"], ax=ax1, frame="lab", n=121)
+        ax1.set_title("seen from the lab", fontsize="medium")
+        plots.flow_field(res["flow"], ax=ax2, frame="body", n=121)
+        ax2.set_title("seen from the body", fontsize="medium")
+
+    def readout(res):
+        r, f = res["robot"], res["flow"]
+        imp = res["impulse"]
+        speed = math.hypot(f.U, f.V)
+        lines = [f"fluid kinetic energy T = {res['energy'] + 0.0:.4g} J/m (from the flow on the hull); "
+                 f"½(μ₁U² + μ₂V² + J^fΩ²) = {res['energy_added_masses']:.4g} J/m",
+                 f"μ₁ = {r.mu1:.4g} kg/m, μ₂ = {r.mu2:.4g} kg/m, J^f = {r.J_fluid:.4g} kg m; "
+                 f"fluid impulse ({imp[0] + 0.0:.4g}, {imp[1] + 0.0:.4g}) kg/s per m"]
+        if speed > 0 and math.hypot(*imp) > 0:
+            lines.append(f"the body moves at {math.degrees(math.atan2(f.V, f.U)):.0f}° to ξ, "
+                         f"the fluid's impulse points at {math.degrees(math.atan2(imp[1], imp[0])):.0f}°")
+        if res["energy"] == 0.0:
+            lines.append("no fluid moves")
+        return "\n".join(lines)
+
+    return LectureWidget("Move and turn the ellipse: the fluid it moves (1 m long, in water)",
+                         [Slider("U", "U [m/s] (along ξ)", -1.0, 1.0, 0.05, U),
+                          Slider("V", "V [m/s] (along η)", -1.0, 1.0, 0.05, V),
+                          Slider("Omega", "Ω [rad/s]", -3.0, 3.0, 0.1, Omega),
+                          Slider("aspect", "aspect α/β", 1.0, 4.0, 0.1, aspect)],
+                         compute_flow, draw, readout, figsize=(10.0, 4.0))
 
 
 def added_mass(mu1: float = 0.5, mu2: float = 2.0) -> LectureWidget:
@@ -483,5 +535,5 @@ def smooth_start_k(k: float = 3) -> LectureWidget:
 
 #: The widget of each lecture notebook, by notebook number.
 BY_LECTURE: Mapping[int, Callable[..., LectureWidget]] = {
-    1: added_mass, 2: tumbling, 3: rail, 4: bessel, 5: epsilon, 6: engineering, 7: smooth_start_k,
+    0: flow, 1: added_mass, 2: tumbling, 3: rail, 4: bessel, 5: epsilon, 6: engineering, 7: smooth_start_k,
 }

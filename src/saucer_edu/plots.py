@@ -254,3 +254,170 @@ def robot_svg(robot: core.Robot | None = None) -> str:
         buf = io.StringIO()
         fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None}, bbox_inches="tight")
     return buf.getvalue()
+
+
+# ---------------------------------------------------------------------------------------
+# The fluid: streamlines round the hull, one period stroke by stroke
+# ---------------------------------------------------------------------------------------
+def flow_field(flow: core.HullFlow, ax: Axes | None = None, frame: str = "lab",
+               centre: tuple[float, float] = (0.0, 0.0), angle: float = 0.0,
+               extent: float | None = None, n: int = 161, units: str = "m",
+               speed_max: float | None = None, colorbar: bool = True,
+               levels: int = 25) -> Figure:
+    """Streamlines of the flow round the hull, on the fluid's speed in colour.
+
+    Parameters
+    ----------
+    flow : HullFlow
+        From :func:`saucer_edu.hull_flow`.
+    frame : {"lab", "body"}
+        Streamlines and speed of the fluid's velocity relative to the lab, or as seen from
+        the body (for which the hull itself is a streamline).
+    centre, angle : (float, float), float
+        Where the body's centroid is [m] and its angle [rad]: the picture is drawn in lab axes.
+    extent : float, optional
+        Half-width of the picture [unit]; default 2.6 times the larger semi-axis.
+    n : int
+        Grid points per side.
+    units : str
+        Length unit for the axis labels ("m"; "" for a dimensionless robot).
+    speed_max : float, optional
+        Top of the colour scale [m/s]; default the grid's 98th percentile.
+    """
+    from matplotlib.patches import Ellipse as _Ellipse
+
+    fig, ax = _axes(ax, figsize=(6.0, 4.6))
+    a, b = flow.semi_axes
+    L = 2.6 * max(a, b) if extent is None else float(extent)
+    X, Y = np.meshgrid(np.linspace(centre[0] - L, centre[0] + L, n),
+                       np.linspace(centre[1] - L, centre[1] + L, n))
+    xi, eta = core.flow.to_body(X, Y, centre, angle)
+    psi = flow.stream(xi, eta, frame=frame)
+    u, v = flow.velocity(xi, eta, frame=frame)
+    speed = np.hypot(u, v)
+    top = float(np.nanpercentile(speed, 98)) if speed_max is None else float(speed_max)
+    unit_v = "m/s" if units == "m" else (f"{units}/s" if units else "")
+    mesh = ax.pcolormesh(X, Y, np.ma.masked_invalid(speed), cmap="viridis", vmin=0.0,
+                         vmax=max(top, 1e-300), shading="auto")
+    finite = psi[np.isfinite(psi)]
+    if finite.size and np.ptp(finite) > 1e-14 * (1.0 + np.max(np.abs(finite))):
+        lo, hi = np.percentile(finite, [1, 99])
+        lv = np.linspace(lo, hi, levels)
+        if frame == "body":  # the hull's own streamline, exactly
+            on_hull = float(flow.stream(a, 0.0, frame="body"))
+            lv = np.unique(np.concatenate([lv, [on_hull]]))
+        ax.contour(X, Y, psi, levels=lv, colors="white", linewidths=0.8, alpha=0.9,
+                   linestyles="solid")
+    ax.add_patch(_Ellipse(centre, 2 * a, 2 * b, angle=float(np.degrees(angle)), fc="#dddddd",
+                          ec=PALETTE["body"], lw=2, zorder=3))
+    if colorbar:
+        seen = "seen from the body" if frame == "body" else "in the lab"
+        fig.colorbar(mesh, ax=ax, label=f"fluid speed {seen}" + (f" [{unit_v}]" if unit_v else ""),
+                     shrink=0.85)
+    unit = f" [{units}]" if units else ""
+    ax.set_xlabel(f"X{unit}")
+    ax.set_ylabel(f"Y{unit}")
+    ax.set_aspect("equal")
+    ax.set_xlim(centre[0] - L, centre[0] + L)
+    ax.set_ylim(centre[1] - L, centre[1] + L)
+    return fig
+
+
+def one_period(robot: core.Robot, gait: core.Zigzag, omega: float = 1.0, instants: int = 6,
+               units: str = "m", fig: Figure | None = None) -> Figure:
+    r"""One period of a rail gait stroke by stroke: small multiples and the fluid's impulse.
+
+    Top row: at ``instants`` equally spaced phases, the body and its actuator in the lab with
+    the streamlines of the flow (relative to the lab) on its speed; middle row: the point on
+    the shape-space loop :math:`(\varphi, \zeta)`; bottom: the fluid's impulse computed from the
+    flow (:func:`saucer_edu.flow_along`), its mean over the period and
+    :math:`-(M+m)\overline{\mathbf V}_*`.
+    """
+    if instants < 4:
+        raise ValueError(f"instants must be at least 4, got {instants!r}")
+    per = 24 * instants
+    tr = core.exact_trajectory(robot, gait, omega, periods=1, samples=per + 1)
+    fs = core.flow_along(tr, 0.0, 0.0)
+    a, b = fs.hull.semi_axes
+    loop = core.shape_loop(gait)
+    idx = np.arange(instants) * (per // instants)
+    speeds = []
+    for i in idx:
+        ub, vb = core.kinematics.rotate(-tr.phi[i], tr.U[i], tr.V[i])
+        speeds.append(np.hypot(ub, vb) + abs(tr.Omega[i]) * max(a, b))
+    top = 0.6 * float(max(speeds))
+    fig = fig or Figure(figsize=(2.3 * instants, 7.6), layout="constrained")
+    gs = fig.add_gridspec(3, instants, height_ratios=[1.15, 0.8, 0.9])
+    cx, cy = 0.5 * (tr.X.min() + tr.X.max()), 0.5 * (tr.Y.min() + tr.Y.max())
+    L = 1.6 * max(a, b) + 0.5 * max(np.ptp(tr.X), np.ptp(tr.Y))
+    unit = f" [{units}]" if units else ""
+    for j, i in enumerate(idx):
+        ax = fig.add_subplot(gs[0, j])
+        ub, vb = core.kinematics.rotate(-tr.phi[i], tr.U[i], tr.V[i])
+        fl = core.hull_flow(robot, ub, vb, tr.Omega[i])
+        flow_field(fl, ax=ax, centre=(tr.X[i], tr.Y[i]), angle=tr.phi[i], extent=L, n=121,
+                   units=units, speed_max=top, colorbar=False, levels=15)
+        ax.set_xlim(cx - L, cx + L)
+        ax.set_ylim(cy - L, cy + L)
+        # the rail and the actuator
+        c, s = np.cos(gait.psi), np.sin(gait.psi)
+        z = np.array([loop.zeta.min(), loop.zeta.max()])
+        rx, ry = core.flow.to_lab(z * c, z * s, (tr.X[i], tr.Y[i]), tr.phi[i])
+        ax.plot(rx, ry, color=PALETTE["axis"], lw=1.5, zorder=4)
+        x, y = core.flow.to_lab(tr.xi[i], tr.eta[i], (tr.X[i], tr.Y[i]), tr.phi[i])
+        ax.plot([x], [y], "o", color=PALETTE["actuator"], ms=7, mec="white", zorder=5)
+        ax.plot(tr.X[: i + 1], tr.Y[: i + 1], color=PALETTE["trail"], lw=1.5, zorder=4)
+        ax.set_title(f"t = {j}/{instants} of a period", fontsize="small")
+        ax.set_xlabel(f"X{unit}", fontsize="small")
+        ax.set_ylabel(f"Y{unit}" if j == 0 else "", fontsize="small")
+        ax.tick_params(labelsize="x-small")
+        sx = fig.add_subplot(gs[1, j])
+        sx.plot(loop.phi, loop.zeta, color=PALETTE["axis"], lw=1.5)
+        k = int(round(tr.tau[i] / (2 * np.pi) * (loop.tau.size - 1)))
+        sx.plot([loop.phi[k]], [loop.zeta[k]], "o", color=PALETTE["actuator"], ms=7)
+        sx.set_xlabel("φ [rad]", fontsize="small")
+        sx.set_ylabel(f"ζ{unit}" if j == 0 else "", fontsize="small")
+        sx.tick_params(labelsize="x-small")
+        sx.grid(alpha=0.3)
+    ix = fig.add_subplot(gs[2, :])
+    p = tr.tau / (2 * np.pi)
+    mean = np.mean(fs.impulse[:-1], axis=0)
+    target = -(robot.M + robot.m) * gait.mean_velocity(robot, omega)
+    for k, (name, col) in enumerate((("X", PALETTE["body"]), ("Y", PALETTE["actuator"]))):
+        ix.plot(p, fs.impulse[:, k], color=col, lw=2, label=f"fluid impulse, {name} (from the flow)")
+        ix.axhline(mean[k], color=col, ls=":", lw=1.5, label=f"its mean, {name}")
+        ix.plot([0, 1], [target[k]] * 2, color=col, ls=(0, (6, 4)), lw=1,
+                label=f"−(M+m)V̄, {name}")
+    for i in idx:
+        ix.axvline(p[i], color=PALETTE["axis"], lw=0.8)
+    unit_i = " [kg/s per m of span]" if units == "m" else ""
+    ix.set_xlabel("τ/2π (one period)")
+    ix.set_ylabel(f"fluid impulse{unit_i}")
+    ix.grid(alpha=0.3)
+    ix.legend(fontsize="x-small", ncol=3, loc="best")
+    fig.colorbar(ax.collections[0], ax=fig.axes[:: 2][:instants], shrink=0.8,
+                 label="fluid speed in the lab" + (f" [{units}/s]" if units else ""))
+    return fig
+
+
+def tracers(paths: core.TracerPaths, ax: Axes | None = None, units: str = "m") -> Figure:
+    """Tracer paths in the lab over the simulated motion, the body at the start and the end."""
+    from matplotlib.patches import Ellipse as _Ellipse
+
+    fig, ax = _axes(ax, figsize=(6.4, 4.6))
+    tr = paths.trajectory
+    a, b = paths.hull.semi_axes
+    for k, i in enumerate((0, tr.t.size - 1)):
+        ax.add_patch(_Ellipse((tr.X[i], tr.Y[i]), 2 * a, 2 * b, angle=float(np.degrees(tr.phi[i])),
+                              fill=False, ec=PALETTE["body"], lw=1.5, ls="--" if k == 0 else "-"))
+    ax.plot(paths.X, paths.Y, color=PALETTE["inertial"], lw=0.9)
+    ax.plot(paths.X[0], paths.Y[0], "o", color=PALETTE["text"], ms=3, label="tracers at the start")
+    ax.plot(paths.X[-1], paths.Y[-1], "o", color=PALETTE["actuator"], ms=3, label="at the end")
+    ax.plot(tr.X, tr.Y, color=PALETTE["trail"], lw=2, label="body's centroid")
+    unit = f" [{units}]" if units else ""
+    ax.set_xlabel(f"X{unit}")
+    ax.set_ylabel(f"Y{unit}")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="small", loc="best")
+    return fig
