@@ -152,8 +152,8 @@ def test_static_snapshot_for_pages_without_a_kernel():
 
 def test_flow_widget_energy_is_computed_from_the_flow_and_equals_the_added_masses():
     w = lw.flow()
-    for setting in ({"U": 1.0, "V": 0.0, "Omega": 0.0}, {"U": 0.0, "V": 1.0}, {"U": 0.3, "V": -0.7, "Omega": 1.3},
-                    {"aspect": 3.5}):
+    for setting in ({"U": 1.0, "V": 0.0, "Omega": 0.0}, {"U": 0.0, "V": 1.0},
+                    {"U": 0.3, "V": -0.7, "Omega": 1.3}, {"aspect": 3.5}):
         w.set(**setting)
         v = w.values()
         r = se.Robot.from_ellipse(mass_ratio=0.5, aspect=v["aspect"], alpha=0.5)
@@ -165,7 +165,8 @@ def test_flow_widget_energy_is_computed_from_the_flow_and_equals_the_added_masse
     w.set(U=0.0, V=0.0, Omega=1.0, aspect=1.0)               # a turning circle
     assert w.result["energy"] == 0.0 and "no fluid moves" in w.readout
     w.set(U=0.7, V=0.7, Omega=0.0, aspect=2.0)
-    assert _number_after(w.readout, "impulse points at") == pytest.approx(math.degrees(math.atan(4.0)), abs=0.5)
+    angle = _number_after(w.readout, "impulse points at")
+    assert angle == pytest.approx(math.degrees(math.atan(4.0)), abs=0.5)
     from_browser(w.sliders["aspect"], {"value": 0.2})        # below the slider: refused, still working
     assert "between" in w.message.value and w.values()["aspect"] == 2.0
 
@@ -185,7 +186,8 @@ def test_flow_pictures_draw_what_the_library_computes():
     # seen from the body, the fluid is fastest beside the hull: U (1 + β/α) = 1.5 m/s exactly there
     assert 0.97 * 1.5 < float(speed.max()) <= 1.5 * (1 + 1e-12)
     circle = se.Robot.from_ellipse(mass_ratio=0.5, aspect=1.0, alpha=0.5)
-    plots.flow_field(se.hull_flow(circle, 0.0, 0.0, 2.0), ax=Figure().add_subplot())  # no flow, no streamlines
+    # a turning circle: no flow, no streamlines, still a picture
+    plots.flow_field(se.hull_flow(circle, 0.0, 0.0, 2.0), ax=Figure().add_subplot())
     g = se.examples.simplest_zigzag(0.3, 1.84, 0.15)
     fig = plots.one_period(robot, g, omega=2 * math.pi, instants=4)
     assert len(fig.axes) == 2 * 4 + 1 + 1                   # flow row, shape row, impulse, colour bar

@@ -36,7 +36,9 @@ class Robot:
         > 0: the actuator's spin :math:`\sigma` is the control that steers the body angle.
     semi_axes : tuple of float, optional
         Semi-axes of the elliptic body along :math:`\xi` and :math:`\eta` [m]. Geometry for
-        drawing only; the physics uses the masses and inertias above.
+        drawing and for the flow round the hull (:func:`saucer_edu.hull_flow`, which
+        requires that they carry ``mu1``, ``mu2``, ``J_fluid``); the equations of motion use
+        the masses and inertias above.
 
     Notes
     -----
