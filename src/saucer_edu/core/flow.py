@@ -28,7 +28,7 @@ is no circulation; :math:`dw/dz = R(U\beta + iV\alpha)/z^2 + O(z^{-3})`, so the 
 like :math:`1/r^2`. A circle (:math:`k = 0`) that only turns moves no fluid at all.
 
 Conventions: the normal :math:`\mathbf n` of the hull points *out of the body, into the fluid*.
-Then the fluid's kinetic energy and impulse are (Lamb §§116-119)
+Then the fluid's kinetic energy (Green's identity) and impulse (Lamb §119) are
 
 .. math::
     T^f = -\tfrac12\rho\oint\phi\,\frac{\partial\phi}{\partial n}\,ds
