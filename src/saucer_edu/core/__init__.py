@@ -4,7 +4,7 @@ Pure numerics for V. A. Vladimirov, *A theory of flying/swimming saucers. Exact 
 for rectilinear locomotion*. Nothing here imports a plotting or widget library.
 """
 
-from . import drag, energy, examples, kinematics, optimal, routes, shape_space
+from . import drag, energy, examples, flow, kinematics, optimal, routes, shape_space
 from .controls import Controls
 from .drag import LinearDrag, mean_velocity_per_period, period_maps, steady_mean_velocity
 from .energy import (
@@ -13,6 +13,16 @@ from .energy import (
     energy_budget,
     kinetic_energy,
     kinetic_energy_parts,
+)
+from .flow import (
+    FlowSeries,
+    Hull,
+    HullFlow,
+    TracerPaths,
+    flow_along,
+    hull_flow,
+    hull_of,
+    tracer_paths,
 )
 from .gaits import (
     ExactGait,
@@ -52,13 +62,17 @@ __all__ = [
     "ENERGY_PARTS",
     "EnergyBudget",
     "ExactGait",
+    "FlowSeries",
     "Gait",
     "LinearDrag",
+    "Hull",
+    "HullFlow",
     "Robot",
     "Route",
     "ShapeField",
     "ShapeLoop",
     "SmoothStart",
+    "TracerPaths",
     "Trajectory",
     "Tumbling",
     "Zigzag",
@@ -74,6 +88,10 @@ __all__ = [
     "energy_budget",
     "exact_trajectory",
     "examples",
+    "flow",
+    "flow_along",
+    "hull_flow",
+    "hull_of",
     "inverse_sigma",
     "kinematics",
     "kinetic_energy",
@@ -92,6 +110,7 @@ __all__ = [
     "shape_space_field",
     "simulate",
     "steady_mean_velocity",
+    "tracer_paths",
     "winding_number",
     "zigzag_mean_velocity",
 ]
