@@ -55,7 +55,8 @@ def _label_html(label: str) -> str:
     first word that is not plain letters on, the label is one unbreakable ``saucer-formula``
     (``energy ratio`` | ``⟨|Ṽ*|²⟩/|V̄*|²``; ``Λ = λ₂ − λ₁`` whole)."""
     words = label.split(" ")
-    i = next((k for k, w in enumerate(words) if not (w.isascii() and w.isalpha())), len(words))
+    plain = lambda w: w.isascii() and w.replace("-", "").isalpha()  # noqa: E731 ("kinetic-energy")
+    i = next((k for k, w in enumerate(words) if not plain(w)), len(words))
     head = html.escape(" ".join(words[:i]))
     if i == len(words):
         return head
