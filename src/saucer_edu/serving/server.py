@@ -62,7 +62,7 @@ from tornado.websocket import WebSocketHandler
 from traitlets import Bool, Float, Integer
 from voila.request_info_handler import RequestInfoSocketHandler
 
-from .lean_kernel import NO_WIDGET_BUSY
+from .lean_kernel import MEMORY_LIMIT, NO_WIDGET_BUSY
 
 __all__ = ["CappedKernelManager", "GuardedWebsocketConnection", "LeanKernelManager",
            "OncePerKernelRequestInfoHandler", "RepeatFilter", "SESSION_COOKIE",
@@ -108,18 +108,27 @@ class LeanKernelManager(ServerKernelManager):
         "while a widget's callback runs). The app's settings turn it off: an app page shows no "
         "kernel status, and it is one message in four of a slider move."))
 
+    memory_limit = Integer(
+        1024, config=True,
+        help="Address space of each kernel [MiB] (RLIMIT_AS); 0: no limit. The app needs about "
+             "500 MiB of address space (90 MiB resident), so 1024 leaves ~500 MiB to compute "
+             "with; beyond it an allocation fails with MemoryError and the app says the session "
+             "ran out of memory, instead of one page taking the server's memory.")
+
     def format_kernel_cmd(self, extra_arguments: list[str] | None = None) -> list[str]:
         cmd = super().format_kernel_cmd(extra_arguments)
-        return lean_kernel_cmd(cmd, widget_busy=self.widget_busy) if self.lean else cmd
+        return lean_kernel_cmd(cmd, widget_busy=self.widget_busy,
+                               memory_limit=self.memory_limit) if self.lean else cmd
 
 
-def lean_kernel_cmd(cmd: list[str], widget_busy: bool = True) -> list[str]:
+def lean_kernel_cmd(cmd: list[str], widget_busy: bool = True, memory_limit: int = 0) -> list[str]:
     """The command line of a lean kernel for the command line ``cmd`` of a kernel spec
     (unchanged unless it is ``python -m ipykernel_launcher ...``); ``widget_busy=False``
-    adds the lean kernel's ``--no-widget-busy``."""
+    adds the lean kernel's ``--no-widget-busy``, ``memory_limit`` [MiB] its address-space limit."""
     if cmd[1:3] == ["-m", LAUNCHER]:
         return [cmd[0], "-m", LEAN_LAUNCHER, *cmd[3:], "--HistoryManager.enabled=False",
-                *([] if widget_busy else [NO_WIDGET_BUSY])]
+                *([] if widget_busy else [NO_WIDGET_BUSY]),
+                *([f"{MEMORY_LIMIT}{int(memory_limit)}"] if memory_limit > 0 else [])]
     return list(cmd)
 
 
