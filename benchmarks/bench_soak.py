@@ -113,7 +113,8 @@ async def watch(server, ids: set[str], t0: float, end: float, every: float,
         rows.append(MemoryRow(time.monotonic() - t0, kernels, uss(server.proc), os.getloadavg()[0]))
         with contextlib.suppress(psutil.Error):  # a running record, should the run be cut short
             print(f"# t={rows[-1].t / 60:.1f} min: server USS {rows[-1].server:.1f} MiB, RSS "
-                  f"{server.proc.memory_info().rss / MiB:.1f} MiB; load {rows[-1].load:.2f}", flush=True)
+                  f"{server.proc.memory_info().rss / MiB:.1f} MiB; session kernels {len(kernels)} of "
+                  f"{len(ids)}; load {rows[-1].load:.2f}", flush=True)
         left = end - time.monotonic()
         if left <= 0:
             return

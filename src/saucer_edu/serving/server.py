@@ -331,6 +331,7 @@ class CappedKernelManager(AsyncMappingKernelManager):
         self._owner: dict[str, str] = {}  #: kernel id -> session token of its page
         self._preheated: set[str] = set()  #: kernels started for the preheated pool
         self._request_info_sent: set[str] = set()  #: pool kernels whose page info was delivered
+        self._rendering: set[str] = set()  #: kernels handed to a page that is still being sent
         self._refill_scheduled = False
         self._stopping = False
         self.refused = 0  #: page requests answered with the "server full" page
@@ -378,15 +379,26 @@ class CappedKernelManager(AsyncMappingKernelManager):
         that cookie reaches the kernel (with :attr:`tie_to_page`), and the page has
         :attr:`unconnected_timeout` seconds to connect its websocket."""
         self._owner[kernel_id] = token
-        self._started_at[kernel_id] = time.monotonic()  # the page's wait starts now
+        self._rendering.add(kernel_id)  # not culled as unconnected while the page is sent
+
+    def page_delivered(self, kernel_id: str) -> None:
+        """The page of ``kernel_id`` has been sent (the response finished): its script has
+        :attr:`unconnected_timeout` seconds from now to connect the websocket. (Under load the
+        app's page takes longer to run and send than that: timed from the hand-out, a class
+        arriving at once lost its kernels.)"""
+        self._rendering.discard(kernel_id)
+        if kernel_id not in self:
+            return
+        self._started_at[kernel_id] = time.monotonic()
         if self.unconnected_timeout > 0:
-            with_loop = asyncio.get_running_loop()
-            with_loop.call_later(self.unconnected_timeout + 0.1,
-                                 lambda: asyncio.ensure_future(self._shutdown_if_unconnected(kernel_id)))
+            asyncio.get_running_loop().call_later(
+                self.unconnected_timeout + 0.1,
+                lambda: asyncio.ensure_future(self._shutdown_if_unconnected(kernel_id)))
 
     async def _shutdown_if_unconnected(self, kernel_id: str) -> None:
         started = self._started_at.get(kernel_id)
         if (started is not None and kernel_id in self and kernel_id not in self._connected_once
+                and kernel_id not in self._rendering
                 and time.monotonic() - started >= self.unconnected_timeout):
             self.log.warning("Shutting down kernel %s: no page connected to it within %g s",
                              kernel_id, self.unconnected_timeout)
@@ -413,6 +425,7 @@ class CappedKernelManager(AsyncMappingKernelManager):
         # Voila's subclass returns before this for the kernels of its preheated pool
         started = self._started_at.get(kernel_id)
         if (self.unconnected_timeout > 0 and started is not None and kernel_id not in self._connected_once
+                and kernel_id not in self._rendering
                 and time.monotonic() - started > self.unconnected_timeout and kernel_id in self):
             self.log.warning("Shutting down kernel %s: no page connected to it within %g s",
                              kernel_id, self.unconnected_timeout)
@@ -437,6 +450,7 @@ class CappedKernelManager(AsyncMappingKernelManager):
         self._started_at.pop(kernel_id, None)
         self._connected_once.discard(kernel_id)
         self._owner.pop(kernel_id, None)
+        self._rendering.discard(kernel_id)
         self._preheated.discard(kernel_id)
         self._request_info_sent.discard(kernel_id)
         OncePerKernelRequestInfoHandler.kernel_gone(kernel_id)
@@ -519,11 +533,15 @@ def client_comm_message(frame: bytes | str, v1: bool) -> tuple[str, dict] | None
             header, content = msg.get("header") or {}, msg.get("content") or {}
         elif v1:
             n = struct.unpack("<Q", frame[:8])[0]
+            if not 5 < n <= MAX_PARTS:
+                raise ValueError("not a message frame")
             offs = struct.unpack("<" + "Q" * n, frame[8:8 * (n + 1)])
             header = json.loads(frame[offs[1]:offs[2]])
-            content = json.loads(frame[offs[4]:offs[5]]) if n > 5 else {}
+            content = json.loads(frame[offs[4]:offs[5]])
         else:
             n = struct.unpack("!I", frame[:4])[0]
+            if not 0 < n <= MAX_PARTS:
+                raise ValueError("not a message frame")
             offs = [*struct.unpack("!" + "I" * n, frame[4:4 * (n + 1)]), len(frame)]
             msg = json.loads(frame[offs[0]:offs[1]])
             header, content = msg.get("header") or {}, msg.get("content") or {}

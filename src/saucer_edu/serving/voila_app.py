@@ -69,13 +69,14 @@ class _HandingKernelManager:
     """The kernel manager as a page handler sees it: a kernel taken for the page (preheated or
     started) is tied to the page's session cookie (``handed_to_page``)."""
 
-    def __init__(self, km, token: str) -> None:
-        self._km, self._token = km, token
+    def __init__(self, km, token: str, handed: list[str]) -> None:
+        self._km, self._token, self._handed = km, token, handed
 
     def __getattr__(self, name):
         return getattr(self._km, name)
 
     def _hand(self, kernel_id: str) -> None:
+        self._handed.append(kernel_id)
         hand = getattr(self._km, "handed_to_page", None)
         if hand is not None:
             hand(kernel_id, self._token)
@@ -99,7 +100,17 @@ class AppPageHandler(TornadoVoilaHandler):
     @property
     def kernel_manager(self):
         km = self.settings["kernel_manager"]
-        return km if self._session is None else _HandingKernelManager(km, self._session)
+        if self._session is None:
+            return km
+        return _HandingKernelManager(km, self._session, self.__dict__.setdefault("_handed", []))
+
+    def on_finish(self):
+        km = self.settings["kernel_manager"]
+        for kernel_id in self.__dict__.get("_handed", ()):
+            delivered = getattr(km, "page_delivered", None)
+            if delivered is not None:
+                delivered(kernel_id)
+        super().on_finish()
 
     async def get(self, path=None):
         if not is_top_level_page_load(self.request.headers):
