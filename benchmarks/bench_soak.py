@@ -125,12 +125,14 @@ async def soak_run(server, sessions: int, minutes: float, interval: float, every
     grid = [round(-4.5 + 0.01 * j, 2) for j in range(901)]
     expected = {v: expected_readouts(phi_hat=v) for v in grid}
     t_open = time.monotonic()
-    opened = await asyncio.gather(*(WidgetSession.open(server.url, timeout=180) for _ in range(sessions)),
+    opened = await asyncio.gather(*(WidgetSession.open(server.url, timeout=600) for _ in range(sessions)),
                                   return_exceptions=True)
     open_s = time.monotonic() - t_open
     live = [s for s in opened if isinstance(s, WidgetSession)]
     failed = [f"{type(e).__name__}: {e}"[:200] for e in opened if not isinstance(e, WidgetSession)]
     ids = {s.kernel_id for s in live}
+    print(f"# {len(live)} of {sessions} sessions opened in {open_s:.0f} s", *failed[:3], sep="\n#   ",
+          flush=True)
     soak, rows = Soak(errors=[f"open: {x}" for x in failed]), []
     t0 = time.monotonic()
     end = t0 + 60 * minutes
