@@ -400,6 +400,7 @@ class CappedKernelManager(AsyncMappingKernelManager):
         if (started is not None and kernel_id in self and kernel_id not in self._connected_once
                 and kernel_id not in self._rendering
                 and time.monotonic() - started >= self.unconnected_timeout):
+            self._started_at.pop(kernel_id, None)  # once: not again at the next check
             self.log.warning("Shutting down kernel %s: no page connected to it within %g s",
                              kernel_id, self.unconnected_timeout)
             await self.shutdown_kernel(kernel_id)
@@ -427,6 +428,7 @@ class CappedKernelManager(AsyncMappingKernelManager):
         if (self.unconnected_timeout > 0 and started is not None and kernel_id not in self._connected_once
                 and kernel_id not in self._rendering
                 and time.monotonic() - started > self.unconnected_timeout and kernel_id in self):
+            self._started_at.pop(kernel_id, None)  # once: not again at the next check
             self.log.warning("Shutting down kernel %s: no page connected to it within %g s",
                              kernel_id, self.unconnected_timeout)
             await self.shutdown_kernel(kernel_id)
