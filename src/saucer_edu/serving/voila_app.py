@@ -26,10 +26,9 @@ hard limit and ZMQ's socket limit with it, and no log line can repeat without bo
 
 from __future__ import annotations
 
+import inspect
 import resource
 
-import zmq
-from jupyter_core.utils import ensure_async
 from jupyter_server.base.handlers import JupyterHandler
 from jupyter_server.services.kernels.handlers import KernelHandler
 from tornado import web
@@ -87,7 +86,9 @@ class _HandingKernelManager:
         return render_task, rendered, kernel_id
 
     async def start_kernel(self, *args, **kwargs):
-        kernel_id = await ensure_async(self._km.start_kernel(*args, **kwargs))
+        kernel_id = self._km.start_kernel(*args, **kwargs)
+        if inspect.isawaitable(kernel_id):
+            kernel_id = await kernel_id
         self._hand(kernel_id)
         return kernel_id
 
@@ -178,7 +179,7 @@ class SaucerVoila(Voila):
             km.tie_to_page = True
         context = getattr(km, "context", None)
         if context is not None:  # before any socket exists
-            context.set(zmq.MAX_SOCKETS, max(1024, _open_files_limit()))
+            context.max_sockets = max(1024, _open_files_limit())  # ZMQ_MAX_SOCKETS
         settings["xsrf_cookie_kwargs"] = {"samesite": "Lax"}
         return settings
 
