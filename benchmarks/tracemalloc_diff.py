@@ -31,7 +31,8 @@ def main() -> int:
     print("| growth [KiB] | blocks | where (file:line) |\n|---|---|---|")
     for d in s1.compare_to(s0, "lineno")[:a.top]:
         f = d.traceback[0]
-        print(f"| {d.size_diff / KiB:+.0f} | {d.count_diff:+d} | {f.filename.split('site-packages/')[-1]}:{f.lineno} |")
+        where = f.filename.split("site-packages/")[-1]
+        print(f"| {d.size_diff / KiB:+.0f} | {d.count_diff:+d} | {where}:{f.lineno} |")
     print("\nLargest growth by traceback:\n")
     for d in s1.compare_to(s0, "traceback")[:3]:
         print(f"{d.size_diff / KiB:+.0f} KiB, {d.count_diff:+d} blocks:")
