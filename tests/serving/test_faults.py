@@ -97,10 +97,14 @@ def test_a_raising_callback_shows_a_short_message_and_the_session_goes_on(faulty
             ]:
                 await s.update(s.find("saucer-phi_hat"), {"value": 1.2})
                 await s.ping()
+                n, box = s.count, s.find("saucer-message")
                 await send()
-                await s.ping()
-                await asyncio.sleep(0.3)  # the message is shown on the loop's next turn
-                await s.ping()
+                # the message is shown on the kernel loop's next turn: wait for the message
+                # area's next text (not for a time; a change may clear it first)
+                await s.wait_for(lambda m: m.msg_type == "comm_msg"
+                                 and m.content.get("comm_id") == box
+                                 and bool(m.content.get("data", {}).get("state", {}).get("value")),
+                                 30, since=n)
                 seen.append((what, s.message()))
             want = expected_readouts(phi_hat=0.9)["mean-speed"]
             await s.update(s.find("saucer-phi_hat"), {"value": 0.9})

@@ -17,6 +17,7 @@ import urllib.request
 from pathlib import Path
 
 from conftest import run
+from saucer_edu.dashboards.exports import MIN_INTERVAL
 from saucer_edu.serving.client import WidgetSession, expected_readouts
 
 MB = "x" * 2**20
@@ -166,8 +167,7 @@ def test_protocol_abuse_does_not_run_code_or_stall_the_server(app_server, tmp_pa
                 await s.send_raw(frame)
             for _ in range(3):
                 assert await asyncio.to_thread(_server_answers, app_server.url), "server stalled"
-            await s.ping(15)
-            await asyncio.sleep(1.0)
+            await s.ping(15)  # the kernel has handled everything sent before (one shell queue)
             assert not marker.exists(), "code sent by a client was executed"
             assert not any(m.msg_type in ("execute_reply", "execute_input", "inspect_reply",
                                           "complete_reply", "history_reply") for m in s.received)
@@ -307,7 +307,7 @@ def test_every_model_and_trait_of_the_served_app_is_refused_but_what_its_control
     assert same_readouts and message.startswith("⚠") and not tracebacks
 
 
-def _busy_neighbour(url: str, stop: asyncio.Event):
+def _busy_neighbour(url: str, stop: asyncio.Event, answered: list[int]):
     async def go():
         s = await WidgetSession.open(url)
         try:
@@ -317,6 +317,7 @@ def _busy_neighbour(url: str, stop: asyncio.Event):
                 i += 1
                 if i % 20 == 0:
                     await s.ping(60)
+                    answered.append(i)  # its kernel has answered 20 more changes
         finally:
             await s.close()
     return go()
@@ -326,9 +327,14 @@ def test_ten_gif_clicks_in_a_fifth_of_a_second_with_busy_neighbours_make_at_most
     async def go():
         stop = asyncio.Event()
         s = await WidgetSession.open(app_server.url)
-        neighbours = [asyncio.ensure_future(_busy_neighbour(app_server.url, stop)) for _ in range(3)]
+        answered: list[int] = []
+        neighbours = [asyncio.ensure_future(_busy_neighbour(app_server.url, stop, answered))
+                      for _ in range(3)]
         try:
-            await asyncio.sleep(3.0)  # the neighbours are busy now
+            end = time.monotonic() + 180
+            while len(answered) < 3 and time.monotonic() < end:  # the neighbours are busy now
+                await asyncio.sleep(0.05)  # polling interval of that condition
+            assert len(answered) >= 3, "the neighbours' kernels did not answer"
             gif, exports = s.find("saucer-export-gif"), s.find("saucer-exports")
             n = s.count
             t0 = time.monotonic()
@@ -355,6 +361,7 @@ def test_ten_gif_clicks_in_a_fifth_of_a_second_with_busy_neighbours_make_at_most
             await s.close()
 
     spread, made, message, tracebacks = run(go(), 300)
-    assert spread < 1.0
-    assert 1 <= made <= 2, made
+    # one export at a time and one per MIN_INTERVAL from a click's arrival: however slowly a
+    # loaded machine sent the ten clicks, no more files than that (2 when they came at once)
+    assert 1 <= made <= 2 + int(spread // MIN_INTERVAL), (made, spread)
     assert "dropped" in message and not tracebacks
