@@ -102,7 +102,7 @@ def test_a_raising_callback_shows_a_short_message_and_the_session_goes_on(faulty
                 # the message is shown on the kernel loop's next turn: wait for the message
                 # area's next text (not for a time; a change may clear it first)
                 await s.wait_for(lambda m: m.msg_type == "comm_msg"
-                                 and m.content.get("comm_id") == box
+                                 and m.content.get("comm_id") == box  # noqa: B023 - awaited here
                                  and bool(m.content.get("data", {}).get("state", {}).get("value")),
                                  30, since=n)
                 seen.append((what, s.message()))
