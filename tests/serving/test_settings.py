@@ -154,41 +154,47 @@ def test_lean_kernels_run_code_without_the_debugger_and_use_less_memory():
     assert uss[True] < uss[False] - 4, uss
 
 
-def test_a_lean_kernel_delivers_every_message_in_order_and_without_holding_it():
+def test_a_lean_kernel_delivers_every_message_in_order_and_without_holding_it(tmp_path):
     """The lean kernel wakes its IOPub thread once per loop step instead of once per message:
     nothing is lost or reordered (400 messages of one step), and a message sent inside a long
-    computation still leaves at once (progress while the step runs), not when it ends."""
-    from datetime import datetime, timezone
+    computation still leaves at once (progress while the step runs), not when it ends.
 
+    No clock decides it: after each progress message the kernel's loop waits until the client
+    says it has that message (a file the client's hook writes). A message held back to the
+    step's end would make the loop wait for ever; it gives up after 60 s and says so."""
     km, kc = _start_kernel(True)
     try:
         code = ("from IPython.display import display\n"
-                "import time\n"
+                "import os, time\n"
+                f"d = {str(tmp_path)!r}\n"
                 "for i in range(400): display(i)\n"
+                "held = []\n"
                 "for i in range(4):\n"
                 "    display(f'progress {i}')\n"
                 "    t = time.monotonic()\n"
-                "    while time.monotonic() - t < 0.4: pass\n"
-                "print('done')\n")
+                "    while not os.path.exists(os.path.join(d, f'got{i}')):\n"
+                "        if time.monotonic() - t > 60: held.append(i); break\n"
+                "print('held', held)\n")
         shown: list[str] = []
-        late: list[float] = []
+        printed: list[str] = []
 
         def hook(m):
             if m["msg_type"] == "display_data":
                 shown.append(m["content"]["data"]["text/plain"])
                 if "progress" in shown[-1]:
-                    sent = m["header"]["date"]
-                    late.append((datetime.now(timezone.utc) - sent).total_seconds())
+                    i = shown[-1].strip("'").split()[-1]
+                    (tmp_path / f"got{i}").write_text("")
+            elif m["msg_type"] == "stream":
+                printed.append(m["content"]["text"])
 
-        reply = kc.execute_interactive(code, timeout=60, output_hook=hook)
+        reply = kc.execute_interactive(code, timeout=400, output_hook=hook)
         assert reply["content"]["status"] == "ok"
     finally:
         kc.stop_channels()
         km.shutdown_kernel(now=True)
     assert shown == [str(i) for i in range(400)] + [f"'progress {i}'" for i in range(4)]
-    # each progress message arrives while the loop still runs (held to the step's end, the
-    # last would wait 0.4 s); the first may queue behind the 400 the client is still reading
-    assert max(late[1:]) < 0.2, late
+    # every progress message reached the client while the kernel's loop was still running
+    assert "".join(printed).strip() == "held []", printed
 
 
 @pytest.mark.parametrize("widget_busy", [False, True])
