@@ -21,6 +21,12 @@ ROOT = Path(__file__).resolve().parents[1]
 
 #: notebook -> one tuple of answer strings per question, in order
 ANSWERS: dict[str, list[tuple[str, ...]]] = {
+    "00_added_mass_and_the_fluid.ipynb": [
+        ("98.17", "\\alpha/\\beta)^2 = 4"),  # (392.7 J/m broadside equals M + m = 392.7 kg/m: not a clue)
+        ("76°", "atan 4"),
+        ("6.903", "moves no fluid"),
+        ("quadruples", "24.54"),
+    ],
     "01_equations_of_motion.ipynb": [
         ("cannot swim", "\\Lambda = 0", "Λ = 0", "0.25"),
         ("changes sign", "0.1071"),
@@ -75,6 +81,7 @@ ANSWERS: dict[str, list[tuple[str, ...]]] = {
 #: notebook -> the numbers of its conceptual questions (the lecturer's guide gives the setting
 #: that reveals each)
 CONCEPTUAL: dict[str, tuple[int, ...]] = {
+    "00_added_mass_and_the_fluid.ipynb": (2, 3, 4),   # impulse along?, circle, double speed
     "01_equations_of_motion.ipynb": (1, 2, 4, 5),      # circle, swap, no fluid, same added mass
     "02_tumbling.ipynb": (2, 4, 5),                   # double, opposite offset, quarter turn
     "03_zigzag.ipynb": (3, 4, 5),                     # turn the rail, half a turn, along the rail

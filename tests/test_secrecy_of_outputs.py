@@ -73,7 +73,7 @@ def _found(form: str, text: str) -> re.Match | None:
 
 
 def test_lectures_and_site_print_no_homework_answer(printed):
-    assert len(printed) >= len(LECTURES) == 7
+    assert len(printed) >= len(LECTURES) == len(list((ROOT / "notebooks").glob("0*.ipynb"))) >= 8
     assert all(len(printed[p.name]) > 200 for p in LECTURES), "every lecture prints something"
     values = list(_plain_values())
     assert len(values) >= 20
