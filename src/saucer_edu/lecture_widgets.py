@@ -614,7 +614,7 @@ def drag(c_xi: float = 0.0, c_eta: float = 0.0) -> LectureWidget:
         ax.axhline(res["ideal"], color=plots.PALETTE["body"], ls="--", label="ideal fluid")
         if res["steady"] is not None:
             ax.axhline(res["steady"], color="#555", ls=":", label="after long times")
-        ax.set(xlabel="period", ylabel="speed [dimensionless]", ylim=(0, None))
+        ax.set(xlabel="period number [dimensionless]", ylabel="speed [dimensionless]", ylim=(0, None))
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="best")
 

@@ -822,7 +822,8 @@ def charts(summary: Summary, samples: int = 240) -> list[Chart]:
             lines.append(Series("after long times", ends, np.full(2, s.drag_steady),
                                 color="green"))
         out.append(Chart(
-            "drag", "with drag (beyond the paper): speed over each period from rest", "period",
+            "drag", "with drag (beyond the paper): speed over each period from rest",
+            "period number [dimensionless]",
             "speed over the period" + _unit(s.velocity_unit), tuple(lines),
             note=f"c_ξ = {s.state.drag_xi:g}, c_η = {s.state.drag_eta:g}; body angle held"))
     if s.budget is not None:
