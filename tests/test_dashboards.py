@@ -11,7 +11,7 @@ import pytest
 import saucer_edu as se
 from saucer_edu import state as st
 from saucer_edu.dashboards import Dashboard
-from saucer_edu.view import unpack_frames
+from saucer_edu.widgets.view import unpack_frames
 from widget_support import from_browser
 
 
@@ -373,7 +373,7 @@ def test_fourier_tabs_build_their_controls_when_first_selected():
 
 
 def test_the_drawing_opens_with_its_description(dash):
-    from saucer_edu.dashboards import app as app_module
+    from saucer_edu.dashboards import markup
 
     assert dash.drawing_box.children == (dash.drawing_toggle,)
     dash.drawing_toggle.value = True
@@ -381,7 +381,7 @@ def test_the_drawing_opens_with_its_description(dash):
     html = dash.drawing.value
     for symbol in ("ξ, η", "φ", "ψ", "ζ", "σ", "μ₁", "μ₂"):
         assert symbol in html
-    if app_module._DRAWING.is_file():  # static/robot.svg: the picture with the words as alt
+    if markup._DRAWING.is_file():  # static/robot.svg: the picture with the words as alt
         assert 'alt="Drawing of the robot.' in html and "image/svg+xml;base64," in html
     else:
         assert "not installed" in html
@@ -427,7 +427,7 @@ def test_drag_control_is_off_by_default_and_shows_the_speed_per_period(dash):
     steady = float(np.hypot(*se.steady_mean_velocity(robot, gait, s.omega, drag)))
     shown = numbers(readout(dash, "saucer-drag-speed"))
     assert shown[0] == pytest.approx(per[0], rel=1e-3) and shown[-1] == pytest.approx(steady, rel=1e-3)
-    assert "drag_xi=0.05" in dash._share_html() and "drag_eta=0.2" in dash._share_html()
+    assert "drag_xi=0.05" in dash.readouts.value and "drag_eta=0.2" in dash.readouts.value  # link
     dash.plots_toggle.value = True
     assert "drag" in dash.charts_view.charts()
     typed(dash.controls["drag_eta"], "-1")             # refused with a message, app still working

@@ -243,7 +243,7 @@ def test_a_refused_message_sends_the_last_good_state_back(dash):
 
 
 def test_a_widget_class_can_opt_in_with_its_own_allow_list():
-    from saucer_edu.dashboards import BrowserGuard
+    from saucer_edu.widgets.guard import BrowserGuard
 
     class Knob(W.IntSlider):
         _browser_writable = {"value": lambda w, x: None if x in (1, 2, 3) else "knob: 1, 2 or 3"}

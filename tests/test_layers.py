@@ -1,6 +1,9 @@
-"""Layers: the physics imports numpy and scipy only; its modules import each other in one order."""
+"""Layers: the physics imports numpy and scipy only and its modules import each other in one
+order; the app's view model (``state``) is pure; widgets know no app module; the dashboards
+reach the physics through ``state`` only; framework internals only in ``adapters``."""
 
 import ast
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -76,3 +79,84 @@ def test_dashboards_import_nothing_from_serving():
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert res.returncode == 0, res.stderr
     assert res.stdout.strip() == "[]", res.stdout
+
+
+def _imports_of_package(folder: Path) -> dict[Path, set[str]]:
+    """``{file: top-level saucer_edu modules it imports}`` for every file of ``folder``
+    (``from .. import x`` / ``from ..x import y`` / ``import saucer_edu.x``)."""
+    out = {}
+    for path in sorted(folder.glob("*.py")):
+        mods = set()
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf8"))):
+            if isinstance(node, ast.ImportFrom) and node.level == 2:
+                mods.update([node.module.split(".")[0]] if node.module else
+                            [a.name for a in node.names])
+            elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module \
+                    and node.module.startswith("saucer_edu."):
+                mods.add(node.module.split(".")[1])
+            elif isinstance(node, ast.Import):
+                mods.update(a.name.split(".")[1] for a in node.names
+                            if a.name.startswith("saucer_edu."))
+        out[path] = mods
+    return out
+
+
+def test_the_import_check_sees_parent_package_imports(tmp_path):
+    (tmp_path / "m.py").write_text("from .. import state as st\nfrom ..core import x\n"
+                                   "def f():\n    import saucer_edu.plots\n"
+                                   "from .guard import g\n")
+    assert _imports_of_package(tmp_path)[tmp_path / "m.py"] == {"state", "core", "plots"}
+
+
+def test_widgets_import_no_app_module():
+    """A widget draws what it is sent: it may use the adapters, nothing else of the package."""
+    bad = {p.name: m - {"adapters"} for p, m in _imports_of_package(SRC / "widgets").items()
+           if m - {"adapters"}}
+    assert not bad, bad
+
+
+def test_dashboards_reach_the_physics_through_state_only():
+    """No ``core`` in the dashboards; matplotlib figures (``plots``) only for the exports."""
+    bad = {p.name: m & {"core", "plots"} - ({"plots"} if p.name == "exports.py" else set())
+           for p, m in _imports_of_package(SRC / "dashboards").items()}
+    assert not any(bad.values()), bad
+
+
+def test_state_is_pure():
+    """The view model imports no widget and no plotting library (a kernel that only
+    evaluates states does not load them)."""
+    code = (
+        "import sys, saucer_edu.state\n"
+        "bad = [m for m in sys.modules if m.split('.')[0] in "
+        "('matplotlib', 'ipywidgets', 'anywidget', 'traitlets')]\n"
+        "print(bad)\n"
+        "raise SystemExit(1 if bad else 0)\n"
+    )
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert res.returncode == 0, res.stdout + res.stderr
+    assert set().union(*_imports_of_package(SRC / "state").values()) <= {"core"}
+
+
+#: Private attributes of ipywidgets the app needs (adapters/ipywidgets.py wraps them).
+IPYWIDGETS_INTERNALS = re.compile(
+    r"_property_lock|_lock_property|\._send\(|_widget_construction_callback|_handle_custom_msg"
+    r"|_msg_callbacks")
+
+
+def test_framework_internals_only_in_the_adapters():
+    found = []
+    for path in sorted(SRC.rglob("*.py")):
+        rel = path.relative_to(SRC)
+        if rel.parts[0] == "adapters":
+            continue
+        for i, line in enumerate(path.read_text(encoding="utf8").splitlines(), start=1):
+            if IPYWIDGETS_INTERNALS.search(line):
+                found.append(f"{rel}:{i}: {line.strip()}")
+    assert not found, "use saucer_edu.adapters.ipywidgets instead:\n" + "\n".join(found)
+
+
+def test_the_internals_check_finds_them():
+    for line in ("with self._lock_property(text=t):", "'value' in w._property_lock",
+                 "self._send({'method': 'echo_update'})", "W.Widget._widget_construction_callback"):
+        assert IPYWIDGETS_INTERNALS.search(line), line
+    assert not IPYWIDGETS_INTERNALS.search("self._really_send(*args)")

@@ -143,7 +143,7 @@ def test_a_chart_that_cannot_be_drawn_leaves_the_rest_of_the_app_working(monkeyp
     import saucer_edu.dashboards.app as app_module
 
     d = Dashboard(plots=True)
-    before = d.view.chart_data  # the charts travel in the view's message
+    before = d.charts_view.data
 
     def broken(charts):
         raise ValueError("a chart series contains NaN or infinite values")
@@ -153,7 +153,7 @@ def test_a_chart_that_cannot_be_drawn_leaves_the_rest_of_the_app_working(monkeyp
     assert d.message.value.startswith("⚠ The plots cannot be drawn")
     speed = f"{d.summary.speed:.6g}"
     assert speed in d.view.announce and speed in d.readouts.value  # the view and readouts moved on
-    assert d.view.chart_data == before  # the last good charts stay
+    assert d.charts_view.data == before  # the last good charts stay
     def crash(charts):
         raise ZeroDivisionError("float division by zero")
 
@@ -163,7 +163,7 @@ def test_a_chart_that_cannot_be_drawn_leaves_the_rest_of_the_app_working(monkeyp
     assert d.message.value == "⚠ The plots cannot be drawn for this state (ZeroDivisionError)."
     monkeypatch.undo()
     d.set(phi_hat=1.4)
-    assert d.message.value == "" and d.view.chart_data != before
+    assert d.message.value == "" and d.charts_view.data != before
 
 
 def test_most_efficient_for_phi_hat_zero_is_a_message():
@@ -191,7 +191,7 @@ def test_path_png_says_and_shows_the_same_number_of_periods():
 
 
 def test_bad_shape_data_is_refused_by_pack_shape():
-    from saucer_edu.view import pack_shape
+    from saucer_edu.widgets.view import pack_shape
 
     with pytest.raises(ValueError, match="inconsistent sizes"):
         pack_shape([0, 1, 2], [0, 1], [0, 1], [0, 1], np.zeros((2, 2)), np.zeros((2, 2)), [0, 0])
@@ -205,18 +205,17 @@ def test_the_browser_can_change_nothing_in_the_panels():
     from widget_support import from_browser
 
     d = Dashboard(plots=True)
-    spec, info = list(d.view.chart_spec), dict(d.view.shape_info)
+    spec, info = list(d.charts_view.spec), dict(d.view.shape_info)
     from_browser(d.charts_view, {"spec": [{"key": "forged"}]})
-    from_browser(d.charts_view, {"source": None})
+    from_browser(d.charts_view, {"projector": True})
     from_browser(d.view, {"shape_info": {"message": "forged"}})
-    from_browser(d.view, {"chart_spec": [{"key": "forged"}]})
-    assert d.view.chart_spec == spec and d.view.shape_info == info
-    assert d.charts_view.source is d.view and d.charts_view.spec == []
+    assert d.charts_view.spec == spec and d.view.shape_info == info
+    assert not d.charts_view.projector
     assert "not allowed" in d.message.value or "may not" in d.message.value, d.message.value
 
 
 def test_charts_bundle_never_writes_to_the_kernel():
-    from saucer_edu.charts import ChartsView
+    from saucer_edu.widgets.charts import ChartsView
 
     w = ChartsView()
     assert re.search(r"export default|export \{[^}]*\bas default\b", w._esm)
@@ -224,10 +223,10 @@ def test_charts_bundle_never_writes_to_the_kernel():
     assert "save_changes(" not in w._esm and "model.set(" not in w._esm
 
 
-def test_every_picture_of_a_change_travels_in_one_message(monkeypatch):
-    """With every panel open, a slider move sends the trajectory, the shape-space panel and
-    the charts in the view's one message (the browser paints them in the same frame); the
-    charts widget itself sends nothing. The charts drawn are the library's."""
+def test_every_picture_of_a_change_travels_in_one_message_of_its_widget(monkeypatch):
+    """With every panel open, a slider move sends the trajectory and the shape-space panel in
+    the view's one message, then the charts in the charts widget's one message (each widget
+    owns the data it draws). The charts drawn are the library's."""
     import ipywidgets as W
 
     from widget_support import from_browser
@@ -239,32 +238,32 @@ def test_every_picture_of_a_change_travels_in_one_message(monkeypatch):
         sent.append((self, msg)), orig(self, msg, buffers))[1])
     from_browser(d.controls["phi_hat"].slider, {"value": 1.3})
     assert d.state.phi_hat == 1.3
-    assert not [m for w, m in sent if w is d.charts_view]
-    pictures = [set(m["state"]) | {p[0] for p in m["buffer_paths"]} for w, m in sent
-                if w is d.view]
-    assert len(pictures) == 1  # binary traits travel as the message's buffers
-    assert {"frames", "shape_frames", "chart_data", "chart_spec"} <= pictures[0]
+
+    def traits(m: dict) -> set[str]:  # binary traits travel as the message's buffers
+        return set(m["state"]) | {p[0] for p in m["buffer_paths"]}
+
+    pictures = [(w, traits(m)) for w, m in sent if w in (d.view, d.charts_view)]
+    assert [w for w, _ in pictures] == [d.view, d.charts_view]
+    assert {"frames", "shape_frames"} <= pictures[0][1] and {"data", "spec"} <= pictures[1][1]
     c = d.charts_view.charts()
     assert c["speed"]["series"][1]["x"][0] == 1.3  # the current φ̂, marked on the sweep
+    expected = st.charts(d.summary)
+    assert list(c) == [x.key for x in expected]
+    np.testing.assert_array_equal(c["sigma"]["series"][0]["y"], expected[2].series[0].y)
     d.plots_toggle.value = False  # closed: the charts are not sent
     sent.clear()
     from_browser(d.controls["phi_hat"].slider, {"value": 1.4})
     assert [m for w, m in sent if w is d.view]
-    assert not [m for w, m in sent if w is d.view and ["chart_data"] in m["buffer_paths"]]
+    assert not [m for w, m in sent if w is d.charts_view]
 
 
-def test_a_charts_source_must_carry_charts():
-    from saucer_edu.charts import ChartsView
-    from saucer_edu.view import SaucerView
+def test_charts_are_drawn_from_what_pack_charts_sends():
+    from saucer_edu.widgets.charts import ChartsView, pack_charts
 
-    with pytest.raises(Exception, match="chart_data and chart_spec"):
-        ChartsView(source=ChartsView())
-    v = SaucerView()
-    w = ChartsView(source=v)
     d = Dashboard(plots=True)
-    w.set_packed(*d.charts_view.packed())
-    assert w.spec == [] and v.chart_spec == d.view.chart_spec and list(w.charts()) == list(
-        d.charts_view.charts())
-    alone = ChartsView()
-    alone.set_packed(*d.charts_view.packed())
-    assert alone.data == d.view.chart_data and list(alone.charts()) == list(w.charts())
+    w = ChartsView()
+    w.set_packed(*pack_charts(st.charts(d.summary)), projector=True)
+    assert w.projector and w.data == d.charts_view.data and w.spec == d.charts_view.spec
+    assert list(w.charts()) == list(d.charts_view.charts())
+    with pytest.raises(TypeError, match="unknown trait: colour"):
+        w.set_packed(b"", [], colour="red")

@@ -16,10 +16,13 @@ from saucer_edu import state as st
 
 
 def test_everything_derives_from_the_registry():
-    assert dict(st.BOUNDS) == {n: p.bounds for n, p in st.PARAMS.items()}
-    assert dict(st.LABELS) == {n: p.label for n, p in st.PARAMS.items()}
+    from saucer_edu.state.registry import STATE_NAMES
+
     d = st.AppState()
+    keys = [p.key for p in st.PARAMS.values()]
+    assert len(set(keys)) == len(keys), "two parameters share a URL key"
     for n, p in st.PARAMS.items():
+        assert n == p.name and n.isidentifier() and n not in st.CHOICES and n not in STATE_NAMES
         lo, hi = p.bounds
         assert lo <= p.default <= hi and getattr(d, n) == p.default, n
         slo, shi = p.slider_range
@@ -124,11 +127,9 @@ def new_param():
         fmt=".4g",
         readout=True,
     )
-    st.register(p)
-    try:
+    with pytest.MonkeyPatch.context() as mp:  # adding a parameter is adding one entry
+        mp.setitem(st.PARAMS, "tilt", p)
         yield p
-    finally:
-        st.unregister("tilt")
     assert "tilt" not in st.PARAMS
 
 
@@ -163,17 +164,15 @@ def test_a_registered_parameter_is_validated_linked_controlled_and_read_out(new_
     assert c not in d.gait_box.children
 
 
-def test_register_refuses_bad_entries(new_param):
-    with pytest.raises(ValueError, match="taken"):
-        st.register(new_param)
-    with pytest.raises(ValueError, match="taken"):
-        st.register(dataclasses.replace(new_param, name="gait"))
-    with pytest.raises(ValueError, match="URL key"):
-        st.register(dataclasses.replace(new_param, name="tilt2"))  # same URL key "th"
-    with pytest.raises(ValueError, match="bounds"):
-        st.register(st.Param("tilt3", "x", 5.0, (0.0, 1.0)))
-    with pytest.raises(ValueError, match="built-in"):
-        st.unregister("phi_hat")
+def test_one_value_is_parsed_by_its_parameter():
+    p = st.PARAMS["phi_hat"]
+    assert p.parse("1.5") == 1.5 and p.parse(" −0.25 ") == -0.25 and p.parse(np.float32(2)) == 2.0
+    for bad, why in (("abc", "not a number"), (True, "not a number"), (None, "not a number"),
+                     ("1" * 65, "too long"), (math.inf, "finite"), (9.0, "between -5 and 5"),
+                     ([1.0], "list is not a number")):
+        with pytest.raises(ValueError, match=f"φ̂.*{why}|{why}"):
+            p.parse(bad)
+    assert st.AppState().replace(phi_hat="1.5").phi_hat == p.parse("1.5")
 
 
 def test_every_preset_has_a_plain_name_and_a_one_line_tooltip():

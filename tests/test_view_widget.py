@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import traitlets
 
-from saucer_edu.view import FIELDS, SaucerView, pack_frames, unpack_frames
+from saucer_edu.widgets.view import FIELDS, SaucerView, pack_frames, unpack_frames
 
 
 def series(n=50):

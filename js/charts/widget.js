@@ -1,30 +1,14 @@
-// saucer_edu.charts -- the app's plots panel, drawn in the browser (anywidget entry).
+// saucer_edu.widgets.charts -- the app's plots panel, drawn in the browser (anywidget entry).
 //
-// The kernel sends every chart once per change (trait `data`: float64 little-endian; trait
-// `spec`: what each slice is). With a `source` (the app's view, a widget reference), the
-// charts are that model's `chart_data` and `chart_spec`: they arrive in the view's message
-// and are painted in the same frame as the view. Each chart gets its own canvas with
+// The kernel sends every chart once per change, in one message (trait `data`: float64
+// little-endian; trait `spec`: what each slice is). Each chart gets its own canvas with
 // role="img" and a description. Nothing is sent to the kernel.
 
 import { el } from "../shared/dom.js";
 import { drawChart } from "./draw.js";
 import { describeChart, readCharts } from "./spec.js";
 
-/** The model that carries the charts and its trait names: the source, or this model. */
-async function chartSource(model, host) {
-  const ref = model.get("source");
-  if (!ref) return { src: model, keys: ["data", "spec"], error: "" };
-  try {
-    if (!host || typeof host.getModel !== "function") throw new Error("no widget host");
-    return { src: await host.getModel(ref), keys: ["chart_data", "chart_spec"], error: "" };
-  } catch (e) {
-    return { src: model, keys: ["data", "spec"], error: `the charts' source is missing (${e})` };
-  }
-}
-
-async function render({ model, el: host, host: widgets }) {
-  const { src, keys, error: sourceError } = await chartSource(model, widgets);
-  const [dataKey, specKey] = keys;
+function render({ model, el: host }) {
   const root = el("div", { class: "saucer-charts", "data-draws": "0" });
   const banner = el("div", { class: "saucer-charts-message", role: "status" });
   banner.hidden = true;
@@ -35,8 +19,7 @@ async function render({ model, el: host, host: widgets }) {
   let cells = [];
 
   function rebuild() {
-    const { charts, errors } = readCharts(src.get(specKey), src.get(dataKey));
-    if (sourceError) errors.push(sourceError);
+    const { charts, errors } = readCharts(model.get("spec"), model.get("data"));
     const projector = !!model.get("projector");
     root.classList.toggle("saucer-projector", projector);
     if (cells.length !== charts.length || cells.some((c, i) => c.key !== charts[i].key)) {
@@ -84,8 +67,7 @@ async function render({ model, el: host, host: widgets }) {
   }
 
   // new data: draw as soon as the message has been handled (one microtask joins the
-  // message's trait changes), so the charts reach the same composite as the view's frame
-  // instead of waiting for the next animation frame
+  // message's trait changes) instead of waiting for the next animation frame
   let queued = false;
   function drawSoon() {
     if (queued || destroyed) return;
@@ -95,12 +77,8 @@ async function render({ model, el: host, host: widgets }) {
       if (!destroyed) rebuild();
     });
   }
-  const events = [
-    [src, `change:${dataKey}`],
-    [src, `change:${specKey}`],
-    [model, "change:projector"],
-  ];
-  for (const [m, ev] of events) m.on(ev, drawSoon);
+  const events = ["change:data", "change:spec", "change:projector"];
+  for (const ev of events) model.on(ev, drawSoon);
   const ro = typeof ResizeObserver !== "undefined" ? new ResizeObserver(request) : null;
   if (ro) ro.observe(root);
   request();
@@ -108,7 +86,7 @@ async function render({ model, el: host, host: widgets }) {
     destroyed = true;
     if (rafId) cancelAnimationFrame(rafId);
     if (ro) ro.disconnect();
-    for (const [m, ev] of events) m.off(ev, drawSoon);
+    for (const ev of events) model.off(ev, drawSoon);
   };
 }
 

@@ -1,4 +1,4 @@
-// saucer_edu.dashboards.slider -- an accessible slider for one parameter (anywidget entry).
+// saucer_edu.widgets.slider -- an accessible slider for one parameter (anywidget entry).
 //
 // A WAI-ARIA slider (role="slider", named by the parameter's label, value spoken with its
 // unit): arrows step, Shift + arrows fine steps, PageUp/PageDown ten steps, Home/End the

@@ -1,5 +1,5 @@
 // Synthetic trajectories for the unit tests, packed as the kernel packs them
-// (saucer_edu.view.pack_frames: float64 little-endian, row-major).
+// (saucer_edu.widgets.view.pack_frames: float64 little-endian, row-major).
 
 export const FIELDS = ["t", "X", "Y", "phi", "xi", "eta", "spin", "X0x", "X0y", "Vsx", "Vsy"];
 
@@ -50,7 +50,7 @@ export function data(fns, { span, n, period, fields = FIELDS }) {
   return { fields, nSamples: n, frames: packed(fns, span, n, fields), period };
 }
 
-/** Defaults of readScene (saucer_edu.view.SaucerView's traits). */
+/** Defaults of readScene (saucer_edu.widgets.view.SaucerView's traits). */
 export function scene(over = {}) {
   return {
     semiAxes: [1, 0.6],

@@ -22,7 +22,7 @@ import numpy as np
 from playwright.sync_api import sync_playwright
 
 import saucer_edu as se
-from saucer_edu.view import FIELDS, pack_frames
+from saucer_edu.widgets.view import FIELDS, pack_frames
 
 CHROMIUM = os.environ.get("SAUCER_CHROMIUM", "/usr/bin/chromium")
 

@@ -47,7 +47,7 @@ from matplotlib.figure import Figure
 from scipy import special
 
 from . import core, plots
-from .dashboards import BrowserGuard
+from .widgets.guard import BrowserGuard
 
 __all__ = [
     "LectureWidget", "Slider", "added_mass", "bessel", "drag", "engineering", "epsilon", "flow", "rail",
@@ -101,7 +101,7 @@ class LectureWidget(W.VBox):
         self.message = W.HTML(value="")
         self.message.add_class("saucer-lw-message")
         # every model of this widget is guarded: the browser may only move a slider, to a JSON
-        # number within its range (saucer_edu.dashboards.guard); anything else is refused here
+        # number within its range (saucer_edu.widgets.guard); anything else is refused here
         self.guard = BrowserGuard(self._reject)
         self.sliders: dict[str, W.FloatSlider] = {}
         with self.guard.owning():

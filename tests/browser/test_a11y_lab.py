@@ -2,7 +2,7 @@
 
 A notebook with ``Dashboard(plots=True)`` is run in JupyterLab with the keyboard (Shift+Enter);
 axe-core checks the dashboard's output with the WCAG 2.0/2.1 A and AA rules, and the charts,
-whose data travels in the view's message, are drawn there too. JupyterLab's own chrome
+drawn from their own widget's data, are drawn there too. JupyterLab's own chrome
 (menus, file browser) is not ours and is left out of the check.
 """
 
@@ -126,8 +126,8 @@ def test_axe_on_the_dashboard_in_jupyterlab(page_factory, lab, output_dir):
                          " #jp-main-statusbar'); return !!s; }", timeout=120_000)
     run_first_cell_until_drawn(pg)
     charts = pg.get_attribute(".saucer-charts", "data-charts")
-    assert charts == "speed energy-split sigma energy-budget", charts  # from the view's model
-    assert pg.locator(".saucer-charts-message").is_hidden()  # no error: the source was found
+    assert charts == "speed energy-split sigma energy-budget", charts  # from the charts widget
+    assert pg.locator(".saucer-charts-message").is_hidden()  # no error: every chart was drawn
     wait_view_idle(pg)
     pg.screenshot(path=str(output_dir / "a11y_jupyterlab.png"))
     pg.add_script_tag(content=AXE_JS.read_text(encoding="utf8"))

@@ -1,16 +1,19 @@
-"""Widget dashboards: the app, its building blocks, what the browser may change, exports.
+"""The app: widgets composed and wired to :mod:`saucer_edu.state`.
 
-* :mod:`~saucer_edu.dashboards.app` -- :class:`Dashboard`, the whole app;
-* :mod:`~saucer_edu.dashboards.widgets` -- shared layouts, :class:`ParamControl`;
-* :mod:`~saucer_edu.dashboards.guard` -- :class:`BrowserGuard`, the one allow-list of
-  browser messages for every model of an app (other panels opt in with it);
+* :mod:`~saucer_edu.dashboards.app` -- :class:`Dashboard`, the whole app: wiring only;
+* :mod:`~saucer_edu.dashboards.layout` -- the page, built in small functions;
+* :mod:`~saucer_edu.dashboards.markup` -- the HTML of the readouts, links and captions;
+* :mod:`~saucer_edu.dashboards.param_control` -- :class:`ParamControl`, one parameter's
+  slider and number box;
+* :mod:`~saucer_edu.dashboards.parts` -- the style sheet, shared layouts, boxes, buttons;
 * :mod:`~saucer_edu.dashboards.exports` -- CSV/GIF/PNG downloads, one at a time.
 
-Nothing here imports :mod:`saucer_edu.serving`: the app notebook wires serving concerns.
+The widgets themselves (view, charts, slider, guard) are in :mod:`saucer_edu.widgets`.
+Nothing here imports :mod:`saucer_edu.core` (the physics is reached through
+:mod:`saucer_edu.state`) or :mod:`saucer_edu.serving` (the app notebook wires serving).
 """
 
 from .app import Dashboard
-from .guard import BrowserGuard
-from .widgets import ParamControl
+from .param_control import ParamControl
 
-__all__ = ["BrowserGuard", "Dashboard", "ParamControl"]
+__all__ = ["Dashboard", "ParamControl"]

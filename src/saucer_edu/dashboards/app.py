@@ -8,7 +8,7 @@ is open; matplotlib only makes the exports).
 
 Which parameters are shown where comes from the registry (:data:`saucer_edu.state.PARAMS`,
 their ``groups``); what the browser may send is decided by one
-:class:`~saucer_edu.dashboards.guard.BrowserGuard` for every model of the app. Serving
+:class:`~saucer_edu.widgets.guard.BrowserGuard` for every model of the app. Serving
 concerns (tracebacks of callbacks, the page's query string under Voila) are wired by the
 app notebook, not here.
 """
@@ -16,25 +16,25 @@ app notebook, not here.
 from __future__ import annotations
 
 import asyncio
-import base64
 import dataclasses
 import functools
 import html
 import math
 import sys
 from collections.abc import Callable
-from pathlib import Path
 
 import ipywidgets as W
 import numpy as np
 
 from .. import state as st
-from ..charts import ChartsView, pack_charts
-from ..view import SaucerView, pack_shape
+from ..widgets.charts import pack_charts
+from ..widgets.guard import BrowserGuard
+from ..widgets.view import pack_shape
 from . import exports as ex
-from .guard import BrowserGuard
-from .widgets import ParamControl, app_css, box, button, name_for_messages, shared
-from .widgets import html as html_widget
+from . import layout, markup
+from .param_control import ParamControl
+from .parts import box
+from .parts import html as html_widget
 
 __all__ = ["Dashboard"]
 
@@ -50,20 +50,6 @@ def _owning(method):
     return wrapper
 
 
-def _label_html(label: str) -> str:
-    """A readout label that may wrap between its words but never inside its formula: from the
-    first word that is not plain letters on, the label is one unbreakable ``saucer-formula``
-    (``energy ratio`` | ``⟨|Ṽ*|²⟩/|V̄*|²``; ``Λ = λ₂ − λ₁`` whole)."""
-    words = label.split(" ")
-    plain = lambda w: w.isascii() and w.replace("-", "").isalpha()  # noqa: E731 ("kinetic-energy")
-    i = next((k for k, w in enumerate(words) if not plain(w)), len(words))
-    head = html.escape(" ".join(words[:i]))
-    if i == len(words):
-        return head
-    formula = html.escape("\u00a0".join(words[i:]))
-    return f"{head} <span class='saucer-formula'>{formula}</span>".lstrip()
-
-
 class Dashboard(W.VBox):
     """The whole saucer app: presets, robot and gait controls, animated view, readouts,
     plots, share link and export.
@@ -71,7 +57,7 @@ class Dashboard(W.VBox):
     Parameters
     ----------
     preset : str, optional
-        Name of one of :func:`saucer_edu.core.examples.presets`.
+        Name of one of the paper's presets (:func:`saucer_edu.state.preset_names`).
     query : str, optional
         A URL query string (``gait=zigzag&lambda1=0.3&...``), applied after ``preset``.
     plots : bool
@@ -122,183 +108,59 @@ class Dashboard(W.VBox):
             *st.params_in("drag"),
         ):
             self.controls[name]  # noqa: B018 - create what is on screen at start
-        self.robot_mode = W.ToggleButtons(
-            options=[("λ₁, λ₂", "lambdas"), ("ellipse (SI)", "ellipse"), ("masses", "physical")],
-            value=s.robot,
-            style=shared("toggles_style"),
-        )
-        self.robot_mode.add_class("saucer-robot")
-        self.gait_mode = W.ToggleButtons(
-            options=[("zigzag", "zigzag"), ("tumbling", "tumbling"), ("smooth start", "smooth")],
-            value=s.gait,
-            style=shared("toggles_style"),
-        )
-        self.gait_mode.add_class("saucer-gait")
-        self.k = W.Dropdown(
-            options=list(st.K_CHOICES), value=s.k, description="k", layout=W.Layout(width="150px")
-        )
-        self.k.add_class("saucer-k")
-        self.units = W.ToggleButtons(
-            options=[("dimensionless", "dimensionless"), ("SI", "SI")],
-            value=s.units,
-            style={"button_width": "auto"},
-            tooltips=["lengths and times in the paper's units", "metres, seconds and kilograms"],
-        )
-        self.units.add_class("saucer-units")
-        self.projector = W.Checkbox(value=s.projector, description="projector mode", indent=False)
-        for w, text in (
-            (self.robot_mode, "robot"),
-            (self.gait_mode, "gait"),
-            (self.k, "k"),
-            (self.units, "units"),
-            (self.projector, "projector mode"),
-        ):
-            name_for_messages(w, text)
-        self.projector.add_class("saucer-projector-toggle")
-        for w in (self.robot_mode, self.gait_mode, self.k, self.units):
-            w.observe(lambda c: self._changed(), "value")
-        self.robot_mode.observe(lambda c: self._relayout(), "value")
-        self.gait_mode.observe(lambda c: self._relayout(), "value")
-        self.projector.observe(self._projector, "value")
-
-        presets = st.preset_names()
-        self.preset_buttons = []
-        for name in presets:
-            b = button(
-                f"saucer-preset-{name}",
-                "auto",
-                description=st.preset_label(name),
-                tooltip=st.preset_tooltip(name),
-            )
-            b.on_click(lambda _b, n=name: self.apply_preset(n))
-            self.preset_buttons.append(b)
+        c = layout.choices(s)
+        self.robot_mode, self.gait_mode, self.k = c.robot_mode, c.gait_mode, c.k
+        self.units, self.projector = c.units, c.projector
+        self.preset_buttons = layout.preset_buttons()
         self.caption = html_widget(cls="saucer-caption")
-
-        self.view = SaucerView(height=440)
-        self.view.add_class("saucer-view-widget")
+        self.view = layout.view()
         #: the readouts table, the robot's note and the share link: one widget, so that a
         #: change sends them in one message (the compact strip for phones is drawn by the
         #: view, from the same message as the picture)
         self.readouts = html_widget(cls="saucer-readouts")
         self.message = html_widget(cls="saucer-message")
         self.exports = html_widget(cls="saucer-exports")
-        self.csv_button = button(
-            "saucer-export-csv", "auto", description="CSV", icon="table", tooltip="trajectory as CSV"
-        )
-        self.gif_button = button(
-            "saucer-export-gif", "auto", description="GIF", icon="film", tooltip="animated GIF of one period"
-        )
-        self.png_button = button(
-            "saucer-export-png",
-            "auto",
-            description="path PNG",
-            icon="image",
-            tooltip=f"figure of the path over {ex.PNG_PERIODS} periods",
-        )
-        for b, kind in ((self.csv_button, "csv"), (self.gif_button, "gif"), (self.png_button, "png")):
-            b.on_click(lambda _b, k=kind: self._click_export(k))
-        self.best_button = button(
-            "saucer-most-efficient",
-            "auto",
-            description="most efficient gait",
-            icon="bolt",
-            tooltip="set the Fourier coefficients to the zigzag that swims fastest for the "
-            "same effort Σ(aₙ² + bₙ²) = 1 at this ψ and φ̂",
-        )
-        name_for_messages(self.best_button, "most efficient gait")
-        self.best_button.on_click(lambda _b: self.apply_most_efficient())
-        # the charts travel in the view's message (one message for every picture of a change)
-        self.charts_view = ChartsView(source=self.view, layout=W.Layout(width="100%"))
-        self.charts_view.add_class("saucer-plots")
-        self.plots_toggle = name_for_messages(
-            W.ToggleButton(
-                value=self._show_plots,
-                icon="line-chart",
-                description="Plots: speed vs φ̂, energy split, σ(τ), energy budget",
-                tooltip="show or hide the plots (drawn in the browser)",
-                layout=W.Layout(width="auto", align_self="flex-start"),
-            ),
-            "plots",
-        )
-        self.plots_toggle.add_class("saucer-plots-toggle")
-        self.plots_toggle.observe(self._toggle_plots, "value")
-        self.plots_box = box(W.VBox, [self.plots_toggle])
-
+        buttons = layout.export_buttons(ex.PNG_PERIODS)
+        self.csv_button, self.gif_button, self.png_button = buttons.csv, buttons.gif, buttons.png
+        self.best_button = layout.best_button()
+        charts = layout.charts_panel(self._show_plots)
+        self._charts = charts
+        self.charts_view, self.plots_toggle, self.plots_box = charts.panel, charts.toggle, charts.box
+        drawing = layout.drawing_panel()
+        self._drawing = drawing
+        self.drawing_toggle, self.drawing, self.drawing_box = drawing.toggle, drawing.panel, drawing.box
         self.robot_box = box(W.VBox)
         self.gait_box = box(W.VBox)
         self._fourier_title = html_widget("Fourier coefficients of ζ_τ = Σ aₙ cos nτ + bₙ sin nτ")
         self._fourier_box: W.Tab | None = None
-        left = box(
-            W.VBox,
-            [
-                html_widget("<b>Robot</b>"),
-                self.robot_mode,
-                self.robot_box,
-                *(self.controls[n] for n in st.params_in("common")),
-                html_widget("<b>Gait</b>"),
-                self.gait_mode,
-                self.gait_box,
-                self._drag_box(),
-            ],
-            layout=W.Layout(width="350px"),
-        )
-        left.add_class("saucer-box")
-        right = box(
-            W.VBox,
-            [
-                html_widget("<b>Readouts</b>"),
-                self.units,
-                self.projector,
-                self.readouts,
-                box(
-                    W.HBox,
-                    [self.csv_button, self.gif_button, self.png_button],
-                    layout=W.Layout(flex_flow="row wrap"),
-                ),
-                self.exports,
-            ],
-            layout=W.Layout(width="330px"),
-        )
-        right.add_class("saucer-box")
-        right.add_class("saucer-right")
-        left.add_class("saucer-left")
-        # at least 420 px for the view, but never wider than a phone's screen
-        centre = W.VBox(
-            [self.view, self.message],
-            layout=W.Layout(flex="1 1 480px", min_width="min(420px, 100%)"),
-        )
-        centre.add_class("saucer-centre")
-        title = html_widget(
-            app_css() + '<h1 class="saucer-title">Flying/swimming saucer — '
-            "locomotion with zero momentum</h1>",
-            cls="saucer-title-box",
-        )
-        presets_row = box(W.HBox, self.preset_buttons, layout=W.Layout(flex_flow="row wrap"))
-        self.drawing_toggle = name_for_messages(
-            W.ToggleButton(
-                value=False,
-                icon="question-circle",
-                description="What the picture shows",
-                tooltip="the robot's drawing: frames, rail, ζ, φ, ψ, σ and the added masses",
-                layout=shared("auto"),
-            ),
-            "drawing",
-        )
-        self.drawing_toggle.add_class("saucer-drawing-toggle")
-        self.drawing = html_widget(cls="saucer-drawing")
-        self.drawing_toggle.observe(self._toggle_drawing, "value")
-        presets_row.add_class("saucer-presets")
-        self.drawing_box = box(W.VBox, [self.drawing_toggle])
-        header = box(W.VBox, [presets_row, self.caption, self.drawing_box])
-        header.add_class("saucer-header")
-        body = W.HBox([left, centre, right], layout=W.Layout(flex_flow="row wrap", align_items="flex-start"))
-        body.add_class("saucer-body")
-        self.plots_box.add_class("saucer-plots-box")
-        if self._show_plots:
-            self.plots_box.children = [self.plots_toggle, self.charts_view]
-        super().__init__([title, header, body, self.plots_box])
+        left = layout.left_column(c, self.robot_box, self.gait_box,
+                                  [self.controls[n] for n in st.params_in("common")],
+                                  layout.drag_box(self.controls))
+        right = layout.right_column(c, self.readouts, buttons, self.exports)
+        super().__init__([
+            layout.title(),
+            layout.header(self.preset_buttons, self.caption, self.drawing_box),
+            layout.body(left, layout.centre(self.view, self.message), right),
+            self.plots_box,
+        ])
         self.add_class("saucer-app")
+        self._wire(buttons)
         self._relayout()
+
+    def _wire(self, buttons: layout.ExportButtons) -> None:
+        """The callbacks: every control of the app to what it changes."""
+        for w in (self.robot_mode, self.gait_mode, self.k, self.units):
+            w.observe(lambda c: self._changed(), "value")
+        self.robot_mode.observe(lambda c: self._relayout(), "value")
+        self.gait_mode.observe(lambda c: self._relayout(), "value")
+        self.projector.observe(self._projector, "value")
+        for name, b in zip(st.preset_names(), self.preset_buttons, strict=True):
+            b.on_click(lambda _b, n=name: self.apply_preset(n))
+        for b, kind in ((buttons.csv, "csv"), (buttons.gif, "gif"), (buttons.png, "png")):
+            b.on_click(lambda _b, k=kind: self._click_export(k))
+        self.best_button.on_click(lambda _b: self.apply_most_efficient())
+        self.plots_toggle.observe(self._toggle_plots, "value")
+        self.drawing_toggle.observe(self._toggle_drawing, "value")
 
     @property
     def fourier_box(self) -> W.Tab:
@@ -306,43 +168,8 @@ class Dashboard(W.VBox):
         controls of a tab when it is first selected)."""
         if self._fourier_box is None:
             with self.guard.owning():
-                self._fourier_box = self._build_fourier_tabs()
+                self._fourier_box = layout.fourier_tabs(self.controls)
         return self._fourier_box
-
-    def _build_fourier_tabs(self) -> W.Tab:
-        pages = [box(W.VBox), box(W.VBox)]
-        tab = name_for_messages(
-            W.Tab(
-                children=pages,
-                titles=("aₙ  (cos nτ)", "bₙ  (sin nτ)"),
-                selected_index=0,
-                layout=shared("plain"),
-            ),
-            "Fourier tabs",
-        )
-        tab.add_class("saucer-fourier")
-
-        def fill(change=None) -> None:
-            i = tab.selected_index
-            if i in (0, 1) and not pages[i].children:
-                pages[i].children = [self.controls[n] for n in st.params_in("fourier") if n[0] == "ab"[i]]
-
-        tab.observe(fill, "selected_index")
-        fill()
-        return tab
-
-    def _drag_box(self) -> W.VBox:
-        """Beyond the paper: the drag's controls (0 = the ideal fluid, the default)."""
-        drag = box(W.VBox, [
-            html_widget("<b>Drag</b> <i>(beyond the paper)</i>"),
-            html_widget("A linear drag on the hull, off at 0. The picture stays the ideal "
-                        "fluid; the readout and the plot <i>with drag</i> show the speed over "
-                        "each period from rest, the body angle held to the gait's.",
-                        cls="saucer-drag-note"),
-            *(self.controls[n] for n in st.params_in("drag")),
-        ])
-        drag.add_class("saucer-drag")
-        return drag
 
     def _relayout(self) -> None:
         self.robot_box.children = [self.controls[n] for n in st.params_in(f"robot:{self.robot_mode.value}")]
@@ -390,10 +217,7 @@ class Dashboard(W.VBox):
         finally:
             self._mute = False
         self._relayout()
-        from ..core import examples
-
-        p = examples.presets().get(s.preset)
-        self.caption.value = f"<b>{html.escape(p.title)}.</b> {html.escape(p.description)}" if p else ""
+        self.caption.value = markup.caption(st.preset_caption(s.preset))
 
     @_owning
     def apply_preset(self, name: str) -> None:
@@ -461,12 +285,12 @@ class Dashboard(W.VBox):
         self._summary = summary
         self.message.value = ""
         rows = st.readouts(summary)  # the texts: formatted in state, once
-        # everything is computed first, then sent: the pictures (view, shape space, charts)
-        # in one message, so the browser paints them in the same frame, then the texts
+        # everything is computed first, then sent: the view with the shape-space panel (one
+        # message), the charts (their widget's one message), then the texts
         plots = self._plots_data(summary) if self._show_plots else None
+        self._push_view(summary, rows)
         if plots is not None:
-            self.charts_view.projector = summary.state.projector
-        self._push_view(summary, rows, plots)
+            self.charts_view.set_packed(*plots, projector=summary.state.projector)
         self._push_readouts(summary, rows)
 
     def show_error(self, text: str) -> None:
@@ -475,16 +299,14 @@ class Dashboard(W.VBox):
         self._error(text)
 
     def _error(self, text: str) -> None:
-        self.message.value = f"⚠ {html.escape(text)}"
+        self.message.value = markup.error(text)
         self.view.message = ""  # the banner under the view carries the message
 
-    def _push_view(self, s: st.Summary, rows: list[tuple[str, str, str, str]],
-                   plots: tuple[bytes, list[dict]] | None = None) -> None:
-        """The view's message: trajectory, scene, phone strip, spoken readouts, the
-        shape-space panel and, when ``plots`` are given, the charts (``ChartsView.source``)."""
+    def _push_view(self, s: st.Summary, rows: list[tuple[str, str, str, str]]) -> None:
+        """The view's message: trajectory, scene, phone strip, spoken readouts and the
+        shape-space panel."""
         tr = s.trajectory
-        axes = list(s.robot.semi_axes) if s.robot.semi_axes else ex._axes_guess(s)
-        rail = None if isinstance(s.gait, st.core.Tumbling) else float(s.gait.psi)
+        axes = list(s.drawn_semi_axes)
         Ttot = tr.duration
         self.view.set_trajectory(
             tr.t,
@@ -500,18 +322,17 @@ class Dashboard(W.VBox):
             tr.V_star,
             period=2 * math.pi / s.state.omega,
             semi_axes=axes,
-            rail_angle=rail,
+            rail_angle=s.rail_angle,
             mean_velocity=[float(x) for x in s.mean_velocity],
             inertial_radius=s.inertial_radius,
             trail_time=2 * Ttot,
             actuator_radius=min(axes) / 5,
             units=s.length_unit,
             message="",
-            announce=_spoken(rows),
-            strip=[[label, f"{text}{_after(unit)}"] for key, label, text, unit in rows
+            announce=markup.spoken(rows),
+            strip=[[label, f"{text}{markup.after(unit)}"] for key, label, text, unit in rows
                    if key in _STRIP_KEYS],
             **self._shape_traits(s),
-            **({} if plots is None else {"chart_data": plots[0], "chart_spec": plots[1]}),
         )
 
     @staticmethod
@@ -547,27 +368,7 @@ class Dashboard(W.VBox):
 
     def _push_readouts(self, s: st.Summary, rows: list[tuple[str, str, str, str]]) -> None:
         """The readouts table, the robot's note and the share link, in one message."""
-        cells = [
-            f"<tr><td>{_label_html(label)}</td><td class='v'><span "
-            f'class="saucer-{html.escape(key)}">{html.escape(text)}</span>'
-            f"{html.escape(_after(unit))}</td></tr>"
-            for key, label, text, unit in rows
-        ]
-        note = f'<p class="saucer-note">{html.escape(s.note)}</p>' if s.note else ""
-        self.readouts.value = (
-            f"<table>{''.join(cells)}</table>{note}"
-            f'<p class="saucer-share-title"><b>Share and export</b></p>'
-            f'<div class="saucer-share">{self._share_html()}</div>'
-        )
-
-    def _share_html(self) -> str:
-        q = html.escape(self._state.to_query(), quote=True)
-        return (
-            f'<a class="saucer-share-link" href="?{q}" target="_blank" '
-            f'rel="noopener">Link to this state</a><br>'
-            f'<code class="saucer-share-query" style="font-size:0.8em;word-break:break-all">'
-            f"?{q}</code>"
-        )
+        self.readouts.value = markup.readouts(rows, s.note, self._state.to_query())
 
     def _projector(self, change) -> None:
         if change["new"]:
@@ -580,19 +381,15 @@ class Dashboard(W.VBox):
     # ------------------------------------------------------------------ drawing
     def _toggle_drawing(self, change) -> None:
         if change["new"]:
-            self.drawing.value = _drawing_html()
-            self.drawing_box.children = [self.drawing_toggle, self.drawing]
-        else:
-            self.drawing_box.children = [self.drawing_toggle]
+            self.drawing.value = markup.drawing()
+        self._drawing.show(bool(change["new"]))
 
     # ------------------------------------------------------------------ plots
     def _toggle_plots(self, change) -> None:
         self._show_plots = bool(change["new"])
         if self._show_plots:
             self.render_plots()  # at once: the student asked for them
-            self.plots_box.children = [self.plots_toggle, self.charts_view]
-        else:
-            self.plots_box.children = [self.plots_toggle]
+        self._charts.show(self._show_plots)
 
     def _plots_data(self, s: st.Summary) -> tuple[bytes, list[dict]] | None:
         """The charts of ``s`` packed for the browser, or ``None`` (with a message) when they
@@ -614,8 +411,7 @@ class Dashboard(W.VBox):
             return
         plots = self._plots_data(s)
         if plots is not None:
-            self.charts_view.projector = s.state.projector
-            self.charts_view.set_packed(*plots)  # in the view's message (its source)
+            self.charts_view.set_packed(*plots, projector=s.state.projector)
 
     # ------------------------------------------------------------------ export
     @_owning
@@ -685,42 +481,8 @@ class _LazyControls(dict):
         return c
 
 
-_DRAWING = Path(__file__).resolve().parents[1] / "static" / "robot.svg"
-_DRAWING_WORDS = (
-    "Drawing of the robot. The lab axes x, y are fixed; the body axes ξ, η turn with the "
-    "elliptic body, at angle φ to the lab axes. The rail is a straight line through the "
-    "body's centre at angle ψ to the ξ axis; the actuator disc sits on it at distance ζ from "
-    "the centre and spins at σ relative to the body. The fluid adds masses μ₁ along ξ and μ₂ "
-    "along η, and moment of inertia Jᶠ."
-)
-
-
-def _drawing_html() -> str:
-    """The robot's drawing (``static/robot.svg``) with its description in words."""
-    words = html.escape(_DRAWING_WORDS)
-    if not _DRAWING.is_file():
-        return f"<p>{words}</p><p><i>(The drawing itself is not installed.)</i></p>"
-    data = base64.b64encode(_DRAWING.read_bytes()).decode("ascii")
-    return (
-        f'<figure style="margin:0"><img src="data:image/svg+xml;base64,{data}" alt="{words}" '
-        f'style="max-width:100%;height:auto;max-height:60vh"><figcaption>{words}</figcaption>'
-        "</figure>"
-    )
-
-
 #: readouts shown in the compact strip over the view on phones and tablets
 _STRIP_KEYS = ("mean-speed", "mean-direction", "energy-ratio")
-
-
-def _after(unit: str) -> str:
-    """What follows a readout's number: ``°`` directly, other units after a space."""
-    return unit if unit in ("°",) else f" {unit}" if unit else ""
-
-
-def _spoken(rows: list[tuple[str, str, str, str]]) -> str:
-    """The readouts as one sentence for the view's live region (minus signs spoken)."""
-    return "; ".join(f"{label} {text}{_after(unit)}" for _k, label, text, unit in rows).replace(
-        "-", "\u2212") + "."
 
 
 def _keep_preset(new: st.AppState, old: st.AppState) -> st.AppState:

@@ -158,16 +158,8 @@ class Exporter:
         return not self._busy
 
 
-def _axes_guess(s: st.Summary) -> list[float]:
-    tau = np.linspace(0, 2 * np.pi, 64)
-    r = float(np.max(np.hypot(s.gait.xi(tau), s.gait.eta(tau))))
-    return [1.6 * r, 1.0 * r]
-
-
 def _csv(s: st.Summary, periods: int = 4, samples: int = 2001) -> str:
-    from ..core import exact_trajectory
-
-    tr = exact_trajectory(s.robot, s.gait, s.state.omega, periods=periods, samples=samples)
+    tr = s.over(periods, samples)
     cols = ["t", "tau", "X", "Y", "phi", "xi", "eta", "sigma", "spin", "X0", "Y0", "U_star", "V_star"]
     arr = np.column_stack([getattr(tr, c) for c in cols])
     buf = io.StringIO()
@@ -179,9 +171,8 @@ def _csv(s: st.Summary, periods: int = 4, samples: int = 2001) -> str:
 def path_figure(s: st.Summary):
     """The figure of the "path PNG" export: the path over :data:`PNG_PERIODS` periods."""
     from .. import plots
-    from ..core import exact_trajectory
 
-    tr = exact_trajectory(s.robot, s.gait, s.state.omega, periods=PNG_PERIODS, samples=200 * PNG_PERIODS + 1)
+    tr = s.over(PNG_PERIODS, 200 * PNG_PERIODS + 1)
     fig = plots.trajectory(tr, units=s.length_unit)
     fig.axes[0].set_title(f"path over {PNG_PERIODS} periods")
     return fig
@@ -204,10 +195,10 @@ def _gif(s: st.Summary, frames: int = 40, time_limit: float | None = None) -> by
     from matplotlib.patches import Ellipse
 
     from .. import plots
-    from ..core import exact_trajectory, kinematics
 
-    tr = exact_trajectory(s.robot, s.gait, s.state.omega, periods=1, samples=frames + 1)
-    axes = s.robot.semi_axes or tuple(_axes_guess(s))
+    tr = s.over(1, frames + 1)
+    ax_x, ax_y = st.actuator_in_lab(tr)
+    axes = s.drawn_semi_axes
     fig = Figure(figsize=(4, 4), dpi=80)
     ax = fig.add_subplot()
     pad = max(axes) * 1.3
@@ -228,8 +219,7 @@ def _gif(s: st.Summary, frames: int = 40, time_limit: float | None = None) -> by
         body.set_center((tr.X[i], tr.Y[i]))
         body.set_angle(np.degrees(tr.phi[i]))
         trail.set_data(tr.X[: i + 1], tr.Y[: i + 1])
-        x, y = kinematics.rotate(tr.phi[i], tr.xi[i], tr.eta[i])
-        act.set_data([tr.X[i] + x], [tr.Y[i] + y])
+        act.set_data([ax_x[i]], [ax_y[i]])
         return body, trail, act
 
     anim = FuncAnimation(fig, draw, frames=frames, blit=False)

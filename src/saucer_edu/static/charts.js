@@ -460,19 +460,7 @@ function hbars(ctx, c, W, H, top, fs) {
 }
 
 // js/charts/widget.js
-async function chartSource(model, host) {
-  const ref = model.get("source");
-  if (!ref) return { src: model, keys: ["data", "spec"], error: "" };
-  try {
-    if (!host || typeof host.getModel !== "function") throw new Error("no widget host");
-    return { src: await host.getModel(ref), keys: ["chart_data", "chart_spec"], error: "" };
-  } catch (e) {
-    return { src: model, keys: ["data", "spec"], error: `the charts' source is missing (${e})` };
-  }
-}
-async function render({ model, el: host, host: widgets }) {
-  const { src, keys, error: sourceError } = await chartSource(model, widgets);
-  const [dataKey, specKey] = keys;
+function render({ model, el: host }) {
   const root = el("div", { class: "saucer-charts", "data-draws": "0" });
   const banner = el("div", { class: "saucer-charts-message", role: "status" });
   banner.hidden = true;
@@ -482,8 +470,7 @@ async function render({ model, el: host, host: widgets }) {
   let destroyed = false;
   let cells = [];
   function rebuild() {
-    const { charts, errors } = readCharts(src.get(specKey), src.get(dataKey));
-    if (sourceError) errors.push(sourceError);
+    const { charts, errors } = readCharts(model.get("spec"), model.get("data"));
     const projector = !!model.get("projector");
     root.classList.toggle("saucer-projector", projector);
     if (cells.length !== charts.length || cells.some((c, i) => c.key !== charts[i].key)) {
@@ -536,12 +523,8 @@ async function render({ model, el: host, host: widgets }) {
       if (!destroyed) rebuild();
     });
   }
-  const events = [
-    [src, `change:${dataKey}`],
-    [src, `change:${specKey}`],
-    [model, "change:projector"]
-  ];
-  for (const [m, ev] of events) m.on(ev, drawSoon);
+  const events = ["change:data", "change:spec", "change:projector"];
+  for (const ev of events) model.on(ev, drawSoon);
   const ro = typeof ResizeObserver !== "undefined" ? new ResizeObserver(request) : null;
   if (ro) ro.observe(root);
   request();
@@ -549,7 +532,7 @@ async function render({ model, el: host, host: widgets }) {
     destroyed = true;
     if (rafId) cancelAnimationFrame(rafId);
     if (ro) ro.disconnect();
-    for (const [m, ev] of events) m.off(ev, drawSoon);
+    for (const ev of events) model.off(ev, drawSoon);
   };
 }
 var widget_default = { render };

@@ -28,7 +28,7 @@ import traitlets
 
 __all__ = ["FIELDS", "SaucerView", "pack_frames", "pack_shape", "unpack_frames"]
 
-_STATIC = Path(__file__).parent / "static"
+_STATIC = Path(__file__).resolve().parents[1] / "static"
 
 #: Rows sent by :meth:`SaucerView.set_trajectory`, in this order.
 FIELDS: tuple[str, ...] = (
@@ -173,12 +173,6 @@ class SaucerView(anywidget.AnyWidget):
         sync=True)
     shape_info = traitlets.Dict({}, help="sizes, extent, displacement, message ({} = no panel)").tag(
         sync=True)
-    # the charts of a ChartsView whose source is this view (saucer_edu.charts): carried in the
-    # view's message so that the browser paints every picture of a change in the same frame;
-    # the view itself does not draw them
-    chart_data = traitlets.Bytes(b"", help="float64 LE numbers of every chart series").tag(sync=True)
-    chart_spec = traitlets.List(traitlets.Dict(), default_value=[],
-                                help="charts: what each slice of chart_data is").tag(sync=True)
 
     # --- validation ----------------------------------------------------------------------
     @traitlets.validate("speed")

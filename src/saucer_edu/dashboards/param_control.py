@@ -1,77 +1,23 @@
-"""The app's building blocks: shared layouts, boxes, buttons and :class:`ParamControl`.
+"""One numeric parameter's control: :class:`ParamControl`, a slider with its number box.
 
-Controls only wire: values go to :class:`~saucer_edu.state.AppState` (which validates them)
-and everything about a parameter (label, range, step, format) comes from its
-:class:`~saucer_edu.state.Param`. What the browser may send to any of these widgets is
-decided in one place, :mod:`saucer_edu.dashboards.guard`.
+Controls only wire: values are checked by the parameter's
+:meth:`~saucer_edu.state.Param.parse` and everything about a parameter (label, range, step,
+format) comes from its :class:`~saucer_edu.state.Param`. What the browser may send is decided
+in one place, :mod:`saucer_edu.widgets.guard`.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from pathlib import Path
 
 import ipywidgets as W
 
 from .. import state as st
-from .slider import ParamSlider
+from ..widgets.guard import name_for_messages
+from ..widgets.slider import ParamSlider
+from .parts import shared
 
-__all__ = ["ParamControl", "app_css", "box", "button", "html", "shared"]
-
-_CSS_FILE = Path(__file__).resolve().parents[1] / "static" / "dashboard.css"
-_SHARED: dict[str, W.Widget] = {}
-
-
-def app_css() -> str:
-    """The app's style sheet (``static/dashboard.css``) as a ``<style>`` element."""
-    return f"<style>\n{_CSS_FILE.read_text(encoding='utf8')}</style>\n"
-
-
-def shared(key: str) -> W.Widget:
-    """Layouts and styles shared by all controls: one browser model each instead of one
-    per widget (a dashboard has ~30 controls; fewer models render sooner)."""
-    if key not in _SHARED:
-        make = {
-            # the slider with its number box: 170 px of track, 80 px of box (slider.css)
-            "slider": lambda: W.Layout(width="auto"),
-            "label": lambda: W.Layout(width="70px"),
-            "slider_style": lambda: W.SliderStyle(),
-            "label_style": lambda: W.widgets.widget_string.LabelStyle(),
-            "row": lambda: W.Layout(),
-            "plain": lambda: W.Layout(),  # never changed: shared by boxes, texts, buttons
-            "auto": lambda: W.Layout(width="auto"),
-            "html_style": lambda: W.widgets.widget_string.HTMLStyle(),
-            "button_style": lambda: W.ButtonStyle(),
-            "toggles_style": lambda: W.ToggleButtonsStyle(button_width="auto"),
-        }[key]
-        _SHARED[key] = make()
-    return _SHARED[key]
-
-
-def html(value: str = "", cls: str = "") -> W.HTML:
-    """An HTML widget with the shared layout and style (two models fewer)."""
-    w = W.HTML(value, layout=shared("plain"), style=shared("html_style"))
-    if cls:
-        w.add_class(cls)
-    return w
-
-
-def button(cls: str, width: str = "plain", **kwargs) -> W.Button:
-    """A button with the shared style and a shared layout."""
-    b = W.Button(layout=shared(width), style=shared("button_style"), **kwargs)
-    b.add_class(cls)
-    return b
-
-
-def box(kind: type, children=(), layout: W.Layout | None = None) -> W.Box:
-    """A VBox/HBox of ``children`` with the shared plain layout unless ``layout`` is given."""
-    return kind(list(children), layout=layout or shared("plain"))
-
-
-def name_for_messages(w: W.Widget, text: str) -> W.Widget:
-    """Name ``w`` in the guard's messages (``"φ̂ must be between ..."``); returns ``w``."""
-    w._guard_label = text  # type: ignore[attr-defined]
-    return w
+__all__ = ["ParamControl"]
 
 
 class ParamControl(W.HBox):
@@ -80,8 +26,8 @@ class ParamControl(W.HBox):
     The slider carries the CSS class ``saucer-<name>``, its number box
     ``saucer-<name>-text`` (drawn by the slider's own widget: a move of the slider is written
     into the box in the browser, so it costs no message from the kernel). Typed text is
-    validated by :class:`AppState` before use (:meth:`type`). Label, range, step and format
-    come from ``saucer_edu.state.PARAMS[name]``.
+    validated by :meth:`~saucer_edu.state.Param.parse` before use (:meth:`type`). Label,
+    range, step and format come from ``saucer_edu.state.PARAMS[name]``.
     """
 
     def __init__(
@@ -148,13 +94,13 @@ class ParamControl(W.HBox):
             # _box_shows_value)
             return
         try:
-            st.AppState().replace(**{self.name: change["new"]})  # validates the value
+            self.param.parse(change["new"])
         except ValueError as e:
             self._on_error(str(e))
             self.set(self._value)
             return
         self._value = float(change["new"])
-        if "value" not in self.slider._property_lock:  # set from code: the box follows
+        if not self.slider.set_by_browser():  # set from code: the box follows
             self.slider.text = self.param.format(self._value)
         self._on_change()
 
@@ -176,10 +122,10 @@ class ParamControl(W.HBox):
         # value written as the kernel writes it
         self.slider.set_text_as_shown(text)
         try:
-            x = st.AppState().replace(**{self.name: text})
+            x = self.param.parse(text)
         except ValueError as e:
             self._on_error(str(e))
             self.set(self._value)  # keep the last good value
             return
-        self.set(getattr(x, self.name))
+        self.set(x)
         self._on_change()

@@ -11,7 +11,7 @@ itself (as Python's ``format(value, ".6g")``) and sent as ``{value, text}``, so 
 message from the kernel; a typed text arrives as ``{text}`` alone (:meth:`on_typed`), and the
 kernel answers with the value and the box's text where they differ from what it was sent.
 
-What the browser may send is declared here for :mod:`saucer_edu.dashboards.guard`:
+What the browser may send is declared here for :mod:`saucer_edu.widgets.guard`:
 ``value``, a JSON number within ``[min, max]``, and ``text``, a string (the app parses it).
 """
 
@@ -23,7 +23,8 @@ from pathlib import Path
 import anywidget
 import traitlets
 
-from .guard import _slider_value, _text_value
+from ..adapters import ipywidgets as internals
+from .guard import slider_value, text_value
 
 __all__ = ["ParamSlider", "decimals_for"]
 
@@ -72,7 +73,7 @@ class ParamSlider(anywidget.AnyWidget):
     _esm = _STATIC / "slider.js"
     _css = _STATIC / "slider.css"
     #: the guard's allow-list: the browser may send ``value`` (a number in range), nothing else
-    _browser_writable = {"value": _slider_value, "text": _text_value}
+    _browser_writable = {"value": slider_value, "text": text_value}
 
     #: no echo of every move (one message less per change): the browser shows its own move,
     #: and the kernel sends a value when it sets one itself (a preset) — and once more after
@@ -111,13 +112,17 @@ class ParamSlider(anywidget.AnyWidget):
         (``{value, text}``, as the browser sends a move). The owner may put the box right."""
         self._moved_callbacks.append(callback)
 
+    def set_by_browser(self) -> bool:
+        """True while the value is being set by a move from the browser (observers of
+        ``value`` can tell a student's move from a value set by code)."""
+        return internals.set_by_browser(self, "value")
+
     def set_text_as_shown(self, text: str) -> None:
         """Record ``text`` as the box's text without sending it (the browser shows it)."""
-        with self._lock_property(text=text):
-            self.text = text
+        internals.set_as_shown(self, text=text)
 
     def _note_kernel_move(self, change) -> None:
-        if "value" not in self._property_lock:  # set by the kernel, not by the browser
+        if not internals.set_by_browser(self, "value"):  # set by the kernel
             self._kernel_moved = True
 
     def set_state(self, sync_data) -> None:
@@ -132,7 +137,7 @@ class ParamSlider(anywidget.AnyWidget):
         if isinstance(sync_data, dict) and "value" in sync_data and self._kernel_moved:
             self._kernel_moved = False
             echo = {k: sync_data[k] for k in ("value", "text") if k in sync_data}
-            self._send({"method": "echo_update", "state": echo, "buffer_paths": []})
+            internals.send_echo(self, echo)
         if typed:
             for cb in self._typed_callbacks:
                 cb(self.text)

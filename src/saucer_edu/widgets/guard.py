@@ -23,7 +23,8 @@ Everything else is refused with a plain message (``on_reject``), the model keeps
 good state and the browser is sent that state back. Numbers must be JSON numbers: ``"0.5"``
 is refused for a slider. A widget class can declare its own allow-list (opt in) with a
 class attribute ``_browser_writable = {"trait": check}`` (``check(widget, value)`` returns an
-error text or None) and ``_browser_custom = check`` for custom messages.
+error text or None; :func:`slider_value` and :func:`text_value` are such checks). Messages
+name a control by :func:`name_for_messages` (or its ``description``).
 
 Which models are guarded: every model constructed while the app is being built, is handling
 a message or runs one of its public methods (:meth:`BrowserGuard.owning`), and every model
@@ -45,9 +46,17 @@ from typing import Any
 import ipywidgets as W
 import traitlets
 
-__all__ = ["BrowserGuard", "WRITABLE", "writable"]
+from ..adapters import ipywidgets as internals
+
+__all__ = ["BrowserGuard", "WRITABLE", "name_for_messages", "slider_value", "text_value", "writable"]
 
 Check = Callable[[W.Widget, Any], "str | None"]
+
+
+def name_for_messages(w: W.Widget, text: str) -> W.Widget:
+    """Name ``w`` in the guard's messages (``"φ̂ must be between ..."``); returns ``w``."""
+    w._guard_label = text  # type: ignore[attr-defined]
+    return w
 
 
 def _label(w: W.Widget) -> str:
@@ -58,7 +67,8 @@ def _is_number(x: object) -> bool:
     return isinstance(x, int | float) and not isinstance(x, bool) and math.isfinite(x)
 
 
-def _slider_value(w: W.Widget, x: object) -> str | None:
+def slider_value(w: W.Widget, x: object) -> str | None:
+    """The check of a slider's ``value``: a JSON number within ``[w.min, w.max]``."""
     if not _is_number(x):
         return f"{_label(w)}: the browser sent a value that is not a number"
     if not w.min <= x <= w.max:  # type: ignore[attr-defined, operator]
@@ -66,7 +76,8 @@ def _slider_value(w: W.Widget, x: object) -> str | None:
     return None
 
 
-def _text_value(w: W.Widget, x: object) -> str | None:
+def text_value(w: W.Widget, x: object) -> str | None:
+    """The check of a text: any string (the app parses it)."""
     return None if isinstance(x, str) else f"{_label(w)}: the browser sent a value that is not text"
 
 
@@ -91,8 +102,8 @@ def _click(w: W.Widget, content: object) -> str | None:
 
 #: What the browser may set, per widget class (the first class of a widget's MRO found here).
 WRITABLE: dict[type, Mapping[str, Check]] = {
-    W.FloatSlider: {"value": _slider_value},
-    W.Text: {"value": _text_value},
+    W.FloatSlider: {"value": slider_value},
+    W.Text: {"value": text_value},
     W.ToggleButtons: {"index": _index_in(lambda w: len(w.options))},  # type: ignore[attr-defined]
     W.Dropdown: {"index": _index_in(lambda w: len(w.options))},  # type: ignore[attr-defined]
     W.Checkbox: {"value": _bool_value},
@@ -115,9 +126,6 @@ def writable(w: W.Widget) -> Mapping[str, Check]:
 
 
 def _custom_check(w: W.Widget) -> Check | None:
-    own = getattr(type(w), "_browser_custom", None)
-    if own is not None:
-        return own
     for cls in type(w).__mro__:
         if cls in CUSTOM:
             return CUSTOM[cls]
@@ -204,7 +212,7 @@ class BrowserGuard:
         if self._depth == 0:
             BrowserGuard._stack.append(self)
             if len(BrowserGuard._stack) == 1:
-                BrowserGuard._previous_callback = W.Widget._widget_construction_callback
+                BrowserGuard._previous_callback = internals.construction_callback()
                 W.Widget.on_widget_constructed(_constructed)
         self._depth += 1
         try:
@@ -220,11 +228,6 @@ class BrowserGuard:
                     self.adopt(w)
                 if pending:  # new models may hold others (layouts, styles) built before
                     self._adopt_roots()
-
-    def label(self, w: W.Widget, text: str) -> W.Widget:
-        """Name ``w`` in messages (``"φ̂ must be between ..."``); returns ``w``."""
-        w._guard_label = text  # type: ignore[attr-defined]
-        return w
 
     # ---- messages -------------------------------------------------------------------------
     def _refuse(self, w: W.Widget, text: str, keys: list | None = None) -> None:
@@ -256,7 +259,7 @@ class BrowserGuard:
                     self._refuse(w, err)
                 else:
                     buffers = msg.get("buffers") or []  # type: ignore[union-attr]
-                    w._handle_custom_msg(body, buffers)
+                    internals.handle_custom_message(w, body, buffers)
             else:
                 self._refuse(w, f"{_label(w)}: the browser sent a message that is not allowed")
 

@@ -2,38 +2,61 @@
 
 The kernel sends every chart of a state **once** per change: one binary buffer of float64
 numbers (:attr:`ChartsView.data`) and a small JSON description of what each slice of it is
-(:attr:`ChartsView.spec`). Axes, ticks, labels and bars are drawn on ``<canvas>`` elements
-by ``static/charts.js``; nothing is sent back to the kernel. matplotlib stays for notebook
-figures and exports (:mod:`saucer_edu.plots`).
+(:attr:`ChartsView.spec`), in one message. Axes, ticks, labels and bars are drawn on
+``<canvas>`` elements by ``static/charts.js``; nothing is sent back to the kernel. matplotlib
+stays for notebook figures and exports (:mod:`saucer_edu.plots`).
 
 Wire format: ``spec`` is a list of charts ``{key, title, xlabel, ylabel, kind, categories,
 xticks, equal, log, note, series: [{name, style, color, x: [offset, n], y: [offset, n]}]}``;
 ``offset`` and ``n`` count float64 numbers in ``data`` (little-endian).
 
-One message for every picture: a ``ChartsView`` given a ``source`` (the app's
-:class:`~saucer_edu.view.SaucerView`) draws that widget's ``chart_data`` and ``chart_spec``
-instead of its own ``data`` and ``spec``, so the charts of a change travel in the view's
-message and the browser paints them in the same frame as the view (two messages are
-handled one animation frame apart).
+What a chart is (:class:`ChartData`, :class:`SeriesData`) is declared here as a protocol: any
+object with those attributes can be drawn (the app's :class:`saucer_edu.state.Chart`).
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Protocol
 
 import anywidget
 import numpy as np
 import traitlets
 
-from .state import Chart
+__all__ = ["ChartData", "ChartsView", "SeriesData", "pack_charts"]
 
-__all__ = ["ChartsView", "pack_charts"]
-
-_STATIC = Path(__file__).parent / "static"
+_STATIC = Path(__file__).resolve().parents[1] / "static"
 
 
-def pack_charts(charts: Sequence[Chart]) -> tuple[bytes, list[dict]]:
+class SeriesData(Protocol):
+    """One series of a chart: ``y`` against ``x`` (bars: ``x`` unused)."""
+
+    name: str  #: legend text
+    x: np.ndarray
+    y: np.ndarray
+    style: str  #: "line", "point" or "bar"
+    color: str  #: an Okabe-Ito colour name (js/shared/theme.js ``OI``)
+
+
+class ChartData(Protocol):
+    """One chart: ``kind`` "xy" (lines and points), "bars" (vertical, one per category) or
+    "hbars" (horizontal, one per category, value axis logarithmic when ``log``)."""
+
+    key: str
+    title: str
+    xlabel: str
+    ylabel: str
+    series: Sequence[SeriesData]
+    kind: str
+    categories: Sequence[str]
+    xticks: Sequence[tuple[float, str]]
+    equal: bool
+    log: bool
+    note: str
+
+
+def pack_charts(charts: Sequence[ChartData]) -> tuple[bytes, list[dict]]:
     """The buffer and the description of ``charts`` (see the module docstring)."""
     chunks: list[np.ndarray] = []
     offset = 0
@@ -66,13 +89,6 @@ def pack_charts(charts: Sequence[Chart]) -> tuple[bytes, list[dict]]:
 class ChartsView(anywidget.AnyWidget):
     """A row of charts drawn in the browser from arrays sent once per change.
 
-    Parameters
-    ----------
-    source : anywidget.AnyWidget, optional
-        A widget with traits ``chart_data`` and ``chart_spec`` (the app's view) that carries
-        the charts in its own messages; ``None`` (the default): this widget's ``data`` and
-        ``spec``. Set it when the widget is made; the browser reads it once.
-
     The browser never writes to this widget (the app's guard lets nothing through).
     """
 
@@ -83,36 +99,20 @@ class ChartsView(anywidget.AnyWidget):
     spec = traitlets.List(traitlets.Dict(), default_value=[],
                           help="charts: what each slice of data is").tag(sync=True)
     projector = traitlets.Bool(False, help="large type and thick lines").tag(sync=True)
-    source = anywidget.WidgetTrait().tag(sync=True)
 
-    @traitlets.validate("source")
-    def _source_carries_charts(self, proposal):
-        w = proposal["value"]
-        if w is not None and not (w.has_trait("chart_data") and w.has_trait("chart_spec")):
-            raise traitlets.TraitError(
-                f"source must have traits chart_data and chart_spec, got {type(w).__name__}")
-        return w
-
-    def set_charts(self, charts: Sequence[Chart]) -> None:
-        """Send ``charts`` in one message."""
-        self.set_packed(*pack_charts(charts))
-
-    def set_packed(self, data: bytes, spec: list[dict]) -> None:
-        """Send charts already packed by :func:`pack_charts`, in one message (the
-        source's, when there is one)."""
-        if self.source is not None:
-            with self.source.hold_sync():
-                self.source.chart_spec = spec
-                self.source.chart_data = data
-            return
+    def set_packed(self, data: bytes, spec: list[dict], **traits: object) -> None:
+        """Send charts packed by :func:`pack_charts` in one message, with other traits of
+        this widget (``projector=``) in the same message."""
         with self.hold_sync():
+            for k, v in traits.items():
+                if not self.has_trait(k) or k in ("data", "spec"):
+                    raise TypeError(f"set_packed() got an unknown trait: {k}")
+                setattr(self, k, v)
             self.spec = spec
             self.data = data
 
     def packed(self) -> tuple[bytes, list[dict]]:
-        """The buffer and the description drawn now (the source's, when there is one)."""
-        if self.source is not None:
-            return self.source.chart_data, list(self.source.chart_spec)
+        """The buffer and the description drawn now."""
         return self.data, list(self.spec)
 
     def charts(self) -> dict[str, dict]:
