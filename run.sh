@@ -2,6 +2,8 @@
 # saucer_edu developer entry point.
 #   bash run.sh app    set up (first time) and serve the Voila app on localhost
 #   bash run.sh test   set up (first time) and run the whole test suite
+#   bash run.sh quick  the inner loop: lint and every test not marked slow (no installs when
+#                      the environment is current)
 #   bash run.sh site   set up (first time) and build the course site into build/site/html
 #   bash run.sh setup  only create .venv and install exactly uv.lock (the package, every extra)
 #   bash run.sh lock   re-resolve uv.lock after a change of pyproject.toml; regenerate binder/
@@ -25,11 +27,28 @@ ensure_uv() {
   fi
 }
 
+# a stamp records what the environment was installed from (the lock files' checksums), so the
+# quick loop knows without asking uv or npm whether .venv and node_modules are current
+ENV_STAMP="$VENV/.saucer-installed-from"
+NODE_STAMP=node_modules/.saucer-installed-from
+
+checksum() { cat "$@" | cksum; }
+
 setup() {
   # .venv gets exactly what uv.lock says (the package editable, every extra, every transitive
   # dependency at its locked version); --frozen: the lock is used as it is, never re-resolved
   ensure_uv
   UV_PROJECT_ENVIRONMENT="$VENV" "$UV" sync --quiet --frozen --all-extras --python "$PYTHON"
+  checksum uv.lock pyproject.toml > "$ENV_STAMP"
+}
+
+env_current() {
+  [ -x "$VENV/bin/python" ] && [ -f "$ENV_STAMP" ] \
+    && [ "$(cat "$ENV_STAMP")" = "$(checksum uv.lock pyproject.toml)" ]
+}
+
+node_current() {
+  [ -f "$NODE_STAMP" ] && [ "$(cat "$NODE_STAMP")" = "$(checksum package-lock.json)" ]
 }
 
 export_binder() {
@@ -91,12 +110,24 @@ need_node() {
   # bundle), Biome (lint), configurable-http-proxy (JupyterHub's proxy, tests/serving/test_hub.py),
   # MathJax (served by the course site, tests/test_site.py)
   npm ci --silent --no-audit --no-fund
+  checksum package-lock.json > "$NODE_STAMP"
+}
+
+quick() {
+  # the inner loop (about a minute): lint, then every test not marked slow, in one process;
+  # installs only what the lock files changed since the last install (the stamps above)
+  env_current || setup
+  node_current || need_node
+  "$VENV/bin/ruff" check src tests benchmarks deploy
+  npm run --silent lint
+  "$VENV/bin/python" -m pytest -q -m "not slow and not browser" --ignore=tests/browser \
+    --ignore=tests/serving "$@"
 }
 
 tests() {
-  setup
+  env_current || setup
   need_debs
-  need_node
+  node_current || need_node
   "$VENV/bin/ruff" check src tests benchmarks deploy
   npm run --silent check-bundle   # the shipped static/view.js is the bundle of js/
   npm run --silent lint
@@ -122,9 +153,10 @@ site() {
 case "${1:-}" in
   app) shift; app "$@" ;;
   test) shift; tests "$@" ;;
+  quick) shift; quick "$@" ;;
   site) shift; site "$@" ;;
   setup) setup ;;
   lock) shift; lock "$@" ;;
   upgrade) upgrade ;;
-  *) echo "usage: bash run.sh {app|test|site|setup|lock|upgrade}" >&2; exit 2 ;;
+  *) echo "usage: bash run.sh {app|test|quick|site|setup|lock|upgrade}" >&2; exit 2 ;;
 esac

@@ -5,12 +5,26 @@ instance per process)."""
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
 import pytest
 
 import saucer_edu as se
 from support import GAITS, OMEGAS, ROBOTS
+
+
+def pytest_ignore_collect(collection_path: Path, config: pytest.Config) -> bool | None:
+    """With ``-m "not slow ..."`` (``bash run.sh quick``), a test module marked slow as a whole
+    (``pytestmark = pytest.mark.slow``) is not even imported: its tests would be deselected
+    anyway, and importing the slow modules is a third of the quick loop's time."""
+    if collection_path.suffix != ".py" or not collection_path.name.startswith("test_"):
+        return None
+    if "not slow" not in (config.getoption("markexpr", "") or ""):
+        return None
+    head = collection_path.read_text(encoding="utf8")
+    m = re.search(r"^pytestmark = (\[[^\]]*\]|.*)$", head, re.M)
+    return True if m and "pytest.mark.slow" in m.group(1) else None
 
 
 @pytest.fixture(params=list(ROBOTS), ids=list(ROBOTS))

@@ -4,9 +4,9 @@ with the equations of motion (see docs/errata.md). Never used by the library."""
 from __future__ import annotations
 
 import numpy as np
-from scipy import special
 
 import saucer_edu as se
+from saucer_edu.core import examples
 
 
 def lambda2_printed(r: se.Robot) -> float:
@@ -67,7 +67,7 @@ def sigma_sin_printed(r: se.Robot, tau, omega: float, psi: float, phi_hat: float
 
 def WJ_printed(Lambda: float, omega: float, psi: float, phi_hat: float, zeta_hat: float, k: int):
     """Eq. WJ as printed: omega Lambda zeta^ (J1 - Jk) (sin psi, cos psi)."""
-    s = omega * Lambda * zeta_hat * (special.j1(phi_hat) - special.jv(k, phi_hat))
+    s = examples.smooth_start_speed_as_printed(Lambda, omega, phi_hat, zeta_hat, k)
     return s * np.array([np.sin(psi), np.cos(psi)])
 
 

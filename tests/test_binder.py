@@ -28,6 +28,8 @@ from packaging.requirements import Requirement
 from packaging.utils import canonicalize_name
 from packaging.version import Version
 
+pytestmark = pytest.mark.slow  # exports the lock with uv and checks the environment
+
 try:
     import tomllib
 except ImportError:  # Python 3.10 (pytest brings tomli there)

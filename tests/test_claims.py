@@ -23,6 +23,8 @@ from scipy import special
 
 import saucer_edu as se
 
+pytestmark = pytest.mark.slow  # runs the lectures' widgets and notebooks
+
 ROOT = Path(__file__).resolve().parents[1]
 R = se.examples.default_robot()
 
@@ -89,7 +91,7 @@ def _tip_ratio_1m() -> float:
 
 
 def _tumbling_energy_over_mean() -> float:
-    # <T> / (1/2 (M+m) |V|^2): the cost of transport of se.energy_budget, which tests/test_energy.py
+    # <T> / (1/2 (M+m) |V|^2): the cost of transport of se.energy_budget, which tests/core/test_energy.py
     # checks against the kinetic energy along simulate trajectories
     return se.energy_budget(R, se.Tumbling(xi0=0.4, eta0=-0.25)).kinetic_energy_ratio
 

@@ -9,6 +9,8 @@ import pytest
 import saucer_edu as se
 from support import scale_of
 
+pytestmark = pytest.mark.slow  # every closed form against the integrated equations of motion
+
 RTOL = 1e-8
 
 

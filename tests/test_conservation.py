@@ -5,10 +5,13 @@ independently of the integrator; tolerance 1e-8 of the momentum scale m * max|dx
 """
 
 import numpy as np
+import pytest
 
 import saucer_edu as se
 from saucer_edu.core import kinematics as kin
 from support import derivative_of_samples
+
+pytestmark = pytest.mark.slow  # momentum and angular momentum along integrated trajectories
 
 
 def _rebuilt(robot, gait, omega, method):

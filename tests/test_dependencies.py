@@ -9,8 +9,11 @@ import re
 import sys
 from pathlib import Path
 
+import pytest
 from packaging.requirements import Requirement
 from packaging.utils import canonicalize_name
+
+pytestmark = pytest.mark.slow  # reads every installed distribution's metadata
 
 try:
     import tomllib

@@ -18,6 +18,7 @@ def _tables():
     return mod
 
 
+@pytest.mark.slow  # recomputes the tables
 def test_geometry_tables_are_current():
     mod = _tables()
     text = (ROOT / "docs" / "geometry.md").read_text(encoding="utf-8")

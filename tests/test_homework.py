@@ -33,6 +33,8 @@ from saucer_edu import homework
 from saucer_edu.homework import _feedback, _questions
 from saucer_edu.homework._questions import QUESTIONS
 
+pytestmark = pytest.mark.slow  # builds and runs the homework notebooks
+
 ROOT = Path(__file__).resolve().parents[1]
 CHECKER_DIR = ROOT / "src" / "saucer_edu" / "homework"
 NUMERIC = [q for q in QUESTIONS.values() if q.kind in ("number", "vector")]

@@ -33,8 +33,11 @@ SLIPS = {
     "hw3": ("hw3-26", "answer_q7 = 1.5 * abs(robot.Lambda) * 0.2", "hw3.q7"),  # Hz as rad/s
 }
 
-pytestmark = pytest.mark.skipif(shutil.which("nbgrader", path=str(Path(sys.executable).parent))
-                                is None, reason="nbgrader is not installed (test extra)")
+pytestmark = [
+    pytest.mark.skipif(shutil.which("nbgrader", path=str(Path(sys.executable).parent)) is None,
+                       reason="nbgrader is not installed (test extra)"),
+    pytest.mark.slow,  # runs nbgrader on the homework
+]
 
 
 def _course_module():

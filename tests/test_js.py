@@ -69,6 +69,7 @@ def test_committed_bundle_is_up_to_date(node, tmp_path):
         assert sum(map(len, lines)) / len(lines) < 60, "bundle is minified"
 
 
+@pytest.mark.slow  # node --test in a subprocess (npm test)
 def test_node_unit_tests_pass(node):
     r = _run([node, "--test", "js/"])
     out = r.stdout + r.stderr
@@ -79,6 +80,7 @@ def test_node_unit_tests_pass(node):
     assert failed and int(failed.group(1)) == 0, out
 
 
+@pytest.mark.slow  # run.sh quick runs npm run lint itself
 def test_biome_lint_and_format_clean(node):
     biome = ROOT / "node_modules" / ".bin" / "biome"
     r = _run([str(biome), "ci", "--colors=off", *LINTED])

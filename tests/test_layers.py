@@ -8,7 +8,10 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 
+
+@pytest.mark.slow  # a subprocess
 def test_core_imports_no_gui_or_plotting():
     code = (
         "import sys, saucer_edu, saucer_edu.core\n"
@@ -67,6 +70,7 @@ def test_the_order_check_sees_imports_inside_functions(tmp_path):
     assert _relative_imports(f, "saucer_edu.core") == {"kinematics", "simulate", "examples"}
 
 
+@pytest.mark.slow  # a subprocess
 def test_dashboards_import_nothing_from_serving():
     """Serving sits at the edge: the app notebook wires it; the widget layer does not know it."""
     for path in (SRC / "dashboards").glob("*.py"):
@@ -122,6 +126,7 @@ def test_dashboards_reach_the_physics_through_state_only():
     assert not any(bad.values()), bad
 
 
+@pytest.mark.slow  # a subprocess
 def test_state_is_pure():
     """The view model imports no widget and no plotting library (a kernel that only
     evaluates states does not load them)."""

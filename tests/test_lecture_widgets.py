@@ -15,6 +15,8 @@ import saucer_edu as se
 from saucer_edu import lecture_widgets as lw
 from widget_support import from_browser
 
+pytestmark = pytest.mark.slow  # draws every lecture widget's figure
+
 
 def _number_after(text: str, key: str) -> float:
     tail = text.split(key, 1)[1].strip()

@@ -21,6 +21,8 @@ import pytest
 
 import saucer_edu as se
 
+pytestmark = pytest.mark.slow  # executes every lecture notebook
+
 ROOT = Path(__file__).resolve().parents[1]
 LECTURES = sorted((ROOT / "notebooks").glob("*.ipynb"))
 STUDENT = sorted((ROOT / "homework" / "student").glob("*.ipynb"))

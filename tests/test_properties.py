@@ -1,10 +1,13 @@
 """Property-based checks over random robots and Fourier coefficients (hypothesis)."""
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import saucer_edu as se
+
+pytestmark = pytest.mark.slow  # hypothesis: many simulations
 
 pos = st.floats(0.05, 5.0)
 nonneg = st.floats(0.0, 5.0)

@@ -110,6 +110,7 @@ def test_every_lecture_is_listed():
     assert sorted(ANSWERS) == sorted(CONCEPTUAL) == [p.name for p in LECTURES]
 
 
+@pytest.mark.slow  # executes the notebook
 @pytest.mark.parametrize("path", LECTURES, ids=[p.stem for p in LECTURES])
 def test_questions_come_before_their_answers(path):
     nb = nbformat.read(path, as_version=4)

@@ -10,6 +10,8 @@ import matplotlib
 import numpy as np
 import pytest
 
+pytestmark = pytest.mark.slow  # draws matplotlib figures
+
 matplotlib.use("Agg")
 
 from matplotlib.patches import Circle, Ellipse  # noqa: E402

@@ -27,6 +27,8 @@ from executed import executed
 from saucer_edu.homework._questions import QUESTIONS
 from test_homework import _fmt, _plain_values, answers
 
+pytestmark = pytest.mark.slow  # executes the homework notebooks
+
 ROOT = Path(__file__).resolve().parents[1]
 LECTURES = sorted((ROOT / "notebooks").glob("*.ipynb"))
 #: a run of base64 (embedded images in HTML outputs): digits in it are not printed numbers

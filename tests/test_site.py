@@ -29,7 +29,7 @@ OUT = ROOT / "build" / "site" / "html"
 SHOTS = ROOT / "build" / "site" / "screenshots"
 LECTURES = sorted(p.stem for p in (ROOT / "notebooks").glob("*.ipynb"))
 
-pytestmark = pytest.mark.browser
+pytestmark = [pytest.mark.browser, pytest.mark.slow]  # builds the site, opens it in Chromium
 
 
 @pytest.fixture(scope="module")

@@ -18,6 +18,8 @@ import nbclient
 import nbformat
 import pytest
 
+pytestmark = pytest.mark.slow  # draws every figure of the notebooks, widgets and plots
+
 matplotlib.use("Agg")
 from matplotlib.figure import Figure  # noqa: E402
 

@@ -44,7 +44,7 @@ function frame(ctx, box) {
   ctx.strokeRect(box.x0, box.y0, box.x1 - box.x0, box.y1 - box.y0);
 }
 
-function gridX(ctx, box, ticks, sx, fs) {
+function gridX(ctx, box, ticks, sx) {
   ctx.fillStyle = THEME.text;
   ctx.textAlign = "center";
   ctx.textBaseline = "top";
@@ -58,7 +58,6 @@ function gridX(ctx, box, ticks, sx, fs) {
     ctx.stroke();
     ctx.fillText(label, x, box.y1 + 4);
   }
-  void fs;
 }
 
 function gridY(ctx, box, ticks, sy) {
@@ -117,7 +116,7 @@ function xy(ctx, c, W, H, top, fs, lw) {
   if (!c.equal) [yl, yh] = [ty.lo, ty.hi];
   const sx = (v) => box.x0 + ((v - xl) / (xh - xl)) * (box.x1 - box.x0);
   const sy = (v) => box.y1 - ((v - yl) / (yh - yl)) * (box.y1 - box.y0);
-  gridX(ctx, box, tx.ticks, sx, fs);
+  gridX(ctx, box, tx.ticks, sx);
   gridY(ctx, box, ty.ticks, sy);
   frame(ctx, box);
   ctx.save();
@@ -234,7 +233,7 @@ function hbars(ctx, c, W, H, top, fs) {
     sx = (v) => box.x0 + ((v - lt.lo) / (lt.hi - lt.lo)) * (box.x1 - box.x0);
     ticks = lt.ticks;
   }
-  gridX(ctx, box, ticks, sx, fs);
+  gridX(ctx, box, ticks, sx);
   frame(ctx, box);
   const n = Math.max(1, vals.length);
   const slot = (box.y1 - box.y0) / n;

@@ -4,7 +4,7 @@
 // little-endian; trait `spec`: what each slice is). Each chart gets its own canvas with
 // role="img" and a description. Nothing is sent to the kernel.
 
-import { el } from "../shared/dom.js";
+import { el, fitCanvas } from "../shared/dom.js";
 import { drawChart } from "./draw.js";
 import { describeChart, readCharts } from "./spec.js";
 
@@ -40,13 +40,7 @@ function render({ model, el: host }) {
       const { canvas, fig } = cells[i];
       const w = Math.max(240, Math.floor(fig.clientWidth || 320));
       const h = projector ? 380 : 300;
-      if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(h * dpr)) {
-        // resize only when the cell changed: a new size reallocates the canvas
-        canvas.style.width = `${w}px`;
-        canvas.style.height = `${h}px`;
-        canvas.width = Math.round(w * dpr);
-        canvas.height = Math.round(h * dpr);
-      }
+      fitCanvas(canvas, w, h, dpr); // only when the cell changed: a new size reallocates
       const ctx = canvas.getContext("2d");
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       drawChart(ctx, c, w, h, { projector });

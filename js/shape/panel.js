@@ -2,7 +2,7 @@
 // The view's frame loop calls draw(frac) with the phase of its own clock, so the dot moves
 // in step with the animation and nothing is sent to the kernel.
 
-import { el } from "../shared/dom.js";
+import { el, fitCanvas } from "../shared/dom.js";
 import { drawShape, regionImage } from "./draw.js";
 import { describeShape, pointAt, readShape } from "./model.js";
 
@@ -18,9 +18,6 @@ export function createShapePanel() {
   let S = { ok: false, message: "" };
   let region = null;
   let draws = 0;
-  let lastW = 0;
-  let lastH = 0;
-  let dpr = 1;
   const ctx = canvas.getContext("2d");
 
   function update(info, frames) {
@@ -37,16 +34,8 @@ export function createShapePanel() {
     const w = Math.max(240, Math.floor(element.clientWidth || 340));
     const h = S.ok ? (projector ? 460 : 400) : projector ? 260 : 200;
     const r = window.devicePixelRatio || 1;
-    if (w !== lastW || h !== lastH || r !== dpr) {
-      lastW = w;
-      lastH = h;
-      dpr = r;
-      canvas.style.width = `${w}px`;
-      canvas.style.height = `${h}px`;
-      canvas.width = Math.round(w * r);
-      canvas.height = Math.round(h * r);
-    }
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    fitCanvas(canvas, w, h, r);
+    ctx.setTransform(r, 0, 0, r, 0, 0);
     drawShape(ctx, S, region, frac, w, h, { projector });
     draws++;
     element.dataset.draws = String(draws);

@@ -16,6 +16,7 @@ Chromium: SAUCER_CHROMIUM or /usr/bin/chromium (as tests/conftest.py).
 import difflib
 import json
 import os
+import re
 import sys
 
 import numpy as np
@@ -24,6 +25,8 @@ from playwright.sync_api import sync_playwright
 import saucer_edu as se
 from saucer_edu.widgets.view import FIELDS, pack_frames
 
+#: ids the view makes unique with a random suffix (two views on a page); not a difference
+RANDOM_ID = re.compile(r"(saucer-help-title|saucer-keys)-[a-z0-9]+")
 CHROMIUM = os.environ.get("SAUCER_CHROMIUM", "/usr/bin/chromium")
 
 
@@ -148,6 +151,8 @@ def main(old_path, new_path):
 
         def check(label):
             a, bb = pg.evaluate(SNAP)
+            for snap in (a, bb):  # element ids are random per view (aria-labelledby targets)
+                snap["html"] = RANDOM_ID.sub(r"\1-ID", snap["html"])
             nsnap[0] += 1
             same = a["png"] == bb["png"] and a["html"] == bb["html"]
             if not same:

@@ -13,7 +13,7 @@
 
 import { phaseFraction } from "../shape/model.js";
 import { createShapePanel } from "../shape/panel.js";
-import { el } from "../shared/dom.js";
+import { el, fitCanvas } from "../shared/dom.js";
 import { createHelpDialog, createLiveRegion } from "./a11y.js";
 import { Camera } from "./camera.js";
 import { createControls, keyAction } from "./controls.js";
@@ -128,14 +128,10 @@ function render({ model, el: host }) {
     const w = Math.max(200, Math.floor(stage.clientWidth || root.clientWidth || 640));
     const h = Math.max(160, model.get("height") | 0 || 420);
     const r = window.devicePixelRatio || 1;
-    if (w === cssW && h === cssH && r === dpr) return false;
+    if (!fitCanvas(canvas, w, h, r)) return false;
     cssW = w;
     cssH = h;
     dpr = r;
-    canvas.style.width = `${w}px`;
-    canvas.style.height = `${h}px`;
-    canvas.width = Math.round(w * r);
-    canvas.height = Math.round(h * r);
     camera.reset();
     return true;
   }

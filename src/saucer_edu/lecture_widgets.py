@@ -44,7 +44,6 @@ from typing import Any
 import ipywidgets as W
 import numpy as np
 from matplotlib.figure import Figure
-from scipy import special
 
 from . import core, plots
 from .widgets.guard import BrowserGuard
@@ -284,10 +283,17 @@ def compute_bessel(phi_hat: float, b1: float = 1.0, psi: float = 0.3, omega: flo
     gait = core.examples.simplest_zigzag(psi, phi_hat, b1)
     V = gait.mean_velocity(robot, omega)
     # the signed speed along the rail's swimming direction (sin psi, cos psi)
-    along = float(V @ np.array([math.sin(psi), math.cos(psi)]))
+    direction = np.array([math.sin(psi), math.cos(psi)])
+    along = float(V @ direction)
+    # the curve of the picture: the same closed form over 0 <= phi_hat <= PHI_HAT_MAX, signed
+    # as the picture plots it (positive for small phi_hat whatever the sign of Lambda)
+    curve_phi = np.linspace(0, PHI_HAT_MAX, 400)
+    Vc = core.zigzag_mean_velocity(robot.Lambda, omega, psi, curve_phi, None, {1: b1})
+    curve = np.sign(robot.Lambda) * (direction @ Vc)
     return {"robot": robot, "gait": gait, "V": V, "along": along,
             "speed": float(np.hypot(*V)), "energy_ratio": gait.energy_ratio(robot),
-            "optimum": core.examples.simplest_optimum(), "omega": omega, "b1": b1}
+            "optimum": core.examples.simplest_optimum(), "omega": omega, "b1": b1,
+            "curve": (curve_phi, curve)}
 
 
 def compute_epsilon(log10_eps: float, psi: float = 0.3, omega: float = 1.0) -> dict:
@@ -331,7 +337,7 @@ def compute_smooth_start_k(k: float, phi_hat: float = 2.0, zeta_hat: float = 0.5
     gait = core.SmoothStart(psi=psi, phi_hat=phi_hat, zeta_hat=zeta_hat, k=kk)
     direction = np.array([math.sin(psi), math.cos(psi)])
     corrected = float(gait.mean_velocity(robot) @ direction)
-    printed = robot.Lambda * zeta_hat * float(special.j1(phi_hat) - special.jv(kk, phi_hat))
+    printed = core.examples.smooth_start_speed_as_printed(robot.Lambda, 1.0, phi_hat, zeta_hat, kk)
     sim = float(core.simulate(robot, gait, periods=1, samples=257).mean_velocity() @ direction)
     return {"k": kk, "corrected": corrected, "printed": printed, "simulated": sim}
 
@@ -496,10 +502,7 @@ def bessel(phi_hat: float = 1.0) -> LectureWidget:
 
     def draw(res, fig):
         ax = fig.add_subplot()
-        ph = np.linspace(0, PHI_HAT_MAX, 400)
-        k = res["omega"] * abs(res["robot"].Lambda) * res["b1"]
-        ax.plot(ph, k * special.j1(ph), color=plots.PALETTE["body"], lw=2,
-                label="ω|Λ|b₁ J₁(φ̂)")
+        ax.plot(*res["curve"], color=plots.PALETTE["body"], lw=2, label="ω|Λ|b₁ J₁(φ̂)")
         opt = res["optimum"]
         ax.axvline(opt.phi_hat, color="k", ls=":", lw=1, label=f"optimum φ̂* = {opt.phi_hat:.4f}")
         ax.plot([res["gait"].phi_hat], [-res["along"] if res["robot"].Lambda < 0 else res["along"]],

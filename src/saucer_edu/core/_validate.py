@@ -13,6 +13,17 @@ from collections.abc import Mapping
 
 import numpy as np
 
+ROBOT = "a saucer_edu.Robot"  #: what a ``robot`` argument must be (for :func:`instance`)
+GAIT = "a saucer_edu gait (Zigzag, Tumbling, ...)"  #: what a ``gait`` argument must be
+
+
+def instance(name: str, value: object, cls: type, what: str) -> None:
+    """Check that ``value`` is a ``cls`` (``what`` says it in words, e.g. :data:`ROBOT`);
+    ``ValueError`` naming the parameter and the value otherwise. (The classes are passed in:
+    this module comes before every other core module.)"""
+    if not isinstance(value, cls):
+        raise ValueError(f"{name} must be {what}, got {value!r}")
+
 
 def finite(name: str, value: object) -> float:
     """Return ``value`` as a finite float or raise ``ValueError`` naming ``name``."""

@@ -254,8 +254,7 @@ def simulate_drag(
 # The heading-held experiment: a linear system with periodic coefficients
 # ---------------------------------------------------------------------------------------
 def _check(robot: Robot, gait: Gait, omega: float, drag: LinearDrag) -> float:
-    if not isinstance(robot, Robot):
-        raise ValueError(f"robot must be a saucer_edu.Robot, got {robot!r}")
+    v.instance("robot", robot, Robot, v.ROBOT)
     if not isinstance(gait, ExactGait):
         raise ValueError(f"gait must prescribe the body angle (Zigzag, SmoothStart, Tumbling), "
                          f"got {gait!r}")

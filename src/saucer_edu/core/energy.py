@@ -246,8 +246,7 @@ def coasting_ratio(robot: Robot) -> tuple[float, float]:
     tuple of float
         :math:`(1 + \mu_1/(M^b+m),\ 1 + \mu_2/(M^b+m))`, dimensionless.
     """
-    if not isinstance(robot, Robot):
-        raise ValueError(f"robot must be a saucer_edu.Robot, got {robot!r}")
+    v.instance("robot", robot, Robot, v.ROBOT)
     return (1.0 + robot.mu1 / robot.total_mass, 1.0 + robot.mu2 / robot.total_mass)
 
 
@@ -317,10 +316,8 @@ def energy_budget(
     -------
     EnergyBudget
     """
-    if not isinstance(robot, Robot):
-        raise ValueError(f"robot must be a saucer_edu.Robot, got {robot!r}")
-    if not isinstance(gait, Gait):
-        raise ValueError(f"gait must be a saucer_edu gait (Zigzag, Tumbling, ...), got {gait!r}")
+    v.instance("robot", robot, Robot, v.ROBOT)
+    v.instance("gait", gait, Gait, v.GAIT)
     w = v.positive("omega", omega)
     P = v.positive("periods", periods)
     if not 1.0 <= P <= 1000.0:

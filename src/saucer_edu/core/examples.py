@@ -151,6 +151,37 @@ def smooth_start(psi: float, phi_hat: float, zeta_hat: float, k: int = 3) -> Smo
     return SmoothStart(psi=psi, phi_hat=phi_hat, zeta_hat=zeta_hat, k=k)
 
 
+def smooth_start_speed_as_printed(Lambda: float, omega: float, phi_hat: float, zeta_hat: float,
+                                  k: int) -> float:
+    r"""Eq. ``WJ`` as the paper prints it (a misprint: erratum E11, ``docs/errata.md``).
+
+    .. math:: \omega\Lambda\hat\zeta\,(J_1(\hat\varphi) - J_k(\hat\varphi))
+
+    the signed speed along :math:`(\sin\psi, \cos\psi)`. The equations of motion give
+    :math:`J_1 - (-1)^{(k-1)/2} J_k` (:meth:`SmoothStart.mean_velocity`): the print holds
+    for :math:`k = 5, 9, 13, \dots` only. Kept for the erratum's lecture widget and its test.
+
+    Parameters
+    ----------
+    Lambda : float
+        :math:`\Lambda = \lambda_2 - \lambda_1`, dimensionless.
+    omega : float
+        Frequency [rad/s].
+    phi_hat : float
+        Amplitude of the body angle [rad].
+    zeta_hat : float
+        Amplitude of the actuator's stroke [m].
+    k : int
+        Odd harmonic of the smooth start, >= 3.
+
+    Returns
+    -------
+    float
+        The printed signed speed [m/s].
+    """
+    return float(omega * Lambda * zeta_hat * (special.j1(phi_hat) - special.jv(k, phi_hat)))
+
+
 def impulsive_start(psi: float, phi_hat: float, zeta_hat: float, k: int = 3) -> Zigzag:
     r"""The impulsive counterpart of :func:`smooth_start`, for side-by-side comparison.
 

@@ -123,8 +123,7 @@ def hull_of(robot: Robot) -> Hull:
         When no ellipse has the robot's :math:`\mu_1, \mu_2, J^f` (the message says why), or
         when the robot's stored ``semi_axes`` do not carry them.
     """
-    if not isinstance(robot, Robot):
-        raise ValueError(f"robot must be a saucer_edu.Robot, got {robot!r}")
+    v.instance("robot", robot, Robot, v.ROBOT)
     mu1, mu2, Jf = robot.mu1, robot.mu2, robot.J_fluid
     if mu1 == 0.0 or mu2 == 0.0:
         raise ValueError(

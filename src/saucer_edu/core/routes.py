@@ -505,8 +505,7 @@ def plan_route(
     >>> route = se.plan_route(robot, [(2, -1), (2.5, 1.5)], omega=1.0, tolerance=0.1)
     >>> traj = se.simulate(robot, route.controls, 1.0, periods=route.periods)
     """
-    if not isinstance(robot, Robot):
-        raise ValueError(f"robot must be a saucer_edu.Robot, got {robot!r}")
+    v.instance("robot", robot, Robot, v.ROBOT)
     w = v.positive("omega", omega)
     tol = v.positive("tolerance", tolerance)
     pts = _waypoints(waypoints)

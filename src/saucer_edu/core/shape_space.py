@@ -386,8 +386,7 @@ def displacement_per_period(robot: Robot, gait: Gait, omega: float = 1.0) -> Arr
         return displacement_line_integral(robot, gait)
     if isinstance(gait, Tumbling):
         return gait.mean_velocity(robot, w) * (2.0 * np.pi / w)
-    if not isinstance(gait, Gait):
-        raise ValueError(f"gait must be a saucer_edu gait (Zigzag, Tumbling, ...), got {gait!r}")
+    v.instance("gait", gait, Gait, v.GAIT)
     tr = simulate(robot, gait, omega=w, periods=1, samples=3)
     return np.array([tr.X[-1] - tr.X[0], tr.Y[-1] - tr.Y[0]])
 

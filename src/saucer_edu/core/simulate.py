@@ -220,10 +220,8 @@ def simulate(
         For a non-positive or non-finite ``omega``/``periods``, too few samples, an
         unknown method or a bad ``rtol``, ``drag`` or ``steer``.
     """
-    if not isinstance(robot, Robot):
-        raise ValueError(f"robot must be a saucer_edu.Robot, got {robot!r}")
-    if not isinstance(gait, Gait):
-        raise ValueError(f"gait must be a saucer_edu gait (Zigzag, Tumbling, ...), got {gait!r}")
+    v.instance("robot", robot, Robot, v.ROBOT)
+    v.instance("gait", gait, Gait, v.GAIT)
     w = v.positive("omega", omega)
     P = v.positive("periods", periods)
     if P > 10_000:

@@ -8,6 +8,17 @@ function el(tag, attrs = {}, html = "") {
   if (html) e.innerHTML = html;
   return e;
 }
+var canvasSizes = /* @__PURE__ */ new WeakMap();
+function fitCanvas(canvas, w, h, dpr) {
+  const size = canvasSizes.get(canvas);
+  if (size && size.w === w && size.h === h && size.dpr === dpr) return false;
+  canvasSizes.set(canvas, { w, h, dpr });
+  canvas.style.width = `${w}px`;
+  canvas.style.height = `${h}px`;
+  canvas.width = Math.round(w * dpr);
+  canvas.height = Math.round(h * dpr);
+  return true;
+}
 
 // js/shared/format.js
 function niceStep(raw) {
@@ -251,7 +262,7 @@ function frame(ctx, box) {
   ctx.lineWidth = 1;
   ctx.strokeRect(box.x0, box.y0, box.x1 - box.x0, box.y1 - box.y0);
 }
-function gridX(ctx, box, ticks, sx, fs) {
+function gridX(ctx, box, ticks, sx) {
   ctx.fillStyle = THEME.text;
   ctx.textAlign = "center";
   ctx.textBaseline = "top";
@@ -265,7 +276,6 @@ function gridX(ctx, box, ticks, sx, fs) {
     ctx.stroke();
     ctx.fillText(label, x, box.y1 + 4);
   }
-  void fs;
 }
 function gridY(ctx, box, ticks, sy) {
   ctx.fillStyle = THEME.text;
@@ -318,7 +328,7 @@ function xy(ctx, c, W, H, top, fs, lw) {
   if (!c.equal) [yl, yh] = [ty.lo, ty.hi];
   const sx = (v) => box.x0 + (v - xl) / (xh - xl) * (box.x1 - box.x0);
   const sy = (v) => box.y1 - (v - yl) / (yh - yl) * (box.y1 - box.y0);
-  gridX(ctx, box, tx.ticks, sx, fs);
+  gridX(ctx, box, tx.ticks, sx);
   gridY(ctx, box, ty.ticks, sy);
   frame(ctx, box);
   ctx.save();
@@ -432,7 +442,7 @@ function hbars(ctx, c, W, H, top, fs) {
     sx = (v) => box.x0 + (v - lt.lo) / (lt.hi - lt.lo) * (box.x1 - box.x0);
     ticks = lt.ticks;
   }
-  gridX(ctx, box, ticks, sx, fs);
+  gridX(ctx, box, ticks, sx);
   frame(ctx, box);
   const n = Math.max(1, vals.length);
   const slot = (box.y1 - box.y0) / n;
@@ -491,12 +501,7 @@ function render({ model, el: host }) {
       const { canvas, fig } = cells[i];
       const w = Math.max(240, Math.floor(fig.clientWidth || 320));
       const h = projector ? 380 : 300;
-      if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(h * dpr)) {
-        canvas.style.width = `${w}px`;
-        canvas.style.height = `${h}px`;
-        canvas.width = Math.round(w * dpr);
-        canvas.height = Math.round(h * dpr);
-      }
+      fitCanvas(canvas, w, h, dpr);
       const ctx = canvas.getContext("2d");
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       drawChart(ctx, c, w, h, { projector });

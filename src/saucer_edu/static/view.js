@@ -115,6 +115,17 @@ function el(tag, attrs = {}, html = "") {
   if (html) e.innerHTML = html;
   return e;
 }
+var canvasSizes = /* @__PURE__ */ new WeakMap();
+function fitCanvas(canvas, w, h, dpr) {
+  const size = canvasSizes.get(canvas);
+  if (size && size.w === w && size.h === h && size.dpr === dpr) return false;
+  canvasSizes.set(canvas, { w, h, dpr });
+  canvas.style.width = `${w}px`;
+  canvas.style.height = `${h}px`;
+  canvas.width = Math.round(w * dpr);
+  canvas.height = Math.round(h * dpr);
+  return true;
+}
 
 // js/shared/format.js
 function niceStep(raw) {
@@ -441,9 +452,6 @@ function createShapePanel() {
   let S = { ok: false, message: "" };
   let region = null;
   let draws = 0;
-  let lastW = 0;
-  let lastH = 0;
-  let dpr = 1;
   const ctx = canvas.getContext("2d");
   function update(info, frames) {
     S = readShape(info, frames);
@@ -458,16 +466,8 @@ function createShapePanel() {
     const w = Math.max(240, Math.floor(element.clientWidth || 340));
     const h = S.ok ? projector ? 460 : 400 : projector ? 260 : 200;
     const r = window.devicePixelRatio || 1;
-    if (w !== lastW || h !== lastH || r !== dpr) {
-      lastW = w;
-      lastH = h;
-      dpr = r;
-      canvas.style.width = `${w}px`;
-      canvas.style.height = `${h}px`;
-      canvas.width = Math.round(w * r);
-      canvas.height = Math.round(h * r);
-    }
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    fitCanvas(canvas, w, h, r);
+    ctx.setTransform(r, 0, 0, r, 0, 0);
     drawShape(ctx, S, region, frac, w, h, { projector });
     draws++;
     element.dataset.draws = String(draws);
@@ -1994,14 +1994,10 @@ function render({ model, el: host }) {
     const w = Math.max(200, Math.floor(stage.clientWidth || root.clientWidth || 640));
     const h = Math.max(160, model.get("height") | 0 || 420);
     const r = window.devicePixelRatio || 1;
-    if (w === cssW && h === cssH && r === dpr) return false;
+    if (!fitCanvas(canvas, w, h, r)) return false;
     cssW = w;
     cssH = h;
     dpr = r;
-    canvas.style.width = `${w}px`;
-    canvas.style.height = `${h}px`;
-    canvas.width = Math.round(w * r);
-    canvas.height = Math.round(h * r);
     camera.reset();
     return true;
   }

@@ -166,6 +166,7 @@ def test_every_preset_is_a_robot_that_can_be_built(name):
     assert se.examples.actuator_clearance(p.robot, p.gait) >= -1e-12 * size, name
 
 
+@pytest.mark.slow  # a dense boundary
 def test_actuator_clearance_against_a_dense_boundary():
     """The nearest-point computation against brute force over 200 000 boundary points, and a
     disc that leaves the hull counts negative."""

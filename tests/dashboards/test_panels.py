@@ -13,7 +13,6 @@ import saucer_edu as se
 from saucer_edu import state as st
 from saucer_edu.core import energy, shape_space
 from saucer_edu.dashboards import Dashboard
-from saucer_edu.dashboards import exports as ex
 
 QUERIES = ["", "psi=0.7&phi_hat=2.4&b1=0.6&a2=0.3&b3=0.2", "preset=ex3-smooth",
            "preset=ex6-engineering", "gait=tumbling&xi0=0.3&eta0=-0.2", "preset=ex4-small-angle"]
@@ -173,31 +172,6 @@ def test_most_efficient_for_phi_hat_zero_is_a_message():
     assert "phi_hat must be non-zero" in d.message.value and d.state == before
 
 
-def test_path_png_says_and_shows_the_same_number_of_periods():
-    """Issue 9: the button said 4 periods and the file held 1."""
-    d = Dashboard()
-    assert f"over {ex.PNG_PERIODS} periods" in d.png_button.tooltip
-    s = d.summary
-    fig = ex.path_figure(s)
-    X = fig.axes[0].lines[0].get_xdata()
-    path = se.core.exact_trajectory(s.robot, s.gait, s.state.omega, periods=ex.PNG_PERIODS,
-                                    samples=len(X))
-    np.testing.assert_allclose(X, path.X)
-    dx = X[-1] - X[0]
-    one = shape_space.displacement_per_period(s.robot, s.gait, s.state.omega)[0]
-    assert dx == pytest.approx(ex.PNG_PERIODS * one, rel=1e-6)
-    assert fig.axes[0].get_title() == f"path over {ex.PNG_PERIODS} periods"
-    assert ex.encode(s, "png")[:4] == b"\x89PNG"
-
-
-def test_bad_shape_data_is_refused_by_pack_shape():
-    from saucer_edu.widgets.view import pack_shape
-
-    with pytest.raises(ValueError, match="inconsistent sizes"):
-        pack_shape([0, 1, 2], [0, 1], [0, 1], [0, 1], np.zeros((2, 2)), np.zeros((2, 2)), [0, 0])
-    with pytest.raises(ValueError, match="NaN"):
-        pack_shape([0, np.nan, 2], [0, 1, 0], [0, 1], [0, 1], np.zeros((2, 2)), np.zeros((2, 2)),
-                   [0, 0])
 
 
 def test_the_browser_can_change_nothing_in_the_panels():
@@ -213,14 +187,6 @@ def test_the_browser_can_change_nothing_in_the_panels():
     assert not d.charts_view.projector
     assert "not allowed" in d.message.value or "may not" in d.message.value, d.message.value
 
-
-def test_charts_bundle_never_writes_to_the_kernel():
-    from saucer_edu.widgets.charts import ChartsView
-
-    w = ChartsView()
-    assert re.search(r"export default|export \{[^}]*\bas default\b", w._esm)
-    assert ".saucer-charts" in w._css
-    assert "save_changes(" not in w._esm and "model.set(" not in w._esm
 
 
 def test_every_picture_of_a_change_travels_in_one_message_of_its_widget(monkeypatch):
@@ -257,13 +223,3 @@ def test_every_picture_of_a_change_travels_in_one_message_of_its_widget(monkeypa
     assert not [m for w, m in sent if w is d.charts_view]
 
 
-def test_charts_are_drawn_from_what_pack_charts_sends():
-    from saucer_edu.widgets.charts import ChartsView, pack_charts
-
-    d = Dashboard(plots=True)
-    w = ChartsView()
-    w.set_packed(*pack_charts(st.charts(d.summary)), projector=True)
-    assert w.projector and w.data == d.charts_view.data and w.spec == d.charts_view.spec
-    assert list(w.charts()) == list(d.charts_view.charts())
-    with pytest.raises(TypeError, match="unknown trait: colour"):
-        w.set_packed(b"", [], colour="red")

@@ -14,6 +14,8 @@ import saucer_edu as se
 from saucer_edu.core import kinematics as kin
 from support import GAITS, ROBOTS
 
+pytestmark = pytest.mark.slow  # flow fields and tracer paths at tight tolerances
+
 #: Hulls (semi-axes along xi, eta) from the circle to slender ellipses both ways.
 AXES = [(1.0, 1.0), (1.0, 0.5), (0.5, 1.0), (3.0, 1.5), (2.0, 0.2), (1.0, 0.02), (0.03, 1.5),
         (1.0, 0.999)]

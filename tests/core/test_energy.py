@@ -10,6 +10,8 @@ from scipy.integrate import simpson
 import saucer_edu as se
 from support import GAITS, ROBOTS, derivative_of_samples
 
+pytestmark = pytest.mark.slow  # energy budgets by quadrature, checked against simulations
+
 CONTROLS = {
     "controls-tumbles": se.Controls(xi=lambda t: 0.3 * np.cos(t) + 0.1 * np.sin(2 * t),
                                     eta=lambda t: 0.2 * np.sin(t),

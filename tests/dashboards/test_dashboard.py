@@ -2,54 +2,14 @@
 
 from __future__ import annotations
 
-import math
-import re
-
 import numpy as np
 import pytest
+from dashboard_support import check_against_core, numbers, readout, typed
 
 import saucer_edu as se
 from saucer_edu import state as st
 from saucer_edu.dashboards import Dashboard
-from saucer_edu.widgets.view import unpack_frames
 from widget_support import from_browser
-
-
-def readout(d: Dashboard, cls: str) -> str:
-    m = re.search(rf'class="{cls}">([^<]*)<', d.readouts.value)
-    assert m, f"no readout {cls}"
-    return m.group(1)
-
-
-def numbers(text: str) -> list[float]:
-    return [float(x) for x in re.findall(r"[-+]?\d*\.?\d+(?:e[-+]?\d+)?", text)]
-
-
-@pytest.fixture
-def dash() -> Dashboard:
-    return Dashboard(plots=False)
-
-
-def check_against_core(d: Dashboard) -> None:
-    s = d.state
-    robot, _ = s.build_robot()
-    gait = s.build_gait()
-    v = gait.mean_velocity(robot, s.omega)
-    assert float(readout(d, "saucer-mean-speed")) == pytest.approx(np.hypot(*v), rel=1e-5)
-    np.testing.assert_allclose(numbers(readout(d, "saucer-mean-velocity")), v, rtol=1e-5,
-                               atol=1e-12)
-    er = gait.energy_ratio(robot)
-    shown = readout(d, "saucer-energy-ratio")
-    if math.isfinite(er):
-        assert float(shown) == pytest.approx(er, rel=1e-4)
-    assert float(readout(d, "saucer-Lambda")) == pytest.approx(robot.Lambda, rel=1e-5)
-    assert float(readout(d, "saucer-agreement")) < 1e-8
-    # the view received the trajectory of this state
-    data = unpack_frames(d.view.frames, d.view.fields, d.view.n_samples)
-    ref = se.exact_trajectory(robot, gait, s.omega, periods=1, samples=501)
-    np.testing.assert_allclose(data["X"], ref.X, atol=1e-12)
-    np.testing.assert_allclose(data["phi"], ref.phi, atol=1e-12)
-    assert d.view.mean_velocity == pytest.approx(list(v), abs=1e-15)
 
 
 def test_defaults(dash):
@@ -66,92 +26,6 @@ def test_slider_changes_readouts(dash, name, value):
         getattr(dash.state, name) == value
     check_against_core(dash)
 
-
-def typed(control, text: str) -> None:
-    """The message the browser sends when a student types ``text`` into the box (Enter)."""
-    from_browser(control.slider, {"text": text})
-
-
-def test_text_entry(dash):
-    typed(dash.controls["phi_hat"], "0.75")
-    assert dash.state.phi_hat == 0.75
-    assert dash.controls["phi_hat"].slider.value == 0.75
-    assert dash.controls["phi_hat"].text == "0.75"
-    check_against_core(dash)
-
-
-def test_a_slider_move_costs_no_message_for_its_box_and_typing_is_answered(dash, monkeypatch):
-    """The number box is drawn by the slider's widget: a move in the browser is written into
-    the box there and sent with the value (nothing is sent back for the slider); a typed
-    text is answered with the value and the box's text where they differ from what the box
-    shows, in one message, also a refused one; a value the slider cannot reach stays in the
-    box."""
-    import ipywidgets as W
-
-    c = dash.controls["phi_hat"]
-    sent: list[dict] = []
-    orig = W.Widget._send
-    monkeypatch.setattr(W.Widget, "_send", lambda self, msg, buffers=None: (
-        sent.append(msg) if self is c.slider else None, orig(self, msg, buffers))[1])
-    from_browser(c.slider, {"value": 1.3, "text": "1.3"})  # as the browser sends a move
-    assert dash.state.phi_hat == 1.3 and c.text == "1.3" and sent == []
-    from_browser(c.slider, {"value": 1.35})  # a client that sends no text: none is needed
-    assert dash.state.phi_hat == 1.35 and c.text == "1.35" and sent == []
-    from_browser(c.slider, {"value": 1.3, "text": "9"})  # a text that is not the value
-    assert dash.state.phi_hat == 1.3 and [m["state"] for m in sent] == [{"text": "1.3"}]
-    sent.clear()
-    typed(c, "1.25")
-    assert [m["state"] for m in sent] == [{"value": 1.25}]  # the box already shows "1.25"
-    sent.clear()
-    typed(c, "1.250")  # the same value, written otherwise: the box is corrected
-    assert [m["state"] for m in sent] == [{"text": "1.25"}] and dash.state.phi_hat == 1.25
-    sent.clear()
-    typed(c, "abc")
-    assert "not a number" in dash.message.value and dash.state.phi_hat == 1.25
-    assert [m["state"] for m in sent] == [{"text": "1.25"}]  # the box shows the value again
-    sent.clear()
-    dash.apply_preset(st.preset_names()[1])  # the kernel sets it: value and text together
-    assert [sorted(m["state"]) for m in sent] == [["text", "value"]]
-    for forged in ({"typed": "1"}, {"event": "click"}, "1.2", None):
-        dash.message.value = ""
-        from_browser(c.slider, None, method="custom", content=forged)
-        assert "not allowed" in dash.message.value, forged
-    dash.message.value = ""
-    from_browser(c.slider, {"text": 5})
-    assert "not text" in dash.message.value
-    # a value beyond the slider's range: the thumb at the end, the box shows the value
-    d = Dashboard(query="robot=physical")
-    m = d.controls["M"]
-    typed(m, "100")
-    assert d.state.M == 100 and m.slider.value == m.slider.max < 100 and m.text == "100"
-
-
-@pytest.mark.parametrize("text,needle", [("abc", "not a number"), ("nan", "finite"),
-                                         ("1e400", "finite"), ("99", "between"),
-                                         ("x" * 10_000, "too long")])
-def test_bad_text_shows_message_and_keeps_state(dash, text, needle):
-    before = dash.state
-    typed(dash.controls["phi_hat"], text)
-    assert needle in dash.message.value
-    assert dash.state == before
-    assert dash.controls["phi_hat"].text == f"{before.phi_hat:.6g}"
-    dash.controls["phi_hat"].slider.value = 1.0  # keeps working
-    assert dash.message.value == "" and dash.state.phi_hat == 1.0
-    check_against_core(dash)
-
-
-def test_forged_out_of_range_slider_value_is_rejected(dash):
-    """The widget protocol lets a client set any value; the kernel checks it."""
-    before = dash.state
-    from_browser(dash.controls["lambda1"].slider, {"value": 5.0})
-    assert dash.state.lambda1 == before.lambda1
-    assert "between" in dash.message.value
-    assert dash.controls["lambda1"].slider.value == pytest.approx(before.lambda1)
-    for bad in (float("nan"), None, "abc", [1, 2]):
-        from_browser(dash.controls["phi_hat"].slider, {"value": bad})
-        assert dash.state.phi_hat == before.phi_hat
-    dash.controls["phi_hat"].slider.value = 1.5  # still works
-    assert dash.state.phi_hat == 1.5 and dash.message.value == ""
 
 
 def test_all_zero_fourier_coefficients_message(dash):
@@ -203,15 +77,6 @@ def test_bad_query_shows_message():
     check_against_core(d)
 
 
-def test_exports(dash):
-    assert dash.export("csv") == "saucer_trajectory.csv"
-    assert "data:text/csv;base64," in dash.exports.value
-    dash.exporter._last = -1e9  # past the one-export-per-second limit
-    assert dash.export("png") == "saucer_path.png"
-    dash.exporter._last = -1e9  # past the one-export-per-second limit
-    assert dash.export("gif") == "saucer_period.gif"
-    assert "data:image/gif;base64,R0lG" in dash.exports.value  # GIF magic
-
 
 def test_plots_panel_opens_on_request():
     d = Dashboard()
@@ -228,6 +93,7 @@ def test_plots_panel_opens_on_request():
     assert Dashboard(plots=True).charts_view.packed()[1]
 
 
+@pytest.mark.slow  # a subprocess
 def test_a_session_with_every_panel_open_imports_neither_matplotlib_nor_scipy_solvers():
     """What a served kernel holds in memory: no matplotlib (~25 MiB) and no scipy.integrate /
     scipy.optimize (~16 MiB) unless a student asks for exports or ``simulate(method="ivp")``;
@@ -271,15 +137,6 @@ def test_forged_choices_are_refused(dash, widget, msg):
     assert dash.state.phi_hat == 1.3
 
 
-def test_huge_text_is_refused(dash):
-    typed(dash.controls["psi"], "9" * 1_000_000)
-    assert "too long" in dash.message.value
-    check_against_core(dash)
-
-
-def test_export_flood_is_rate_limited(dash):
-    assert dash.export("csv")
-    assert dash.export("gif") == ""  # within a second of the last export
 
 
 def test_updates_are_synchronous_outside_a_kernel_even_with_a_running_loop():
@@ -309,6 +166,7 @@ def test_updates_are_synchronous_outside_a_kernel_even_with_a_running_loop():
         raise errors[0]
 
 
+@pytest.mark.slow  # a kernel
 def test_query_string_of_a_preheated_kernel_comes_over_voilas_query_socket(monkeypatch):
     """The protocol of ``voila.utils.get_query_string``: the kernel connects to
     ``ws://<ip>:<port><base>voila/query/<kernel id>`` and receives the page's request
@@ -400,13 +258,6 @@ def test_readouts_are_sent_to_the_live_region_and_the_strip(dash):
     assert labels[0].startswith("mean speed") and dash.view.strip[0][1] == speed
     assert any(x.startswith("energy ratio") for x in labels)
 
-
-def test_a_move_whose_box_text_is_not_its_value_is_put_right(dash):
-    """A client that sends a move with some other text (the same value, a megabyte of text)
-    does not leave that text as the box's: the box shows the value."""
-    c = dash.controls["phi_hat"]
-    from_browser(c.slider, {"value": c.slider.value, "text": "x" * 100_000})
-    assert c.text == f"{dash.state.phi_hat:.6g}"
 
 
 def test_drag_control_is_off_by_default_and_shows_the_speed_per_period(dash):

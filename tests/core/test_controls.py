@@ -35,6 +35,7 @@ def test_scalar_only_functions_work():
     assert np.all(np.isfinite(tr.X))
 
 
+@pytest.mark.slow  # two integrators
 def test_arbitrary_controls_two_integrators_agree():
     """No closed form: the Chebyshev integrator and scipy's DOP853 agree, and momenta vanish."""
     c = se.Controls(xi=lambda t: 0.4 * np.cos(t) + 0.1 * np.sin(3 * t),

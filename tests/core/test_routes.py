@@ -20,6 +20,8 @@ from saucer_edu.core import kinematics as kin
 from saucer_edu.core import routes
 from support import derivative_of_samples
 
+pytestmark = pytest.mark.slow  # plans and simulates routes
+
 SAMPLES = 400  # per period: joins (whole periods) fall on samples
 
 

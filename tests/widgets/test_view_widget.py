@@ -108,3 +108,13 @@ def test_static_assets_ship_with_the_module():
     # playback never writes to the kernel: the ESM has no model.set / save_changes calls
     assert "model.set(" not in view._esm
     assert "save_changes(" not in view._esm
+
+
+def test_bad_shape_data_is_refused_by_pack_shape():
+    from saucer_edu.widgets.view import pack_shape
+
+    with pytest.raises(ValueError, match="inconsistent sizes"):
+        pack_shape([0, 1, 2], [0, 1], [0, 1], [0, 1], np.zeros((2, 2)), np.zeros((2, 2)), [0, 0])
+    with pytest.raises(ValueError, match="NaN"):
+        pack_shape([0, np.nan, 2], [0, 1, 0], [0, 1], [0, 1], np.zeros((2, 2)), np.zeros((2, 2)),
+                   [0, 0])

@@ -91,6 +91,7 @@ def test_finding_6_forged_step_is_refused_and_valid_moves_still_work(dash):
     good_move(dash, 1.5)  # was silently ignored while the forged step stood
 
 
+@pytest.mark.slow  # makes a GIF
 def test_finding_7_export_clicks_are_dropped_while_one_runs(dash):
     gif = find(dash, "saucer-export-gif")
     for _ in range(10):
@@ -156,6 +157,7 @@ def test_every_model_of_the_app_is_guarded(dash):
         assert c.slider.model_id in ours
 
 
+@pytest.mark.slow  # every trait of every model
 def test_every_trait_of_every_model_is_refused_but_what_its_control_sends(dash):
     models = _all_models(dash)
     problems = []

@@ -17,6 +17,8 @@ from scipy.integrate import cumulative_simpson
 import saucer_edu as se
 from saucer_edu.core import kinematics as kin
 
+pytestmark = pytest.mark.slow  # integrates many periods with drag
+
 ROBOT = se.Robot(M=1.0, m=0.5, mu1=0.3, mu2=1.2, J_body=0.2, J_fluid=0.1, j=0.05)
 GAIT = se.Zigzag(psi=0.3, phi_hat=1.84, b={1: 1.0})  # Example-2 type gait: 0.0539 ideal
 

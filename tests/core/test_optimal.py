@@ -11,6 +11,8 @@ import saucer_edu as se
 from saucer_edu.core import optimal
 from support import ROBOTS
 
+pytestmark = pytest.mark.slow  # optimisations against scipy's BFGS
+
 
 def _ratio_of(c, phi_hat, terms):
     """Energy ratio of the zigzag with coefficients c = (a_1..a_N, b_1..b_N), via Zigzag."""

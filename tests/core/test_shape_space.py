@@ -14,6 +14,8 @@ import saucer_edu as se
 from saucer_edu.core import shape_space as ss
 from support import GAITS, ROBOTS
 
+pytestmark = pytest.mark.slow  # loop integrals checked against simulations
+
 RAIL_GAITS = {k: g for k, g in GAITS.items() if not isinstance(g, se.Tumbling)}
 RAIL_GAITS |= {
     "zigzag-six-terms": se.Zigzag(psi=2.2, phi_hat=1.9, a={2: 0.3, 4: -0.2, 6: 0.05},
