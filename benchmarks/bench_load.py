@@ -53,7 +53,7 @@ BREAKDOWN = [
     ("Dashboard() built, first update (plots panel closed)", "app = saucer_edu.dashboards.Dashboard()"),
     ("10 presets applied (every gait and robot mode)",
      "for n in saucer_edu.state.preset_names(): app.apply_preset(n)"),
-    ("plots panel opened (arrays for the browser-drawn charts)", "app.plots_toggle.value = True"),
+    ("plots panel opened (arrays for the browser-drawn charts)", "app.charts_toggle.value = True"),
     ("most efficient gait, 10 presets again with every panel open",
      "app.apply_most_efficient()\nfor n in saucer_edu.state.preset_names(): app.apply_preset(n)"),
     ("-- not in a session that never exports: --", ""),

@@ -80,16 +80,16 @@ def test_bad_query_shows_message():
 
 def test_plots_panel_opens_on_request():
     d = Dashboard()
-    assert d.plots_box.children == (d.plots_toggle,) and not d.charts_view.packed()[1]
-    d.plots_toggle.value = True  # the student opens the panel: its arrays are sent at once
-    assert d.charts_view in d.plots_box.children
+    assert d.charts_box.children == (d.charts_toggle,) and not d.charts_view.packed()[1]
+    d.charts_toggle.value = True  # the student opens the panel: its arrays are sent at once
+    assert d.charts_view in d.charts_box.children
     assert list(d.charts_view.charts()) == ["speed", "energy-split", "sigma", "energy-budget"]
     d.set(gait="tumbling")
     assert list(d.charts_view.charts())[0] == "path"  # no phi_hat sweep for tumbling
     d.set(gait="zigzag")  # outside a kernel the plots follow at once
     assert list(d.charts_view.charts())[0] == "speed"
-    d.plots_toggle.value = False
-    assert d.plots_box.children == (d.plots_toggle,)
+    d.charts_toggle.value = False
+    assert d.charts_box.children == (d.charts_toggle,)
     assert Dashboard(plots=True).charts_view.packed()[1]
 
 
@@ -104,7 +104,7 @@ def test_a_session_with_every_panel_open_imports_neither_matplotlib_nor_scipy_so
     code = ("import sys\n"
             "from saucer_edu.dashboards import Dashboard\n"
             "d = Dashboard()\n"
-            "d.plots_toggle.value = True  # every panel open: drawn in the browser\n"
+            "d.charts_toggle.value = True  # every panel open: drawn in the browser\n"
             "d.apply_most_efficient()\n"
             "for p in ('ex1-sine', 'ex3-smooth', 'tumbling', 'ex6-engineering'):\n"
             "    d.apply_preset(p)\n"
@@ -279,7 +279,7 @@ def test_drag_control_is_off_by_default_and_shows_the_speed_per_period(dash):
     shown = numbers(readout(dash, "saucer-drag-speed"))
     assert shown[0] == pytest.approx(per[0], rel=1e-3) and shown[-1] == pytest.approx(steady, rel=1e-3)
     assert "drag_xi=0.05" in dash.readouts.value and "drag_eta=0.2" in dash.readouts.value  # link
-    dash.plots_toggle.value = True
+    dash.charts_toggle.value = True
     assert "drag" in dash.charts_view.charts()
     typed(dash.controls["drag_eta"], "-1")             # refused with a message, app still working
     assert "drag c_η" in dash.message.value and dash.state.drag_eta == 0.2

@@ -157,8 +157,8 @@ def test_a_chart_that_cannot_be_drawn_leaves_the_rest_of_the_app_working(monkeyp
         raise ZeroDivisionError("float division by zero")
 
     monkeypatch.setattr(app_module, "pack_charts", crash)  # any failure, also when opened
-    d.plots_toggle.value = False
-    d.plots_toggle.value = True
+    d.charts_toggle.value = False
+    d.charts_toggle.value = True
     assert d.message.value == "⚠ The plots cannot be drawn for this state (ZeroDivisionError)."
     monkeypatch.undo()
     d.set(phi_hat=1.4)
@@ -216,7 +216,7 @@ def test_every_picture_of_a_change_travels_in_one_message_of_its_widget(monkeypa
     expected = st.charts(d.summary)
     assert list(c) == [x.key for x in expected]
     np.testing.assert_array_equal(c["sigma"]["series"][0]["y"], expected[2].series[0].y)
-    d.plots_toggle.value = False  # closed: the charts are not sent
+    d.charts_toggle.value = False  # closed: the charts are not sent
     sent.clear()
     from_browser(d.controls["phi_hat"].slider, {"value": 1.4})
     assert [m for w, m in sent if w is d.view]

@@ -61,8 +61,9 @@ class Dashboard(W.VBox):
     query : str, optional
         A URL query string (``gait=zigzag&lambda1=0.3&...``), applied after ``preset``.
     plots : bool
-        Open the plots panel (speed vs φ̂, energy split, σ(τ)) at start. Closed, it costs
-        nothing: matplotlib is imported and the figure drawn only once a student opens it.
+        Open the plots panel at start: speed vs φ̂, energy split, σ(τ), drawn in the browser
+        as charts (:attr:`charts_view`; matplotlib's figures are :mod:`saucer_edu.plots`'s).
+        Closed, it costs nothing: the charts are computed and sent only while it is open.
     **params
         Any :class:`~saucer_edu.state.AppState` field, e.g. ``phi_hat=1.2``.
     """
@@ -72,7 +73,7 @@ class Dashboard(W.VBox):
     ) -> None:
         self._state = st.AppState()
         self._summary: st.Summary | None = None
-        self._show_plots = plots
+        self._show_charts = plots
         self._mute = False
         #: the one allow-list of what the browser may change, for every model of the app
         self.guard = BrowserGuard(self._error)
@@ -123,9 +124,9 @@ class Dashboard(W.VBox):
         buttons = layout.export_buttons(ex.PNG_PERIODS)
         self.csv_button, self.gif_button, self.png_button = buttons.csv, buttons.gif, buttons.png
         self.best_button = layout.best_button()
-        charts = layout.charts_panel(self._show_plots)
+        charts = layout.charts_panel(self._show_charts)
         self._charts = charts
-        self.charts_view, self.plots_toggle, self.plots_box = charts.panel, charts.toggle, charts.box
+        self.charts_view, self.charts_toggle, self.charts_box = charts.panel, charts.toggle, charts.box
         drawing = layout.drawing_panel()
         self._drawing = drawing
         self.drawing_toggle, self.drawing, self.drawing_box = drawing.toggle, drawing.panel, drawing.box
@@ -141,7 +142,7 @@ class Dashboard(W.VBox):
             layout.title(),
             layout.header(self.preset_buttons, self.caption, self.drawing_box),
             layout.body(left, layout.centre(self.view, self.message), right),
-            self.plots_box,
+            self.charts_box,
         ])
         self.add_class("saucer-app")
         self._wire(buttons)
@@ -159,7 +160,7 @@ class Dashboard(W.VBox):
         for b, kind in ((buttons.csv, "csv"), (buttons.gif, "gif"), (buttons.png, "png")):
             b.on_click(lambda _b, k=kind: self._click_export(k))
         self.best_button.on_click(lambda _b: self.apply_most_efficient())
-        self.plots_toggle.observe(self._toggle_plots, "value")
+        self.charts_toggle.observe(self._toggle_charts, "value")
         self.drawing_toggle.observe(self._toggle_drawing, "value")
 
     @property
@@ -287,10 +288,10 @@ class Dashboard(W.VBox):
         rows = st.readouts(summary)  # the texts: formatted in state, once
         # everything is computed first, then sent: the view with the shape-space panel (one
         # message), the charts (their widget's one message), then the texts
-        plots = self._plots_data(summary) if self._show_plots else None
+        charts = self._charts_data(summary) if self._show_charts else None
         self._push_view(summary, rows)
-        if plots is not None:
-            self.charts_view.set_packed(*plots, projector=summary.state.projector)
+        if charts is not None:
+            self.charts_view.set_packed(*charts, projector=summary.state.projector)
         self._push_readouts(summary, rows)
 
     def show_error(self, text: str) -> None:
@@ -384,14 +385,14 @@ class Dashboard(W.VBox):
             self.drawing.value = markup.drawing()
         self._drawing.show(bool(change["new"]))
 
-    # ------------------------------------------------------------------ plots
-    def _toggle_plots(self, change) -> None:
-        self._show_plots = bool(change["new"])
-        if self._show_plots:
-            self.render_plots()  # at once: the student asked for them
-        self._charts.show(self._show_plots)
+    # ------------------------------------------------------------------ charts (the plots panel)
+    def _toggle_charts(self, change) -> None:
+        self._show_charts = bool(change["new"])
+        if self._show_charts:
+            self.render_charts()  # at once: the student asked for them
+        self._charts.show(self._show_charts)
 
-    def _plots_data(self, s: st.Summary) -> tuple[bytes, list[dict]] | None:
+    def _charts_data(self, s: st.Summary) -> tuple[bytes, list[dict]] | None:
         """The charts of ``s`` packed for the browser, or ``None`` (with a message) when they
         cannot be drawn: the view and the readouts still update."""
         try:
@@ -403,15 +404,15 @@ class Dashboard(W.VBox):
         return None
 
     @_owning
-    def render_plots(self) -> None:
+    def render_charts(self) -> None:
         """Send speed vs φ̂ (or the path), the energy split, σ(τ) and the energy budget of
         the current state to the browser-drawn plots panel (:func:`saucer_edu.state.charts`)."""
         s = self._summary
-        if s is None or not self._show_plots:
+        if s is None or not self._show_charts:
             return
-        plots = self._plots_data(s)
-        if plots is not None:
-            self.charts_view.set_packed(*plots, projector=s.state.projector)
+        charts = self._charts_data(s)
+        if charts is not None:
+            self.charts_view.set_packed(*charts, projector=s.state.projector)
 
     # ------------------------------------------------------------------ export
     @_owning
