@@ -3,6 +3,7 @@
 #   bash run.sh app    set up (first time) and serve the Voila app on localhost
 #   bash run.sh test   set up (first time) and run the whole test suite
 #   bash run.sh site   set up (first time) and build the course site into build/site/html
+#   bash run.sh static build the static edition (no server: the physics runs in the browser) into build/static
 #   bash run.sh setup  only create .venv and install exactly uv.lock (the package, every extra)
 #   bash run.sh lock   re-resolve uv.lock after a change of pyproject.toml; regenerate binder/
 #   bash run.sh upgrade  re-resolve everything to the newest versions, test, keep the lock if green
@@ -119,12 +120,19 @@ site() {
   echo "Course site built: build/site/html/index.html"
 }
 
+static() {
+  # the app on one static page (js/engine computes in the browser): index.html, app.js, app.css
+  need_node
+  node js/build_static.mjs "$@"
+}
+
 case "${1:-}" in
   app) shift; app "$@" ;;
   test) shift; tests "$@" ;;
   site) shift; site "$@" ;;
+  static) shift; static "$@" ;;
   setup) setup ;;
   lock) shift; lock "$@" ;;
   upgrade) upgrade ;;
-  *) echo "usage: bash run.sh {app|test|site|setup|lock|upgrade}" >&2; exit 2 ;;
+  *) echo "usage: bash run.sh {app|test|site|static|setup|lock|upgrade}" >&2; exit 2 ;;
 esac
