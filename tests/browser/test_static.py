@@ -1,0 +1,282 @@
+"""The static edition (``bash run.sh static`` -> ``build/static/index.html``) in Chromium.
+
+The page is built into a temporary folder and opened from ``file://``: it must draw the app,
+send no request anywhere but its own three files, show the readouts the Python core computes
+for the same state, open the links the Voila app writes (``?gait=...&lambda1=...``,
+``?preset=...``) as that state, and make links that Python reads back as the same state. The
+controls work (a key on a slider, a preset, the most efficient gait, a bad typed value with the
+app's message), axe-core finds no WCAG A/AA violation, and the phone (390 x 844) and projector
+layouts hold as in the Voila app. Every wait is on a condition the page publishes.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from saucer_edu import state as st
+
+pytestmark = pytest.mark.browser
+
+REPO = Path(__file__).resolve().parents[2]
+AXE_JS = REPO / "node_modules" / "axe-core" / "axe.min.js"
+WCAG = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]
+FILES = ("index.html", "app.js", "app.css")
+
+#: the page has drawn the state whose link is ``q`` (readouts, share link and view done)
+SHOWN_JS = """(q) => { const a = document.querySelector('.saucer-app');
+  const v = document.querySelector('.saucer-view');
+  return !!a && a.dataset.query === q && !!v && v.dataset.animating === 'false'
+    && v.dataset.dataVersion !== '0'
+    && (v.dataset.drawnVersion || '0') === (v.dataset.dataVersion || '0'); }"""
+
+
+@pytest.fixture(scope="module")
+def site(tmp_path_factory) -> Path:
+    node = shutil.which("node")
+    if node is None:
+        pytest.skip("Node.js is not installed: the static edition is built with esbuild")
+    if not (REPO / "node_modules" / "esbuild").is_dir():
+        pytest.fail("esbuild is missing: run `npm ci` in the repository root")
+    out = tmp_path_factory.mktemp("static")
+    r = subprocess.run([node, "js/build_static.mjs", "--outdir", str(out)], cwd=REPO,
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert sorted(p.name for p in out.iterdir()) == sorted(FILES)
+    return out
+
+
+@pytest.fixture
+def open_static(browser, site):
+    """``open_static(query="", **context options) -> page`` of the file:// page; every
+    request is recorded (``page.requests``), any outside the built folder is refused."""
+    contexts = []
+    base = site.as_uri() + "/"
+
+    def make(query: str = "", **options):
+        options.setdefault("viewport", {"width": 1300, "height": 950})
+        ctx = browser.new_context(**options)
+        contexts.append(ctx)
+        requests: list[str] = []
+        outside: list[str] = []
+
+        def route(r):
+            url = r.request.url
+            requests.append(url)
+            if url.split("?")[0].startswith(base):
+                r.continue_()
+            else:
+                outside.append(url)
+                r.abort()
+
+        ctx.route("**/*", route)
+        pg = ctx.new_page()
+        errors: list[str] = []
+        pg.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+        pg.on("pageerror", lambda e: errors.append(f"pageerror: {e}"))
+        pg.requests, pg.outside, pg.errors = requests, outside, errors
+        pg.goto(base + "index.html" + (f"?{query}" if query else ""))
+        return pg
+
+    yield make
+    for c in contexts:
+        c.close()
+
+
+def expected(query: str) -> tuple[st.AppState, dict[str, str]]:
+    s = st.AppState.from_query(query)
+    return s, st.readout_texts(st.evaluate(s))
+
+
+def wait_shown(pg, state: st.AppState, timeout: float = 30_000) -> None:
+    pg.wait_for_function(SHOWN_JS, arg=state.to_query(), timeout=timeout)
+
+
+def assert_readouts(pg, texts: dict[str, str]) -> None:
+    shown = pg.evaluate("""(keys) => Object.fromEntries(keys.map((k) => {
+        const e = document.querySelector('.saucer-readouts .saucer-' + k);
+        return [k, e ? e.textContent : null]; }))""", list(texts))
+    for key, want in texts.items():
+        if key == "agreement":  # round-off in both (tests/test_engine.py)
+            assert float(shown[key]) < 1e-9 and float(want) < 1e-9
+        else:
+            assert shown[key] == want, f"{key}: page {shown[key]!r}, core {want!r}"
+
+
+def test_loads_from_file_and_asks_nothing_outside(open_static, site):
+    pg = open_static()
+    wait_shown(pg, st.AppState())
+    assert pg.outside == [], pg.outside
+    assert {u.split("?")[0].rsplit("/", 1)[1] for u in pg.requests} == set(FILES)
+    assert pg.locator("canvas.saucer-canvas").count() == 1
+    assert pg.locator(".saucer-shape-space").count() == 1
+    for name in st.preset_names():
+        assert pg.locator(f".saucer-preset-{name}").inner_text().strip() == st.preset_label(name)
+    for hook in ("saucer-view", "saucer-shape-space", "saucer-plots", "saucer-plots-toggle",
+                 "saucer-most-efficient", "saucer-phi_hat", "saucer-mean-speed",
+                 "saucer-mean-velocity", "saucer-energy-ratio", "saucer-Lambda",
+                 "saucer-displacement", "saucer-cost-of-transport"):
+        assert pg.locator(f".{hook}").count() >= 1, hook
+    pg.click(".saucer-plots-toggle")
+    pg.wait_for_function("() => (document.querySelector('.saucer-charts')?.dataset.charts || '')"
+                         ".split(' ').length >= 4")
+    assert pg.outside == [] and pg.errors == [], (pg.outside, pg.errors)
+    index = (site / "index.html").read_text(encoding="utf8")
+    assert "http://" not in index and "https://" not in index
+    assert "http://" not in (site / "app.css").read_text(encoding="utf8")
+
+
+@pytest.mark.parametrize("query", [
+    "", "preset=ex2-simplest", "preset=ex3-smooth&k=7", "preset=ex6-engineering",
+    "gait=tumbling&xi0=-1.2&eta0=0.3&omega=3.5",
+    "gait=zigzag&robot=physical&M=2&m=0.7&mu1=1.5&j=0.02&a2=0.6&b1=-0.4&b3=0.9&phi_hat=-2.2",
+    "gait=smooth&robot=ellipse&mass_ratio=1.7&aspect=0.5&alpha=2.5&units=SI&zeta_hat=-0.8",
+    "lambda1=0.7&lambda2=0.6",  # λ1 + λ2 >= 1: a heavier body, with the app's note
+])
+def test_readouts_equal_the_core(open_static, query):
+    pg = open_static(query)
+    state, texts = expected(query)
+    wait_shown(pg, state)
+    assert_readouts(pg, texts)
+    note = st.evaluate(state).note
+    if note:
+        assert pg.inner_text(".saucer-note") == note
+    assert pg.inner_text(".saucer-message").strip() == ""
+    assert pg.errors == []
+
+
+def test_links_open_the_same_state_in_both_editions(open_static):
+    """A link the Voila app writes opens that state here; the link this page writes, read by
+    Python, is the same state."""
+    made_by_python = [
+        st.AppState().replace(gait="smooth", k=9, psi=-1.1, phi_hat=2.4, zeta_hat=0.3,
+                              omega=2.5, units="SI"),
+        st.preset_state("ex1-cosine").replace(lambda1=0.35, b5=0.25),
+        st.AppState().replace(gait="tumbling", robot="physical", M=3.0, mu2=4.5, xi0=0.9,
+                              projector=True),
+    ]
+    for made in made_by_python:
+        q = made.to_query()
+        s = st.AppState.from_query(q)  # what the Voila app opens for this link
+        pg = open_static(q)
+        wait_shown(pg, s)
+        assert_readouts(pg, st.readout_texts(st.evaluate(s)))
+        link = pg.get_attribute(".saucer-share-link", "href")
+        assert link == f"?{q}"
+        assert st.AppState.from_query(link) == s
+        assert pg.evaluate("() => location.search") == f"?{q}"
+        assert pg.locator(".saucer-projector").count() == (2 if s.projector else 0)
+        pg.context.close()
+
+
+def test_controls_drive_the_engine_as_the_kernel(open_static):
+    pg = open_static()
+    wait_shown(pg, st.AppState())
+    # a key on the phi_hat slider: one step (0.01)
+    pg.focus(".saucer-phi_hat [role=slider]")
+    pg.keyboard.press("ArrowRight")
+    s = st.AppState().replace(phi_hat=1.85)
+    wait_shown(pg, s)
+    assert_readouts(pg, st.readout_texts(st.evaluate(s)))
+    assert pg.input_value(".saucer-phi_hat-text input") == "1.85"
+    # a preset button, then the most efficient gait for its psi and phi_hat
+    pg.click(".saucer-preset-ex1-sine")
+    s = st.preset_state("ex1-sine")
+    wait_shown(pg, s)
+    assert "Example 1: sine terms only" in pg.inner_text(".saucer-caption")
+    pg.click(".saucer-most-efficient")
+    best = st.most_efficient_state(s)
+    pg.wait_for_function("(q) => document.querySelector('.saucer-app').dataset.query !== q",
+                         arg=s.to_query())
+    shown = st.AppState.from_query(pg.evaluate("() => document.querySelector('.saucer-app')"
+                                               ".dataset.query"))
+    assert all(math.isclose(shown[k], best[k], rel_tol=1e-12, abs_tol=1e-15) for k in st.PARAMS)
+    assert_readouts(pg, st.readout_texts(st.evaluate(shown)))
+    assert pg.inner_text(".saucer-caption").strip() == ""  # no longer the preset
+    # a bad typed value: the app's message, the last good value kept
+    box = pg.locator(".saucer-psi-text input")
+    box.fill("abc")
+    box.press("Enter")
+    try:
+        st.AppState().replace(psi="abc")
+    except ValueError as e:
+        want = f"⚠ {e}"
+    pg.wait_for_function("(t) => document.querySelector('.saucer-message').textContent === t",
+                         arg=want)
+    pg.wait_for_function("(t) => document.querySelector('.saucer-psi-text input').value === t",
+                         arg=format(shown.psi, ".6g"))
+    # switching the gait and the robot: toggle buttons
+    pg.click(".saucer-gait button[data-value=tumbling]")
+    pg.click(".saucer-robot button[data-value=ellipse]")
+    s2 = shown.replace(gait="tumbling", robot="ellipse")
+    wait_shown(pg, s2)
+    assert_readouts(pg, st.readout_texts(st.evaluate(s2)))
+    # a bad link: the app's message with its prefix, the app keeps working
+    pg2 = open_static("omega=99")
+    wait_shown(pg2, st.AppState())
+    try:
+        st.AppState.from_query("omega=99")
+    except ValueError as e:
+        assert pg2.inner_text(".saucer-message").strip() == f"⚠ Link not applied: {e}"
+    assert pg.errors == [] and pg2.errors == []
+
+
+def test_axe_finds_no_violation(open_static):
+    if not AXE_JS.is_file():
+        pytest.fail("axe-core is missing: run `npm ci` in the repository root")
+    pg = open_static()
+    wait_shown(pg, st.AppState())
+    pg.add_script_tag(content=AXE_JS.read_text(encoding="utf8"))
+    run = """async (tags) => { const r = await axe.run(document, {runOnly: {type: 'tag',
+        values: tags}, resultTypes: ['violations']});
+        return r.violations.map(v => ({id: v.id, help: v.help,
+          nodes: v.nodes.slice(0, 5).map(n => n.target.join(' '))})); }"""
+    assert pg.evaluate(run, WCAG) == []
+    pg.click(".saucer-plots-toggle")
+    pg.wait_for_function("() => (document.querySelector('.saucer-charts')?.dataset.charts || '')"
+                         ".split(' ').length >= 4")
+    pg.click(".saucer-fourier [role=tab] >> nth=1")
+    pg.wait_for_selector(".saucer-b1")
+    assert pg.evaluate(run, WCAG) == [], "plots open, b_n tab"
+    pg.click(".saucer-gait button[data-value=smooth]")
+    pg.click(".saucer-projector-toggle input")
+    wait_shown(pg, st.AppState().replace(gait="smooth", projector=True))
+    result = pg.evaluate(run, WCAG)
+    assert result == [], json.dumps(result, ensure_ascii=False)
+
+
+def test_phone_layout(open_static, output_dir):
+    pg = open_static(viewport={"width": 390, "height": 844}, has_touch=True, is_mobile=True,
+                     device_scale_factor=2)
+    wait_shown(pg, st.AppState())
+    pg.screenshot(path=str(output_dir / "static_390x844.png"))
+    tops = pg.evaluate("""() => { const top = (s) => document.querySelector(s)
+        .getBoundingClientRect().top + window.scrollY;
+        return {view: top('.saucer-stage'), strip: top('.saucer-readout-strip'),
+                slider: top('.saucer-phi_hat'), presets: top('.saucer-presets'),
+                readouts: top('.saucer-readouts')}; }""")
+    assert max(tops["view"], tops["strip"]) < min(tops["slider"], tops["presets"],
+                                                  tops["readouts"]), tops
+    assert pg.evaluate("() => document.querySelector('.saucer-stage')"
+                       ".getBoundingClientRect().bottom") <= 844
+    assert pg.is_visible(".saucer-readout-strip")
+    assert pg.inner_text(".saucer-mean-speed") in pg.inner_text(".saucer-readout-strip")
+    sw = pg.evaluate("() => [document.documentElement.scrollWidth, window.innerWidth]")
+    assert sw[0] <= sw[1], f"horizontal scrolling: page {sw[0]} px wide in a {sw[1]} px window"
+    assert pg.errors == []
+
+
+def test_projector_mode(open_static):
+    pg = open_static("projector=1")
+    wait_shown(pg, st.AppState().replace(projector=True))
+    assert "saucer-projector" in pg.get_attribute(".saucer-app", "class")
+    assert "saucer-projector" in pg.get_attribute(".saucer-view", "class")
+    size = pg.evaluate("() => parseFloat(getComputedStyle(document.querySelector("
+                       "'.saucer-readouts td')).fontSize)")
+    assert size >= 18
+    assert pg.errors == []
