@@ -1,6 +1,7 @@
 """Speed of the Voila app in headless Chromium, against a plain interact notebook.
 
 Run:  .venv/bin/python benchmarks/bench_app.py            (everything)
+      .venv/bin/python benchmarks/bench_app.py --static   (the static edition vs the baseline only)
       .venv/bin/python benchmarks/bench_app.py --panels   (every panel open vs the baseline only)
 
 Measures, in one run on this machine:
@@ -14,6 +15,10 @@ Measures, in one run on this machine:
     panel, the plots and the energy budget, all drawn in the browser): key press on the
     phi_hat slider until the last panel has painted the new state (the charts, whose message
     leaves the kernel after the view's), and until the view has.
+  * the static edition (``bash run.sh static``, served from 127.0.0.1 by a plain file
+    server): slider to pixels of the view (and with the plots open, of the charts), first
+    pixels after navigation, the page's bytes and the browser's CPU time per change
+    (``--static``: the static edition and the interact baseline only).
 Figures go to docs/performance.md; nothing is asserted.
 """
 
@@ -268,12 +273,109 @@ def report_panels(panels: dict, b: list[float]) -> None:
     print(f"shape-space panel drawn {panels['shape_draws']} times (with the view's frames)")
 
 
+STATIC_FIRST_PIXELS = """() => new Promise((done) => {
+  const v = () => document.querySelector('.saucer-view');
+  const ready = () => v() && Number(v().dataset.drawnVersion || 0) >= 1;
+  if (ready()) return done(performance.now());
+  const obs = new MutationObserver(() => { if (ready()) { obs.disconnect(); done(performance.now()); } });
+  obs.observe(document.documentElement, {attributes: true, subtree: true, childList: true});
+})"""
+
+
+def bench_static(p, runs: int = 25) -> dict:
+    """The static edition from a local file server: latency, first pixels, bytes, CPU."""
+    import functools
+    import http.server
+    import subprocess
+    import threading
+
+    out_dir = Path(tempfile.mkdtemp(prefix="saucer_static_"))
+    subprocess.run(["node", "js/build_static.mjs", "--outdir", str(out_dir)], cwd=ROOT,
+                   check=True, capture_output=True)
+    class Quiet(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args) -> None:  # no line per request
+            pass
+
+    handler = functools.partial(Quiet, directory=str(out_dir))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    url = f"http://127.0.0.1:{server.server_address[1]}/index.html"
+    out: dict = {"bytes": sum(f.stat().st_size for f in out_dir.iterdir())}
+    try:
+        browser = launch(p)
+        first = []
+        for _ in range(7):
+            ctx = browser.new_context(viewport={"width": 1400, "height": 1000})
+            page = ctx.new_page()
+            page.goto(url, wait_until="commit")
+            first.append(page.evaluate(STATIC_FIRST_PIXELS) / 1000.0)
+            ctx.close()
+        out["first_pixels_s"] = first
+        page = browser.new_page(viewport={"width": 1400, "height": 1000})
+        page.goto(url)
+        page.wait_for_selector(".saucer-view[data-drawn-version='1']", timeout=30_000)
+        out["latency"] = slider_latency(page, ".saucer-phi_hat", ".saucer-view", "data-draws",
+                                        n=runs)
+        cdp = page.context.new_cdp_session(page)
+        cdp.send("Performance.enable")
+
+        def task_s() -> float:
+            m = {x["name"]: x["value"] for x in cdp.send("Performance.getMetrics")["metrics"]}
+            return float(m["TaskDuration"])
+
+        handle = page.locator(".saucer-phi_hat .slider-handle").first
+        handle.focus()
+        changes = 20
+        v0 = int(page.get_attribute(".saucer-view", "data-drawn-version") or 0)
+        t0 = task_s()
+        for i in range(changes):
+            page.keyboard.press("ArrowRight" if i % 2 == 0 else "ArrowLeft")
+            page.wait_for_function(
+                "(n) => Number(document.querySelector('.saucer-view').dataset.drawnVersion) >= n"
+                " && document.querySelector('.saucer-view').dataset.animating === 'false'",
+                arg=v0 + i + 1)
+        out["cpu_ms_per_change"] = 1000.0 * (task_s() - t0) / changes
+        page.click(".saucer-plots-toggle")
+        page.wait_for_selector(".saucer-charts[data-charts]", timeout=30_000)
+        out["charts_latency"] = slider_latency(page, ".saucer-phi_hat", ".saucer-charts", None,
+                                               n=runs)
+        browser.close()
+    finally:
+        server.shutdown()
+    return out
+
+
+def report_static(s: dict, baseline: list[float] | None) -> None:
+    a, c = s["latency"], s["charts_latency"]
+    print(f"static edition, slider -> pixels of the view: median {statistics.median(a):.1f} ms, "
+          f"p90 {pct(a, 90):.1f} ms (n={len(a)}; target <= 16.7 ms, one frame)")
+    print(f"static edition, plots open, slider -> pixels of the charts: median "
+          f"{statistics.median(c):.1f} ms, p90 {pct(c, 90):.1f} ms (n={len(c)})")
+    if baseline:
+        print(f"static edition, ratio to the interact baseline (median, view): "
+              f"{statistics.median(a) / statistics.median(baseline):.3f} (target <= 0.2)")
+    f = s["first_pixels_s"]
+    print(f"static edition, first pixels from 127.0.0.1: median {statistics.median(f):.3f} s, "
+          f"max {max(f):.3f} s (n={len(f)}; target <= 0.5 s)")
+    print(f"static edition, page bytes: {s['bytes']} ({s['bytes'] / 1024:.0f} KiB, not compressed)")
+    print(f"static edition, browser CPU per change (TaskDuration): {s['cpu_ms_per_change']:.1f} ms")
+
+
 def main() -> None:
     import os
 
     load0 = os.getloadavg()
     print(f"load average before: {load0[0]:.2f} {load0[1]:.2f} {load0[2]:.2f} "
           f"({os.cpu_count()} cores)")
+    if "--static" in sys.argv[1:]:
+        with sync_playwright() as p:
+            stat = bench_static(p)
+            base = bench_baseline_latency(p)
+        print(f"slider -> pixels, baseline: median {statistics.median(base):.1f} ms, "
+              f"p90 {pct(base, 90):.1f} ms (interact + %matplotlib inline)")
+        report_static(stat, base)
+        print(f"load average after: {os.getloadavg()[0]:.2f}")
+        return
     if "--panels" in sys.argv[1:]:
         with sync_playwright() as p:
             panels = bench_panels(p)
@@ -287,7 +389,9 @@ def main() -> None:
         app = bench_app(p)
         base = bench_baseline(p)
         panels = bench_panels(p)
+        stat = bench_static(p)
     report_panels(panels, base["baseline_latency"])
+    report_static(stat, base["baseline_latency"])
     a, b = app["app_latency"], base["baseline_latency"]
     print(f"slider -> pixels, app:      median {statistics.median(a):.1f} ms, "
           f"p90 {pct(a, 90):.1f} ms (n={len(a)}; targets 25 / 40 ms)")

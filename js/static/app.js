@@ -4,11 +4,16 @@
 // this module only lays out the page and wires the controls to the engine, as
 // saucer_edu.dashboards.app does in Python.
 
+import robotSvg from "../../src/saucer_edu/static/robot.svg";
 import chartsWidget from "../charts/widget.js";
 import * as E from "../engine/index.js";
 import sliderWidget from "../slider/widget.js";
 import viewWidget from "../view/widget.js";
 import { LocalModel, makeHost } from "./model.js";
+
+/** The robot's drawing in words (the Voila app's "What the picture shows"). */
+const DRAWING_WORDS =
+  "Drawing of the robot. The lab axes x, y are fixed; the body axes ξ, η turn with the elliptic body, at angle φ to the lab axes. The rail is a straight line through the body's centre at angle ψ to the ξ axis; the actuator disc sits on it at distance ζ from the centre and spins at σ relative to the body. The fluid adds masses μ₁ along ξ and μ₂ along η, and moment of inertia Jᶠ.";
 
 const GAIT_OPTIONS = [
   ["zigzag", "zigzag"],
@@ -318,6 +323,22 @@ export function start(root, search = "") {
     presetRow.append(b);
   }
 
+  const drawing = h("div", { class: "saucer-drawing" });
+  const drawingToggle = h("button", {
+    type: "button",
+    class: "widget-toggle-button saucer-drawing-toggle",
+    "aria-pressed": "false",
+    title: "the robot's drawing: frames, rail, ζ, φ, ψ, σ and the added masses",
+    text: "What the picture shows",
+  });
+  drawingToggle.addEventListener("click", () => {
+    const open = drawingToggle.getAttribute("aria-pressed") !== "true";
+    drawingToggle.setAttribute("aria-pressed", open ? "true" : "false");
+    drawing.innerHTML = open
+      ? `<figure style="margin:0"><img src="data:image/svg+xml;base64,${robotSvg}" alt="${escapeHtml(DRAWING_WORDS)}" style="max-width:100%;height:auto;max-height:60vh"><figcaption>${escapeHtml(DRAWING_WORDS)}</figcaption></figure>`
+      : "";
+  });
+
   // ---- readouts and share link ----------------------------------------------------------------
   const readoutsBox = h("div", { class: "saucer-readouts" });
   const exportsBox = h("div", { class: "saucer-exports" });
@@ -485,7 +506,13 @@ export function start(root, search = "") {
       { class: "saucer-title-box" },
       h("h1", { class: "saucer-title", text: "Flying/swimming saucer — locomotion with zero momentum" }),
     ),
-    h("div", { class: "saucer-header" }, presetRow, caption),
+    h(
+      "div",
+      { class: "saucer-header" },
+      presetRow,
+      caption,
+      h("div", { class: "saucer-drawing-box" }, drawingToggle, drawing),
+    ),
     h("div", { class: "saucer-body" }, left, centre, right),
     h("div", { class: "saucer-plots-box" }, plotsToggle, plotsHost),
     h("footer", {

@@ -125,6 +125,8 @@ def test_loads_from_file_and_asks_nothing_outside(open_static, site):
     pg.click(".saucer-plots-toggle")
     pg.wait_for_function("() => (document.querySelector('.saucer-charts')?.dataset.charts || '')"
                          ".split(' ').length >= 4")
+    pg.click(".saucer-drawing-toggle")  # the robot's drawing, carried in app.js
+    pg.wait_for_function("() => document.querySelector('.saucer-drawing img')?.complete")
     assert pg.outside == [] and pg.errors == [], (pg.outside, pg.errors)
     index = (site / "index.html").read_text(encoding="utf8")
     assert "http://" not in index and "https://" not in index
@@ -242,7 +244,9 @@ def test_axe_finds_no_violation(open_static):
                          ".split(' ').length >= 4")
     pg.click(".saucer-fourier [role=tab] >> nth=1")
     pg.wait_for_selector(".saucer-b1")
-    assert pg.evaluate(run, WCAG) == [], "plots open, b_n tab"
+    pg.click(".saucer-drawing-toggle")
+    pg.wait_for_selector(".saucer-drawing figure")
+    assert pg.evaluate(run, WCAG) == [], "plots and drawing open, b_n tab"
     pg.click(".saucer-gait button[data-value=smooth]")
     pg.click(".saucer-projector-toggle input")
     wait_shown(pg, st.AppState().replace(gait="smooth", projector=True))
