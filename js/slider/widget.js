@@ -3,8 +3,9 @@
 // A WAI-ARIA slider (role="slider", named by the parameter's label, value spoken with its
 // unit): arrows step, Shift + arrows fine steps, PageUp/PageDown ten steps, Home/End the
 // ends; mouse, pen and touch drag the thumb (pointer events). Only `value` is sent to the
-// kernel, at most one message per animation frame while dragging or holding a key; the
-// kernel checks it (dashboards/guard.py).
+// kernel, at most one message per animation frame while dragging or holding a key (at once
+// with the trait `immediate`, for a back end in the page); the kernel checks it
+// (dashboards/guard.py).
 //
 // With a `box_label`, the slider has its number box beside it (class `box_class`, labelled
 // for screen readers). The box shows the trait `text`, and the browser keeps that trait equal
@@ -123,7 +124,10 @@ function render({ model, el: host }) {
       model.set("text", text);
     }
     pending = x;
-    if (!raf) raf = requestAnimationFrame(send);
+    // a kernel gets at most one message a frame; a back end in the page (the static edition's
+    // engine, trait `immediate`) answers at once, so the picture changes in this frame
+    if (model.get("immediate")) send();
+    else if (!raf) raf = requestAnimationFrame(send);
   }
 
   thumb.addEventListener("keydown", (ev) => {

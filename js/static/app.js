@@ -173,6 +173,7 @@ export function start(root, search = "") {
         box_label: `${spoken}, typed value`,
         box_class: `saucer-${name}-text`,
         text: E.formatG(value, 6),
+        immediate: true,
       },
       (changed, m) => moved(name, changed, m),
     );
@@ -467,11 +468,21 @@ export function start(root, search = "") {
     app.classList.toggle("saucer-projector", state.projector);
     const q = E.toQuery(state);
     app.dataset.query = q;
+    // the address bar follows once the changes pause (a new URL costs milliseconds; the
+    // share link above shows the state at once)
+    if (!urlTimer) urlTimer = setTimeout(writeUrl, 200);
+  }
+
+  let urlTimer = 0;
+  function writeUrl() {
+    urlTimer = 0;
+    const q = `?${E.toQuery(state)}`;
     try {
-      if (typeof history !== "undefined" && history.replaceState) history.replaceState(null, "", `?${q}`);
+      if (window.location.search !== q) history.replaceState(null, "", q);
     } catch (_e) {
-      /* file:// pages may refuse a new URL: the share link still shows it */
+      /* a page may refuse a new URL: the share link still shows it */
     }
+    app.dataset.url = q;
   }
 
   // ---- the page ---------------------------------------------------------------------------------

@@ -171,6 +171,8 @@ def test_links_open_the_same_state_in_both_editions(open_static):
         link = pg.get_attribute(".saucer-share-link", "href")
         assert link == f"?{q}"
         assert st.AppState.from_query(link) == s
+        pg.wait_for_function("(q) => document.querySelector('.saucer-app').dataset.url === q",
+                             arg=f"?{q}")
         assert pg.evaluate("() => location.search") == f"?{q}"
         assert pg.locator(".saucer-projector").count() == (2 if s.projector else 0)
         pg.context.close()

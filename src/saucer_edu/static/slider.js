@@ -154,7 +154,8 @@ function render({ model, el: host }) {
       model.set("text", text);
     }
     pending = x;
-    if (!raf) raf = requestAnimationFrame(send);
+    if (model.get("immediate")) send();
+    else if (!raf) raf = requestAnimationFrame(send);
   }
   thumb.addEventListener("keydown", (ev) => {
     const { min, max, step } = range();
