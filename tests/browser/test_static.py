@@ -286,3 +286,32 @@ def test_projector_mode(open_static):
                        "'.saucer-readouts td')).fontSize)")
     assert size >= 18
     assert pg.errors == []
+
+
+def test_csv_export_is_the_apps_file(open_static, tmp_path):
+    """The CSV button saves the Voila app's trajectory file: four periods, 2001 samples, the
+    same header and columns, the numbers of the core (%.10g, equal to 1e-9)."""
+    import numpy as np
+
+    q = "gait=smooth&k=5&psi=-0.7&zeta_hat=0.9&omega=2.0"
+    s = st.AppState.from_query(q)
+    pg = open_static(q)
+    wait_shown(pg, s)
+    with pg.expect_download() as dl:
+        pg.click(".saucer-export-csv")
+    path = tmp_path / "saucer_trajectory.csv"
+    dl.value.save_as(path)
+    assert dl.value.suggested_filename == "saucer_trajectory.csv"
+    lines = path.read_text(encoding="utf8").splitlines()
+    cols = ["t", "tau", "X", "Y", "phi", "xi", "eta", "sigma", "spin", "X0", "Y0", "U_star",
+            "V_star"]
+    assert lines[0] == f"# saucer_edu trajectory; state: {s.to_query()}"
+    assert lines[1] == ",".join(cols)
+    got = np.array([[float(x) for x in ln.split(",")] for ln in lines[2:]])
+    summary = st.evaluate(s)
+    tr = st.core.exact_trajectory(summary.robot, summary.gait, s.omega, periods=4, samples=2001)
+    want = np.column_stack([getattr(tr, c) for c in cols])
+    assert got.shape == want.shape == (2001, len(cols))
+    scale = np.max(np.abs(want), axis=0)
+    assert np.all(np.abs(got - want) <= 1e-9 * scale), np.max(np.abs(got - want) / scale, axis=0)
+    assert pg.errors == []
