@@ -536,10 +536,18 @@ export function start(root, search = "") {
   selectTab(0);
 
   // start: the link's state, else the default ("Link not applied: " for a bad link)
+  const q = search.startsWith("?") ? search.slice(1) : search;
+  let linkError = "";
+  if (q) {
+    try {
+      state = E.fromQuery(q, state);
+    } catch (e) {
+      linkError = `Link not applied: ${e.message}`;
+    }
+  }
   load(state);
   update();
-  const q = search.startsWith("?") ? search.slice(1) : search;
-  if (q) apply(() => E.fromQuery(q, state), "Link not applied: ");
+  if (linkError) error(linkError);
   return {
     get state() {
       return state;
