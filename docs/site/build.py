@@ -2,12 +2,13 @@
 
     python docs/site/build.py [OUTDIR]      # default build/site/html
 
-Stages ``docs/site/*.md``, ``docs/site/conf.py``, the lecture notebooks and ``docs/img`` into
-``build/site/src`` and builds HTML there with MyST-NB executing the notebooks. Execution is
-cached in ``build/site/jupyter_cache-<hash of the library's code>`` by notebook content, so a
-rebuild after a text change to one lecture re-runs only that lecture, and a change to the
-library re-runs them all. Warnings fail the build (``-W``): a broken reference or a
-missing image is an error.
+Stages ``docs/site/*.md``, ``docs/site/conf.py``, the lecture notebooks, ``docs/img`` and the
+static edition of the app (``app/``, built by ``js/build_static.mjs``) into ``build/site/src``
+and builds HTML there with MyST-NB executing the notebooks. Execution is cached in
+``build/site/jupyter_cache-<hash of the library's code>`` by notebook content, so a rebuild
+after a text change to one lecture re-runs only that lecture, and a change to the library
+re-runs them all. Warnings fail the build (``-W``): a broken reference or a missing image is
+an error.
 """
 
 from __future__ import annotations
@@ -38,6 +39,16 @@ def stage() -> Path:
         raise SystemExit(f"MathJax not found in {mj}: run 'bash run.sh site' (npm ci installs "
                          "the version package-lock.json pins)")
     shutil.copytree(mj, src / "_mathjax" / "mathjax")
+    # the app itself, computed in the browser (the static edition, js/build_static.mjs): the
+    # site serves it as app/index.html (conf.py html_extra_path)
+    node = shutil.which("node")
+    if node is None:
+        raise SystemExit("Node.js not found: the site carries the static edition of the app, "
+                         "which esbuild builds (bash run.sh site installs the JS tools)")
+    import subprocess
+
+    subprocess.run([node, str(ROOT / "js" / "build_static.mjs"), "--outdir",
+                    str(src / "_app" / "app")], check=True, cwd=ROOT, capture_output=True)
     return src
 
 

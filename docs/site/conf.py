@@ -25,8 +25,9 @@ extensions = ["myst_nb"]
 html_theme = "furo"
 html_title = "Flying/swimming saucers: the lectures"
 html_static_path = ["_mathjax"]              # staged by build.py: MathJax 3, no CDN
+html_extra_path = ["_app"]                   # staged by build.py: the static edition, as app/
 html_show_sourcelink = False
-exclude_patterns = ["_build", "**.ipynb_checkpoints", "jupyter_execute", "_mathjax"]
+exclude_patterns = ["_build", "**.ipynb_checkpoints", "jupyter_execute", "_mathjax", "_app"]
 myst_enable_extensions = ["dollarmath", "amsmath"]
 suppress_warnings = ["mystnb.unknown_mime_type"]
 # MathJax 3 pinned in package-lock.json (npm ci; build.py stages it), so that math renders
