@@ -49,6 +49,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from saucer_edu import core
 from saucer_edu import state as st
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -183,7 +184,7 @@ def reference(query: str) -> dict:
 
 def amplitude(s: st.Summary) -> float:
     g = s.gait
-    if isinstance(g, st.core.Tumbling):
+    if isinstance(g, core.Tumbling):
         return math.hypot(g.xi0, g.eta0)
     return sum(abs(c) for c in g.a.values()) + sum(abs(c) for c in g.b.values())
 
@@ -313,7 +314,7 @@ def compare(query: str, ref: dict, eng: dict, step: int) -> list[str]:
     if axes is not None:
         m.check("semi axes", v["semi_axes"], axes)
         m.check("actuator radius", v["actuator_radius"], min(axes) / 5)
-    rail = None if isinstance(s.gait, st.core.Tumbling) else float(s.gait.psi)
+    rail = None if isinstance(s.gait, core.Tumbling) else float(s.gait.psi)
     if rail is None:
         m.same("rail angle", v["rail_angle"], None)
     else:
@@ -372,6 +373,8 @@ def compare(query: str, ref: dict, eng: dict, step: int) -> list[str]:
         ys = max(float(np.max(np.abs(q.y))) if np.size(q.y) else 0.0 for q in c.series)
         if c.equal:  # a path: X and Y share one scale
             xs = ys = max(xs, ys)
+        if c.key == "energy-split":  # squares of the trajectory's mean velocity (round-off
+            ys = max(ys, uscale**2)  # relative to omega lambda_i A, as the simulation's)
         for eq, q in zip(ec["series"], c.series, strict=False):
             m.check(f"chart {c.key} {q.name!r} x", eq["x"], sub(q.x, step), xs)
             m.check(f"chart {c.key} {q.name!r} y", eq["y"], sub(q.y, step), ys)

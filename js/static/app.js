@@ -137,15 +137,9 @@ export function start(root, search = "") {
     height: 440,
     shape_frames: new Float64Array(0),
     shape_info: {},
-    chart_data: new Float64Array(0),
-    chart_spec: [],
   });
-  const chartsModel = new LocalModel({
-    data: new Float64Array(0),
-    spec: [],
-    projector: false,
-    source: "IPY_MODEL_view",
-  });
+  // the charts own their data (ChartsView: traits data and spec, one message a change)
+  const chartsModel = new LocalModel({ data: new Float64Array(0), spec: [], projector: false });
   const host = makeHost({ view: viewModel, charts: chartsModel });
 
   // ---- controls -----------------------------------------------------------------------------
@@ -401,7 +395,7 @@ export function start(root, search = "") {
     plotsHost.hidden = !showPlots;
     if (showPlots) {
       const plots = pushCharts(); // at once: the student asked for them
-      if (plots) viewModel.update(plots);
+      if (plots) chartsModel.update(plots);
       if (!chartsRendered) {
         chartsRendered = true;
         chartsWidget.render({ model: chartsModel, el: plotsHost, host });
@@ -413,7 +407,7 @@ export function start(root, search = "") {
     if (!summary || !showPlots) return null;
     try {
       const [data, spec] = E.packCharts(E.charts(summary));
-      return { chart_data: data, chart_spec: spec };
+      return { data, spec };
     } catch (e) {
       error(`The plots cannot be drawn for this state: ${String(e.message).replace(/\.$/, "")}.`);
       return null;
@@ -462,8 +456,9 @@ export function start(root, search = "") {
     message.textContent = "";
     const rows = E.readouts(s);
     const plots = pushCharts();
-    chartsModel.update({ projector: state.projector });
-    viewModel.update({ ...E.viewTraits(s, rows), projector: state.projector, ...(plots || {}) });
+    // as the kernel sends them: the view's message, then the charts' right after
+    viewModel.update({ ...E.viewTraits(s, rows), projector: state.projector });
+    chartsModel.update({ projector: state.projector, ...(plots || {}) });
     showReadouts(s, rows);
     app.classList.toggle("saucer-projector", state.projector);
     const q = E.toQuery(state);

@@ -19,6 +19,7 @@ from pathlib import Path
 
 import pytest
 
+from saucer_edu import core
 from saucer_edu import state as st
 
 pytestmark = pytest.mark.browser
@@ -309,7 +310,7 @@ def test_csv_export_is_the_apps_file(open_static, tmp_path):
     assert lines[1] == ",".join(cols)
     got = np.array([[float(x) for x in ln.split(",")] for ln in lines[2:]])
     summary = st.evaluate(s)
-    tr = st.core.exact_trajectory(summary.robot, summary.gait, s.omega, periods=4, samples=2001)
+    tr = core.exact_trajectory(summary.robot, summary.gait, s.omega, periods=4, samples=2001)
     want = np.column_stack([getattr(tr, c) for c in cols])
     assert got.shape == want.shape == (2001, len(cols))
     scale = np.max(np.abs(want), axis=0)
