@@ -18,7 +18,9 @@ engine_batch.mjs``, JSON in and out) and compares:
 vector, a sample of a time series or a bar of a chart is compared against ``RTOL`` times the
 largest value of its vector, series (or pair of series drawn together, X with Y) or chart, and a
 velocity against the gait's velocity scale ``omega |Lambda| A`` (A the actuator's amplitude)
-when the mean velocity itself is zero: a value that cancels to round-off (the Y component of
+when the mean velocity itself is zero (quantities the core finds from the body's velocity --
+the simulated mean velocity, the energy budget's, the energy-split bars -- against
+``omega max(lambda_1, lambda_2) A`` or its square): a value that cancels to round-off (the Y component of
 a motion along X, a mean of exactly zero) has no relative accuracy in either implementation.
 
 The displacement per period's direction is printed with four digits (``0.347871 at -180°``):
