@@ -540,6 +540,12 @@ export function start(root, search = "") {
       linkError = `Link not applied: ${e.message}`;
     }
   }
+  if (state.values.drag_xi !== 0 || state.values.drag_eta !== 0) {
+    // this page has no drag controls: the rest of the link is shown, in the ideal fluid
+    state = { ...state, values: { ...state.values, drag_xi: 0, drag_eta: 0 } };
+    linkError =
+      "The link's drag was left out: the drag extension (beyond the paper) is computed by the Python app only; this page shows the ideal fluid.";
+  }
   load(state);
   update();
   if (linkError) error(linkError);

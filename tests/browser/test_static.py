@@ -228,7 +228,11 @@ def test_controls_drive_the_engine_as_the_kernel(open_static):
         st.AppState.from_query("omega=99")
     except ValueError as e:
         assert pg2.inner_text(".saucer-message").strip() == f"⚠ Link not applied: {e}"
-    assert pg.errors == [] and pg2.errors == []
+    # a link with a drag (the Voila app's extension): shown in the ideal fluid, with a message
+    pg3 = open_static("drag_xi=0.2&phi_hat=1.5")
+    wait_shown(pg3, st.AppState().replace(phi_hat=1.5))
+    assert "drag was left out" in pg3.inner_text(".saucer-message")
+    assert pg.errors == [] and pg2.errors == [] and pg3.errors == []
 
 
 def test_axe_finds_no_violation(open_static):
