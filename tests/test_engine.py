@@ -54,6 +54,8 @@ import pytest
 from saucer_edu import core
 from saucer_edu import state as st
 
+pytestmark = pytest.mark.slow  # Node.js in a subprocess; 2,000 states in both implementations
+
 ROOT = Path(__file__).resolve().parents[1]
 BATCH = ROOT / "js" / "tools" / "engine_batch.mjs"
 RTOL = 1e-9
