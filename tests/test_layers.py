@@ -23,7 +23,8 @@ SRC = Path(__file__).resolve().parents[1] / "src" / "saucer_edu"
 
 #: Each core module may import only modules before it (at the top or inside a function).
 CORE_ORDER = ("_validate", "robot", "kinematics", "optimal", "gaits", "trajectory", "drag",
-              "simulate", "controls", "shape_space", "energy", "examples", "routes", "flow")
+              "simulate", "controls", "shape_space", "energy", "examples", "routes", "flow",
+              "missions")
 
 
 def _relative_imports(path: Path, package: str) -> set[str]:
