@@ -22,6 +22,7 @@ export const BUNDLES = {
   "js/view/widget.js": "view.js",
   "js/slider/widget.js": "slider.js",
   "js/charts/widget.js": "charts.js",
+  "js/mission/widget.js": "mission.js",
 };
 
 function banner(entry) {

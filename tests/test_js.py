@@ -21,6 +21,7 @@ ROOT = Path(__file__).resolve().parents[1]
 STATIC = ROOT / "src" / "saucer_edu" / "static"
 LINTED = ["js", "src/saucer_edu/static/view.css",  # as "lint" in package.json
           "src/saucer_edu/static/slider.css", "src/saucer_edu/static/charts.css",
+          "src/saucer_edu/static/mission.css",
           "biome.json", "package.json"]
 TIMEOUT_S = 600
 
