@@ -89,7 +89,7 @@ def test_biome_lint_and_format_clean(node):
 def test_pure_modules_use_no_dom():
     """Trajectory, looping, camera and playback maths run anywhere (node --test has no DOM)."""
     pure = ["view/trajectory", "view/looping", "view/camera", "view/playback", "view/scene",
-            "charts/spec", "shape/model", "view/describe", "slider/keys"]
+            "charts/spec", "shape/model", "view/describe", "slider/keys", "mission/course"]
     for name in pure:
         text = (ROOT / "js" / f"{name}.js").read_text()
         for word in ("document", "window", "requestAnimationFrame", "canvas.", "ctx."):
