@@ -104,8 +104,13 @@ function course(ctx, T, C) {
     ctx.strokeStyle = POST;
     ctx.lineWidth = 2;
     arrow(ctx, T.px(g.x), T.py(g.y), g.direction, 28);
+    // the label beside the arrow's tip, clear of the posts (two gates may share a corner)
     ctx.fillStyle = THEME.text;
-    ctx.fillText(`gate ${i + 1}`, T.px(p[0]) + 6, T.py(p[1]) - 6);
+    const lx = T.px(g.x) + 40 * Math.cos(g.direction);
+    const ly = T.py(g.y) - 40 * Math.sin(g.direction);
+    ctx.textAlign = "center";
+    ctx.fillText(`gate ${i + 1}`, lx, ly + 4);
+    ctx.textAlign = "start";
   });
   if (C.dock) {
     const d = C.dock;
