@@ -237,3 +237,22 @@ def test_bad_legs_name_the_field():
         ms.level(2.0)
     with pytest.raises(ValueError, match="mission must be text"):
         ms.parse_link(None)
+
+
+# ------------------------------------------------------------------ the homework's mission
+def test_the_homework_mission_is_judged_by_sailing_it():
+    """hw3.q10 (design): level 4, at most three legs, judged by core.missions.sail."""
+    from saucer_edu import homework
+
+    homework.reset()
+    try:
+        good = list(ms.planned_legs(ms.planner_route(ms.level(4))))
+        assert len(good) <= 3 and homework.check("hw3.q10", good).correct
+        assert homework.check("hw3.q10", ms.to_link(4, good)).correct
+        assert homework.check("hw3.q10", good[:-1]).status == "direction"   # no last turn
+        assert homework.check("hw3.q10", [MissionLeg(periods=3, zeta_hat=0.5)]).status == "wrong"
+        assert homework.check("hw3.q10", [MissionLeg(turn=10.0)] * 4).status == "constraint"
+        for bad in ("1/n5,z0.5", "4/n5,znan", 3.0, [1, 2], []):
+            assert homework.check("hw3.q10", bad).status == "invalid", bad
+    finally:
+        homework.reset()

@@ -62,4 +62,6 @@ PARAMS: dict[str, dict] = {
                "frequency_hz": "3/2", "distance": "10"},
     "hw3.q9": {"mass_ratio": "1/2", "aspect": "2", "alpha": "1/2", "radius": "3/20",
                "speed": "1/2"},
+    # the app's mission mode, level 4 (saucer_edu.core.missions): dock facing a heading
+    "hw3.q10": {"level": 4, "max_legs": 3},
 }

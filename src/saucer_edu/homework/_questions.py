@@ -453,4 +453,53 @@ _q("hw3.q9", "Example 6: frequency for 0.5 m/s", "number", "Hz", _EX6_FREQUENCY,
           "sign": S("sign", "A frequency that sets a speed is positive here.")})
 
 
+def _design_mission(route: object, p: dict) -> tuple[str, str]:
+    """Sail a route on a mission level (:mod:`saucer_edu.core.missions`) and judge it."""
+    from ..core import missions
+
+    lvl = missions.level(int(p["level"]))
+    if isinstance(route, str):
+        try:
+            link = missions.parse_link(route)
+        except ValueError as e:
+            return "invalid", f"This link cannot be read: {e}"
+        if link.level.number != lvl.number or link.buoy is not None:
+            return "invalid", f"This link is for another course: the exercise is level {lvl.number}."
+        legs = list(link.legs)
+    elif isinstance(route, list | tuple) and all(isinstance(x, missions.MissionLeg) for x in route):
+        legs = list(route)
+    else:
+        return "invalid", ("The answer must be a list of missions.MissionLeg (or a ?mission= link "
+                           "of the app).")
+    if not legs:
+        return "invalid", "The route has no legs."
+    most = int(p["max_legs"])
+    if len(legs) > most:
+        return "constraint", f"The route has {len(legs)} legs; the exercise allows {most}."
+    try:
+        v = missions.sail(lvl, legs)
+    except ValueError as e:
+        return "invalid", f"This route cannot be sailed: {e}"
+    if v.passed:
+        return "correct", ("Correct: sailed with the equations of motion, your route ends in the "
+                           f"dock, facing its heading, after {v.score.time:.0f} s.")
+    failed = {c.name: c for c in v.checks if not c.passed}
+    say = "Sailed with the equations of motion: "
+    if set(failed) == {"heading"}:
+        return "direction", say + ("the centroid ends in the dock but the body faces the wrong "
+                                   "way. A turn at rest does not move the centroid.")
+    return "wrong", say + " ".join(c.text for c in failed.values())
+
+
+_q("hw3.q10", "a mission: dock facing the dock's heading (level 4)", "design", "",
+   Ladder("A leg travels in a direction fixed to the body's heading; a turn at rest changes the "
+          "heading and leaves the centroid where it is.",
+          "Eqs. dotphi and uv0 with the actuator at the centroid; Example 3 (eq. WJ) for the "
+          "step of one period.",
+          "Find the direction and the length of one period's step from the smooth start's mean "
+          "velocity, turn so that it points at the dock, choose the periods and an amplitude "
+          "within the stroke limit, then turn to the dock's heading."),
+   design=_design_mission)
+
+
 __all__ = ["QUESTIONS", "Ladder", "Question", "num", "robot_of"]
