@@ -256,3 +256,22 @@ def test_the_homework_mission_is_judged_by_sailing_it():
             assert homework.check("hw3.q10", bad).status == "invalid", bad
     finally:
         homework.reset()
+
+
+def test_the_docs_say_what_the_code_does():
+    """docs/routes.md, "Playing it: mission mode": its snippet runs and says what it shows; its
+    numbers are the module's."""
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "routes.md").read_text(encoding="utf-8")
+    part = text.split("## Playing it: mission mode", 1)[1]
+    block = part.split("```python", 1)[1].split("```", 1)[0]
+    ns: dict = {}
+    exec(compile(block, "docs/routes.md", "exec"), ns)  # noqa: S102 - our own docs
+    assert ns["voyage"].passed and isinstance(ns["planned"], se.Route)
+    assert '"2/t90,n5,z0.54"' in block and ms.to_link(2, ns["voyage"].legs) == "2/t90,n5,z0.54"
+    assert f"more than {ms.MAX_LEGS} legs or {ms.MAX_ROUTE_PERIODS} periods" in " ".join(part.split())
+    lvl = ms.level(5)
+    b = lvl.course.buoys[0]
+    assert lvl.energy_target == pytest.approx(1.1 * ms.least_energy_gait(math.hypot(b.x, b.y))[3])
+    assert "within 10 % of the least" in part and len(ms.LEVELS) == 5 and "five levels" in part
