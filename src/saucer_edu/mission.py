@@ -207,8 +207,9 @@ class MissionMode(W.VBox):
         self.link.add_class("saucer-mission-link")
         wrap = W.Layout(flex_flow="row wrap", align_items="center")
         builder = W.VBox([
-            W.HTML("<b>Your route</b> — a leg turns the body at rest (one period), then runs "
-                   "whole periods of a smooth start."),
+            W.HTML("<b>Your route</b> — a leg turns the body at rest (one period; a positive "
+                   "turn is anticlockwise), then runs whole periods of a smooth start of "
+                   "amplitude ζ̂ (negative: backwards)."),
             W.HBox([self.gait], layout=wrap),
             W.HBox([self.zeta, self.periods, self.turn, self.add_button], layout=wrap),
             self.legs_html,

@@ -431,13 +431,13 @@ def _levels() -> tuple[Level, ...]:
     g2 = _frame(3.4, 1.8)
     return (
         Level(1, "Straight ahead",
-              "Each period of a gait moves the saucer by the same step: the distance sets the "
-              "number of periods.",
+              "Each period of a smooth start moves the saucer by the same step, in proportion "
+              "to its amplitude ζ̂: the distance sets the periods and the amplitude.",
               "Reach the buoy straight ahead.",
               Course(buoys=(Buoy(*_frame(1.0, 0.0)),))),
         Level(2, "A right angle",
-              "The direction of travel is fixed in the body: to go sideways the body must turn "
-              "first, by spinning the actuator's disc at rest.",
+              "The direction of travel turns with the body's heading: to go at a right angle, "
+              "first turn the body at rest by spinning the actuator's disc.",
               "Reach the buoy at 90° to your left. What must change in the gait?",
               Course(buoys=(Buoy(*_frame(0.0, 1.0)),))),
         Level(3, "Two gates",

@@ -285,7 +285,7 @@ function course(ctx, T, C) {
     ctx.fillStyle = THEME.text;
     ctx.fillText(`buoy ${i + 1}`, T.px(b.x) + b.radius * T.k + 4, T.py(b.y) - 4);
   });
-  C.gates.forEach((g, i) => {
+  C.gates.forEach((g) => {
     const [p, q] = g.posts;
     ctx.strokeStyle = POST;
     ctx.setLineDash([5, 4]);
@@ -301,15 +301,6 @@ function course(ctx, T, C) {
       ctx.arc(T.px(s[0]), T.py(s[1]), Math.max(3, C.postRadius * T.k), 0, 2 * Math.PI);
       ctx.fill();
     }
-    ctx.strokeStyle = POST;
-    ctx.lineWidth = 2;
-    arrow(ctx, T.px(g.x), T.py(g.y), g.direction, 28);
-    ctx.fillStyle = THEME.text;
-    const lx = T.px(g.x) + 40 * Math.cos(g.direction);
-    const ly = T.py(g.y) - 40 * Math.sin(g.direction);
-    ctx.textAlign = "center";
-    ctx.fillText(`gate ${i + 1}`, lx, ly + 4);
-    ctx.textAlign = "start";
   });
   if (C.dock) {
     const d = C.dock;
@@ -324,8 +315,6 @@ function course(ctx, T, C) {
     ctx.arc(T.px(d.x), T.py(d.y), Math.max(3, d.radius * T.k), 0, 2 * Math.PI);
     ctx.stroke();
     arrow(ctx, T.px(d.x), T.py(d.y), d.heading, C.hull[0] * T.k);
-    ctx.fillStyle = THEME.text;
-    ctx.fillText("dock", T.px(d.x) + 6, T.py(d.y) + 16);
   }
   ctx.strokeStyle = THEME.muted;
   ctx.lineWidth = 1.5;
@@ -335,6 +324,28 @@ function course(ctx, T, C) {
   ctx.moveTo(T.px(0), T.py(0) - 6);
   ctx.lineTo(T.px(0), T.py(0) + 6);
   ctx.stroke();
+}
+function labels(ctx, T, C) {
+  ctx.font = `13px ${FONT}`;
+  C.gates.forEach((g, i) => {
+    ctx.strokeStyle = POST;
+    ctx.fillStyle = POST;
+    ctx.lineWidth = 2;
+    arrow(ctx, T.px(g.x), T.py(g.y), g.direction, 28);
+    const lx = T.px(g.x) + 44 * Math.cos(g.direction);
+    const ly = T.py(g.y) - 44 * Math.sin(g.direction);
+    ctx.textAlign = "center";
+    halo(ctx, `gate ${i + 1}`, lx, ly + 4);
+    ctx.textAlign = "start";
+  });
+  if (C.dock) halo(ctx, "dock", T.px(C.dock.x) + 6, T.py(C.dock.y) + 16);
+}
+function halo(ctx, text, x, y) {
+  ctx.lineWidth = 3;
+  ctx.strokeStyle = "rgba(246, 249, 252, 0.9)";
+  ctx.strokeText(text, x, y);
+  ctx.fillStyle = THEME.text;
+  ctx.fillText(text, x, y);
 }
 function line(ctx, T, P, upto, colour, width, dash) {
   if (!P?.ok || P.n < 2) return;
@@ -420,7 +431,7 @@ function drawMission(ctx, w, h, scene) {
   }
   if (planPose) saucer(ctx, T, C, planPose, true);
   saucer(ctx, T, C, pose ?? { X: 0, Y: 0, phi: 0, xi: 0, eta: 0 }, false);
-  ctx.fillStyle = OI.black;
+  labels(ctx, T, C);
   legend(ctx, w, !!(path?.ok && path.n), !!(plan?.ok && plan.n));
 }
 
