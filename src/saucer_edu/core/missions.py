@@ -200,12 +200,13 @@ class MissionLeg:
         t = v.finite("turn", self.turn)
         if not -180.0 <= t <= 180.0:
             raise ValueError(f"turn must be between -180 and 180 degrees, got {self.turn!r}")
-        n = self.periods
+        n: object = self.periods
         if isinstance(n, bool) or not isinstance(n, int | np.integer):
             if isinstance(n, float) and n.is_integer():
                 n = int(n)
             else:
                 raise ValueError(f"periods must be a whole number, got {self.periods!r}")
+        assert isinstance(n, int | np.integer)
         if not 0 <= n <= MAX_LEG_PERIODS:
             raise ValueError(f"periods must be between 0 and {MAX_LEG_PERIODS}, got {self.periods!r}")
         kk = _k("k", self.k)
@@ -461,7 +462,7 @@ def _levels() -> tuple[Level, ...]:
 class _Levels(Sequence):
     """The five levels, built on first use (they need the planner's quadrature)."""
 
-    def __getitem__(self, i):  # type: ignore[override]
+    def __getitem__(self, i):
         return _levels()[i]
 
     def __len__(self) -> int:
@@ -616,7 +617,7 @@ def _seg_point_distance(P: Array, q: Array) -> Array:
     return np.hypot(*(closest - q).T)
 
 
-def _crossings(P: Array, gate: Gate) -> Array:
+def _crossings(P: Array, gate: Gate) -> NDArray[np.intp]:
     """Indices i of path segments P[i] -> P[i+1] that cross the gate's line between its posts
     in its direction."""
     p0, p1 = gate.posts
@@ -695,8 +696,8 @@ def judge(lvl: Level, tr: Trajectory, sc: Score) -> tuple[Check, ...]:
             after = P.shape[0] - 1
     if c.gates:
         posts = np.vstack([g.posts for g in c.gates])
-        hit = _post_hits(tr, posts)
-        checks.append(Check("posts", not hit, "A post touched the hull." if hit else
+        touched = _post_hits(tr, posts)
+        checks.append(Check("posts", not touched, "A post touched the hull." if touched else
                             "No post touched."))
     if c.dock is not None:
         dk = c.dock
@@ -788,9 +789,9 @@ def _planner_waypoints(
     if lvl.least_energy:
         b = c.buoys[0]
         D = math.hypot(b.x, b.y)
-        ph, k, n, _ = least_energy_gait(D)
+        ph, k, periods, _ = least_energy_gait(D)
         step = float(np.hypot(*_unit_step(ph, k)))
-        stroke = D / (n * step) * _stroke(k)[1] * (1.0 + 1e-9)
+        stroke = D / (periods * step) * _stroke(k)[1] * (1.0 + 1e-9)
     return pts, heading, stroke, ph, k
 
 
