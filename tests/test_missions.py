@@ -79,6 +79,7 @@ def test_a_turn_at_rest_turns_the_body_on_the_spot():
     (2, [MissionLeg(periods=5, zeta_hat=0.54)], "buoy 1"),                # forgot to turn
     (3, [MissionLeg(periods=12, zeta_hat=0.54)], "gate 2"),               # gate 1 only
     (3, [MissionLeg(periods=12, zeta_hat=-0.54)], "gate 1"),              # backwards
+    (3, [MissionLeg(turn=45.0, periods=11, zeta_hat=0.54)], "posts"),     # into a post
     (4, [MissionLeg(turn=33.69006752597978, periods=7, zeta_hat=0.5556075400962601)], "heading"),
     (5, [MissionLeg(periods=6, zeta_hat=0.54)], "energy"),                # the default gait
 ])
