@@ -24,6 +24,21 @@ def shown_score(m: MissionMode) -> list[tuple[float, float]]:
     return list(zip(time, energy, strict=True))
 
 
+def test_the_screens_are_built_only_when_mission_mode_is_opened():
+    import warnings
+
+    import ipywidgets as W
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)  # Widget.widgets, to count models
+        n0 = len(W.Widget.widgets)
+        m = MissionMode()
+        closed = len(W.Widget.widgets) - n0
+        m.toggle.value = True
+        opened = len(W.Widget.widgets) - n0
+    assert closed <= 10 < 40 <= opened
+
+
 def test_the_toggle_opens_the_level_select_and_a_level_its_course():
     m = MissionMode()
     assert m.screen.children == ()

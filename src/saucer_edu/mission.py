@@ -136,11 +136,24 @@ class MissionMode(W.VBox):
         self.toggle.add_class("saucer-mission")
         self.toggle.observe(self._toggled, "value")
 
+        #: the screens are built when mission mode is first opened: until then the panel is
+        #: a handful of widget models (the toggle and an empty box), not some eighty
+        self._built = False
+        self._auto = W.Layout(width="auto")
+        self.screen = W.VBox([])
+        super().__init__([self.toggle, self.screen], layout=W.Layout(width="100%"))
+        self.add_class("saucer-mission-panel")
+
+    def _build(self) -> None:
+        """The level-select and level screens (once)."""
+        if self._built:
+            return
+        self._built = True
         # ---- level select
         self.level_buttons = []
         for lvl in ms.LEVELS:
             b = _named(W.Button(description=f"{lvl.number}. {lvl.title}", tooltip=lvl.goal,
-                                layout=W.Layout(width="auto")), f"level {lvl.number}")
+                                layout=self._auto), f"level {lvl.number}")
             b.add_class(f"saucer-mission-level-{lvl.number}")
             b.on_click(lambda _b, n=lvl.number: self.open_level(n))
             self.level_buttons.append(b)
@@ -220,16 +233,11 @@ class MissionMode(W.VBox):
         self.level_screen = W.VBox([self.goal, self.view, self.message, self.score, builder,
                                     self.link])
         self.level_screen.add_class("saucer-mission-level")
-        self.screen = W.VBox([])
-        super().__init__([self.toggle, self.screen], layout=W.Layout(width="100%"))
-        self.add_class("saucer-mission-panel")
         self._show_legs()
 
     # ------------------------------------------------------------------ building
-    @staticmethod
-    def _button(text: str, cls: str, icon: str, tip: str) -> W.Button:
-        b = _named(W.Button(description=text, icon=icon, tooltip=tip,
-                            layout=W.Layout(width="auto")), text)
+    def _button(self, text: str, cls: str, icon: str, tip: str) -> W.Button:
+        b = _named(W.Button(description=text, icon=icon, tooltip=tip, layout=self._auto), text)
         b.add_class(cls)
         return b
 
@@ -255,6 +263,7 @@ class MissionMode(W.VBox):
 
     # ------------------------------------------------------------------ screens
     def _toggled(self, change) -> None:
+        self._build()
         if change["new"]:
             self.screen.children = [self.level_screen if self._level else self.select_screen]
         else:
@@ -262,11 +271,13 @@ class MissionMode(W.VBox):
 
     def show_levels(self) -> None:
         """The level-select screen."""
+        self._build()
         self.toggle.value = True
         self.screen.children = [self.select_screen]
 
     def open_level(self, number: int, legs: list[ms.MissionLeg] | None = None) -> None:
         """Open level ``number`` with a route (default: none)."""
+        self._build()
         try:
             lvl = ms.level(number)
         except ValueError as e:
@@ -275,6 +286,7 @@ class MissionMode(W.VBox):
         self._open(lvl, legs or [], None)
 
     def _open(self, lvl: ms.Level, legs: list[ms.MissionLeg], buoy) -> None:
+        self._build()
         self._level, self._buoy = lvl, buoy
         self._legs = list(legs)
         self._voyage = self._planned = None
@@ -319,6 +331,7 @@ class MissionMode(W.VBox):
 
     def add_leg_from_fields(self) -> None:
         """Read the builder's fields into a new leg (a message if they are bad)."""
+        self._build()
         try:
             leg = ms.MissionLeg(turn=_number("turn", self.turn.value),
                                 periods=_whole("periods", self.periods.value),
@@ -334,6 +347,7 @@ class MissionMode(W.VBox):
 
     def add_leg(self, leg: ms.MissionLeg) -> None:
         """Add a leg from code."""
+        self._build()
         try:
             ms._legs([*self._legs, leg])
         except ValueError as e:
@@ -344,6 +358,7 @@ class MissionMode(W.VBox):
 
     def remove_leg(self, index: int) -> None:
         """Remove leg ``index`` (0-based)."""
+        self._build()
         if not 0 <= index < len(self._legs):
             self._error("There is no leg to remove.")
             return
@@ -353,6 +368,7 @@ class MissionMode(W.VBox):
 
     def set_legs(self, legs: list[ms.MissionLeg]) -> None:
         """Replace the route."""
+        self._build()
         self._legs = list(legs)
         self._show_legs()
 
@@ -379,6 +395,7 @@ class MissionMode(W.VBox):
     # ------------------------------------------------------------------ sailing
     def sail(self) -> None:
         """Sail the route on the level's course: simulate, judge, score, draw."""
+        self._build()
         if self._level is None:
             self._error("Choose a level first.")
             return
@@ -403,6 +420,7 @@ class MissionMode(W.VBox):
 
     def plan(self) -> None:
         """Sail the planner's route on this level and draw it beside the student's."""
+        self._build()
         if self._level is None:
             self._error("Choose a level first.")
             return
@@ -444,6 +462,7 @@ class MissionMode(W.VBox):
     def apply_link(self, text: str) -> None:
         """Open the level and the route a ``?mission=`` value names (and sail the route);
         a bad value shows a message and changes nothing."""
+        self._build()
         try:
             link = ms.parse_link(text)
         except ValueError as e:
@@ -457,6 +476,7 @@ class MissionMode(W.VBox):
             self.sail()
 
     def _error(self, text: str) -> None:
+        self._build()
         self.message.value = f"<p role='alert'>⚠ {html.escape(text)}</p>"
 
 
