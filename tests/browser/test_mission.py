@@ -165,3 +165,15 @@ def test_phone_screen_and_axe(page_factory, url, axe_source, output_dir):  # noq
     assert_no_violations(pg, axe_source, "mission level select on a phone")
     assert re.search(r"Choose a level", pg.inner_text(".saucer-mission-select"))
     pg.assert_no_console_errors()
+
+
+def test_reduced_motion_shows_the_end_and_plays_nothing_by_itself(page_factory, url):
+    pg = open_page(page_factory, url, "mission=1/n5,z0.54", reduced_motion="reduce")
+    pg.wait_for_selector(".saucer-mission-result[data-passed='true']")
+    pg.wait_for_function(VIEW_DONE, arg=0)
+    pg.wait_for_function("() => { const v = document.querySelector('.saucer-mission-view');"
+                         " return v.dataset.progress === '1' && v.dataset.playing === 'false'; }")
+    pg.click("button.saucer-mission-play")  # the student may still play it
+    pg.wait_for_function("() => document.querySelector('.saucer-mission-view').dataset.playing === 'true'"
+                         " || document.querySelector('.saucer-mission-view').dataset.progress !== '1'")
+    pg.assert_no_console_errors()
