@@ -813,6 +813,8 @@ def planned_legs(route: Route) -> tuple[MissionLeg, ...]:
     turn = 0.0
     for leg in route.legs:
         if leg.kind == "turn":
+            if turn != 0.0:  # two turns in a row: the first one is a leg of its own
+                out.append(MissionLeg(turn=turn, periods=0))
             turn = math.degrees(leg.turn)
         elif leg.kind == "straight":
             g = leg.gait
