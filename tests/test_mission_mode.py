@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from saucer_edu.core import missions as ms
-from saucer_edu.mission import MissionMode, pack_path, split_query
+from saucer_edu.mission import MissionMode, split_query
+from saucer_edu.widgets.mission import pack_path
 
 
 def type_leg(m: MissionMode, zeta: str, periods: str, turn: str) -> None:

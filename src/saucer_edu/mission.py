@@ -1,8 +1,8 @@
 """Mission mode: the game screens of the app (widgets and wiring only).
 
 The physics, the levels, the judge and the link form are in :mod:`saucer_edu.core.missions`;
-this module builds the controls a student uses and the browser-drawn course
-(:class:`MissionView`, ``static/mission.js``), and wires them: a toggle (CSS class
+this module builds the controls a student uses and wires them to the browser-drawn course
+(:class:`~saucer_edu.widgets.mission.MissionView`, ``static/mission.js``): a toggle (CSS class
 ``saucer-mission``) opens a level-select screen; a level shows its goal, its course, a route
 builder (add a leg: gait, periods, turn; remove; sail), the score (``saucer-mission-score``)
 and "plan it for me", which draws the planner's route beside the student's to compare. A
@@ -18,37 +18,20 @@ from __future__ import annotations
 import html
 import math
 from collections.abc import Callable
-from pathlib import Path
 from urllib.parse import parse_qsl, urlencode
 
-import anywidget
 import ipywidgets as W
-import numpy as np
-import traitlets
 
 from .core import missions as ms
+from .widgets.guard import name_for_messages as _named
+from .widgets.mission import MissionView, pack_path
 
-__all__ = ["MissionMode", "MissionView", "pack_path", "split_query"]
-
-_STATIC = Path(__file__).parent / "static"
-#: Most samples of a path sent to the browser (a route is thinned to this).
-MAX_SENT = 4000
-
-
-def pack_path(tr) -> tuple[bytes, int]:
-    """A trajectory's rows t, X, Y, phi, xi, eta as float64 little-endian bytes, and their
-    number of samples (thinned to at most :data:`MAX_SENT`)."""
-    n = tr.t.size
-    step = max(1, math.ceil(n / MAX_SENT))
-    idx = np.arange(0, n, step)
-    if idx[-1] != n - 1:
-        idx = np.append(idx, n - 1)
-    rows = [np.asarray(getattr(tr, k), dtype=float)[idx] for k in ("t", "X", "Y", "phi", "xi", "eta")]
-    return np.ascontiguousarray(np.vstack(rows), dtype="<f8").tobytes(), int(idx.size)
+__all__ = ["MissionMode", "course_json", "split_query"]
 
 
 def course_json(lvl: ms.Level) -> dict:
-    """What :class:`MissionView` draws of a level: its course, the hull and the actuator."""
+    """What :class:`~saucer_edu.widgets.mission.MissionView` draws of a level: its course,
+    the hull and the actuator."""
     robot = ms.mission_robot()
     c = lvl.course
     a, b = robot.semi_axes or (1.0, 1.0)
@@ -65,25 +48,6 @@ def course_json(lvl: ms.Level) -> dict:
     }
 
 
-class MissionView(anywidget.AnyWidget):
-    """The course and the sailed routes, drawn in the browser; playback there too.
-
-    Nothing is written back by the browser: the traits flow from the kernel only.
-    """
-
-    _esm = _STATIC / "mission.js"
-    _css = _STATIC / "mission.css"
-
-    course = traitlets.Dict({}, help="course_json() of the level ({} = none)").tag(sync=True)
-    path = traitlets.Bytes(b"", help="the student's route: pack_path()").tag(sync=True)
-    path_samples = traitlets.Int(0).tag(sync=True)
-    plan = traitlets.Bytes(b"", help="the planner's route: pack_path()").tag(sync=True)
-    plan_samples = traitlets.Int(0).tag(sync=True)
-    period = traitlets.Float(2 * math.pi / ms.OMEGA, help="one period [s]").tag(sync=True)
-    seconds_per_period = traitlets.Float(0.6, help="wall-clock seconds a period takes").tag(sync=True)
-    status = traitlets.Unicode("", help="the verdict in words (announced)").tag(sync=True)
-
-
 def split_query(query: str) -> tuple[str, str | None]:
     """``(the query without its mission parameter, the mission value or None)``.
 
@@ -95,11 +59,6 @@ def split_query(query: str) -> tuple[str, str | None]:
     rest = [(k, v) for k, v in pairs if k != "mission"]
     mission = next((v for k, v in pairs if k == "mission"), None)
     return urlencode(rest, safe="/,:"), mission
-
-
-def _named(w: W.Widget, text: str) -> W.Widget:
-    w._guard_label = text  # type: ignore[attr-defined] - the app's guard names it so
-    return w
 
 
 def _plain_name(text: str) -> str:
@@ -174,7 +133,7 @@ class MissionMode(W.VBox):
         # ---- level screen
         self.goal = W.HTML()
         self.goal.add_class("saucer-mission-goal")
-        self.view = MissionView(layout=W.Layout(width="100%"))
+        self.view = MissionView(layout=W.Layout(width="100%"), period=2 * math.pi / ms.OMEGA)
         self.view.add_class("saucer-mission-view-widget")
         self.gait = _named(W.Dropdown(options=self._gait_options(), value=0, description="gait",
                                       layout=W.Layout(width="auto", max_width="100%")), "gait")

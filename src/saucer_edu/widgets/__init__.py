@@ -6,7 +6,9 @@
 * :mod:`~saucer_edu.widgets.slider` -- :class:`ParamSlider`, an accessible slider with its
   number box;
 * :mod:`~saucer_edu.widgets.guard` -- :class:`BrowserGuard`, the allow-list of what the
-  browser may send to the models of an app.
+  browser may send to the models of an app;
+* :mod:`~saucer_edu.widgets.mission` -- :class:`MissionView`, a mission's course and routes,
+  drawn and played in the browser.
 
 The app (:mod:`saucer_edu.dashboards`) and the lecture widgets
 (:mod:`saucer_edu.lecture_widgets`) compose them. The names below are imported on first use,
@@ -21,7 +23,8 @@ from typing import Any
 _WHERE = {
     "SaucerView": "view", "pack_frames": "view", "unpack_frames": "view", "pack_shape": "view",
     "FIELDS": "view", "ChartsView": "charts", "pack_charts": "charts", "ParamSlider": "slider",
-    "BrowserGuard": "guard", "name_for_messages": "guard",
+    "BrowserGuard": "guard", "name_for_messages": "guard", "MissionView": "mission",
+    "pack_path": "mission",
 }
 
 __all__ = sorted(_WHERE)

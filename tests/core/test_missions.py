@@ -264,7 +264,7 @@ def test_the_docs_say_what_the_code_does():
     numbers are the module's."""
     from pathlib import Path
 
-    text = (Path(__file__).resolve().parents[1] / "docs" / "routes.md").read_text(encoding="utf-8")
+    text = (Path(__file__).resolve().parents[2] / "docs" / "routes.md").read_text(encoding="utf-8")
     part = text.split("## Playing it: mission mode", 1)[1]
     block = part.split("```python", 1)[1].split("```", 1)[0]
     ns: dict = {}
