@@ -174,6 +174,7 @@ def test_split_query_takes_the_mission_out():
     assert split_query("?preset=example1&mission=2/t90,n5,z0.5&psi=0.3") == (
         "preset=example1&psi=0.3", "2/t90,n5,z0.5")
     assert split_query("gait=zigzag") == ("gait=zigzag", None)
+    assert split_query("?a2=0.1&b1=%20x") == ("?a2=0.1&b1=%20x", None)  # untouched
     assert split_query("mission=2%2Ft90%2Cn5%2Cz0.5")[1] == "2/t90,n5,z0.5"
 
 
@@ -196,3 +197,47 @@ def test_pack_path_thins_long_routes_and_keeps_the_ends():
     assert n <= 4001
     rows = np.frombuffer(data, "<f8").reshape(6, n)
     assert rows[0, -1] == v.trajectory.t[-1] and rows[1, -1] == v.trajectory.X[-1]
+
+
+# ------------------------------------------------------------------ in the app
+def test_the_app_holds_mission_mode_and_a_link_opens_it():
+    from saucer_edu import state as st
+    from saucer_edu.dashboards import Dashboard
+
+    d = Dashboard()
+    assert d.mission in d.children and not d.mission.toggle.value
+    d.apply_query("preset=ex3-smooth&mission=2/t90,n5,z0.54")
+    assert d.mission.level.number == 2 and d.mission.voyage.passed
+    assert d.state == st.preset_state("ex3-smooth") and d.message.value == ""
+    # the app's current gait (a smooth start now) is a leg of the route
+    d.mission.gait.value = len(ms.GAITS)
+    type_leg(d.mission, "0.3", "2", "0")
+    assert d.mission.legs[-1] == ms.MissionLeg(periods=2, zeta_hat=0.3, phi_hat=d.state.phi_hat,
+                                              k=d.state.k)
+    d.apply_query("mission=7")
+    assert "level 7 does not exist" in d.mission.message.value and d.mission.level.number == 2
+
+
+def test_the_browser_cannot_forge_the_mission_view_or_a_panel():
+    from saucer_edu.dashboards import Dashboard
+    from widget_support import from_browser
+
+    d = Dashboard()
+    from_browser(d.mission.toggle, {"value": True})  # a click: allowed
+    assert d.mission.toggle.value and d.mission.screen.children == (d.mission.select_screen,)
+    d.mission.open_level(1)
+    view = d.mission.view
+    course, status = dict(view.course), view.status
+    from_browser(view, {"status": "forged"})
+    from_browser(view, {"course": {"buoys": []}})
+    assert view.status == status and view.course == course
+    assert d.message.value.startswith("⚠")
+    shown = d.mission.score.value
+    from_browser(d.mission.score, {"value": "<img src=x onerror=alert(1)>"})
+    assert d.mission.score.value == shown
+    d.mission.periods.value = "3"
+    d.message.value = ""
+    from_browser(d.mission.periods, {"value": 7})  # a number where text belongs
+    assert d.mission.periods.value == "3" and d.message.value.startswith("⚠")
+    from_browser(d.mission.periods, {"value": "7"})  # text: allowed
+    assert d.mission.periods.value == "7"

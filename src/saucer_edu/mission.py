@@ -52,9 +52,12 @@ def split_query(query: str) -> tuple[str, str | None]:
     """``(the query without its mission parameter, the mission value or None)``.
 
     ``"preset=x&mission=2/t90,n5,z0.5"`` -> ``("preset=x", "2/t90,n5,z0.5")``. A link with
-    more than one ``mission`` gives the first; the app refuses none of the rest here.
+    more than one ``mission`` gives the first; the app refuses none of the rest here. A query
+    without ``mission`` comes back unchanged.
     """
     q = query[1:] if query.startswith("?") else query
+    if "mission" not in q:
+        return query, None  # as it came: the app reads it (and refuses it) as before
     pairs = parse_qsl(q, keep_blank_values=True)
     rest = [(k, v) for k, v in pairs if k != "mission"]
     mission = next((v for k, v in pairs if k == "mission"), None)

@@ -27,6 +27,7 @@ import ipywidgets as W
 import numpy as np
 
 from .. import state as st
+from ..mission import MissionMode, split_query
 from ..widgets.charts import pack_charts
 from ..widgets.guard import BrowserGuard
 from ..widgets.view import pack_shape
@@ -137,9 +138,12 @@ class Dashboard(W.VBox):
                                   [self.controls[n] for n in st.params_in("common")],
                                   layout.drag_box(self.controls))
         right = layout.right_column(c, self.readouts, buttons, self.exports)
+        #: mission mode (saucer_edu.mission): its toggle, and its screens once opened
+        self.mission = MissionMode(current_state=lambda: self._state)
         super().__init__([
             layout.title(),
             layout.header(self.preset_buttons, self.caption, self.drawing_box),
+            self.mission,
             layout.body(left, layout.centre(self.view, self.message), right),
             self.plots_box,
         ])
@@ -227,7 +231,11 @@ class Dashboard(W.VBox):
     @_owning
     def apply_query(self, query: str) -> None:
         """Apply a URL query string (``preset=...`` and/or parameters); bad links show a
-        message and leave the app as it is."""
+        message and leave the app as it is. A ``mission=`` parameter opens mission mode
+        (:meth:`~saucer_edu.mission.MissionMode.apply_link`)."""
+        query, mission = split_query(query)
+        if mission is not None:
+            self.mission.apply_link(mission)
         if query:
             self._apply(lambda: st.AppState.from_query(query, base=self._state), "Link not applied: ")
 
