@@ -177,3 +177,21 @@ def test_reduced_motion_shows_the_end_and_plays_nothing_by_itself(page_factory, 
     pg.wait_for_function("() => document.querySelector('.saucer-mission-view').dataset.playing === 'true'"
                          " || document.querySelector('.saucer-mission-view').dataset.progress !== '1'")
     pg.assert_no_console_errors()
+
+
+def test_in_the_app_a_link_opens_mission_mode_and_axe_finds_nothing(page_factory, voila_server,
+                                                                    axe_source, output_dir):  # noqa: F811
+    from test_app import APP, open_app
+
+    legs = ms.planned_legs(ms.planner_route(ms.level(2)))
+    pg = open_app(page_factory, voila_server(APP), "mission=" + ms.to_link(2, legs),
+                  viewport={"width": 390, "height": 844}, is_mobile=True, has_touch=True)
+    pg.wait_for_selector(".saucer-app .saucer-mission-goal h2:has-text('Level 2')")
+    pg.wait_for_selector(".saucer-mission-result[data-passed='true']")
+    pg.wait_for_function(VIEW_DONE, arg=0)
+    assert pg.is_visible(".saucer-mean-speed")  # the rest of the app is there and working
+    sw = pg.evaluate("() => [document.documentElement.scrollWidth, window.innerWidth]")
+    assert sw[0] <= sw[1] + 1, f"sideways scrolling on a phone: {sw}"
+    pg.screenshot(path=str(output_dir / "mission_in_app_phone.png"), full_page=True)
+    assert_no_violations(pg, axe_source, "the app with mission level 2 open, on a phone")
+    pg.assert_no_console_errors()

@@ -138,13 +138,13 @@ class Dashboard(W.VBox):
                                   [self.controls[n] for n in st.params_in("common")],
                                   layout.drag_box(self.controls))
         right = layout.right_column(c, self.readouts, buttons, self.exports)
-        #: mission mode (saucer_edu.mission): its toggle, and its screens once opened
+        #: mission mode (saucer_edu.mission): its toggle under the app, its screens once opened
         self.mission = MissionMode(current_state=lambda: self._state)
         super().__init__([
             layout.title(),
             layout.header(self.preset_buttons, self.caption, self.drawing_box),
-            self.mission,
             layout.body(left, layout.centre(self.view, self.message), right),
+            self.mission,
             self.plots_box,
         ])
         self.add_class("saucer-app")
