@@ -5,6 +5,7 @@
 #   bash run.sh quick  the inner loop: lint and every test not marked slow (no installs when
 #                      the environment is current)
 #   bash run.sh site   set up (first time) and build the course site into build/site/html
+#   bash run.sh static build the static edition (no server: the physics runs in the browser) into build/static
 #   bash run.sh setup  only create .venv and install exactly uv.lock (the package, every extra)
 #   bash run.sh lock   re-resolve uv.lock after a change of pyproject.toml; regenerate binder/
 #   bash run.sh upgrade  re-resolve everything to the newest versions, test, keep the lock if green
@@ -150,13 +151,20 @@ site() {
   echo "Course site built: build/site/html/index.html"
 }
 
+static() {
+  # the app on one static page (js/engine computes in the browser): index.html, app.js, app.css
+  node_current || need_node
+  node js/build_static.mjs "$@"
+}
+
 case "${1:-}" in
   app) shift; app "$@" ;;
   test) shift; tests "$@" ;;
   quick) shift; quick "$@" ;;
   site) shift; site "$@" ;;
+  static) shift; static "$@" ;;
   setup) setup ;;
   lock) shift; lock "$@" ;;
   upgrade) upgrade ;;
-  *) echo "usage: bash run.sh {app|test|quick|site|setup|lock|upgrade}" >&2; exit 2 ;;
+  *) echo "usage: bash run.sh {app|test|quick|site|static|setup|lock|upgrade}" >&2; exit 2 ;;
 esac
