@@ -11,6 +11,16 @@ import { displacementPerPeriod, shapeLoop, shapeSpaceField } from "./shape.js";
 import { buildGait, buildRobot, HARMONICS, replace, valueError } from "./state.js";
 
 /** Evaluate a state: everything the readouts, the view and the panels need. */
+/** Closer than this to the X axis is on it [deg] (state.evaluation.AXIS_SNAP_DEG). */
+export const AXIS_SNAP_DEG = 1e-9;
+
+/** A direction [deg] with the round-off of a vector along the X axis removed (as the core). */
+export function axisSnapped(deg) {
+  if (Math.abs(deg) < AXIS_SNAP_DEG) return 0.0;
+  if (Math.abs(deg) > 180.0 - AXIS_SNAP_DEG) return 180.0;
+  return deg;
+}
+
 export function evaluate(state) {
   if (state.values.drag_xi !== 0 || state.values.drag_eta !== 0) {
     throw valueError(
@@ -46,7 +56,7 @@ export function evaluate(state) {
     trajectory: traj,
     mean_velocity: v,
     speed,
-    direction_deg: speed > 0 ? Math.atan2(v[1], v[0]) * DEG : 0.0,
+    direction_deg: speed > 0 ? axisSnapped(Math.atan2(v[1], v[0]) * DEG) : 0.0,
     energy_ratio: gait.energyRatio(robot),
     simulated_mean_velocity: vs,
     agreement,
@@ -54,7 +64,7 @@ export function evaluate(state) {
     note,
     displacement,
     displacement_length: dlen,
-    displacement_deg: dlen > 0 ? Math.atan2(displacement[1] + 0.0, displacement[0] + 0.0) * DEG : 0.0,
+    displacement_deg: dlen > 0 ? axisSnapped(Math.atan2(displacement[1] + 0.0, displacement[0] + 0.0) * DEG) : 0.0,
     budget,
     kinetic_energy_ratio: budget ? budget.kinetic_energy_ratio : Number.NaN,
     length_unit: si ? "m" : "",

@@ -132,7 +132,7 @@ function parseChoice(name, value, choices) {
         `k must be an odd integer from 3 to 15, got ${typeof value === "string" ? reprStr(value) : String(value)}`,
       );
     }
-    if (!Number.isFinite(f))
+    if (!Number.isInteger(f))
       throw valueError(
         `k must be an odd integer from 3 to 15, got ${typeof value === "string" ? reprStr(value) : String(value)}`,
       );

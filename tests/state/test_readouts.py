@@ -40,3 +40,14 @@ def test_drag_readout_and_chart_are_the_library():
     # 1 % below its long-time speed after 60 periods: still growing, not "settled"
     slow = st.readout_texts(st.evaluate(st.AppState().replace(drag_xi=0.05)))["drag-speed"]
     assert "growing" in slow and "settled" not in slow
+
+
+def test_a_direction_along_the_x_axis_prints_no_round_off() -> None:
+    # quadrature round-off once printed a displacement along +X as "at 3.397e-15°"
+    assert st.axis_snapped(3.397e-15) == 0.0 and st.axis_snapped(-2e-12) == 0.0
+    assert st.axis_snapped(-179.99999999999997) == 180.0 and st.axis_snapped(180.0) == 180.0
+    assert st.axis_snapped(1e-6) == 1e-6 and st.axis_snapped(-90.0) == -90.0
+    s = st.evaluate(st.AppState().replace(gait="tumbling", xi0=0.4, eta0=0.0))
+    from saucer_edu.state.readouts import displacement_text
+
+    assert "e-" not in displacement_text(s), displacement_text(s)

@@ -103,3 +103,14 @@ def test_one_value_is_parsed_by_its_parameter():
         with pytest.raises(ValueError, match=f"φ̂.*{why}|{why}"):
             p.parse(bad)
     assert st.AppState().replace(phi_hat="1.5").phi_hat == p.parse("1.5")
+
+
+@pytest.mark.parametrize("bad", ["inf", "-inf", "nan", "3.5", 3.5, float("inf"), True, "three"])
+def test_k_is_an_integer_or_a_message_never_a_truncation_or_a_crash(bad: object) -> None:
+    # k=inf once raised OverflowError (no message in the app), k=3.5 was silently read as 3
+    with pytest.raises(ValueError, match=r"^k must be an odd integer from 3 to 15, got "):
+        st.AppState().replace(k=bad)
+
+
+def test_k_written_as_a_whole_float_is_that_integer() -> None:
+    assert st.AppState().replace(k="5.0").k == 5

@@ -369,6 +369,10 @@ class _Schedule:
         return self._eval("sigma", tau)
 
 
+#: A heading change smaller than this is round-off of the headings, not a turn [rad].
+_TURN_ROUND_OFF = 1e-12
+
+
 def _turn_controls(robot: Robot, omega: float, dphi: float, phi0: float) -> Controls:
     r"""One period turning the body by ``dphi`` at rest: :math:`\sigma = \hat\sigma(1-\cos\tau)`."""
     s_hat = -robot.J * omega * dphi / (_TWO_PI * robot.j)
@@ -553,7 +557,7 @@ def plan_route(
     def turn_to(target: float) -> None:
         nonlocal phi, period
         dphi = _wrap(target - phi)
-        if dphi == 0.0:
+        if abs(dphi) <= _TURN_ROUND_OFF:  # round-off of a heading, not a turn: no wasted period
             return
         plan.append(("turn", 1, _turn_controls(robot, w, dphi, phi), dphi, 0.0))
         phi = phi + dphi

@@ -25,7 +25,7 @@ from .app_state import (
     preset_state,
     preset_tooltip,
 )
-from .evaluation import DRAG_PERIODS, Summary, actuator_in_lab, evaluate
+from .evaluation import DRAG_PERIODS, Summary, actuator_in_lab, axis_snapped, evaluate
 from .panels import (
     PATH_PERIODS,
     SHAPE_GRID,
@@ -55,7 +55,7 @@ __all__ = [
     "CHOICES", "DRAG_PERIODS", "GAITS", "HARMONICS", "K_CHOICES", "MAX_TEXT", "PARAMS",
     "PATH_PERIODS", "PRESET_LABELS", "READOUTS", "ROBOT_MODES", "SHAPE_GRID", "SHAPE_SAMPLES",
     "UNITS", "AppState", "Chart", "Param", "Readout", "Series", "ShapePanel", "Summary",
-    "actuator_in_lab", "charts", "evaluate", "label", "most_efficient_state", "params_in",
+    "actuator_in_lab", "axis_snapped", "charts", "evaluate", "label", "most_efficient_state", "params_in",
     "preset_caption", "preset_label", "preset_names", "preset_state", "preset_tooltip",
     "readout_texts", "readouts", "shape_panel",
 ]

@@ -13,6 +13,31 @@ from .. import core
 from .app_state import AppState
 
 
+#: An angle closer than this to the X axis is on it [deg]: the round-off of a vector along the
+#: axis (a few 1e-15°) is not printed as a direction.
+AXIS_SNAP_DEG = 1e-9
+
+
+def axis_snapped(deg: float) -> float:
+    """A direction [deg] with the round-off of a vector along the X axis removed.
+
+    Parameters
+    ----------
+    deg : float
+        Angle counter-clockwise from the lab X axis, in (-180, 180] [deg].
+
+    Returns
+    -------
+    float
+        0 within :data:`AXIS_SNAP_DEG` of 0, 180 within it of ±180, else ``deg`` [deg].
+    """
+    if abs(deg) < AXIS_SNAP_DEG:
+        return 0.0
+    if abs(deg) > 180.0 - AXIS_SNAP_DEG:
+        return 180.0
+    return deg
+
+
 @dataclass(frozen=True, eq=False)
 class Summary:
     """Everything the dashboard shows for one state, computed by :mod:`saucer_edu.core`."""
@@ -54,7 +79,7 @@ class Summary:
         """Direction of the displacement, counter-clockwise from the lab X axis [deg]
         (0 when there is none)."""
         d = self.displacement + 0.0  # no "-0": a displacement along -X is at 180°
-        return float(np.degrees(np.arctan2(d[1], d[0]))) if self.displacement_length > 0 else 0.0
+        return axis_snapped(float(np.degrees(np.arctan2(d[1], d[0])))) if self.displacement_length > 0 else 0.0
 
     @property
     def kinetic_energy_ratio(self) -> float:
@@ -145,7 +170,7 @@ def evaluate(state: AppState, periods: int = 1, samples: int = 501) -> Summary:
     drag_speeds, drag_steady = _with_drag(robot, gait, w, _drag_of(state))
     return Summary(
         state=state, robot=robot, gait=gait, trajectory=traj, mean_velocity=v, speed=speed,
-        direction_deg=float(np.degrees(np.arctan2(v[1], v[0]))) if speed > 0 else 0.0,
+        direction_deg=axis_snapped(float(np.degrees(np.arctan2(v[1], v[0])))) if speed > 0 else 0.0,
         energy_ratio=gait.energy_ratio(robot), simulated_mean_velocity=vs, agreement=agreement,
         inertial_radius=float(np.max(np.hypot(traj.X0, traj.Y0))), note=note,
         displacement=np.asarray(core.shape_space.displacement_per_period(robot, gait, w),

@@ -161,9 +161,12 @@ def parse_choice(name: str, value: object, choices: tuple) -> object:
         raise ValueError(f"{name}: the text is too long")
     if name == "k":
         try:
-            value = int(float(value))  # type: ignore[arg-type]
+            f = float(value)  # type: ignore[arg-type]
         except (TypeError, ValueError):
-            raise ValueError(f"k must be an odd integer from 3 to 15, got {value!r}") from None
+            f = math.nan
+        if isinstance(value, bool) or not f.is_integer():  # NaN, ±inf, 3.5: never truncated
+            raise ValueError(f"k must be an odd integer from 3 to 15, got {value!r}")
+        value = int(f)
     if value not in choices:
         raise ValueError(f"{name} must be one of {', '.join(map(str, choices))}, got {value!r}")
     return value
