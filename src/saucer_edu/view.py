@@ -26,7 +26,7 @@ import anywidget
 import numpy as np
 import traitlets
 
-__all__ = ["FIELDS", "SaucerView", "pack_frames", "pack_shape", "unpack_frames"]
+__all__ = ["FIELDS", "FLOW_FIELDS", "SaucerView", "pack_frames", "pack_shape", "unpack_frames"]
 
 _STATIC = Path(__file__).parent / "static"
 
@@ -44,6 +44,11 @@ FIELDS: tuple[str, ...] = (
     "Vsx",  # active velocity V* (lab frame)
     "Vsy",
 )
+
+#: Optional rows of the fluid layer (issue 21), after :data:`FIELDS` when sent: the body's
+#: velocity in body axes and its angular velocity (``core.flow.body_velocity``); the browser
+#: computes the flow round the hull ``flow_hull["semi_axes"]`` from them (``js/engine/flow.js``).
+FLOW_FIELDS: tuple[str, ...] = ("Ub", "Vb", "Omega")
 
 SPEEDS: tuple[float, ...] = (0.25, 0.5, 1.0, 2.0, 4.0)
 
@@ -167,6 +172,10 @@ class SaucerView(anywidget.AnyWidget):
              "shows it on narrow screens); [] = none",
     ).tag(sync=True)
     height = traitlets.Int(420, help="canvas height in CSS pixels").tag(sync=True)
+    # --- fluid layer (issue 21): with the rows FLOW_FIELDS, {"semi_axes": [a, b], "text":
+    # which hull}; without them, {"text": why no flow is drawn}; {} = the layer is not offered
+    flow_hull = traitlets.Dict({}, help="the hull of the fluid layer's flow and a sentence "
+                               "saying which it is (or why there is no flow)").tag(sync=True)
 
     # --- shape-space panel (drawn beside the view, same clock; see pack_shape) ---------
     shape_frames = traitlets.Bytes(b"", help="float64 LE arrays of the shape-space panel").tag(
@@ -230,6 +239,7 @@ class SaucerView(anywidget.AnyWidget):
         Vsx,
         Vsy,
         period: float,
+        body_velocity=None,
         **traits,
     ) -> None:
         """Send a sampled trajectory to the browser in one message.
@@ -238,7 +248,9 @@ class SaucerView(anywidget.AnyWidget):
         increasing. Angles may be wrapped or unwrapped (the browser unwraps them).
         Extra keyword arguments set other traits (e.g. ``mean_velocity=``,
         ``inertial_radius=``, ``rail_angle=``, ``semi_axes=``, ``message=``) in the same
-        message, so the browser never draws a half-updated state.
+        message, so the browser never draws a half-updated state. ``body_velocity``, three
+        series ``(U, V, Omega)`` in body axes (:func:`saucer_edu.core.flow.body_velocity`),
+        adds the rows :data:`FLOW_FIELDS` for the fluid layer.
         """
         series = {
             "t": t,
@@ -266,6 +278,14 @@ class SaucerView(anywidget.AnyWidget):
             if not np.all(np.isfinite(arr)):
                 raise ValueError(f"{name} contains NaN or infinite values")
             rows.append(arr)
+        names = list(FIELDS)
+        if body_velocity is not None:  # fluid layer (issue 21)
+            for name, row in zip(FLOW_FIELDS, body_velocity, strict=True):
+                arr = np.asarray(row, dtype=float)
+                if arr.shape != (n,) or not np.all(np.isfinite(arr)):
+                    raise ValueError(f"body_velocity {name} must be {n} finite samples")
+                rows.append(arr)
+            names += FLOW_FIELDS
         if n is None or n < 2:
             raise ValueError(f"need at least 2 samples, got {n}")
         if not np.all(np.diff(rows[0]) > 0):
@@ -278,7 +298,7 @@ class SaucerView(anywidget.AnyWidget):
             for k, v in traits.items():
                 setattr(self, k, v)
             self.period = period
-            self.fields = list(FIELDS)
+            self.fields = names
             self.n_samples = int(n)
             self.frames = payload
 

@@ -644,3 +644,27 @@ def tracer_paths(robot: Robot, gait: Gait, omega: float, seeds: ArrayLike, perio
     drift = np.stack([Xs[-1] - Xs[0], Ys[-1] - Ys[0]], axis=1) / P
     return TracerPaths(t=body.t, X=Xs, Y=Ys, drift=drift, trajectory=body,
                        corrections=corrections, hull=hull)
+
+
+# ---------------------------------------------------------------------------------------
+# For drawing the flow elsewhere (the app's fluid layer computes the flow in the browser)
+# ---------------------------------------------------------------------------------------
+def body_velocity(trajectory: Trajectory) -> tuple[Array, Array, Array]:
+    r"""The body's motion at each sample in the form :func:`hull_flow` takes it.
+
+    Parameters
+    ----------
+    trajectory : Trajectory
+
+    Returns
+    -------
+    (U, V, Omega) : tuple of ndarray
+        Centroid velocity in *body* axes, along :math:`\xi` and :math:`\eta` [m/s]
+        (the trajectory's lab components rotated by :math:`-\varphi`), and the angular
+        velocity :math:`\dot\varphi` [rad/s]; these do not change when the whole motion is
+        turned or moved, so a drawing may repeat them period after period.
+    """
+    if not isinstance(trajectory, Trajectory):
+        raise ValueError(f"trajectory must be a saucer_edu Trajectory, got {trajectory!r}")
+    U, V = kin.rotate(-trajectory.phi, trajectory.U, trajectory.V)
+    return np.asarray(U, float), np.asarray(V, float), np.asarray(trajectory.Omega, float)

@@ -484,6 +484,14 @@ class Dashboard(W.VBox):
         shape-space panel and, when ``plots`` are given, the charts (``ChartsView.source``)."""
         tr = s.trajectory
         axes = list(s.robot.semi_axes) if s.robot.semi_axes else ex._axes_guess(s)
+        # fluid layer (issue 21): the flow round the hull whose added masses the robot's are,
+        # computed in the browser from the body's velocity in body axes
+        try:
+            hull = st.core.flow.hull_of(s.robot)
+            flow_hull = {"semi_axes": list(hull.semi_axes), "text": f"The flow is round {hull.source}."}
+            body_velocity = st.core.flow.body_velocity(tr)
+        except ValueError as e:
+            flow_hull, body_velocity = {"text": f"{str(e)[:1].upper()}{str(e)[1:]}."}, None
         rail = None if isinstance(s.gait, st.core.Tumbling) else float(s.gait.psi)
         Ttot = tr.duration
         self.view.set_trajectory(
@@ -499,6 +507,8 @@ class Dashboard(W.VBox):
             tr.U_star,
             tr.V_star,
             period=2 * math.pi / s.state.omega,
+            body_velocity=body_velocity,
+            flow_hull=flow_hull,
             semi_axes=axes,
             rail_angle=rail,
             mean_velocity=[float(x) for x in s.mean_velocity],
