@@ -25,6 +25,7 @@ export const KEYS = [
   { keys: ["Home", "0"], action: "reset", help: "back to t = 0" },
   { keys: ["f"], action: "toggleFollow", help: "camera follows the saucer or shows the whole path" },
   { keys: ["l"], action: "toggleLegend", help: "show or hide the legend" },
+  { keys: ["w"], action: "toggleFlow", help: "show or hide the fluid: streamlines and tracer particles" },
   { keys: ["?"], action: "help", help: "show this list of keys" },
 ];
 
@@ -36,7 +37,8 @@ export function keyAction(key) {
 
 /**
  * Build the playback bar. `actions` holds the widget's callbacks: togglePlay, stepForward,
- * stepBack, reset, toggleFollow, toggleLegend, snapshot, help, setSpeed(v), scrubTo(i).
+ * stepBack, reset, toggleFollow, toggleLegend, toggleFlow, setFlowFrame(frame), snapshot,
+ * help, setSpeed(v), scrubTo(i).
  * Returns the element and the methods that show the widget's state on it.
  */
 export function createControls(actions) {
@@ -115,6 +117,34 @@ export function createControls(actions) {
     },
     "<span>Legend</span>",
   );
+  // the fluid layer: its toggle, the frame its streamlines are seen from, and a note saying
+  // which hull the flow is round and why the frames differ (shown while the layer is on)
+  const btnFlow = el(
+    "button",
+    {
+      type: "button",
+      class: "saucer-btn saucer-toggle saucer-flow-toggle",
+      "aria-pressed": "false",
+      title: "Show the fluid round the saucer: streamlines coloured by speed and tracer particles (w)",
+    },
+    "<span>Fluid</span>",
+  );
+  btnFlow.hidden = true;
+  const flowLabel = el("label", { class: "saucer-flow-frame-label" });
+  const flowText = el("span", {}, "seen from");
+  const flowSel = el("select", { class: "saucer-flow-frame", "aria-label": "Streamlines seen from" });
+  for (const [v, text] of [
+    ["lab", "the lab"],
+    ["body", "the body"],
+  ]) {
+    const o = el("option", { value: v });
+    o.textContent = text;
+    flowSel.append(o);
+  }
+  flowLabel.append(flowText, flowSel);
+  flowLabel.hidden = true;
+  const flowNote = el("p", { class: "saucer-flow-note" });
+  flowNote.hidden = true;
   const btnSnapshot = el(
     "button",
     {
@@ -145,6 +175,8 @@ export function createControls(actions) {
     timeOut,
     btnFollow,
     btnLegend,
+    btnFlow,
+    flowLabel,
     btnSnapshot,
     btnHelp,
   );
@@ -156,6 +188,8 @@ export function createControls(actions) {
   btnFollow.addEventListener("click", () => actions.toggleFollow());
   btnLegend.addEventListener("click", () => actions.toggleLegend());
   btnSnapshot.addEventListener("click", () => actions.snapshot());
+  btnFlow.addEventListener("click", () => actions.toggleFlow());
+  flowSel.addEventListener("change", () => actions.setFlowFrame(flowSel.value));
   btnHelp.addEventListener("click", () => actions.help());
   speedSel.addEventListener("change", () => actions.setSpeed(parseFloat(speedSel.value)));
   scrubber.addEventListener("input", () => actions.scrubTo(parseInt(scrubber.value, 10) || 0));
@@ -173,6 +207,16 @@ export function createControls(actions) {
   let lastTimeText = "";
   return {
     element: bar,
+    flowNote,
+    /** The fluid layer: offered (a toggle at all), on, frame and the note's text. */
+    showFlow({ offered, on, frame, note }) {
+      btnFlow.hidden = !offered;
+      btnFlow.setAttribute("aria-pressed", on ? "true" : "false");
+      flowLabel.hidden = !(offered && on);
+      flowSel.value = frame;
+      flowNote.hidden = !(offered && on && note);
+      if (flowNote.textContent !== note) flowNote.textContent = note;
+    },
     showPlaying(playing) {
       btnPlay.setAttribute("aria-pressed", playing ? "true" : "false");
       btnPlay.innerHTML = playing ? `${ICONS.pause}<span>Pause</span>` : `${ICONS.play}<span>Play</span>`;

@@ -9,13 +9,15 @@
 
 import { FONT, THEME } from "../shared/theme.js";
 import { arrowTime } from "./camera.js";
+import { drawFluid } from "./fluid_draw.js";
 import { loopTransform, stateAt } from "./looping.js";
 import { drawGrid, drawLegend, drawPhaseDial, drawScaleBar, legendLayout } from "./overlays.js";
 import { arrow } from "./shapes.js";
 
 /**
  * Paint one frame. `st` is the state to show (null: no data), `cam` {x, y} and S from
- * the camera, `opts` {follow, showLegend, dpr}.
+ * the camera, `opts` {follow, showLegend, dpr, fluid} (fluid: the fluid layer's state, see
+ * fluid_draw.js; drawn when fluid.on). Returns {fluidSegments}.
  */
 export function drawFrame(ctx, D, scene, st, cam, S, W, H, opts) {
   const proj = scene.projector;
@@ -31,6 +33,7 @@ export function drawFrame(ctx, D, scene, st, cam, S, W, H, opts) {
     FS: proj ? 1.55 : 1, // font multiplier
     sx: (x) => W / 2 + (x - cam.x) * S,
     sy: (y) => H / 2 - (y - cam.y) * S,
+    fluid: opts.fluid?.on ? opts.fluid : null,
   };
   ctx.setTransform(opts.dpr, 0, 0, opts.dpr, 0, 0);
   ctx.fillStyle = THEME.bg;
@@ -43,6 +46,7 @@ export function drawFrame(ctx, D, scene, st, cam, S, W, H, opts) {
   const legend = opts.showLegend ? legendLayout(f, FSL) : null;
   drawGrid(f, legend);
 
+  const fluid = f.fluid && st ? drawFluid(f, st, f.fluid) : { segments: 0 };
   if (st && !opts.follow) drawGhostPath(f, st);
   if (st) {
     drawInertial(f, st);
@@ -58,6 +62,7 @@ export function drawFrame(ctx, D, scene, st, cam, S, W, H, opts) {
   drawScaleBar(f);
   if (legend) drawLegend(f, legend);
   if (st) drawPhaseDial(f, st);
+  return { fluidSegments: fluid.segments };
 }
 
 /** Centroid trail over the last scene.trailTime of simulated time, fading with age. */

@@ -94,6 +94,9 @@ export function stateAt(D, s) {
       X0y: L(a.X0y, b0y),
       Vsx: L(a.Vsx, bvx),
       Vsy: L(a.Vsy, bvy),
+      Ub: L(a.Ub, b.Ub), // body axes: the same in every loop
+      Vb: L(a.Vb, b.Vb),
+      Om: L(a.Om, b.Om),
     };
   }
   if (k !== 0) {

@@ -4,6 +4,7 @@
 import { decimalsFor, fmt, fmtSig, niceStep } from "../shared/format.js";
 import { FONT, THEME } from "../shared/theme.js";
 import { arrowTime } from "./camera.js";
+import { SPEED_COLOURS } from "./fluid_draw.js";
 import { timeUnit } from "./playback.js";
 import { arrow, roundRect } from "./shapes.js";
 
@@ -140,6 +141,11 @@ export function legendLayout(f, FSL) {
   if (D.ok && D.hasVs) items.push(["vstar", "active velocity V*"]);
   if (D.ok && D.hasX0)
     items.push(["inertial", "inertial circle |X\u2080| \u2264 r, \u00d7 = X \u2212 X\u2080"]);
+  const fl = f.fluid;
+  if (D.ok && fl?.info?.ok) {
+    items.push(["flow", `streamlines seen from the ${fl.frame}: slow \u2192 fast`]);
+    if (!fl.reducedMotion) items.push(["tracer", "fluid particles (tracers)"]);
+  }
   const tA = D.ok ? arrowTime(D, scene) : 0;
   const foot = tA > 0 ? `arrows: length = velocity \u00d7 ${fmtSig(tA, 2)}${timeUnit(scene)}` : "";
   const fs = 12 * FSL;
@@ -238,6 +244,31 @@ export function drawLegend(f, lay) {
         ctx.moveTo(icx - 3, y + 3);
         ctx.lineTo(icx + 3, y - 3);
         ctx.stroke();
+        break;
+      case "flow": {
+        const w = icon / SPEED_COLOURS.length;
+        ctx.lineWidth = 3 * LW;
+        ctx.lineCap = "butt";
+        SPEED_COLOURS.forEach((c, k) => {
+          ctx.strokeStyle = c;
+          ctx.beginPath();
+          ctx.moveTo(ix + k * w, y);
+          ctx.lineTo(ix + (k + 1) * w, y);
+          ctx.stroke();
+        });
+        break;
+      }
+      case "tracer":
+        ctx.strokeStyle = "rgba(31, 35, 40, 0.28)";
+        ctx.lineWidth = 1.2 * LW;
+        ctx.beginPath();
+        ctx.moveTo(ix + 2, y + 4);
+        ctx.quadraticCurveTo(icx - 4, y - 5, icx + 4, y);
+        ctx.stroke();
+        ctx.fillStyle = THEME.text;
+        ctx.beginPath();
+        ctx.arc(icx + 4, y, 2.2 * LW, 0, 2 * Math.PI);
+        ctx.fill();
         break;
       default:
         break;

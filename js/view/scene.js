@@ -12,6 +12,7 @@ export const PICTURE_TRAITS = [
   "units",
   "height",
   "seconds_per_period",
+  "flow_hull",
 ];
 
 /** Traits that change the size of what the camera must hold. */
@@ -33,6 +34,7 @@ export function readScene(model) {
     secondsPerPeriod: model.get("seconds_per_period"), // wall clock at 1x
     units: model.get("units") || "",
     projector: !!model.get("projector"),
+    flowHull: model.get("flow_hull") || {}, // fluid layer: {semi_axes, text} or {text}
   };
 }
 

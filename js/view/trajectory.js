@@ -9,6 +9,7 @@
 //   G              rigid motion {c, s, tx, ty} taking the state at t0 to the state at t0 + L
 //   dphi, dspin    body and actuator turn over one loop
 //   rmax, vmax, x0max   largest |(xi, eta)|, |V*| and |X0| over the samples
+//   Ub, Vb, Om, hasFlow the body's velocity in body axes (fluid layer; zeros without it)
 // Looping itself (time -> state) is in looping.js.
 
 import { asFloat64 } from "../shared/buffers.js";
@@ -77,6 +78,12 @@ export function buildTrajectory({ fields, nSamples, frames, period }) {
     hasX0: !!(rows.X0x && rows.X0y),
     hasVs: !!(rows.Vsx && rows.Vsy),
     hasActuator: !!(rows.xi && rows.eta),
+    // fluid layer: the body's velocity in body axes and its angular velocity (rows Ub, Vb,
+    // Omega, saucer_edu.view.FLOW_FIELDS); unchanged by the rigid motion between loops
+    Ub: rows.Ub || ZERO(n),
+    Vb: rows.Vb || ZERO(n),
+    Om: rows.Omega || ZERO(n),
+    hasFlow: !!(rows.Ub && rows.Vb && rows.Omega),
   };
   const t0 = t[0];
   const span = n > 1 ? t[n - 1] - t0 : 0;
@@ -164,5 +171,8 @@ export function sampleRaw(D, i, j, w) {
     X0y: lerp(D.X0y),
     Vsx: lerp(D.Vsx),
     Vsy: lerp(D.Vsy),
+    Ub: lerp(D.Ub),
+    Vb: lerp(D.Vb),
+    Om: lerp(D.Om),
   };
 }

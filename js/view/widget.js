@@ -19,6 +19,7 @@ import { Camera } from "./camera.js";
 import { createControls, keyAction } from "./controls.js";
 import { describe } from "./describe.js";
 import { drawFrame } from "./draw.js";
+import { FLOW_FRAMES, flowInfo, fluidWords, Tracers } from "./fluid.js";
 import { locate, stateAt, stepTime } from "./looping.js";
 import { Playback, timeText } from "./playback.js";
 import { DATA_TRAITS, GEOMETRY_TRAITS, PICTURE_TRAITS, readData, readScene } from "./scene.js";
@@ -56,6 +57,15 @@ function render({ model, el: host }) {
   const motionQuery = window.matchMedia ? window.matchMedia("(prefers-reduced-motion: reduce)") : null;
   camera.instant = reducedMotion();
   const fpsTimes = [];
+  // the fluid layer (off by default): streamlines of the chosen frame and tracers, all
+  // computed here per frame from the body's velocity in the trajectory (no kernel message)
+  const fluid = {
+    on: false,
+    frame: "lab",
+    info: { ok: false, offered: false, text: "" },
+    tracers: new Tracers(),
+    reducedMotion: reducedMotion(),
+  };
 
   // ---- actions (buttons, keys and the kernel's traits all come here) ------------------
   const actions = {
@@ -80,6 +90,8 @@ function render({ model, el: host }) {
       a.remove();
     },
     help: () => help.open(document.activeElement),
+    toggleFlow: () => setFlow(!fluid.on, fluid.frame),
+    setFlowFrame: (frame) => setFlow(fluid.on, frame),
     setSpeed: (v) => setSpeed(v),
     scrubTo: (i) => {
       if (!D.ok) return;
@@ -112,7 +124,7 @@ function render({ model, el: host }) {
   const live = createLiveRegion();
   const help = createHelpDialog();
   const strip = createStrip();
-  root.append(strip.element, row, controls.element, hint, live.element, help.element);
+  root.append(strip.element, row, controls.element, controls.flowNote, hint, live.element, help.element);
   host.append(root);
   const ctx = canvas.getContext("2d");
   canvas.addEventListener("keydown", (ev) => {
@@ -198,21 +210,36 @@ function render({ model, el: host }) {
     // the picture settles on the first frame after the data arrives
     camera.retarget("data");
     updateBanner();
+    fluid.info = flowInfo(D, readScene(model));
+    fluid.tracers.reset();
+    showFlow();
     describeView();
   }
 
   // the canvas's text alternative follows the state (new data), not the frames
   function describeView() {
-    const words = describe(D, readScene(model)).text;
+    const flowText = fluidWords(fluid.info, fluid);
+    const words = [describe(D, readScene(model)).text, flowText].filter(Boolean).join(" ");
     canvas.setAttribute("aria-label", `${CANVAS_LABEL} ${words}`);
     root.dataset.description = words;
   }
 
   function draw(dtWall) {
     const scene = readScene(model);
+    // with the fluid on, the body drawn is the hull the flow is round (the robot's own
+    // ellipse, or for a robot given by masses the one whose added masses they are)
+    if (fluid.on && fluid.info.ok) scene.semiAxes = [fluid.info.a, fluid.info.b];
     const st = D.ok ? stateAt(D, play.s) : null;
     const { S, moving } = camera.update(D, scene, st, follow, cssW, cssH, dtWall);
-    drawFrame(ctx, D, scene, st, camera, S, cssW, cssH, { follow, showLegend, dpr });
+    if (fluid.on && fluid.info.ok && st) {
+      const hw = cssW / 2 / S;
+      const hh = cssH / 2 / S;
+      const box = { x0: camera.x - hw, x1: camera.x + hw, y0: camera.y - hh, y1: camera.y + hh };
+      fluid.tracers.sync(D, fluid.info, play.s, box, !fluid.reducedMotion);
+      root.dataset.tracerSteps = String(fluid.tracers.steps);
+    }
+    const painted = drawFrame(ctx, D, scene, st, camera, S, cssW, cssH, { follow, showLegend, dpr, fluid });
+    root.dataset.flowSegments = String(painted.fluidSegments);
     const frameIdx = st ? st.j : 0;
     root.dataset.frame = String(frameIdx);
     root.dataset.simTime = st ? String(play.s) : "0";
@@ -265,6 +292,28 @@ function render({ model, el: host }) {
     lastNow = null;
   }
 
+  function showFlow() {
+    const note = fluid.info.ok
+      ? `${fluid.info.text} Streamlines are seen from the ${fluid.frame}. Seen from the lab, the fluid far away is at rest and the lines leave and reach the hull; seen from the body, the fluid streams past and the hull is a streamline. The pictures differ by the body's own velocity (U \u2212 \u03a9\u03b7, V + \u03a9\u03be) at each point; the fluid, and its particles (dots), are the same. Colour: the fluid's speed.`
+      : fluid.info.text;
+    controls.showFlow({ offered: fluid.info.offered, on: fluid.on, frame: fluid.frame, note });
+    root.dataset.flow = fluid.on ? "on" : "off";
+    root.dataset.flowFrame = fluid.frame;
+    root.dataset.flowAvailable = fluid.info.ok ? "true" : "false";
+  }
+
+  function setFlow(on, frame) {
+    const next = FLOW_FRAMES.includes(frame) ? frame : "lab";
+    if (!!on === fluid.on && next === fluid.frame) return;
+    if (on && !fluid.on) fluid.tracers.reset();
+    fluid.on = !!on;
+    fluid.frame = next;
+    showFlow();
+    describeView();
+    camera.forgetSizes(); // the hull drawn may change size
+    requestDraw();
+  }
+
   function setFollow(on) {
     follow = !!on;
     controls.showFollow(follow);
@@ -310,6 +359,10 @@ function render({ model, el: host }) {
   });
   const onMotionPref = () => {
     camera.instant = reducedMotion();
+    fluid.reducedMotion = camera.instant;
+    root.dataset.reducedMotion = camera.instant ? "true" : "false";
+    describeView();
+    requestDraw();
     if (camera.instant && play.playing) setPlaying(false);
   };
   if (motionQuery?.addEventListener) motionQuery.addEventListener("change", onMotionPref);
@@ -323,6 +376,11 @@ function render({ model, el: host }) {
     root.classList.toggle("saucer-projector", !!model.get("projector"));
     requestDraw();
   });
+  on("flow_hull", () => {
+    fluid.info = flowInfo(D, readScene(model));
+    showFlow();
+    if (!dataDirty) describeView();
+  });
   for (const name of PICTURE_TRAITS) {
     on(name, () => {
       if (GEOMETRY_TRAITS.includes(name)) {
@@ -335,6 +393,14 @@ function render({ model, el: host }) {
 
   // test/debug hook: lab-frame state at simulated time s (null without data)
   root.saucerStateAt = (sim) => (D.ok ? { ...stateAt(D, sim), L: D.L, m: D.m } : null);
+  // test hook: the tracers' lab positions and the Runge-Kutta steps they have taken
+  root.saucerTracers = () => ({
+    n: fluid.tracers.n,
+    steps: fluid.tracers.steps,
+    s: fluid.tracers.s,
+    X: Array.from(fluid.tracers.X.subarray(0, fluid.tracers.n)),
+    Y: Array.from(fluid.tracers.Y.subarray(0, fluid.tracers.n)),
+  });
 
   // ---- start --------------------------------------------------------------------------
   shape.update(model.get("shape_info"), model.get("shape_frames"));
@@ -342,6 +408,7 @@ function render({ model, el: host }) {
   root.classList.toggle("saucer-projector", !!model.get("projector"));
   setSpeed(model.get("speed") || 1);
   setFollow(follow);
+  showFlow();
   resize();
   if (model.get("playing") && !reducedMotion()) setPlaying(true);
   root.dataset.reducedMotion = reducedMotion() ? "true" : "false";
