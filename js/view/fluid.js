@@ -23,7 +23,8 @@ export const CELL_PX = 9;
 export const LEVELS = { body: 26, lab: 11 };
 
 /**
- * What the layer can draw for trajectory D and the scene: {ok, a, b, text, vref}. `ok` is
+ * What the layer can draw for trajectory D and the scene: {ok, a, b, text, vref,
+ * actuatorOutside (the actuator's path leaves the hull)}. `ok` is
  * false (with the reason in `text`) without a hull or without the body's velocity; vref is
  * the largest speed of a point of the hull over the samples [length/time], which the colours
  * are relative to (so a colour means the same speed all period long).
@@ -39,8 +40,12 @@ export function flowInfo(D, scene) {
   const [a, b] = axes.map(Number);
   let vref = 0;
   const r = Math.max(a, b);
-  for (let i = 0; i < D.n; i++) vref = Math.max(vref, Math.hypot(D.Ub[i], D.Vb[i]) + Math.abs(D.Om[i]) * r);
-  return { ok: true, offered: true, a, b, text, vref };
+  let outside = false; // does the actuator's path leave this hull? (a robot given by masses)
+  for (let i = 0; i < D.n; i++) {
+    vref = Math.max(vref, Math.hypot(D.Ub[i], D.Vb[i]) + Math.abs(D.Om[i]) * r);
+    if (D.hasActuator && (D.xi[i] / a) ** 2 + (D.eta[i] / b) ** 2 > 1) outside = true;
+  }
+  return { ok: true, offered: true, a, b, text, vref, actuatorOutside: outside };
 }
 
 /** Speed class (index into SPEED_EDGES) of speed q for reference speed vref. */

@@ -78,6 +78,7 @@ def test_the_toggle_draws_the_layer_and_the_frame_changes_it(page_factory, app_u
     note = pg.inner_text(".saucer-flow-note")
     assert "The flow is round the robot's own ellipse, semi-axes 3 along ξ and 1.5 along η" in note
     assert "differ by the body's own velocity" in note
+    assert "does not hold the actuator" not in note
     d0 = draws(pg)
     pg.select_option(".saucer-flow-frame", "body")
     pg.wait_for_function("() => document.querySelector('.saucer-view').dataset.flowFrame === 'body'")
@@ -178,6 +179,7 @@ def test_a_robot_given_by_masses_draws_its_flow_round_the_ellipse_of_its_added_m
     turn_on(pg)
     note = pg.inner_text(".saucer-flow-note")
     assert "the ellipse whose added masses these are: semi-axes 1.089 along ξ and 0.5443 along η" in note
+    assert "This hull does not hold the actuator's whole path" in note
     assert pg.evaluate(SEGMENTS) > 100
     pg.locator(".saucer-view").screenshot(path=str(output_dir / "flow_masses.png"))
     pg.assert_no_console_errors()

@@ -491,7 +491,8 @@ class Dashboard(W.VBox):
             flow_hull = {"semi_axes": list(hull.semi_axes), "text": f"The flow is round {hull.source}."}
             body_velocity = st.core.flow.body_velocity(tr)
         except ValueError as e:
-            flow_hull, body_velocity = {"text": f"{str(e)[:1].upper()}{str(e)[1:]}."}, None
+            why = str(e).removesuffix("; no flow is drawn")
+            flow_hull, body_velocity = {"text": f"No flow is drawn: {why}."}, None
         rail = None if isinstance(s.gait, st.core.Tumbling) else float(s.gait.psi)
         Ttot = tr.duration
         self.view.set_trajectory(

@@ -1418,8 +1418,12 @@ function flowInfo(D, scene) {
   const [a, b] = axes.map(Number);
   let vref = 0;
   const r = Math.max(a, b);
-  for (let i = 0; i < D.n; i++) vref = Math.max(vref, Math.hypot(D.Ub[i], D.Vb[i]) + Math.abs(D.Om[i]) * r);
-  return { ok: true, offered: true, a, b, text, vref };
+  let outside = false;
+  for (let i = 0; i < D.n; i++) {
+    vref = Math.max(vref, Math.hypot(D.Ub[i], D.Vb[i]) + Math.abs(D.Om[i]) * r);
+    if (D.hasActuator && (D.xi[i] / a) ** 2 + (D.eta[i] / b) ** 2 > 1) outside = true;
+  }
+  return { ok: true, offered: true, a, b, text, vref, actuatorOutside: outside };
 }
 function speedClass(q, vref) {
   const x = vref > 0 ? q / vref : 0;
@@ -2679,7 +2683,8 @@ function render({ model, el: host }) {
     lastNow = null;
   }
   function showFlow() {
-    const note = fluid.info.ok ? `${fluid.info.text} Streamlines are seen from the ${fluid.frame}. Seen from the lab, the fluid far away is at rest and the lines leave and reach the hull; seen from the body, the fluid streams past and the hull is a streamline. The pictures differ by the body's own velocity (U − Ωη, V + Ωξ) at each point; the fluid, and its particles (dots), are the same. Colour: the fluid's speed.` : fluid.info.text;
+    const outside = fluid.info.actuatorOutside ? " This hull does not hold the actuator's whole path: a robot given by its masses fixes the added masses of its hull, not where its actuator moves." : "";
+    const note = fluid.info.ok ? `${fluid.info.text}${outside} Streamlines are seen from the ${fluid.frame}. Seen from the lab, the fluid far away is at rest and the lines leave and reach the hull; seen from the body, the fluid streams past and the hull is a streamline. The pictures differ by the body's own velocity (U − Ωη, V + Ωξ) at each point; the fluid, and its particles (dots), are the same. Colour: the fluid's speed.` : fluid.info.text;
     controls.showFlow({ offered: fluid.info.offered, on: fluid.on, frame: fluid.frame, note });
     root.dataset.flow = fluid.on ? "on" : "off";
     root.dataset.flowFrame = fluid.frame;
