@@ -2,6 +2,7 @@
 
 Run:  .venv/bin/python benchmarks/bench_app.py            (everything)
       .venv/bin/python benchmarks/bench_app.py --panels   (every panel open vs the baseline only)
+      .venv/bin/python benchmarks/bench_app.py --flow     (the view's fluid layer on vs off only)
 
 Measures, in one run on this machine:
   * slider to pixels: key press on the phi_hat slider until the picture changes
@@ -14,6 +15,9 @@ Measures, in one run on this machine:
     panel, the plots and the energy budget, all drawn in the browser): key press on the
     phi_hat slider until the last panel has painted the new state (the charts, whose message
     leaves the kernel after the view's), and until the view has.
+  * the fluid layer (streamlines and tracers, computed in the browser each frame): animation
+    frame rate, frame-to-frame intervals and slider to pixels with the layer on and off, in
+    the same page, alternating (targets: >= 50 frames/s, slider to pixels on <= 1.3 x off).
 Figures go to docs/performance.md; nothing is asserted.
 """
 
@@ -87,7 +91,8 @@ def pct(xs, p):
 
 def slider_latency(page, slider_sel: str, target_sel: str, attr: str | None, n: int = 25):
     page.evaluate(PROBE, [target_sel, attr])
-    handle = page.locator(f"{slider_sel} .noUi-handle, {slider_sel} .slider-handle").first
+    handle = page.locator(f"{slider_sel} .noUi-handle, {slider_sel} .slider-handle, "
+                          f"{slider_sel} [role=slider]").first
     handle.focus()
     lat = []
     for i in range(n):
@@ -257,6 +262,82 @@ def bench_panels(p) -> dict:
     return {"charts": charts, "view": view, "shape_draws": shape_draws}
 
 
+FLOW_ROUNDS = 2  # off, on, off, on: both see the same machine load
+
+
+def _frame_stats(page, seconds: float = 3.0) -> tuple[float, list[float]]:
+    """Frames/s while playing, and the intervals between successive draws [ms]."""
+    page.evaluate("""() => { window.__drawT = []; const v = document.querySelector('.saucer-view');
+        if (window.__drawObs) window.__drawObs.disconnect();
+        window.__drawObs = new MutationObserver(() => window.__drawT.push(performance.now()));
+        window.__drawObs.observe(v, {attributes: true, attributeFilter: ['data-draws']}); }""")
+    page.click(".saucer-play")
+    page.wait_for_timeout(500)  # benchmark: real time is what is measured
+    d0 = int(page.get_attribute(".saucer-view", "data-draws"))
+    page.evaluate("window.__drawT = []")
+    t0 = time.monotonic()
+    page.wait_for_timeout(seconds * 1000)
+    d1 = int(page.get_attribute(".saucer-view", "data-draws"))
+    fps = (d1 - d0) / (time.monotonic() - t0)
+    ts = page.evaluate("window.__drawT")
+    page.click(".saucer-play")
+    page.wait_for_function("() => document.querySelector('.saucer-view').dataset.animating === 'false'")
+    return fps, [b - a for a, b in zip(ts, ts[1:], strict=False)]
+
+
+def _set_flow(page, on: bool) -> None:
+    want = "on" if on else "off"
+    if page.get_attribute(".saucer-view", "data-flow") != want:
+        page.click(".saucer-flow-toggle")
+    page.wait_for_function("(w) => { const v = document.querySelector('.saucer-view');"
+                           " return v.dataset.flow === w && v.dataset.animating === 'false'; }", arg=want)
+
+
+def bench_flow(p) -> dict:
+    """The fluid layer on vs off in one page: frame rate, frame intervals, slider -> pixels."""
+    out: dict = {"off": {"fps": [], "dt": [], "lat": []}, "on": {"fps": [], "dt": [], "lat": []}}
+    with voila_server(ROOT / "apps" / "saucer.ipynb", "--pool_size=1") as url:
+        time.sleep(8)
+        browser = launch(p)
+        page = browser.new_page(viewport={"width": 1400, "height": 1000})
+        page.goto(url)
+        page.wait_for_selector(".saucer-view[data-draws]", timeout=90_000)
+        page.wait_for_selector(".saucer-flow-toggle:not([hidden])", timeout=90_000)
+        page.wait_for_timeout(1500)
+        ws_frames: list = []
+        page.on("websocket", lambda ws: ws.on("framesent", lambda f: ws_frames.append(f)))
+        for _ in range(FLOW_ROUNDS):
+            for key in ("off", "on"):
+                _set_flow(page, key == "on")
+                n0 = len(ws_frames)
+                fps, dts = _frame_stats(page)
+                if key == "on":
+                    out.setdefault("msgs_on", 0)
+                    out["msgs_on"] += len(ws_frames) - n0
+                out[key]["fps"].append(fps)
+                out[key]["dt"] += dts
+                out[key]["lat"] += slider_latency(page, ".saucer-phi_hat", ".saucer-view",
+                                                  "data-draws", n=14)
+        out["segments"] = int(page.get_attribute(".saucer-view", "data-flow-segments") or 0)
+        browser.close()
+    return out
+
+
+def report_flow(f: dict) -> None:
+    for key in ("off", "on"):
+        r = f[key]
+        dt = r["dt"] or [float("nan")]
+        print(f"fluid layer {key:>3}: animation {statistics.mean(r['fps']):.1f} frames/s "
+              f"(rounds {', '.join(f'{x:.1f}' for x in r['fps'])}), frame interval median "
+              f"{statistics.median(dt):.1f} ms, p95 {pct(dt, 95):.1f} ms; slider -> pixels median "
+              f"{statistics.median(r['lat']):.1f} ms, p90 {pct(r['lat'], 90):.1f} ms (n={len(r['lat'])})")
+    ratio = statistics.median(f["on"]["lat"]) / statistics.median(f["off"]["lat"])
+    print(f"fluid layer: slider -> pixels on/off (median) {ratio:.2f} (target <= 1.3); "
+          f"frames/s on {statistics.mean(f['on']['fps']):.1f} (target >= 50); "
+          f"{f.get('msgs_on', 0)} messages to the kernel while playing with it on; "
+          f"{f['segments']} streamline pieces in the last frame")
+
+
 def report_panels(panels: dict, b: list[float]) -> None:
     c, v = panels["charts"], panels["view"]
     print(f"every panel open, slider -> pixels of the last panel (charts): median "
@@ -274,6 +355,11 @@ def main() -> None:
     load0 = os.getloadavg()
     print(f"load average before: {load0[0]:.2f} {load0[1]:.2f} {load0[2]:.2f} "
           f"({os.cpu_count()} cores)")
+    if "--flow" in sys.argv[1:]:
+        with sync_playwright() as p:
+            report_flow(bench_flow(p))
+        print(f"load average after: {os.getloadavg()[0]:.2f}")
+        return
     if "--panels" in sys.argv[1:]:
         with sync_playwright() as p:
             panels = bench_panels(p)
@@ -287,7 +373,9 @@ def main() -> None:
         app = bench_app(p)
         base = bench_baseline(p)
         panels = bench_panels(p)
+        flow = bench_flow(p)
     report_panels(panels, base["baseline_latency"])
+    report_flow(flow)
     a, b = app["app_latency"], base["baseline_latency"]
     print(f"slider -> pixels, app:      median {statistics.median(a):.1f} ms, "
           f"p90 {pct(a, 90):.1f} ms (n={len(a)}; targets 25 / 40 ms)")

@@ -5,6 +5,7 @@ import {
   flowInfo,
   fluidWords,
   labVelocity,
+  pushOutside,
   sampleGrid,
   speedClass,
   streamLevels,
@@ -120,7 +121,9 @@ for (const frame of ["lab", "body"]) {
         const Y = v.cam.y - (my - v.H / 2) / v.S;
         const xi = c * (X - st.X) + s * (Y - st.Y);
         const eta = -s * (X - st.X) + c * (Y - st.Y);
-        if (Math.hypot(xi / info.a, eta / info.b) < 1.05) continue; // clipped or on the hull
+        const rMid = Math.hypot(xi / info.a, eta / info.b);
+        assert.ok(rMid >= 1 - 1e-9, `a streamline piece inside the hull (r = ${rMid})`);
+        if (rMid < 1.05) continue; // next to the hull: a cell's linear pieces bend less
         const [u, w] = f.velocity(xi, eta, frame);
         const ux = c * u - s * w;
         const uy = -(s * u + c * w); // canvas y points down
@@ -234,4 +237,24 @@ test("the words say what the fluid does, in each frame and with reduced motion",
   assert.match(body, /stopped because the page asks for reduced motion/);
   const none = fluidWords({ ok: false, text: "No ellipse has these added masses." }, { on: true });
   assert.match(none, /no flow is drawn\. No ellipse/);
+});
+
+test("pieces are cut exactly at the hull: none enters it", () => {
+  // the unit circle at the canvas origin, 10 px per unit, turned by 30 degrees
+  const e = { cx: 0, cy: 0, S: 10, c: Math.cos(0.5), s: Math.sin(0.5), a: 1, b: 1 };
+  const seg = [];
+  pushOutside(seg, e, -20, 0, 20, 0); // a chord through the centre: two pieces
+  assert.equal(seg.length, 8);
+  for (const x of [seg[2], seg[4]]) assert.ok(Math.abs(Math.abs(x) - 10) < 1e-9);
+  seg.length = 0;
+  pushOutside(seg, e, -3, 1, 4, -2); // inside: nothing
+  assert.equal(seg.length, 0);
+  pushOutside(seg, e, 5, 0, 15, 0); // from inside out: the outer part
+  assert.deepEqual(
+    seg.map((x) => Math.round(x * 1e9) / 1e9),
+    [10, 0, 15, 0],
+  );
+  seg.length = 0;
+  pushOutside(seg, e, 20, -20, 20, 20); // a miss: the whole piece
+  assert.deepEqual(seg, [20, -20, 20, 20]);
 });

@@ -60,9 +60,9 @@ export function speedClass(q, vref) {
  * The stream function and the speed of the chosen frame on a grid of canvas points.
  * `view` = {W, H, S, cam} (canvas size [CSS px], scale [px per length], lab centre);
  * `st` the body's state (X, Y, phi, Ub, Vb, Om). Values inside the hull are the formulas'
- * continuation (the drawing clips them), so level lines reach the hull exactly.
+ * continuation (streamSegments cuts the lines at the hull), so level lines reach it exactly.
  * Returns {nx, ny, h, psi, speed, out (1 = outside the hull), hull (psi on the hull, body
- * frame), lo, hi (range of psi outside the hull)}.
+ * frame), lo, hi (range of psi outside the hull), ellipse (the hull in canvas px)}.
  */
 export function sampleGrid(info, st, frame, view, cell = CELL_PX) {
   const { a, b } = info;
@@ -111,7 +111,46 @@ export function sampleGrid(info, st, frame, view, cell = CELL_PX) {
   // the body frame's stream function on the hull (a streamline): at the end of the xi axis
   fieldsAt(a, b, U, V, Om, a, 0, f, true);
   const hull = f[1] + V * a + 0.5 * Om * a * a;
-  return { nx, ny, h, psi, speed, out, hull, lo, hi };
+  // the hull in canvas px: centre, scale, orientation, semi-axes (to cut lines at it)
+  const ellipse = { cx: W / 2 + (st.X - cam.x) * S, cy: H / 2 - (st.Y - cam.y) * S, S, c, s, a, b };
+  return { nx, ny, h, psi, speed, out, hull, lo, hi, ellipse };
+}
+
+/**
+ * The part of the canvas segment (x0, y0)-(x1, y1) outside the hull `e` (from sampleGrid),
+ * pushed onto `seg`: none, the segment, a piece, or two pieces (the hull is convex).
+ */
+export function pushOutside(seg, e, x0, y0, x1, y1) {
+  // body-axis coordinates, in semi-axis units, along p(t) = p0 + t (p1 - p0)
+  const body = (x, y) => {
+    const dx = (x - e.cx) / e.S;
+    const dy = -(y - e.cy) / e.S;
+    return [(e.c * dx + e.s * dy) / e.a, (-e.s * dx + e.c * dy) / e.b];
+  };
+  const [u0, v0] = body(x0, y0);
+  const [u1, v1] = body(x1, y1);
+  const du = u1 - u0;
+  const dv = v1 - v0;
+  // |p(t)|^2 - 1 = A t^2 + 2 B t + C
+  const A = du * du + dv * dv;
+  const B = u0 * du + v0 * dv;
+  const C = u0 * u0 + v0 * v0 - 1;
+  const disc = B * B - A * C;
+  if (!(A > 0) || disc <= 0) {
+    if (C >= 0) seg.push(x0, y0, x1, y1);
+    return;
+  }
+  const r = Math.sqrt(disc);
+  const t0 = (-B - r) / A; // entry
+  const t1 = (-B + r) / A; // exit
+  if (t0 >= 1 || t1 <= 0) {
+    seg.push(x0, y0, x1, y1);
+    return;
+  }
+  const dx = x1 - x0;
+  const dy = y1 - y0;
+  if (t0 > 0) seg.push(x0, y0, x0 + t0 * dx, y0 + t0 * dy);
+  if (t1 < 1) seg.push(x0 + t1 * dx, y0 + t1 * dy, x1, y1);
 }
 
 /**
@@ -133,14 +172,16 @@ export function streamLevels(grid, frame) {
 
 /**
  * Level lines of grid.psi at base + k step (marching squares, linear on the cell edges,
- * saddles split by the cell's mean), in canvas px. Cells with a corner inside the hull are
- * kept (the values there are the flow's continuation): the drawing clips the hull away.
+ * saddles split by the cell's mean), in canvas px. In a cell the hull passes through, the
+ * values inside are the flow's continuation and the pieces are cut exactly at the hull, so
+ * the lines reach it and none enters it.
  * Returns one flat array [x0, y0, x1, y1, ...] per speed class (SPEED_EDGES), the class of
  * each segment being that of the cell's mean speed relative to vref.
  */
 export function streamSegments(grid, levels, vref) {
   const { nx, ny, h, psi, speed, out } = grid;
   const bins = SPEED_EDGES.map(() => []);
+  const cut = [];
   const { base, step } = levels;
   if (!(step > 0)) return bins;
   for (let j = 0; j + 1 < ny; j++) {
@@ -149,7 +190,8 @@ export function streamSegments(grid, levels, vref) {
       const k1 = k0 + 1;
       const k2 = k0 + nx + 1;
       const k3 = k0 + nx;
-      if (!(out[k0] | out[k1] | out[k2] | out[k3])) continue; // deep inside the hull
+      const outside = out[k0] + out[k1] + out[k2] + out[k3];
+      if (outside === 0) continue; // inside the hull
       const v0 = psi[k0];
       const v1 = psi[k1];
       const v2 = psi[k2];
@@ -163,7 +205,14 @@ export function streamSegments(grid, levels, vref) {
       const seg = bins[speedClass(0.25 * (speed[k0] + speed[k1] + speed[k2] + speed[k3]), vref)];
       const x = i * h;
       const y = j * h;
-      for (let q = q0; q <= q1; q++) cellSegments(seg, base + q * step, v0, v1, v2, v3, x, y, h);
+      // a cell the hull passes through: its pieces are cut at the hull
+      const dst = outside === 4 ? seg : cut;
+      for (let q = q0; q <= q1; q++) cellSegments(dst, base + q * step, v0, v1, v2, v3, x, y, h);
+      if (outside < 4) {
+        for (let m = 0; m < cut.length; m += 4)
+          pushOutside(seg, grid.ellipse, cut[m], cut[m + 1], cut[m + 2], cut[m + 3]);
+        cut.length = 0;
+      }
     }
   }
   return bins;
@@ -273,7 +322,7 @@ export function rng(seed) {
  */
 export class Tracers {
   static COUNT = 140;
-  static TRAIL = 28;
+  static TRAIL = 12;
   static STEPS_PER_PERIOD = 240;
 
   constructor(seed = 21) {

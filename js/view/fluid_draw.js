@@ -1,5 +1,6 @@
-// Drawing of the fluid layer (canvas): streamlines coloured by speed and the tracer particles,
-// clipped to the fluid (outside the hull), under the body; a legend row for the speed colours.
+// Drawing of the fluid layer (canvas): streamlines coloured by speed (cut at the hull by
+// fluid.js: no clip path, which costs a software rasteriser dearly) and the tracer particles,
+// under the body.
 // The maths is in fluid.js (pure).
 
 import { sampleGrid, streamLevels, streamSegments } from "./fluid.js";
@@ -20,13 +21,10 @@ export function drawFluid(f, st, layer) {
   const grid = sampleGrid(info, st, layer.frame, { W, H, S, cam });
   const bins = streamSegments(grid, streamLevels(grid, layer.frame), info.vref);
   ctx.save();
-  // the fluid is outside the hull: clip the hull away (even-odd: the canvas minus the ellipse)
-  ctx.beginPath();
-  ctx.rect(0, 0, W, H);
-  ctx.ellipse(sx(st.X), sy(st.Y), Math.max(1, info.a * S), Math.max(1, info.b * S), -st.phi, 0, 2 * Math.PI);
-  ctx.clip("evenodd");
   ctx.lineWidth = 1.4 * LW;
-  ctx.lineCap = "round";
+  // butt caps and bevel joins: round ones multiply the geometry the rasteriser fills
+  ctx.lineCap = "butt";
+  ctx.lineJoin = "bevel";
   let segments = 0;
   bins.forEach((seg, k) => {
     if (!seg.length) return;

@@ -1477,7 +1477,38 @@ function sampleGrid(info, st, frame, view, cell = CELL_PX) {
   }
   fieldsAt(a, b, U, V, Om, a, 0, f, true);
   const hull = f[1] + V * a + 0.5 * Om * a * a;
-  return { nx, ny, h, psi, speed, out, hull, lo, hi };
+  const ellipse = { cx: W / 2 + (st.X - cam.x) * S, cy: H / 2 - (st.Y - cam.y) * S, S, c, s, a, b };
+  return { nx, ny, h, psi, speed, out, hull, lo, hi, ellipse };
+}
+function pushOutside(seg, e, x0, y0, x1, y1) {
+  const body = (x, y) => {
+    const dx2 = (x - e.cx) / e.S;
+    const dy2 = -(y - e.cy) / e.S;
+    return [(e.c * dx2 + e.s * dy2) / e.a, (-e.s * dx2 + e.c * dy2) / e.b];
+  };
+  const [u0, v0] = body(x0, y0);
+  const [u1, v1] = body(x1, y1);
+  const du = u1 - u0;
+  const dv = v1 - v0;
+  const A = du * du + dv * dv;
+  const B = u0 * du + v0 * dv;
+  const C = u0 * u0 + v0 * v0 - 1;
+  const disc = B * B - A * C;
+  if (!(A > 0) || disc <= 0) {
+    if (C >= 0) seg.push(x0, y0, x1, y1);
+    return;
+  }
+  const r = Math.sqrt(disc);
+  const t0 = (-B - r) / A;
+  const t1 = (-B + r) / A;
+  if (t0 >= 1 || t1 <= 0) {
+    seg.push(x0, y0, x1, y1);
+    return;
+  }
+  const dx = x1 - x0;
+  const dy = y1 - y0;
+  if (t0 > 0) seg.push(x0, y0, x0 + t0 * dx, y0 + t0 * dy);
+  if (t1 < 1) seg.push(x0 + t1 * dx, y0 + t1 * dy, x1, y1);
 }
 function streamLevels(grid, frame) {
   const { lo, hi } = grid;
@@ -1493,6 +1524,7 @@ function streamLevels(grid, frame) {
 function streamSegments(grid, levels, vref) {
   const { nx, ny, h, psi, speed, out } = grid;
   const bins = SPEED_EDGES.map(() => []);
+  const cut = [];
   const { base, step } = levels;
   if (!(step > 0)) return bins;
   for (let j = 0; j + 1 < ny; j++) {
@@ -1501,7 +1533,8 @@ function streamSegments(grid, levels, vref) {
       const k1 = k0 + 1;
       const k2 = k0 + nx + 1;
       const k3 = k0 + nx;
-      if (!(out[k0] | out[k1] | out[k2] | out[k3])) continue;
+      const outside = out[k0] + out[k1] + out[k2] + out[k3];
+      if (outside === 0) continue;
       const v0 = psi[k0];
       const v1 = psi[k1];
       const v2 = psi[k2];
@@ -1515,7 +1548,13 @@ function streamSegments(grid, levels, vref) {
       const seg = bins[speedClass(0.25 * (speed[k0] + speed[k1] + speed[k2] + speed[k3]), vref)];
       const x = i * h;
       const y = j * h;
-      for (let q = q0; q <= q1; q++) cellSegments(seg, base + q * step, v0, v1, v2, v3, x, y, h);
+      const dst = outside === 4 ? seg : cut;
+      for (let q = q0; q <= q1; q++) cellSegments(dst, base + q * step, v0, v1, v2, v3, x, y, h);
+      if (outside < 4) {
+        for (let m = 0; m < cut.length; m += 4)
+          pushOutside(seg, grid.ellipse, cut[m], cut[m + 1], cut[m + 2], cut[m + 3]);
+        cut.length = 0;
+      }
     }
   }
   return bins;
@@ -1724,7 +1763,7 @@ var _Tracers = class _Tracers {
   }
 };
 __publicField(_Tracers, "COUNT", 140);
-__publicField(_Tracers, "TRAIL", 28);
+__publicField(_Tracers, "TRAIL", 12);
 __publicField(_Tracers, "STEPS_PER_PERIOD", 240);
 var Tracers = _Tracers;
 function fluidWords(info, layer) {
@@ -1748,12 +1787,9 @@ function drawFluid(f, st, layer) {
   const grid = sampleGrid(info, st, layer.frame, { W, H, S, cam });
   const bins = streamSegments(grid, streamLevels(grid, layer.frame), info.vref);
   ctx.save();
-  ctx.beginPath();
-  ctx.rect(0, 0, W, H);
-  ctx.ellipse(sx(st.X), sy(st.Y), Math.max(1, info.a * S), Math.max(1, info.b * S), -st.phi, 0, 2 * Math.PI);
-  ctx.clip("evenodd");
   ctx.lineWidth = 1.4 * LW;
-  ctx.lineCap = "round";
+  ctx.lineCap = "butt";
+  ctx.lineJoin = "bevel";
   let segments = 0;
   bins.forEach((seg, k) => {
     if (!seg.length) return;
