@@ -265,8 +265,18 @@ def bench_panels(p) -> dict:
 FLOW_ROUNDS = 2  # off, on, off, on: both see the same machine load
 
 
-def _frame_stats(page, seconds: float = 3.0) -> tuple[float, list[float]]:
-    """Frames/s while playing, and the intervals between successive draws [ms]."""
+# times every animation-frame callback of the page (the view's frame: JavaScript and the
+# canvas calls, not the rasterising that follows) into window.__jsMs
+FRAME_TIMER = """() => { if (window.__rafTimed) return; window.__rafTimed = true; window.__jsMs = [];
+  const raf = window.requestAnimationFrame.bind(window);
+  window.requestAnimationFrame = (cb) => raf((now) => { const t0 = performance.now(); cb(now);
+    window.__jsMs.push(performance.now() - t0); }); }"""
+
+
+def _frame_stats(page, seconds: float = 3.0) -> tuple[float, list[float], list[float]]:
+    """Frames/s while playing, the intervals between successive draws [ms] and the time
+    the page's animation-frame callbacks took [ms]."""
+    page.evaluate(FRAME_TIMER)
     page.evaluate("""() => { window.__drawT = []; const v = document.querySelector('.saucer-view');
         if (window.__drawObs) window.__drawObs.disconnect();
         window.__drawObs = new MutationObserver(() => window.__drawT.push(performance.now()));
@@ -274,15 +284,15 @@ def _frame_stats(page, seconds: float = 3.0) -> tuple[float, list[float]]:
     page.click(".saucer-play")
     page.wait_for_timeout(500)  # benchmark: real time is what is measured
     d0 = int(page.get_attribute(".saucer-view", "data-draws"))
-    page.evaluate("window.__drawT = []")
+    page.evaluate("window.__drawT = []; window.__jsMs = []")
     t0 = time.monotonic()
     page.wait_for_timeout(seconds * 1000)
     d1 = int(page.get_attribute(".saucer-view", "data-draws"))
     fps = (d1 - d0) / (time.monotonic() - t0)
-    ts = page.evaluate("window.__drawT")
+    ts, js = page.evaluate("[window.__drawT, window.__jsMs]")
     page.click(".saucer-play")
     page.wait_for_function("() => document.querySelector('.saucer-view').dataset.animating === 'false'")
-    return fps, [b - a for a, b in zip(ts, ts[1:], strict=False)]
+    return fps, [b - a for a, b in zip(ts, ts[1:], strict=False)], js
 
 
 def _set_flow(page, on: bool) -> None:
@@ -295,7 +305,7 @@ def _set_flow(page, on: bool) -> None:
 
 def bench_flow(p) -> dict:
     """The fluid layer on vs off in one page: frame rate, frame intervals, slider -> pixels."""
-    out: dict = {"off": {"fps": [], "dt": [], "lat": []}, "on": {"fps": [], "dt": [], "lat": []}}
+    out: dict = {k: {"fps": [], "dt": [], "js": [], "lat": []} for k in ("off", "on")}
     with voila_server(ROOT / "apps" / "saucer.ipynb", "--pool_size=1") as url:
         time.sleep(8)
         browser = launch(p)
@@ -310,7 +320,8 @@ def bench_flow(p) -> dict:
             for key in ("off", "on"):
                 _set_flow(page, key == "on")
                 n0 = len(ws_frames)
-                fps, dts = _frame_stats(page)
+                fps, dts, js = _frame_stats(page)
+                out[key]["js"] += js
                 if key == "on":
                     out.setdefault("msgs_on", 0)
                     out["msgs_on"] += len(ws_frames) - n0
@@ -329,7 +340,8 @@ def report_flow(f: dict) -> None:
         dt = r["dt"] or [float("nan")]
         print(f"fluid layer {key:>3}: animation {statistics.mean(r['fps']):.1f} frames/s "
               f"(rounds {', '.join(f'{x:.1f}' for x in r['fps'])}), frame interval median "
-              f"{statistics.median(dt):.1f} ms, p95 {pct(dt, 95):.1f} ms; slider -> pixels median "
+              f"{statistics.median(dt):.1f} ms, p95 {pct(dt, 95):.1f} ms, script per frame median "
+              f"{statistics.median(r['js'] or [float('nan')]):.2f} ms; slider -> pixels median "
               f"{statistics.median(r['lat']):.1f} ms, p90 {pct(r['lat'], 90):.1f} ms (n={len(r['lat'])})")
     ratio = statistics.median(f["on"]["lat"]) / statistics.median(f["off"]["lat"])
     print(f"fluid layer: slider -> pixels on/off (median) {ratio:.2f} (target <= 1.3); "

@@ -1,17 +1,20 @@
 import assert from "node:assert/strict";
 import { test } from "node:test";
 import { fieldsAt, hullFlow } from "../engine/flow.js";
+import { THEME } from "../shared/theme.js";
 import {
   flowInfo,
   fluidWords,
   labVelocity,
   pushOutside,
+  SPEED_EDGES,
   sampleGrid,
   speedClass,
   streamLevels,
   streamSegments,
   Tracers,
 } from "../view/fluid.js";
+import { SPEED_COLOURS } from "../view/fluid_draw.js";
 import { stateAt } from "../view/looping.js";
 import { buildTrajectory } from "../view/trajectory.js";
 import { data, FIELDS, scene } from "./helpers.js";
@@ -257,4 +260,15 @@ test("pieces are cut exactly at the hull: none enters it", () => {
   seg.length = 0;
   pushOutside(seg, e, 20, -20, 20, 20); // a miss: the whole piece
   assert.deepEqual(seg, [20, -20, 20, 20]);
+});
+
+test("every streamline colour stands out from the background by 3:1 or more (WCAG 1.4.11)", () => {
+  const lum = (hex) => {
+    const c = [1, 3, 5].map((i) => Number.parseInt(hex.slice(i, i + 2), 16) / 255);
+    const l = c.map((x) => (x <= 0.03928 ? x / 12.92 : ((x + 0.055) / 1.055) ** 2.4));
+    return 0.2126 * l[0] + 0.7152 * l[1] + 0.0722 * l[2];
+  };
+  const bg = lum(THEME.bg);
+  assert.equal(SPEED_COLOURS.length, SPEED_EDGES.length);
+  for (const c of SPEED_COLOURS) assert.ok((bg + 0.05) / (lum(c) + 0.05) >= 3, c);
 });

@@ -458,7 +458,7 @@ export function fluidWords(info, layer) {
       : "Streamlines seen from the lab: the fluid far away is at rest, and the lines leave the hull where it pushes fluid away and end on it where it draws fluid in.";
   const differ =
     "The two frames show different lines because they differ by the body's own velocity at each point; the fluid particles are the same.";
-  const colour = "Line colour shows the fluid's speed, from pale grey (slow) to dark indigo (fast).";
+  const colour = "Line colour shows the fluid's speed, from grey (slow) to dark indigo (fast).";
   const dots = layer.reducedMotion
     ? "The tracer particles are stopped because the page asks for reduced motion."
     : "Dots are fluid particles carried by the flow; they never enter the hull and move little once the saucer is far away.";

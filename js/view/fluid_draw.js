@@ -5,8 +5,8 @@
 
 import { sampleGrid, streamLevels, streamSegments } from "./fluid.js";
 
-/** Colours of the speed classes of fluid.js SPEED_EDGES: pale grey (slow) to dark indigo. */
-export const SPEED_COLOURS = ["#B3BAC4", "#8E93BE", "#6D68AE", "#4E3F98", "#2E1A72"];
+/** Colours of the speed classes of fluid.js SPEED_EDGES: grey (slow) to dark indigo. */
+export const SPEED_COLOURS = ["#858D97", "#7A7DB0", "#5F58A6", "#46348F", "#2E1A72"];
 const TRACER = "#1F2328";
 const TRACER_TRAIL = "rgba(31, 35, 40, 0.28)";
 
@@ -21,7 +21,7 @@ export function drawFluid(f, st, layer) {
   const grid = sampleGrid(info, st, layer.frame, { W, H, S, cam });
   const bins = streamSegments(grid, streamLevels(grid, layer.frame), info.vref);
   ctx.save();
-  ctx.lineWidth = 1.4 * LW;
+  ctx.lineWidth = 1.2 * LW;
   // butt caps and bevel joins: round ones multiply the geometry the rasteriser fills
   ctx.lineCap = "butt";
   ctx.lineJoin = "bevel";

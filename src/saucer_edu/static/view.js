@@ -1771,13 +1771,13 @@ function fluidWords(info, layer) {
   if (!info.ok) return `Fluid layer on, but no flow is drawn. ${info.text || ""}`.trim();
   const lines = layer.frame === "body" ? "Streamlines seen from the body: the fluid streams past the saucer and the hull is itself a streamline, so no fluid crosses it." : "Streamlines seen from the lab: the fluid far away is at rest, and the lines leave the hull where it pushes fluid away and end on it where it draws fluid in.";
   const differ = "The two frames show different lines because they differ by the body's own velocity at each point; the fluid particles are the same.";
-  const colour = "Line colour shows the fluid's speed, from pale grey (slow) to dark indigo (fast).";
+  const colour = "Line colour shows the fluid's speed, from grey (slow) to dark indigo (fast).";
   const dots = layer.reducedMotion ? "The tracer particles are stopped because the page asks for reduced motion." : "Dots are fluid particles carried by the flow; they never enter the hull and move little once the saucer is far away.";
   return `Fluid layer on. ${lines} ${differ} ${colour} ${dots} ${info.text || ""}`.trim();
 }
 
 // js/view/fluid_draw.js
-var SPEED_COLOURS = ["#B3BAC4", "#8E93BE", "#6D68AE", "#4E3F98", "#2E1A72"];
+var SPEED_COLOURS = ["#858D97", "#7A7DB0", "#5F58A6", "#46348F", "#2E1A72"];
 var TRACER = "#1F2328";
 var TRACER_TRAIL = "rgba(31, 35, 40, 0.28)";
 function drawFluid(f, st, layer) {
@@ -1787,7 +1787,7 @@ function drawFluid(f, st, layer) {
   const grid = sampleGrid(info, st, layer.frame, { W, H, S, cam });
   const bins = streamSegments(grid, streamLevels(grid, layer.frame), info.vref);
   ctx.save();
-  ctx.lineWidth = 1.4 * LW;
+  ctx.lineWidth = 1.2 * LW;
   ctx.lineCap = "butt";
   ctx.lineJoin = "bevel";
   let segments = 0;
