@@ -4,6 +4,7 @@ import { fieldsAt, hullFlow } from "../engine/flow.js";
 import { THEME } from "../shared/theme.js";
 import {
   flowInfo,
+  flowNote,
   fluidWords,
   labVelocity,
   pushOutside,
@@ -271,4 +272,17 @@ test("every streamline colour stands out from the background by 3:1 or more (WCA
   const bg = lum(THEME.bg);
   assert.equal(SPEED_COLOURS.length, SPEED_EDGES.length);
   for (const c of SPEED_COLOURS) assert.ok((bg + 0.05) / (lum(c) + 0.05) >= 3, c);
+});
+
+test("the note says which hull, whether it holds the actuator, and why the frames differ", () => {
+  const info = flowInfo(steadyD(), hullScene());
+  const note = flowNote(info, "body");
+  assert.match(note, /^The flow is round a test ellipse\. Streamlines are seen from the body\./);
+  assert.match(note, /differ by the body's own velocity \(U \u2212 \u03a9\u03b7, V \+ \u03a9\u03be\)/);
+  assert.doesNotMatch(note, /does not hold/);
+  assert.match(
+    flowNote({ ...info, actuatorOutside: true }, "lab"),
+    /does not hold the actuator's whole path/,
+  );
+  assert.equal(flowNote({ ok: false, text: "No flow is drawn: why." }, "lab"), "No flow is drawn: why.");
 });

@@ -445,6 +445,33 @@ export class Tracers {
   }
 }
 
+const WORDS = {
+  lab: [
+    "Streamlines seen from the lab: the fluid far away is at rest,",
+    "and the lines leave the hull where it pushes fluid away and end on it where it draws fluid in.",
+  ],
+  body: [
+    "Streamlines seen from the body: the fluid streams past the saucer",
+    "and the hull is itself a streamline, so no fluid crosses it.",
+  ],
+  differ: [
+    "The two frames show different lines because they differ by the body's own velocity",
+    "at each point; the fluid particles are the same.",
+  ],
+  colour: ["Line colour shows the fluid's speed, from grey (slow) to dark indigo (fast)."],
+  stopped: ["The tracer particles are stopped because the page asks for reduced motion."],
+  dots: [
+    "Dots are fluid particles carried by the flow;",
+    "they never enter the hull and move little once the saucer is far away.",
+  ],
+  outside: [
+    "This hull does not hold the actuator's whole path: a robot given by its masses fixes",
+    "the added masses of its hull, not where its actuator moves.",
+  ],
+};
+
+const words = (...keys) => keys.map((k) => WORDS[k].join(" ")).join(" ");
+
 /**
  * What the fluid does, in words, for the canvas's description: "" when the layer is off.
  * `layer` = {on, frame, reducedMotion}.
@@ -452,15 +479,28 @@ export class Tracers {
 export function fluidWords(info, layer) {
   if (!layer?.on) return "";
   if (!info.ok) return `Fluid layer on, but no flow is drawn. ${info.text || ""}`.trim();
-  const lines =
-    layer.frame === "body"
-      ? "Streamlines seen from the body: the fluid streams past the saucer and the hull is itself a streamline, so no fluid crosses it."
-      : "Streamlines seen from the lab: the fluid far away is at rest, and the lines leave the hull where it pushes fluid away and end on it where it draws fluid in.";
-  const differ =
-    "The two frames show different lines because they differ by the body's own velocity at each point; the fluid particles are the same.";
-  const colour = "Line colour shows the fluid's speed, from grey (slow) to dark indigo (fast).";
-  const dots = layer.reducedMotion
-    ? "The tracer particles are stopped because the page asks for reduced motion."
-    : "Dots are fluid particles carried by the flow; they never enter the hull and move little once the saucer is far away.";
-  return `Fluid layer on. ${lines} ${differ} ${colour} ${dots} ${info.text || ""}`.trim();
+  const parts = ["Fluid layer on.", words(layer.frame === "body" ? "body" : "lab", "differ", "colour")];
+  parts.push(words(layer.reducedMotion ? "stopped" : "dots"));
+  if (info.text) parts.push(info.text);
+  return parts.join(" ");
+}
+
+/**
+ * The note under the playback bar while the layer is on: which hull the flow is round (and
+ * whether it holds the actuator's path), the frame, and why the two frames differ.
+ */
+export function flowNote(info, frame) {
+  if (!info.ok) return info.text || "";
+  const parts = [info.text];
+  if (info.actuatorOutside) parts.push(words("outside"));
+  parts.push(`Streamlines are seen from the ${frame === "body" ? "body" : "lab"}.`);
+  parts.push(
+    [
+      "Seen from the lab, the fluid far away is at rest and the lines leave and reach the hull;",
+      "seen from the body, the fluid streams past and the hull is a streamline.",
+      "The pictures differ by the body's own velocity (U \u2212 \u03a9\u03b7, V + \u03a9\u03be)",
+      "at each point; the fluid, and its particles (dots), are the same. Colour: the fluid's speed.",
+    ].join(" "),
+  );
+  return parts.filter(Boolean).join(" ");
 }

@@ -19,7 +19,7 @@ import { Camera } from "./camera.js";
 import { createControls, keyAction } from "./controls.js";
 import { describe } from "./describe.js";
 import { drawFrame } from "./draw.js";
-import { FLOW_FRAMES, flowInfo, fluidWords, Tracers } from "./fluid.js";
+import { FLOW_FRAMES, flowInfo, flowNote, fluidWords, Tracers } from "./fluid.js";
 import { locate, stateAt, stepTime } from "./looping.js";
 import { Playback, timeText } from "./playback.js";
 import { DATA_TRAITS, GEOMETRY_TRAITS, PICTURE_TRAITS, readData, readScene } from "./scene.js";
@@ -293,12 +293,7 @@ function render({ model, el: host }) {
   }
 
   function showFlow() {
-    const outside = fluid.info.actuatorOutside
-      ? " This hull does not hold the actuator's whole path: a robot given by its masses fixes the added masses of its hull, not where its actuator moves."
-      : "";
-    const note = fluid.info.ok
-      ? `${fluid.info.text}${outside} Streamlines are seen from the ${fluid.frame}. Seen from the lab, the fluid far away is at rest and the lines leave and reach the hull; seen from the body, the fluid streams past and the hull is a streamline. The pictures differ by the body's own velocity (U \u2212 \u03a9\u03b7, V + \u03a9\u03be) at each point; the fluid, and its particles (dots), are the same. Colour: the fluid's speed.`
-      : fluid.info.text;
+    const note = flowNote(fluid.info, fluid.frame);
     controls.showFlow({ offered: fluid.info.offered, on: fluid.on, frame: fluid.frame, note });
     root.dataset.flow = fluid.on ? "on" : "off";
     root.dataset.flowFrame = fluid.frame;

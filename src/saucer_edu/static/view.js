@@ -417,9 +417,9 @@ function head(ctx, x, y, ang, s) {
   ctx.restore();
 }
 function wrap(ctx, text, x, y, width, lh) {
-  const words = text.split(/\s+/);
+  const words2 = text.split(/\s+/);
   let lineText = "";
-  for (const w of words) {
+  for (const w of words2) {
     const t = lineText ? `${lineText} ${w}` : w;
     if (ctx.measureText(t).width > width && lineText) {
       ctx.fillText(lineText, x, y);
@@ -668,8 +668,8 @@ function createControls(actions) {
   }
   flowLabel.append(flowText, flowSel);
   flowLabel.hidden = true;
-  const flowNote = el("p", { class: "saucer-flow-note" });
-  flowNote.hidden = true;
+  const flowNote2 = el("p", { class: "saucer-flow-note" });
+  flowNote2.hidden = true;
   const btnSnapshot = el(
     "button",
     {
@@ -730,15 +730,15 @@ function createControls(actions) {
   let lastTimeText = "";
   return {
     element: bar,
-    flowNote,
+    flowNote: flowNote2,
     /** The fluid layer: offered (a toggle at all), on, frame and the note's text. */
     showFlow({ offered, on, frame, note }) {
       btnFlow.hidden = !offered;
       btnFlow.setAttribute("aria-pressed", on ? "true" : "false");
       flowLabel.hidden = !(offered && on);
       flowSel.value = frame;
-      flowNote.hidden = !(offered && on && note);
-      if (flowNote.textContent !== note) flowNote.textContent = note;
+      flowNote2.hidden = !(offered && on && note);
+      if (flowNote2.textContent !== note) flowNote2.textContent = note;
     },
     showPlaying(playing) {
       btnPlay.setAttribute("aria-pressed", playing ? "true" : "false");
@@ -1766,14 +1766,53 @@ __publicField(_Tracers, "COUNT", 140);
 __publicField(_Tracers, "TRAIL", 12);
 __publicField(_Tracers, "STEPS_PER_PERIOD", 240);
 var Tracers = _Tracers;
+var WORDS = {
+  lab: [
+    "Streamlines seen from the lab: the fluid far away is at rest,",
+    "and the lines leave the hull where it pushes fluid away and end on it where it draws fluid in."
+  ],
+  body: [
+    "Streamlines seen from the body: the fluid streams past the saucer",
+    "and the hull is itself a streamline, so no fluid crosses it."
+  ],
+  differ: [
+    "The two frames show different lines because they differ by the body's own velocity",
+    "at each point; the fluid particles are the same."
+  ],
+  colour: ["Line colour shows the fluid's speed, from grey (slow) to dark indigo (fast)."],
+  stopped: ["The tracer particles are stopped because the page asks for reduced motion."],
+  dots: [
+    "Dots are fluid particles carried by the flow;",
+    "they never enter the hull and move little once the saucer is far away."
+  ],
+  outside: [
+    "This hull does not hold the actuator's whole path: a robot given by its masses fixes",
+    "the added masses of its hull, not where its actuator moves."
+  ]
+};
+var words = (...keys) => keys.map((k) => WORDS[k].join(" ")).join(" ");
 function fluidWords(info, layer) {
   if (!layer?.on) return "";
   if (!info.ok) return `Fluid layer on, but no flow is drawn. ${info.text || ""}`.trim();
-  const lines = layer.frame === "body" ? "Streamlines seen from the body: the fluid streams past the saucer and the hull is itself a streamline, so no fluid crosses it." : "Streamlines seen from the lab: the fluid far away is at rest, and the lines leave the hull where it pushes fluid away and end on it where it draws fluid in.";
-  const differ = "The two frames show different lines because they differ by the body's own velocity at each point; the fluid particles are the same.";
-  const colour = "Line colour shows the fluid's speed, from grey (slow) to dark indigo (fast).";
-  const dots = layer.reducedMotion ? "The tracer particles are stopped because the page asks for reduced motion." : "Dots are fluid particles carried by the flow; they never enter the hull and move little once the saucer is far away.";
-  return `Fluid layer on. ${lines} ${differ} ${colour} ${dots} ${info.text || ""}`.trim();
+  const parts = ["Fluid layer on.", words(layer.frame === "body" ? "body" : "lab", "differ", "colour")];
+  parts.push(words(layer.reducedMotion ? "stopped" : "dots"));
+  if (info.text) parts.push(info.text);
+  return parts.join(" ");
+}
+function flowNote(info, frame) {
+  if (!info.ok) return info.text || "";
+  const parts = [info.text];
+  if (info.actuatorOutside) parts.push(words("outside"));
+  parts.push(`Streamlines are seen from the ${frame === "body" ? "body" : "lab"}.`);
+  parts.push(
+    [
+      "Seen from the lab, the fluid far away is at rest and the lines leave and reach the hull;",
+      "seen from the body, the fluid streams past and the hull is a streamline.",
+      "The pictures differ by the body's own velocity (U − Ωη, V + Ωξ)",
+      "at each point; the fluid, and its particles (dots), are the same. Colour: the fluid's speed."
+    ].join(" ")
+  );
+  return parts.filter(Boolean).join(" ");
 }
 
 // js/view/fluid_draw.js
@@ -2656,9 +2695,9 @@ function render({ model, el: host }) {
   }
   function describeView() {
     const flowText = fluidWords(fluid.info, fluid);
-    const words = [describe(D, readScene(model)).text, flowText].filter(Boolean).join(" ");
-    canvas.setAttribute("aria-label", `${CANVAS_LABEL} ${words}`);
-    root.dataset.description = words;
+    const words2 = [describe(D, readScene(model)).text, flowText].filter(Boolean).join(" ");
+    canvas.setAttribute("aria-label", `${CANVAS_LABEL} ${words2}`);
+    root.dataset.description = words2;
   }
   function draw(dtWall) {
     const scene = readScene(model);
@@ -2719,8 +2758,7 @@ function render({ model, el: host }) {
     lastNow = null;
   }
   function showFlow() {
-    const outside = fluid.info.actuatorOutside ? " This hull does not hold the actuator's whole path: a robot given by its masses fixes the added masses of its hull, not where its actuator moves." : "";
-    const note = fluid.info.ok ? `${fluid.info.text}${outside} Streamlines are seen from the ${fluid.frame}. Seen from the lab, the fluid far away is at rest and the lines leave and reach the hull; seen from the body, the fluid streams past and the hull is a streamline. The pictures differ by the body's own velocity (U − Ωη, V + Ωξ) at each point; the fluid, and its particles (dots), are the same. Colour: the fluid's speed.` : fluid.info.text;
+    const note = flowNote(fluid.info, fluid.frame);
     controls.showFlow({ offered: fluid.info.offered, on: fluid.on, frame: fluid.frame, note });
     root.dataset.flow = fluid.on ? "on" : "off";
     root.dataset.flowFrame = fluid.frame;
