@@ -12,7 +12,7 @@ import math
 
 import pytest
 from test_a11y import assert_no_violations, axe_source  # noqa: F401 - fixture
-from test_app import APP, open_app
+from test_app import APP, READY, open_app
 from waits import wait_frame_changes, wait_view_idle
 
 pytestmark = pytest.mark.browser
@@ -116,6 +116,34 @@ def test_no_kernel_messages_per_frame_while_playing_with_the_fluid(page_factory,
     moved = sum(math.hypot(x1 - x0, y1 - y0) > 1e-6
                 for x0, y0, x1, y1 in zip(t0["X"], t0["Y"], t1["X"], t1["Y"], strict=True))
     assert moved > t0["n"] // 2
+    pg.assert_no_console_errors()
+
+
+def test_the_tracers_run_on_the_views_own_clock(page_factory, app_url):
+    """On Playwright's fake clock: the tracers are where the view's simulated time is, at
+    every speed (the animation's clock drives them; nothing else does)."""
+    pg = page_factory(viewport={"width": 1400, "height": 1000})
+    pg.clock.install()
+    pg.goto(app_url)
+    pg.wait_for_function(READY, timeout=240_000)
+    turn_on(pg)
+    pg.clock.pause_at(pg.evaluate("Date.now()") + 1000)
+    root = pg.locator(".saucer-view")
+    pg.click(".saucer-play")
+    seen = []
+    for speed in ("1", "4"):
+        pg.select_option(".saucer-speed", speed)
+        pg.clock.run_for(1500)
+        t = pg.evaluate(TRACERS)
+        sim = float(root.get_attribute("data-sim-time"))
+        assert t["s"] == pytest.approx(sim, abs=1e-12), (t["s"], sim)
+        seen.append((sim, t["steps"]))
+    pg.click(".saucer-play")
+    pg.clock.run_for(100)
+    assert seen[1][0] > seen[0][0] > 0 and seen[1][1] > seen[0][1] > 0, seen
+    t = pg.evaluate(TRACERS)
+    pg.clock.run_for(1500)  # paused: the clock runs, the tracers stay
+    assert pg.evaluate(TRACERS) == t
     pg.assert_no_console_errors()
 
 
