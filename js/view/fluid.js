@@ -25,9 +25,10 @@ export const LEVELS = { body: 26, lab: 11 };
 /**
  * What the layer can draw for trajectory D and the scene: {ok, a, b, text, vref,
  * actuatorOutside (the actuator's path leaves the hull)}. `ok` is
- * false (with the reason in `text`) without a hull or without the body's velocity; vref is
- * the largest speed of a point of the hull over the samples [length/time], which the colours
- * are relative to (so a colour means the same speed all period long).
+ * false (with the reason in `text`) without a hull or without the body's velocity; vref,
+ * the largest |(U, V)| + |Omega| max(a, b) over the samples (a bound on the speed of the
+ * hull's points) [length/time], is what the colours are relative to, so a colour means the
+ * same speed all period long.
  */
 export function flowInfo(D, scene) {
   const hull = scene.flowHull || {};
