@@ -21,7 +21,7 @@ export function drawFluid(f, st, layer) {
   const grid = sampleGrid(info, st, layer.frame, { W, H, S, cam });
   const bins = streamSegments(grid, streamLevels(grid, layer.frame), info.vref);
   ctx.save();
-  ctx.lineWidth = 1.2 * LW;
+  ctx.lineWidth = 0.95 * LW;
   // butt caps and bevel joins: round ones multiply the geometry the rasteriser fills
   ctx.lineCap = "butt";
   ctx.lineJoin = "bevel";
@@ -40,7 +40,7 @@ export function drawFluid(f, st, layer) {
   const tr = layer.tracers;
   if (tr && tr.n > 0 && !layer.reducedMotion) {
     ctx.strokeStyle = TRACER_TRAIL;
-    ctx.lineWidth = 1.2 * LW;
+    ctx.lineWidth = 0.95 * LW;
     ctx.beginPath();
     const T = tr.constructor.TRAIL;
     for (let q = 0; q < tr.n; q++) {

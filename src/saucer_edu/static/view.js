@@ -1826,7 +1826,7 @@ function drawFluid(f, st, layer) {
   const grid = sampleGrid(info, st, layer.frame, { W, H, S, cam });
   const bins = streamSegments(grid, streamLevels(grid, layer.frame), info.vref);
   ctx.save();
-  ctx.lineWidth = 1.2 * LW;
+  ctx.lineWidth = 0.95 * LW;
   ctx.lineCap = "butt";
   ctx.lineJoin = "bevel";
   let segments = 0;
@@ -1844,7 +1844,7 @@ function drawFluid(f, st, layer) {
   const tr = layer.tracers;
   if (tr && tr.n > 0 && !layer.reducedMotion) {
     ctx.strokeStyle = TRACER_TRAIL;
-    ctx.lineWidth = 1.2 * LW;
+    ctx.lineWidth = 0.95 * LW;
     ctx.beginPath();
     const T = tr.constructor.TRAIL;
     for (let q = 0; q < tr.n; q++) {
