@@ -1,5 +1,5 @@
 """What the view's fluid layer gets from the kernel: the body's velocity in body axes as extra
-rows of the trajectory (``saucer_edu.view.FLOW_FIELDS``) and the hull (trait ``flow_hull``),
+rows of the trajectory (``saucer_edu.widgets.view.FLOW_FIELDS``) and the hull (trait ``flow_hull``),
 in the same one message as the trajectory; no flow, and a sentence saying why, when no
 ellipse has the robot's added masses. The flow itself is computed in the browser
 (tests/test_engine_flow.py checks it equal to ``hull_flow``)."""
@@ -12,7 +12,7 @@ import pytest
 import saucer_edu as se
 from saucer_edu.core import kinematics as kin
 from saucer_edu.dashboards import Dashboard
-from saucer_edu.view import FIELDS, FLOW_FIELDS, SaucerView
+from saucer_edu.widgets.view import FIELDS, FLOW_FIELDS, SaucerView
 
 
 def test_body_velocity_is_the_lab_velocity_turned_into_body_axes():

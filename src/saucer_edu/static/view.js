@@ -903,7 +903,7 @@ function buildTrajectory({ fields, nSamples, frames, period }) {
     hasVs: !!(rows.Vsx && rows.Vsy),
     hasActuator: !!(rows.xi && rows.eta),
     // fluid layer: the body's velocity in body axes and its angular velocity (rows Ub, Vb,
-    // Omega, saucer_edu.view.FLOW_FIELDS); unchanged by the rigid motion between loops
+    // Omega, saucer_edu.widgets.view.FLOW_FIELDS); unchanged by the rigid motion between loops
     Ub: rows.Ub || ZERO(n),
     Vb: rows.Vb || ZERO(n),
     Om: rows.Omega || ZERO(n),
