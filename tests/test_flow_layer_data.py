@@ -78,3 +78,16 @@ def test_no_ellipse_no_flow_and_a_sentence_saying_why():
     assert text == ("No flow is drawn: mu1=0.3 and mu2=1.2 differ, so the hull is not a circle, "
                     "but J_fluid=0 belongs to a circle: no ellipse has these added masses.")
     assert d.view.n_samples > 0  # the app keeps working
+
+
+def test_the_state_says_which_hull_and_gives_the_body_velocity():
+    from saucer_edu import state as st
+
+    s = st.evaluate(st.AppState(robot="ellipse"))
+    hull, vel = s.flow_layer
+    assert hull["semi_axes"] == list(s.robot.semi_axes) == list(s.drawn_semi_axes)
+    assert hull["text"].startswith("The flow is round the robot's own ellipse, semi-axes 1.5 along ξ")
+    for got, want in zip(vel, se.flow.body_velocity(s.trajectory), strict=True):
+        np.testing.assert_array_equal(got, want)
+    none, vel = st.evaluate(st.AppState(robot="physical").replace(mu2=0.3)).flow_layer
+    assert vel is None and none["text"].startswith("No flow is drawn: mu1 = mu2 = 0.3 is a circle")
