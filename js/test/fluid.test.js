@@ -222,6 +222,12 @@ test("a far tracer barely moves; reduced motion and a jump back", () => {
   tr.sync(D, info, P, box(stateAt(D, P)), false);
   assert.deepEqual(Array.from(tr.X), Array.from(X));
   assert.equal(tr.steps, steps);
+  // far ahead (three periods): placed afresh in the box, not carried there in a few big steps
+  const before = tr.steps;
+  tr.sync(D, info, 4 * P, box(stateAt(D, 4 * P)));
+  assert.equal(tr.steps, before);
+  const b4 = box(stateAt(D, 4 * P));
+  assert.ok(Array.from(tr.X).every((x) => x >= b4.x0 && x <= b4.x1));
   // back in time: the particles are placed afresh, the same way each time
   tr.sync(D, info, 0.1, box(stateAt(D, 0.1)));
   const again = new Tracers(3);

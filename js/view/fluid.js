@@ -380,13 +380,18 @@ export class Tracers {
 
   /**
    * Bring the particles to simulated time s of trajectory D. First call (or after reset,
-   * or a jump back in time): place them in the view `box` {x0, x1, y0, y1} (lab). Moving
+   * a jump back in time or more than two periods ahead): place them in the view `box`
+   * {x0, x1, y0, y1} (lab). Moving
    * forward: carry them with the flow; a particle that leaves the box (with a margin) is
    * placed again inside it. `advance` false (reduced motion): they stay where they are.
    */
   sync(D, info, s, box, advance = true) {
     if (!info.ok || !D.ok) return;
-    if (this.s === null || s < this.s - 1e-12 || this.n === 0) {
+    const period = D.L / Math.max(1, D.periods || 1);
+    // placed afresh: at the start, after a jump back, or a jump ahead of more than two
+    // periods (too far to carry them there frame by frame)
+    const far = this.s !== null && advance && s - this.s > 2 * period;
+    if (this.s === null || s < this.s - 1e-12 || this.n === 0 || far) {
       const st = stateAt(D, s);
       this.n = Tracers.COUNT;
       this.random = rng(this.seed);
@@ -398,7 +403,6 @@ export class Tracers {
       if (!advance) this.s = s;
       return;
     }
-    const period = D.L / Math.max(1, D.periods || 1);
     const total = s - this.s;
     const steps = Math.min(400, Math.max(1, Math.ceil((total * Tracers.STEPS_PER_PERIOD) / period)));
     const dt = total / steps;
