@@ -92,6 +92,7 @@ def points(rng: np.random.Generator, a: float, b: float, n: int = 60) -> tuple[n
     return np.append(xi, [3 * a, 0.0, -a]), np.append(eta, [0.0, 2 * b + a, 0.0])
 
 
+@pytest.mark.slow  # node in a subprocess
 def test_the_browser_flow_equals_the_library_flow(node):
     rng = np.random.default_rng(21)
     cases, expected = [], []
@@ -134,6 +135,7 @@ def test_the_browser_flow_equals_the_library_flow(node):
     assert compared > 20_000
 
 
+@pytest.mark.slow  # node in a subprocess
 def test_a_translating_circle_has_the_textbook_flow(node):
     """No library in between: phi = -U R^2 cos(theta) / r for a circle of radius R."""
     R, U = 0.7, 1.3
@@ -147,6 +149,7 @@ def test_a_translating_circle_has_the_textbook_flow(node):
     np.testing.assert_allclose(js["psi"], U * R**2 * eta / r2, rtol=1e-12, atol=1e-15)
 
 
+@pytest.mark.slow  # node in a subprocess
 def test_bad_input_is_a_range_error_naming_it(node):
     script = (f"import {{ hullFlow }} from {json.dumps(MODULE.as_uri())};\n" "const msgs = [];\n"
               "for (const args of [[0, 1, 0, 0, 0], [1, 1, NaN, 0, 0], [1, 1, 0, 0, Infinity]]) {\n"

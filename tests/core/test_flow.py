@@ -350,3 +350,19 @@ def test_tracer_seeds_are_checked():
         se.tracer_paths(ROBOT, ZIG, 1.0, [[10.0, 0.0]], 1, steps_per_period=4)
     with pytest.raises(ValueError, match="no flow is drawn"):
         se.tracer_paths(ROBOTS["design-doc"].set(J_fluid=0.0), ZIG, 1.0, [[10.0, 0.0]], 1)
+
+
+# ---- for the view's fluid layer ----------------------------------------------------------
+def test_body_velocity_is_the_lab_velocity_turned_into_body_axes():
+    robot = se.Robot.from_ellipse(aspect=2.5)
+    tr = se.simulate(robot, se.Zigzag(psi=0.3, phi_hat=1.2, b={1: 0.5}), omega=1.3, periods=1,
+                     samples=101)
+    U, V, Om = se.flow.body_velocity(tr)
+    back = kin.rotate(tr.phi, U, V)
+    np.testing.assert_allclose(back[0], tr.U, rtol=0, atol=1e-14)
+    np.testing.assert_allclose(back[1], tr.V, rtol=0, atol=1e-14)
+    np.testing.assert_array_equal(Om, tr.Omega)
+    # the same motion turned by an angle has the same body velocity
+    assert np.hypot(U, V) == pytest.approx(np.hypot(tr.U, tr.V), rel=1e-13)
+    with pytest.raises(ValueError, match="trajectory"):
+        se.flow.body_velocity("not a trajectory")

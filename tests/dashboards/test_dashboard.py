@@ -9,6 +9,7 @@ from dashboard_support import check_against_core, numbers, readout, typed
 import saucer_edu as se
 from saucer_edu import state as st
 from saucer_edu.dashboards import Dashboard
+from saucer_edu.widgets.view import FIELDS
 from widget_support import from_browser
 
 
@@ -285,3 +286,31 @@ def test_drag_control_is_off_by_default_and_shows_the_speed_per_period(dash):
     assert "drag c_η" in dash.message.value and dash.state.drag_eta == 0.2
     dash.set(drag_xi=0.0, drag_eta=0.0)
     assert "saucer-drag-speed" not in dash.readouts.value
+
+
+# ---- the view's fluid layer (issue 21): hull and body velocity in the view's message -----
+@pytest.mark.parametrize("query", ["", "robot=ellipse", "robot=physical", "gait=tumbling"])
+def test_the_app_sends_the_hull_and_the_body_velocity(query):
+    d = Dashboard(query=query, plots=False)
+    robot = d.summary.robot
+    hull = se.flow.hull_of(robot)
+    assert d.view.flow_hull["semi_axes"] == list(hull.semi_axes)
+    assert d.view.flow_hull["text"] == f"The flow is round {hull.source}."
+    sent = d.view.trajectory()
+    U, V, Om = se.flow.body_velocity(d.summary.trajectory)
+    np.testing.assert_array_equal(sent["Ub"], U)
+    np.testing.assert_array_equal(sent["Vb"], V)
+    np.testing.assert_array_equal(sent["Omega"], Om)
+    # the picture with the layer off is as before: the robot's own semi-axes where it has them
+    if robot.semi_axes:
+        assert d.view.semi_axes == list(robot.semi_axes)
+
+
+def test_no_ellipse_no_flow_and_a_sentence_saying_why():
+    d = Dashboard(query="robot=physical&J_fluid=0", plots=False)
+    assert d.view.fields == list(FIELDS)
+    text = d.view.flow_hull["text"]
+    assert "semi_axes" not in d.view.flow_hull
+    assert text == ("No flow is drawn: mu1=0.3 and mu2=1.2 differ, so the hull is not a circle, "
+                    "but J_fluid=0 belongs to a circle: no ellipse has these added masses.")
+    assert d.view.n_samples > 0  # the app keeps working

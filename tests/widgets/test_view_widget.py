@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import traitlets
 
-from saucer_edu.widgets.view import FIELDS, SaucerView, pack_frames, unpack_frames
+from saucer_edu.widgets.view import FIELDS, FLOW_FIELDS, SaucerView, pack_frames, unpack_frames
 
 
 def series(n=50):
@@ -118,3 +118,27 @@ def test_bad_shape_data_is_refused_by_pack_shape():
     with pytest.raises(ValueError, match="NaN"):
         pack_shape([0, np.nan, 2], [0, 1, 0], [0, 1], [0, 1], np.zeros((2, 2)), np.zeros((2, 2)),
                    [0, 0])
+
+
+# ---- the fluid layer's rows (issue 21): the body's velocity in body axes ------------------
+def test_the_fluid_layers_rows_and_hull_come_in_the_one_message():
+    view = SaucerView()
+    messages = []
+    view._send = lambda msg, buffers=None: messages.append((msg, buffers))
+    n = 40
+    t = np.linspace(0, 1, n)
+    rows = [t] + [np.sin(k * t) for k in range(1, len(FIELDS))]
+    vel = (np.cos(t), np.sin(t), 0.5 + t)
+    view.set_trajectory(*rows, period=1.0, body_velocity=vel,
+                        flow_hull={"semi_axes": [1.0, 0.5], "text": "The flow is round it."})
+    assert len(messages) == 1 and "flow_hull" in messages[0][0]["state"]
+    assert view.fields == [*FIELDS, *FLOW_FIELDS]
+    back = view.trajectory()
+    for name, row in zip(FLOW_FIELDS, vel, strict=True):
+        np.testing.assert_array_equal(back[name], row)
+    with pytest.raises(ValueError, match="body_velocity Vb"):
+        view.set_trajectory(*rows, period=1.0, body_velocity=(vel[0], vel[1][:-1], vel[2]))
+    with pytest.raises(ValueError, match="body_velocity Omega"):
+        view.set_trajectory(*rows, period=1.0, body_velocity=(vel[0], vel[1], vel[2] * np.nan))
+    view.set_trajectory(*rows, period=1.0)  # without: the rows are gone
+    assert view.fields == list(FIELDS)
