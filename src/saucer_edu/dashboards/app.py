@@ -316,6 +316,7 @@ class Dashboard(W.VBox):
         shape-space panel."""
         tr = s.trajectory
         axes = list(s.drawn_semi_axes)
+        flow_hull, body_velocity = s.flow_layer  # fluid layer (issue 21)
         Ttot = tr.duration
         self.view.set_trajectory(
             tr.t,
@@ -330,6 +331,8 @@ class Dashboard(W.VBox):
             tr.U_star,
             tr.V_star,
             period=2 * math.pi / s.state.omega,
+            body_velocity=body_velocity,
+            flow_hull=flow_hull,
             semi_axes=axes,
             rail_angle=s.rail_angle,
             mean_velocity=[float(x) for x in s.mean_velocity],

@@ -108,6 +108,22 @@ class Summary:
         (tumbling) instead of sliding on a rail."""
         return float(self.gait.psi) if isinstance(self.gait, core.Zigzag) else None
 
+    # ---- fluid layer of the view (issue 21) -------------------------------------------------
+    @property
+    def flow_layer(self) -> tuple[dict, tuple[np.ndarray, np.ndarray, np.ndarray] | None]:
+        """What the view's fluid layer needs, ``(flow_hull, body_velocity)``: the hull whose
+        added masses the robot's are (:func:`core.flow.hull_of`) as ``{"semi_axes": [α, β],
+        "text": which hull}`` and the body's velocity in body axes along the trajectory
+        (:func:`core.flow.body_velocity`, [length/time], [rad/time]); when no ellipse has the
+        robot's added masses, ``({"text": why no flow is drawn}, None)``."""
+        try:
+            hull = core.flow.hull_of(self.robot)
+        except ValueError as e:
+            why = str(e).removesuffix("; no flow is drawn")
+            return {"text": f"No flow is drawn: {why}."}, None
+        return ({"semi_axes": list(hull.semi_axes), "text": f"The flow is round {hull.source}."},
+                core.flow.body_velocity(self.trajectory))
+
     @property
     def length_unit(self) -> str:
         return "m" if self.state.units == "SI" else ""
