@@ -64,7 +64,8 @@ export function evaluate(state) {
     note,
     displacement,
     displacement_length: dlen,
-    displacement_deg: dlen > 0 ? axisSnapped(Math.atan2(displacement[1] + 0.0, displacement[0] + 0.0) * DEG) : 0.0,
+    displacement_deg:
+      dlen > 0 ? axisSnapped(Math.atan2(displacement[1] + 0.0, displacement[0] + 0.0) * DEG) : 0.0,
     budget,
     kinetic_energy_ratio: budget ? budget.kinetic_energy_ratio : Number.NaN,
     length_unit: si ? "m" : "",
