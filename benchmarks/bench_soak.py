@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import contextlib
 import os
 import platform
 import statistics
@@ -110,6 +111,10 @@ async def watch(server, ids: set[str], t0: float, end: float, every: float,
     while True:
         kernels = {kid: uss(p) for kid, p in server.kernels().items() if kid in ids}
         rows.append(MemoryRow(time.monotonic() - t0, kernels, uss(server.proc), os.getloadavg()[0]))
+        with contextlib.suppress(psutil.Error):  # a running record, should the run be cut short
+            print(f"# t={rows[-1].t / 60:.1f} min: server USS {rows[-1].server:.1f} MiB, RSS "
+                  f"{server.proc.memory_info().rss / MiB:.1f} MiB; session kernels {len(kernels)} of "
+                  f"{len(ids)}; load {rows[-1].load:.2f}", flush=True)
         left = end - time.monotonic()
         if left <= 0:
             return
@@ -120,12 +125,14 @@ async def soak_run(server, sessions: int, minutes: float, interval: float, every
     grid = [round(-4.5 + 0.01 * j, 2) for j in range(901)]
     expected = {v: expected_readouts(phi_hat=v) for v in grid}
     t_open = time.monotonic()
-    opened = await asyncio.gather(*(WidgetSession.open(server.url, timeout=180) for _ in range(sessions)),
+    opened = await asyncio.gather(*(WidgetSession.open(server.url, timeout=600) for _ in range(sessions)),
                                   return_exceptions=True)
     open_s = time.monotonic() - t_open
     live = [s for s in opened if isinstance(s, WidgetSession)]
     failed = [f"{type(e).__name__}: {e}"[:200] for e in opened if not isinstance(e, WidgetSession)]
     ids = {s.kernel_id for s in live}
+    print(f"# {len(live)} of {sessions} sessions opened in {open_s:.0f} s", *failed[:3], sep="\n#   ",
+          flush=True)
     soak, rows = Soak(errors=[f"open: {x}" for x in failed]), []
     t0 = time.monotonic()
     end = t0 + 60 * minutes
@@ -162,6 +169,10 @@ def main() -> int:
     ap.add_argument("--minutes", type=float, default=30.0)
     ap.add_argument("--interval", type=float, default=1.0, help="seconds between a session's changes")
     ap.add_argument("--every", type=float, default=30.0, help="seconds between memory samples")
+    ap.add_argument("--tracemalloc", metavar="DIR", default="",
+                    help="trace the server's allocations and write a snapshot to DIR every "
+                         "--snapshot-every seconds (compare them with benchmarks/tracemalloc_diff.py)")
+    ap.add_argument("--snapshot-every", type=float, default=300.0)
     a = ap.parse_args()
     if a.sessions < 1 or a.minutes <= 0 or a.interval <= 0 or a.every <= 0:
         ap.error("--sessions, --minutes, --interval and --every must be positive")
@@ -170,6 +181,9 @@ def main() -> int:
           f"machine: {platform.machine()}, {psutil.cpu_count()} cores, "
           f"{psutil.virtual_memory().total / 2**30:.0f} GiB, Python {platform.python_version()}; "
           f"load average before: {load0[0]:.2f} / {load0[1]:.2f} / {load0[2]:.2f}", flush=True)
+    if a.tracemalloc:
+        os.environ["SAUCER_TRACEMALLOC"] = str(Path(a.tracemalloc).resolve())
+        os.environ["SAUCER_TRACEMALLOC_EVERY"] = f"{a.snapshot_every:g}"
     cap = f"--CappedKernelManager.max_kernels={max(40, a.sessions + 2)}"
     with serve("apps/saucer.ipynb", cap, name="bench-soak") as server:
         server_idle = uss(server.proc)

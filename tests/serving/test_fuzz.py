@@ -14,6 +14,7 @@ a button). After each step and at the end of a session:
   ``request_states``, as a reloaded page does) keeps each slider inside its range with the
   range, step and type it was built with, each choice inside its options, each view's code
   (``_esm``, ``_css``) as built, and the share link names a valid state;
+* the kernel built no model the page opened, and every model of the app is still there;
 * the readouts equal :func:`saucer_edu.state.evaluate` of the state the app shows in its share
   link (compared as numbers: the link has 6 significant digits).
 
@@ -246,7 +247,9 @@ class AppSession:
         self.s: WidgetSession = self._run(WidgetSession.open(url, timeout=180))
         self.initial: dict[str, dict] = {}
         self.sent: list[str] = []
+        self.page_comms: set[str] = set()  #: comm ids the page itself opened (comm_open rule)
         self._remember()
+        self.app_models = set(self.initial)  #: the models the app built
 
     # ---- helpers ----------------------------------------------------------------------------
     def _run(self, coro, timeout: float = 2 * TIMEOUT + 60):
@@ -348,6 +351,43 @@ class AppSession:
         self.sent.append(f"comm_msg {mid[:8]} {repr(body)[:120]}")
         self._run(self.s.send("comm_msg", {"comm_id": mid, "data": built(body)}))
 
+    def comm_message(self, data) -> None:
+        """A ``comm_open`` or ``comm_close`` from the page: a widget model of any kind and state
+        (a slider, a text of a megabyte, binary buffers), the widget control comm, an unknown or
+        missing target; the close of an app model, of a comm the page opened, or of none. The
+        kernel must create no model for the page and keep every model of the app."""
+        self._remember()
+        kind = data.draw(hs.sampled_from(["open widget", "open control", "open other", "close app",
+                                          "close own", "close none"]), label="comm")
+        if kind.startswith("open"):
+            cid = data.draw(hs.uuids().map(lambda u: u.hex), label="comm id")
+            target = {"open widget": "jupyter.widget", "open control": "jupyter.widget.control"}.get(
+                kind) or data.draw(hs.sampled_from(["", "jupyter.widget.version", "x" * 300])
+                                   | hs.text(max_size=30), label="target")
+            state = {"_model_name": data.draw(hs.sampled_from(["IntSliderModel", "TextModel", "BoxModel",
+                                                                "LayoutModel", "NoSuchModel"])),
+                     "_model_module": "@jupyter-widgets/controls", "_model_module_version": "2.0.0",
+                     "_dom_classes": ["opened-by-the-page"],
+                     "value": data.draw(VALUES, label="value")}
+            buffers = [b"\0" * data.draw(hs.integers(0, 2**16), label="buffer")] \
+                if data.draw(hs.booleans(), label="with buffer") else None
+            content = {"comm_id": cid, "target_name": target,
+                       "data": {"state": built(state), "buffer_paths": [["value"]] if buffers else []}}
+            if kind == "open widget":
+                self.page_comms.add(cid)
+            self.sent.append(f"comm_open {cid[:8]} {target[:30]!r} {repr(state)[:80]}"
+                             + (f" buffer {len(buffers[0])} B" if buffers else ""))
+            self._run(self.s.send("comm_open", content, metadata={"version": "2.1.0"}, buffers=buffers))
+            return
+        if kind == "close app":
+            cid = pick(data, sorted(self.app_models), "app model")
+        elif kind == "close own" and self.page_comms:
+            cid = pick(data, sorted(self.page_comms), "own comm")
+        else:
+            cid = data.draw(hs.uuids().map(lambda u: u.hex), label="comm id")
+        self.sent.append(f"comm_close {cid[:8]} ({kind})")
+        self._run(self.s.send("comm_close", {"comm_id": cid, "data": {}}))
+
     def student_move(self, data) -> None:
         """A move a control makes: the app must follow it."""
         self._remember()
@@ -395,6 +435,14 @@ class AppSession:
         for mid, state in fresh.items():
             self.s.models[mid] = state
         problems = []
+        made = sorted(self.page_comms & set(fresh))
+        made += [m for m, v in fresh.items() if "opened-by-the-page" in (v.get("_dom_classes") or ())
+                 and m not in made]
+        if made:
+            problems.append(f"the kernel built {len(made)} models the page opened: {made[:3]}")
+        lost = sorted(self.app_models - set(fresh))
+        if lost:
+            problems.append(f"{len(lost)} models of the app are gone (closed by the page?): {lost[:3]}")
         for mid, state in self.s.models.items():
             init = self.initial.get(mid)
             if init is None:
@@ -466,7 +514,8 @@ def runner():
     r.close()
 
 
-RULES = ("forged_update", "forged_update", "other_message", "student_move", "student_move", "check")
+RULES = ("forged_update", "forged_update", "other_message", "comm_message", "student_move",
+         "student_move", "check")
 
 
 PHASES = [Phase.explicit, Phase.reuse, Phase.generate] + ([Phase.shrink] if SHRINK else [])

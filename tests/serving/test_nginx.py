@@ -170,3 +170,31 @@ def test_a_student_uses_the_app_through_the_proxy_in_chromium(proxied, browser):
         assert "Traceback" not in page.content()
     finally:
         ctx.close()
+
+
+def test_over_tls_the_cookies_are_secure_and_strict_transport_security_is_sent(proxied):
+    """Issue 19, finding 8: behind the guide's nginx every cookie of the app is ``Secure`` with a
+    ``SameSite`` attribute, the answers carry HSTS, and ``/logout`` is no HTTP 500."""
+    page = _https(proxied, "/")
+    page.read()
+    assert page.status == 200
+    assert page.getheader("Strict-Transport-Security", "").startswith("max-age="), page.getheaders()
+    cookies = [v for k, v in page.getheaders() if k.lower() == "set-cookie"]
+    names = {c.split("=", 1)[0] for c in cookies}
+    assert {"_xsrf", "saucer_session"} <= names, cookies
+    for c in cookies:
+        attrs = {a.strip().split("=")[0].lower() for a in c.split(";")[1:]}
+        assert {"secure", "samesite"} <= attrs, c
+    assert any("httponly" in c.lower() for c in cookies if c.startswith("saucer_session=")), cookies
+    logout = _https(proxied, "/logout")
+    logout.read()
+    assert logout.status in (302, 303), (logout.status, logout.getheaders())
+
+
+def test_the_voila_query_route_is_closed_at_the_proxy(proxied):
+    """Issue 19, finding 1: nginx answers ``voila/query/`` itself (only the server's own
+    kernels use it, on 127.0.0.1)."""
+    r = _https(proxied, "/voila/query/00000000-0000-0000-0000-000000000000",
+               {"Upgrade": "websocket", "Connection": "Upgrade"})
+    r.read()
+    assert r.status == 404

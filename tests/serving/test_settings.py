@@ -66,6 +66,7 @@ def test_the_app_command_serves_the_packaged_settings_and_template():
     assert app.notebook().is_file() and (app.config_dir() / "voila.json").is_file()
     cmd = launch.voila_command(None, 1234)
     assert f"--Voila.config_file_paths={app.config_dir()}" in cmd and str(app.notebook()) in cmd
+    assert cmd[1:3] == ["-m", "saucer_edu.serving.voila_app"]  # the app's own Voila
     assert launch.voila_env({})["JUPYTER_PATH"].split(os.pathsep)[0] == str(app.jupyter_dir())
     # the repository's app notebook is the packaged one (a link), so both serve the same app
     assert (ROOT / "apps" / "saucer.ipynb").resolve() == app.notebook().resolve()
@@ -232,3 +233,39 @@ def test_a_lean_kernel_for_the_app_sends_idle_but_no_busy_for_a_widget_message(w
     finally:
         kc.stop_channels()
         km.shutdown_kernel(now=True)
+
+
+def test_the_log_filter_lets_a_burst_through_then_counts_what_it_leaves_out():
+    import logging
+
+    from saucer_edu.serving.server import RepeatFilter
+
+    f = RepeatFilter(burst=3, window=3600)
+    rec = lambda msg, *args: logging.LogRecord("x", logging.WARNING, "f", 1, msg, args, None)  # noqa: E731
+    passed = [f.filter(rec("Dropped %s", i)) for i in range(100)]
+    assert passed == [True] * 3 + [False] * 97 and f.suppressed == 97
+    assert f.filter(rec("another line"))  # another kind of line is not held back
+    f.window = 0.0  # the window is over: the next line says how many were left out
+    r = rec("Dropped %s", 1)
+    assert f.filter(r) and "97 more like this" in r.getMessage()
+
+
+@pytest.mark.parametrize("v1", [True, False], ids=["v1", "legacy"])
+def test_comm_messages_are_recognised_in_both_protocols(v1):
+    from saucer_edu.serving.client import _encode_v1
+    from saucer_edu.serving.server import client_comm_message
+
+    def frame(msg_type, content):
+        msg = {"header": {"msg_type": msg_type}, "parent_header": {}, "metadata": {},
+               "content": content, "channel": "shell"}
+        if v1:
+            return _encode_v1(msg)
+        return json.dumps(msg)
+
+    assert client_comm_message(frame("comm_open", {"comm_id": "a", "target_name": "jupyter.widget"}), v1) \
+        == ("comm_open", {"comm_id": "a", "target_name": "jupyter.widget"})
+    assert client_comm_message(frame("comm_close", {"comm_id": "a"}), v1) == ("comm_close", {"comm_id": "a"})
+    # a widget update whose text mentions comm_open is not one
+    assert client_comm_message(frame("comm_msg", {"comm_id": "a", "data": {"text": "comm_open"}}), v1) is None
+    assert client_comm_message(frame("comm_msg", {"comm_id": "a"}), v1) is None
+    assert client_comm_message(b"comm_open" + b"\0" * 9, True) == ("comm_open", {})  # unparsable: refused

@@ -38,6 +38,9 @@ _LOGGERS = ("Comm", "ipykernel.comm")
 def short_message(exc: BaseException | type | None) -> str:
     """The sentence a student sees for an unexpected error (no traceback, no detail)."""
     name = exc.__name__ if isinstance(exc, type) else type(exc).__name__ if exc is not None else "error"
+    if name == "MemoryError":
+        return ("This session ran out of memory (each session on the server has a limit). "
+                "The last good values are kept; reload the page to start afresh.")
     return (f"Something went wrong in the app ({name}). The last good values are kept; "
             "if the app stops answering, reload the page.")
 

@@ -40,14 +40,16 @@ def free_port() -> int:
 
 def voila_command(notebook: str | os.PathLike | None = None, port: int = DEFAULT_PORT,
                   *extra: str, ip: str = DEFAULT_IP) -> list[str]:
-    """The command line that serves ``notebook`` (the packaged app by default) on ``ip:port``.
+    """The command line that serves ``notebook`` (the packaged app by default) on ``ip:port``:
+    the app's Voila (:mod:`saucer_edu.serving.voila_app`, Voila with the app's own handlers).
 
     The settings come from the package's ``voila.json`` (``--Voila.config_file_paths``), not
     from a ``voila.json`` or ``voila.py`` in the working directory. ``extra`` are further Voila
     options (``--pool_size=2``, ``--CappedKernelManager.max_kernels=10``, ...).
     """
     nb = app.notebook() if notebook is None else Path(notebook)
-    return [sys.executable, "-m", "voila", str(nb), "--no-browser", f"--port={int(port)}",
+    return [sys.executable, "-m", "saucer_edu.serving.voila_app", str(nb), "--no-browser",
+            f"--port={int(port)}",
             "--Voila.port_retries=0", f"--Voila.ip={ip}",
             f"--Voila.config_file_paths={app.config_dir()}", *extra]
 

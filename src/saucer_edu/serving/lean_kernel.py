@@ -31,6 +31,7 @@ import time
 
 M_ARENA_MAX = -8  #: glibc's mallopt parameter number
 NO_WIDGET_BUSY = "--no-widget-busy"  #: see :func:`_no_busy_for_widget_messages`
+MEMORY_LIMIT = "--memory-limit-mib="  #: see :func:`_limit_memory`
 #: longest a message of the main thread waits for the rest of its loop step [s]
 MAX_HOLD_S = 0.01
 
@@ -143,8 +144,34 @@ def _no_busy_for_widget_messages() -> None:
     Kernel._publish_status = lean_publish_status  # type: ignore[method-assign]
 
 
+def _limit_memory(mib: int) -> None:
+    """Limit the kernel's address space to ``mib`` MiB (``RLIMIT_AS``, soft and hard): an
+    allocation beyond it raises ``MemoryError`` in the kernel (the app shows its "out of
+    memory" message) instead of taking the server's memory. The app needs ~500 MiB of address
+    space (~90 MiB resident); BLAS and OpenMP are kept to one thread, so their per-thread
+    buffers do not grow with the server's cores."""
+    import os
+    import resource
+
+    for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(var, "1")
+    limit = mib * 2**20
+    soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+    if hard != resource.RLIM_INFINITY:
+        limit = min(limit, hard)
+    try:
+        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+    except (ValueError, OSError):  # not allowed here: run without the limit
+        pass
+
+
 def main() -> None:
-    """Start the kernel (arguments as for ``ipykernel_launcher``)."""
+    """Start the kernel (arguments as for ``ipykernel_launcher``, plus ``--no-widget-busy`` and
+    ``--memory-limit-mib=N``)."""
+    for arg in [a for a in sys.argv if a.startswith(MEMORY_LIMIT)]:
+        sys.argv.remove(arg)
+        if arg[len(MEMORY_LIMIT):].isdigit() and int(arg[len(MEMORY_LIMIT):]) > 0:
+            _limit_memory(int(arg[len(MEMORY_LIMIT):]))
     _limit_malloc_arenas()
     _skip_empty_flushes()
     _wake_iopub_once_per_step()

@@ -41,8 +41,16 @@ Named in ``voila.json`` at the repository root, so ``bash run.sh app`` uses both
 from __future__ import annotations
 
 import asyncio
+import hmac
+import json
+import logging
+import os
+import re
+import secrets
 import struct
+import threading
 import time
+import tracemalloc
 import weakref
 from functools import partial
 
@@ -52,11 +60,39 @@ from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelMana
 from tornado import web
 from tornado.websocket import WebSocketHandler
 from traitlets import Bool, Float, Integer
+from voila.request_info_handler import RequestInfoSocketHandler
 
-from .lean_kernel import NO_WIDGET_BUSY
+from .lean_kernel import MEMORY_LIMIT, NO_WIDGET_BUSY
 
 __all__ = ["CappedKernelManager", "GuardedWebsocketConnection", "LeanKernelManager",
-           "XsrfCookieIdentityProvider", "frame_is_sane", "lean_kernel_cmd"]
+           "OncePerKernelRequestInfoHandler", "RepeatFilter", "SESSION_COOKIE",
+           "XsrfCookieIdentityProvider", "frame_is_sane", "lean_kernel_cmd", "session_token"]
+
+#: Environment variable naming a folder: the server process then traces its allocations
+#: (:mod:`tracemalloc`, 10 frames) and writes a snapshot there every
+#: ``SAUCER_TRACEMALLOC_EVERY`` seconds (default 300), for finding growth in long runs.
+TRACEMALLOC_ENV = "SAUCER_TRACEMALLOC"
+
+
+def _start_tracemalloc(folder: str, every: float) -> None:
+    """Trace allocations and dump a snapshot to ``folder`` every ``every`` [s] (a daemon thread)."""
+    os.makedirs(folder, exist_ok=True)
+    tracemalloc.start(10)
+    t0 = time.monotonic()
+
+    def dump() -> None:
+        k = 0
+        while True:
+            time.sleep(every)
+            k += 1
+            path = os.path.join(folder, f"server-{k:04d}-{time.monotonic() - t0:.0f}s.tracemalloc")
+            tracemalloc.take_snapshot().dump(path)
+
+    threading.Thread(target=dump, name="tracemalloc-dump", daemon=True).start()
+
+
+if os.environ.get(TRACEMALLOC_ENV) and not tracemalloc.is_tracing():
+    _start_tracemalloc(os.environ[TRACEMALLOC_ENV], float(os.environ.get("SAUCER_TRACEMALLOC_EVERY", "300")))
 
 LAUNCHER = "ipykernel_launcher"
 LEAN_LAUNCHER = "saucer_edu.serving.lean_kernel"
@@ -72,18 +108,27 @@ class LeanKernelManager(ServerKernelManager):
         "while a widget's callback runs). The app's settings turn it off: an app page shows no "
         "kernel status, and it is one message in four of a slider move."))
 
+    memory_limit = Integer(
+        1024, config=True,
+        help="Address space of each kernel [MiB] (RLIMIT_AS); 0: no limit. The app needs about "
+             "500 MiB of address space (90 MiB resident), so 1024 leaves ~500 MiB to compute "
+             "with; beyond it an allocation fails with MemoryError and the app says the session "
+             "ran out of memory, instead of one page taking the server's memory.")
+
     def format_kernel_cmd(self, extra_arguments: list[str] | None = None) -> list[str]:
         cmd = super().format_kernel_cmd(extra_arguments)
-        return lean_kernel_cmd(cmd, widget_busy=self.widget_busy) if self.lean else cmd
+        return lean_kernel_cmd(cmd, widget_busy=self.widget_busy,
+                               memory_limit=self.memory_limit) if self.lean else cmd
 
 
-def lean_kernel_cmd(cmd: list[str], widget_busy: bool = True) -> list[str]:
+def lean_kernel_cmd(cmd: list[str], widget_busy: bool = True, memory_limit: int = 0) -> list[str]:
     """The command line of a lean kernel for the command line ``cmd`` of a kernel spec
     (unchanged unless it is ``python -m ipykernel_launcher ...``); ``widget_busy=False``
-    adds the lean kernel's ``--no-widget-busy``."""
+    adds the lean kernel's ``--no-widget-busy``, ``memory_limit`` [MiB] its address-space limit."""
     if cmd[1:3] == ["-m", LAUNCHER]:
         return [cmd[0], "-m", LEAN_LAUNCHER, *cmd[3:], "--HistoryManager.enabled=False",
-                *([] if widget_busy else [NO_WIDGET_BUSY])]
+                *([] if widget_busy else [NO_WIDGET_BUSY]),
+                *([f"{MEMORY_LIMIT}{int(memory_limit)}"] if memory_limit > 0 else [])]
     return list(cmd)
 
 
@@ -119,6 +164,141 @@ def _is_page_handler(handler: web.RequestHandler) -> bool:
 V1 = "v1.kernel.websocket.jupyter.org"
 MAX_PARTS = 64  #: most parts (header, content, buffers ...) of one websocket frame
 
+#: The cookie that ties a kernel to the page it was handed to (HttpOnly, SameSite=Lax).
+SESSION_COOKIE = "saucer_session"
+_TOKEN_RE = re.compile(r"[A-Za-z0-9_-]{32,64}")
+
+
+def session_token(handler: web.RequestHandler) -> str | None:
+    """The request's session cookie, if it has one of the right shape."""
+    value = handler.get_cookie(SESSION_COOKIE)
+    return value if value and _TOKEN_RE.fullmatch(value) else None
+
+
+def ensure_session_cookie(handler: web.RequestHandler) -> str:
+    """The request's session token, set as a new cookie first if it has none (``Secure`` when
+    the request came over https)."""
+    token = session_token(handler)
+    if token is None:
+        token = secrets.token_urlsafe(32)
+        handler.set_cookie(SESSION_COOKIE, token, path=handler.settings.get("base_url", "/") or "/",
+                           httponly=True, samesite="Lax", secure=handler.request.protocol == "https")
+    return token
+
+
+class RepeatFilter(logging.Filter):
+    """Let at most ``burst`` records of one kind (logger, level, message template, exception
+    type) through per ``window`` seconds; then one line says how many were left out.
+
+    No line the server writes can then repeat without bound: a browser sending ten thousand
+    bad messages, or the accept loop failing on every turn when the process is out of file
+    descriptors, adds a few lines a minute to the log, not gigabytes.
+    """
+
+    def __init__(self, burst: int = 20, window: float = 60.0, kinds: int = 4096) -> None:
+        super().__init__()
+        self.burst, self.window, self.kinds = burst, window, kinds
+        self._seen: dict[tuple, list] = {}  # kind -> [window start, count]
+        self.suppressed = 0  #: records left out so far
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        exc = record.exc_info[0].__name__ if record.exc_info and record.exc_info[0] else ""
+        kind = (record.name, record.levelno, str(record.msg)[:200], exc)
+        now = time.monotonic()
+        entry = self._seen.get(kind)
+        if entry is None or now - entry[0] >= self.window:
+            left_out = entry[1] - self.burst if entry is not None and entry[1] > self.burst else 0
+            if len(self._seen) >= self.kinds:
+                self._seen.clear()
+            self._seen[kind] = [now, 1]
+            if left_out:
+                record.msg = f"{record.msg} [{left_out} more like this left out in {self.window:g} s]"
+            return True
+        entry[1] += 1
+        if entry[1] <= self.burst:
+            return True
+        self.suppressed += 1
+        return False
+
+
+_log_filter = RepeatFilter()
+
+
+def install_log_filter(*loggers: logging.Logger) -> RepeatFilter:
+    """Put the server's :class:`RepeatFilter` on the handlers of ``loggers`` and of the root,
+    ``tornado`` and ``asyncio`` loggers (idempotent)."""
+    seen = set()
+    for lg in (*loggers, logging.getLogger(), logging.getLogger("tornado"),
+               logging.getLogger("tornado.application"), logging.getLogger("tornado.general"),
+               logging.getLogger("tornado.access"), logging.getLogger("asyncio")):
+        for h in lg.handlers:
+            if id(h) not in seen and _log_filter not in h.filters:
+                h.addFilter(_log_filter)
+            seen.add(id(h))
+    return _log_filter
+
+
+class OncePerKernelRequestInfoHandler(RequestInfoSocketHandler):
+    """Voila's ``voila/query/<kernel_id>`` websocket, where a preheated kernel waits for the
+    request info of the page it is handed to, made safe for an open server.
+
+    Voila's handler accepts any id, keeps the newest socket per id and, when a socket that is
+    no longer registered closes, deletes *another* id's waiter (the last one in its table): two
+    sockets to one random id, closed in turn, unregistered the pool kernel's waiter and the next
+    student's page hung. Here only a running kernel of this server's preheated pool whose info
+    has not been delivered may connect, one socket per id (others get 404 before the upgrade);
+    a closing socket removes only its own registration; once the info is written the socket is
+    closed after :attr:`answered_timeout` seconds should the kernel keep it open.
+    """
+
+    answered_timeout = 10.0  #: [s]
+
+    def _manager(self):
+        return self.settings.get("kernel_manager")
+
+    async def get(self, *args, **kwargs):
+        kernel_id = kwargs.get("kernel_id") or (args[0] if args else "")
+        allowed = getattr(self._manager(), "request_info_allowed", None)
+        if (allowed is None or not allowed(kernel_id)
+                or kernel_id in RequestInfoSocketHandler._waiters):
+            raise web.HTTPError(404)
+        return await super().get(*args, **kwargs)
+
+    def open(self, kernel_id: str) -> None:
+        self._kernel_id = kernel_id
+        if kernel_id in RequestInfoSocketHandler._waiters:  # raced in after the check in get()
+            self.close(1008, "one waiter per kernel")
+            return
+        RequestInfoSocketHandler._waiters[kernel_id] = self
+        payload = RequestInfoSocketHandler._cache.pop(kernel_id, None)
+        if payload is not None:
+            self.write_message(payload)
+
+    def write_message(self, message, binary: bool = False):
+        kernel_id = getattr(self, "_kernel_id", None)
+        result = super().write_message(message, binary)
+        mark = getattr(self._manager(), "request_info_sent", None)
+        if kernel_id is not None and mark is not None:
+            mark(kernel_id)
+        asyncio.get_running_loop().call_later(self.answered_timeout, self.close)
+        return result
+
+    def on_close(self) -> None:
+        kernel_id = getattr(self, "_kernel_id", None)
+        if kernel_id is not None and RequestInfoSocketHandler._waiters.get(kernel_id) is self:
+            del RequestInfoSocketHandler._waiters[kernel_id]
+
+    @classmethod
+    def kernel_gone(cls, kernel_id: str) -> None:
+        """Forget the waiter and the undelivered info of a kernel that ended."""
+        RequestInfoSocketHandler._cache.pop(kernel_id, None)
+        waiter = RequestInfoSocketHandler._waiters.pop(kernel_id, None)
+        if waiter is not None:
+            try:
+                waiter.close()
+            except Exception:  # noqa: BLE001 - already closing
+                pass
+
 
 class CappedKernelManager(AsyncMappingKernelManager):
     """A kernel manager that runs at most ``max_kernels`` kernels and then answers 503."""
@@ -137,11 +317,21 @@ class CappedKernelManager(AsyncMappingKernelManager):
              "shut down at the next culling pass (page loads without JavaScript -- scripts, link "
              "previews, crawlers -- would otherwise hold a kernel until the idle culler); 0: never.")
 
+    tie_to_page = Bool(
+        False,
+        help="Tie each kernel to the session cookie of the page it was handed to: its websocket, "
+             "its REST model and its shutdown then need that cookie (set by the app's own Voila, "
+             ":class:`saucer_edu.serving.voila_app.SaucerVoila`; JupyterHub authenticates itself).")
+
     def __init__(self, **kwargs) -> None:
         super().__init__(**kwargs)
         self._reserved: set[str] = set()
         self._started_at: dict[str, float] = {}
         self._connected_once: set[str] = set()
+        self._owner: dict[str, str] = {}  #: kernel id -> session token of its page
+        self._preheated: set[str] = set()  #: kernels started for the preheated pool
+        self._request_info_sent: set[str] = set()  #: pool kernels whose page info was delivered
+        self._rendering: set[str] = set()  #: kernels handed to a page that is still being sent
         self._refill_scheduled = False
         self._stopping = False
         self.refused = 0  #: page requests answered with the "server full" page
@@ -173,6 +363,8 @@ class CappedKernelManager(AsyncMappingKernelManager):
         try:
             kid = await super().start_kernel(*args, kernel_id=kid, **kwargs)
             self._started_at[kid] = time.monotonic()
+            if (kwargs.get("env") or {}).get("VOILA_PREHEAT") == "True":
+                self._preheated.add(kid)
             return kid
         finally:
             self._reserved.discard(kid)
@@ -181,11 +373,62 @@ class CappedKernelManager(AsyncMappingKernelManager):
         """A websocket connected to ``kernel_id`` (called by :class:`GuardedWebsocketConnection`)."""
         self._connected_once.add(kernel_id)
 
+    # ------------------------------------------------------------------ owners
+    def handed_to_page(self, kernel_id: str, token: str) -> None:
+        """``kernel_id`` was given to a page whose session cookie is ``token``: from now on only
+        that cookie reaches the kernel (with :attr:`tie_to_page`), and the page has
+        :attr:`unconnected_timeout` seconds to connect its websocket."""
+        self._owner[kernel_id] = token
+        self._rendering.add(kernel_id)  # not culled as unconnected while the page is sent
+
+    def page_delivered(self, kernel_id: str) -> None:
+        """The page of ``kernel_id`` has been sent (the response finished): its script has
+        :attr:`unconnected_timeout` seconds from now to connect the websocket. (Under load the
+        app's page takes longer to run and send than that: timed from the hand-out, a class
+        arriving at once lost its kernels.)"""
+        self._rendering.discard(kernel_id)
+        if kernel_id not in self:
+            return
+        self._started_at[kernel_id] = time.monotonic()
+        if self.unconnected_timeout > 0:
+            asyncio.get_running_loop().call_later(
+                self.unconnected_timeout + 0.1,
+                lambda: asyncio.ensure_future(self._shutdown_if_unconnected(kernel_id)))
+
+    async def _shutdown_if_unconnected(self, kernel_id: str) -> None:
+        started = self._started_at.get(kernel_id)
+        if (started is not None and kernel_id in self and kernel_id not in self._connected_once
+                and kernel_id not in self._rendering
+                and time.monotonic() - started >= self.unconnected_timeout):
+            self._started_at.pop(kernel_id, None)  # once: not again at the next check
+            self.log.warning("Shutting down kernel %s: no page connected to it within %g s",
+                             kernel_id, self.unconnected_timeout)
+            await self.shutdown_kernel(kernel_id)
+
+    def owner_ok(self, kernel_id: str, token: str | None) -> bool:
+        """Whether a request with session cookie ``token`` may use ``kernel_id``: always
+        without :attr:`tie_to_page`; otherwise only the cookie of the page the kernel was handed to."""
+        if not self.tie_to_page:
+            return True
+        owner = self._owner.get(kernel_id)
+        return bool(owner and token) and hmac.compare_digest(owner.encode(), str(token).encode())
+
+    def request_info_allowed(self, kernel_id: str) -> bool:
+        """Whether ``kernel_id`` may wait at ``voila/query/<kernel_id>`` for its page's request
+        info: a running kernel of the preheated pool whose info has not been delivered yet."""
+        return (kernel_id in self._preheated and kernel_id in self
+                and kernel_id not in self._request_info_sent)
+
+    def request_info_sent(self, kernel_id: str) -> None:
+        self._request_info_sent.add(kernel_id)
+
     async def cull_kernel_if_idle(self, kernel_id):
         # Voila's subclass returns before this for the kernels of its preheated pool
         started = self._started_at.get(kernel_id)
         if (self.unconnected_timeout > 0 and started is not None and kernel_id not in self._connected_once
+                and kernel_id not in self._rendering
                 and time.monotonic() - started > self.unconnected_timeout and kernel_id in self):
+            self._started_at.pop(kernel_id, None)  # once: not again at the next check
             self.log.warning("Shutting down kernel %s: no page connected to it within %g s",
                              kernel_id, self.unconnected_timeout)
             await self.shutdown_kernel(kernel_id)
@@ -208,6 +451,11 @@ class CappedKernelManager(AsyncMappingKernelManager):
         km = super().remove_kernel(kernel_id)  # also called for a kernel that died
         self._started_at.pop(kernel_id, None)
         self._connected_once.discard(kernel_id)
+        self._owner.pop(kernel_id, None)
+        self._rendering.discard(kernel_id)
+        self._preheated.discard(kernel_id)
+        self._request_info_sent.discard(kernel_id)
+        OncePerKernelRequestInfoHandler.kernel_gone(kernel_id)
         self._kernel_gone()
         return km
 
@@ -266,10 +514,64 @@ def frame_is_sane(frame: bytes, v1: bool) -> bool:
         and offsets[0] >= n_len * (n + 1)
 
 
+#: ``comm_open`` targets a browser may open: ipywidgets' front end asks for every model's
+#: state over this one. Widget models themselves (``jupyter.widget``) are created by the
+#: kernel only; one opened from the page would make the kernel build any widget asked for.
+CLIENT_COMM_TARGETS = frozenset({"jupyter.widget.control"})
+
+
+def client_comm_message(frame: bytes | str, v1: bool) -> tuple[str, dict] | None:
+    """``(msg_type, content)`` of a client frame that is a ``comm_open`` or ``comm_close``;
+    ``None`` for any other message. Only frames that name one of the two are parsed; one that
+    cannot be parsed gives ``("comm_open", {})`` (refused as a comm of no known target)."""
+    if isinstance(frame, str):
+        if "comm_open" not in frame and "comm_close" not in frame:
+            return None
+    elif b"comm_open" not in frame and b"comm_close" not in frame:
+        return None
+    try:
+        if isinstance(frame, str):
+            msg = json.loads(frame)
+            header, content = msg.get("header") or {}, msg.get("content") or {}
+        elif v1:
+            n = struct.unpack("<Q", frame[:8])[0]
+            if not 5 < n <= MAX_PARTS:
+                raise ValueError("not a message frame")
+            offs = struct.unpack("<" + "Q" * n, frame[8:8 * (n + 1)])
+            header = json.loads(frame[offs[1]:offs[2]])
+            content = json.loads(frame[offs[4]:offs[5]])
+        else:
+            n = struct.unpack("!I", frame[:4])[0]
+            if not 0 < n <= MAX_PARTS:
+                raise ValueError("not a message frame")
+            offs = [*struct.unpack("!" + "I" * n, frame[4:4 * (n + 1)]), len(frame)]
+            msg = json.loads(frame[offs[0]:offs[1]])
+            header, content = msg.get("header") or {}, msg.get("content") or {}
+    except (ValueError, struct.error, IndexError, TypeError, AttributeError):
+        return "comm_open", {}
+    if not isinstance(header, dict) or header.get("msg_type") not in ("comm_open", "comm_close"):
+        return None
+    return header["msg_type"], content if isinstance(content, dict) else {}
+
+
 class GuardedWebsocketConnection(ZMQChannelsWebsocketConnection):
     """Kernel websocket connection that drops malformed frames and keeps tracebacks away."""
 
     _live: weakref.WeakSet = weakref.WeakSet()
+    _by_kernel: dict[str, list] = {}  #: kernel id -> its open connections, oldest first
+    max_per_kernel = Integer(
+        2, config=True,
+        help="Most websockets open to one kernel at once; a new one closes the oldest. Each holds "
+             "four ZMQ sockets: without a limit one page opening hundreds exhausts the server's "
+             "file descriptors and every new student's websocket fails.")
+
+    async def prepare(self):
+        km = self.multi_kernel_manager
+        owner_ok = getattr(km, "owner_ok", None)
+        if owner_ok is not None and not owner_ok(self.kernel_id, session_token(self.websocket_handler)):
+            self.log.warning("Refused a websocket to kernel %s: not the cookie of its page", self.kernel_id)
+            raise web.HTTPError(404)
+        return await super().prepare()
 
     @classmethod
     def kernel_ended(cls, kernel_id: str) -> None:
@@ -294,6 +596,16 @@ class GuardedWebsocketConnection(ZMQChannelsWebsocketConnection):
 
     def connect(self):
         GuardedWebsocketConnection._live.add(self)
+        mine = GuardedWebsocketConnection._by_kernel.setdefault(self.kernel_id, [])
+        mine.append(self)
+        while self.max_per_kernel > 0 and len(mine) > self.max_per_kernel:
+            oldest = mine.pop(0)
+            self.log.warning("Kernel %s: more than %d websockets, the oldest closed",
+                             self.kernel_id, self.max_per_kernel)
+            try:
+                oldest.websocket_handler.close(1008, "a newer connection to this session was opened")
+            except Exception:  # noqa: BLE001 - closing already
+                pass
         mark = getattr(self.multi_kernel_manager, "connected", None)
         if mark is not None:
             mark(self.kernel_id)
@@ -306,11 +618,37 @@ class GuardedWebsocketConnection(ZMQChannelsWebsocketConnection):
             pass
         return super().connect()
 
+    def disconnect(self):
+        mine = GuardedWebsocketConnection._by_kernel.get(self.kernel_id, [])
+        if self in mine:
+            mine.remove(self)
+        if not mine:
+            GuardedWebsocketConnection._by_kernel.pop(self.kernel_id, None)
+        return super().disconnect()
+
     def handle_incoming_message(self, incoming_msg) -> None:
-        if isinstance(incoming_msg, bytes) and not frame_is_sane(incoming_msg, self.subprotocol == V1):
+        v1 = self.subprotocol == V1
+        if isinstance(incoming_msg, bytes) and not frame_is_sane(incoming_msg, v1):
             self.log.warning("Dropped a malformed binary frame (%d bytes) for kernel %s",
                              len(incoming_msg), self.kernel_id)
             return None
+        comm = client_comm_message(incoming_msg, v1)
+        if comm is not None:
+            kind, content = comm
+            comm_id, target = content.get("comm_id"), content.get("target_name")
+            opened = self.__dict__.setdefault("_client_comms", set())
+            if kind == "comm_open" and target in CLIENT_COMM_TARGETS and isinstance(comm_id, str):
+                if len(opened) >= 64:  # a page opens one; a loop opening more is refused
+                    self.log.warning("Dropped a comm_open from the browser for kernel %s: too many "
+                                     "open", self.kernel_id)
+                    return None
+                opened.add(comm_id)
+            elif kind == "comm_close" and comm_id in opened:
+                opened.discard(comm_id)
+            else:  # a widget model, an unknown target, or a comm the browser did not open
+                self.log.warning("Dropped a %s from the browser (target %r) for kernel %s", kind,
+                                 str(target)[:80], self.kernel_id)
+                return None
         return super().handle_incoming_message(incoming_msg)
 
     def handle_outgoing_message(self, stream, outgoing_msg) -> None:
