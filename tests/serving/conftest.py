@@ -16,6 +16,7 @@ import concurrent.futures
 import contextlib
 import importlib.util
 import os
+import re
 import signal
 import sys
 import time
@@ -30,9 +31,10 @@ if importlib.util.find_spec("saucer_edu") is None:  # not installed: use the sou
     sys.path.insert(0, str(ROOT / "src"))
 
 from saucer_edu.serving.client import expected_readouts  # noqa: E402
-from saucer_edu.serving.launch import voila_server  # noqa: E402
+from saucer_edu.serving.launch import free_port, voila_server  # noqa: E402
 
 OUTPUT = Path(__file__).resolve().parent / "output"
+POOL_RE = re.compile(r"Kernel pool of .* ready: (\d+) of \d+")
 
 
 def unavailable(reason: str) -> None:
@@ -83,6 +85,22 @@ class Server:
             n = len(self.kernels())
         return n
 
+    def pool_ready(self) -> int:
+        """Preheated kernels that have run the notebook and wait for a page, as the server's
+        last ``Kernel pool of ... ready: N of M`` line says (0 before the first)."""
+        found = POOL_RE.findall(self.log_text())
+        return int(found[-1]) if found else 0
+
+    def wait_pool(self, pred=lambda n: n >= 1, timeout: float = 120.0) -> int:
+        """Wait until ``pred(pool_ready())``; returns the last count. The server logs the
+        line whenever the count changes (a pool kernel ready, handed to a page, gone)."""
+        end = time.monotonic() + timeout
+        n = self.pool_ready()
+        while not pred(n) and time.monotonic() < end:
+            time.sleep(0.2)
+            n = self.pool_ready()
+        return n
+
     def log_text(self) -> str:
         try:
             return self.log.read_text(errors="replace")
@@ -108,10 +126,7 @@ def serve(notebook: str = "apps/saucer.ipynb", *args: str, name: str = "voila", 
     with voila_server(notebook, *args, cwd=ROOT, log=log) as url:
         server = Server(url, _process_on_port(int(url.rstrip("/").rsplit(":", 1)[1])), log)
         if pool:
-            server.wait_kernels(lambda n: n >= 1, 60)
-            end = time.monotonic() + 60
-            while "is filled with" not in server.log_text() and time.monotonic() < end:
-                time.sleep(0.2)
+            server.wait_pool(lambda n: n >= 1, 120)
         yield server
 
 
@@ -173,10 +188,16 @@ def faulty_server():
 
 @pytest.fixture
 def context(browser):
-    """A fresh browser context whose requests to anything but loopback are refused."""
-    ctx = browser.new_context(viewport={"width": 1200, "height": 900})
-    ctx.route(lambda url: not url.startswith(("http://127.0.0.1:", "ws://127.0.0.1:", "data:", "blob:")),
-              lambda route: route.abort())
+    """A fresh browser context whose requests to anything but 127.0.0.1 fail.
+
+    They go to a proxy on a closed port; 127.0.0.1, where the servers of the tests listen,
+    is reached directly (``bypass``).
+    No request interception (``route``): an intercepted request waits for this process to
+    let it through, and the page's unload beacon (which gives a closed tab's kernel back)
+    was lost when its page closed before that, on a loaded machine."""
+    ctx = browser.new_context(viewport={"width": 1200, "height": 900},
+                              proxy={"server": f"http://127.0.0.1:{free_port()}",
+                                     "bypass": "127.0.0.1"})
     ctx.set_default_timeout(60_000)
     yield ctx
     ctx.close()

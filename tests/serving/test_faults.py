@@ -10,7 +10,6 @@
 
 from __future__ import annotations
 
-import asyncio
 import re
 import signal
 import time
@@ -138,14 +137,12 @@ def test_a_full_server_answers_with_a_server_full_page_and_frees_places():
                "--CappedKernelManager.full_wait=1", name="full") as server:
         async def go():
             a = await WidgetSession.open(server.url)  # the pool's kernel; the pool refills (2)
-            server.wait_kernels(lambda n: n == 2, 60)
-            await asyncio.sleep(2)
+            assert server.wait_pool(lambda n: n == 1) == 1, "the pool did not refill"
             b = await WidgetSession.open(server.url)  # the refilled one; no refill (cap)
             with pytest.raises(PageError) as full:
                 await WidgetSession.open(server.url)
             await a.close()  # a tab closes: a place again, the pool refills
-            server.wait_kernels(lambda n: n == 2, 60)
-            await asyncio.sleep(2)
+            assert server.wait_pool(lambda n: n == 1) == 1, "the pool did not refill"
             c = await WidgetSession.open(server.url)
             await b.close()
             await c.close()
@@ -175,7 +172,8 @@ def test_server_full_page_is_shown_to_a_browser(context):
 # --------------------------------------------------------------------------- leaks, culling
 @pytest.mark.browser
 def test_closed_tabs_give_their_kernels_back(app_server, context):
-    base = app_server.wait_kernels(lambda n: n == 1, 60)
+    assert app_server.wait_pool(lambda n: n == 1) == 1  # the state the test ends in, too
+    base = len(app_server.kernels())
     pages = [context.new_page() for _ in range(10)]
     for p in pages:  # ten students open the link at the same moment
         p.goto(app_server.url, wait_until="commit")

@@ -54,6 +54,7 @@ import tracemalloc
 import weakref
 from functools import partial
 
+from jupyter_server._tz import utcnow
 from jupyter_server.auth.identity import PasswordIdentityProvider, User
 from jupyter_server.services.kernels.connection.channels import ZMQChannelsWebsocketConnection
 from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager, ServerKernelManager
@@ -273,6 +274,10 @@ class OncePerKernelRequestInfoHandler(RequestInfoSocketHandler):
         payload = RequestInfoSocketHandler._cache.pop(kernel_id, None)
         if payload is not None:
             self.write_message(payload)
+            return
+        waiting = getattr(self._manager(), "request_info_waiting", None)
+        if waiting is not None:
+            waiting(kernel_id)
 
     def write_message(self, message, binary: bool = False):
         kernel_id = getattr(self, "_kernel_id", None)
@@ -334,7 +339,14 @@ class CappedKernelManager(AsyncMappingKernelManager):
         self._rendering: set[str] = set()  #: kernels handed to a page that is still being sent
         self._refill_scheduled = False
         self._stopping = False
+        self._seen: dict[str, float] = {}  #: session token -> its last finished request [s]
+        self._ready: set[str] = set()  #: pool kernels that have run the notebook
+        self._pool_of: dict[str, str] = {}  #: pool kernel id -> its notebook
         self.refused = 0  #: page requests answered with the "server full" page
+        if hasattr(self, "_initialize") and "fill_if_needed" not in self.__dict__:
+            # Voila's preheating subclass: watch each pool entry until its kernel is ready
+            fill = self.fill_if_needed
+            self.fill_if_needed = lambda *a, **kw: self._watch_pools(fill(*a, **kw))
 
     # ------------------------------------------------------------------ counting
     def kernel_count(self) -> int:
@@ -373,6 +385,66 @@ class CappedKernelManager(AsyncMappingKernelManager):
         """A websocket connected to ``kernel_id`` (called by :class:`GuardedWebsocketConnection`)."""
         self._connected_once.add(kernel_id)
 
+    # ------------------------------------------------------------------ pool readiness
+    def _watch_pools(self, result=None):
+        """Give every pool entry not yet watched a callback that logs, once its kernel has run
+        the notebook (or up to the cell that waits for its page's request), how many pool
+        kernels are ready (``Kernel pool of NAME ready: N of M``):
+        what a test or an operator waits for before the next page gets a preheated kernel at
+        once. (Voila's own "is filled" line comes when the kernels have started, before they
+        run the notebook, and also when a refill failed.)"""
+        for name, pool in getattr(self, "_pools", {}).items():
+            for task in pool:
+                if not getattr(task, "_saucer_watched", False):
+                    task._saucer_watched = True
+                    task.add_done_callback(partial(self._pool_entry_started, name))
+        return result
+
+    def _pool_entry_started(self, name: str, task: asyncio.Future) -> None:
+        if task.cancelled() or task.exception() is not None:
+            return
+        content = task.result()
+        render = content.get("task") if isinstance(content, dict) else None
+        kernel_id = content.get("kernel_id") if isinstance(content, dict) else None
+        if render is None or kernel_id is None:
+            return
+
+        self._pool_of[kernel_id] = name
+
+        def rendered(done: asyncio.Future) -> None:
+            if not done.cancelled() and done.exception() is None:
+                self._pool_kernel_ready(kernel_id)
+
+        render.add_done_callback(rendered)
+
+    def _pool_kernel_ready(self, kernel_id: str) -> None:
+        """A pool kernel has run its notebook, or up to the cell that waits for its page's
+        request (the app's ``page_query_string``, at ``voila/query/<kernel id>``)."""
+        # a kernel handed to a page before that is no longer the pool's
+        name = self._pool_of.get(kernel_id)
+        if name is None or kernel_id not in self or kernel_id in self._owner or kernel_id in self._ready:
+            return
+        self._ready.add(kernel_id)
+        self._log_pool(name)
+
+    def request_info_waiting(self, kernel_id: str) -> None:
+        """A pool kernel waits at ``voila/query/<kernel_id>`` for its page's request: it has
+        run the notebook up to that cell (called by :class:`OncePerKernelRequestInfoHandler`)."""
+        self._pool_kernel_ready(kernel_id)
+
+    def pool_ready(self, name: str) -> int:
+        """Kernels of the pool of notebook ``name`` that have run the notebook and wait for a page."""
+        ids = set()
+        for task in getattr(self, "_pools", {}).get(name, ()):
+            if task.done() and not task.cancelled() and task.exception() is None:
+                ids.add(task.result().get("kernel_id"))
+        return len(ids & self._ready)
+
+    def _log_pool(self, name: str) -> None:
+        size = self.kernel_pools_config.get(name, self.kernel_pools_config.get("default", {})) \
+            .get("pool_size", 0) if hasattr(self, "kernel_pools_config") else 0
+        self.log.info("Kernel pool of %s ready: %d of %d", name, self.pool_ready(name), size)
+
     # ------------------------------------------------------------------ owners
     def handed_to_page(self, kernel_id: str, token: str) -> None:
         """``kernel_id`` was given to a page whose session cookie is ``token``: from now on only
@@ -380,30 +452,67 @@ class CappedKernelManager(AsyncMappingKernelManager):
         :attr:`unconnected_timeout` seconds to connect its websocket."""
         self._owner[kernel_id] = token
         self._rendering.add(kernel_id)  # not culled as unconnected while the page is sent
+        self._seen[token] = time.monotonic()
+        self._ready.discard(kernel_id)
+        # idle from now on: a preheated kernel may have waited in the pool for longer than the
+        # idle timeout, and the culler would take it from the student who just got it
+        kernel = self._kernels.get(kernel_id)
+        if kernel is not None:
+            kernel.last_activity = utcnow()
+        for name in getattr(self, "_pools", {}):
+            self._log_pool(name)
 
     def page_delivered(self, kernel_id: str) -> None:
         """The page of ``kernel_id`` has been sent (the response finished): its script has
-        :attr:`unconnected_timeout` seconds from now to connect the websocket. (Under load the
-        app's page takes longer to run and send than that: timed from the hand-out, a class
-        arriving at once lost its kernels.)"""
+        :attr:`unconnected_timeout` seconds from now to connect the websocket, or to show that
+        it is still loading (:meth:`session_active`). (Under load the app's page takes longer
+        to run and send than that: timed from the hand-out, a class arriving at once lost its
+        kernels.)"""
         self._rendering.discard(kernel_id)
         if kernel_id not in self:
             return
         self._started_at[kernel_id] = time.monotonic()
+        self._schedule_unconnected_check(kernel_id, self.unconnected_timeout)
+
+    def session_active(self, token: str | None) -> None:
+        """A request with session cookie ``token`` finished (the page's scripts, styles,
+        widget code, ...): a page of that browser is still loading, so its kernels that no
+        websocket has reached yet get :attr:`unconnected_timeout` seconds from now. On a loaded
+        server ten tabs opened at once take longer than that to load their scripts; a page
+        load without JavaScript (a script, a link preview) asks for nothing more."""
+        if token is not None and token in self._seen:
+            self._seen[token] = time.monotonic()
+
+    def _schedule_unconnected_check(self, kernel_id: str, delay: float) -> None:
         if self.unconnected_timeout > 0:
             asyncio.get_running_loop().call_later(
-                self.unconnected_timeout + 0.1,
+                max(0.0, delay) + 0.1,
                 lambda: asyncio.ensure_future(self._shutdown_if_unconnected(kernel_id)))
 
-    async def _shutdown_if_unconnected(self, kernel_id: str) -> None:
+    def _unconnected_silence(self, kernel_id: str) -> float | None:
+        """Seconds since the page of an unconnected kernel was delivered or its browser last
+        asked for anything; ``None`` for a kernel a websocket has reached (or not yet handed
+        over, or still being sent)."""
         started = self._started_at.get(kernel_id)
-        if (started is not None and kernel_id in self and kernel_id not in self._connected_once
-                and kernel_id not in self._rendering
-                and time.monotonic() - started >= self.unconnected_timeout):
-            self._started_at.pop(kernel_id, None)  # once: not again at the next check
-            self.log.warning("Shutting down kernel %s: no page connected to it within %g s",
-                             kernel_id, self.unconnected_timeout)
-            await self.shutdown_kernel(kernel_id)
+        if (started is None or kernel_id not in self or kernel_id in self._connected_once
+                or kernel_id in self._rendering):
+            return None
+        return time.monotonic() - max(started, self._seen.get(self._owner.get(kernel_id, ""), 0.0))
+
+    async def _shutdown_if_unconnected(self, kernel_id: str) -> bool:
+        """Shut ``kernel_id`` down if it is unconnected and its page silent for
+        :attr:`unconnected_timeout`; otherwise check again when that could be the case."""
+        silence = self._unconnected_silence(kernel_id)
+        if silence is None or self.unconnected_timeout <= 0:
+            return False
+        if silence < self.unconnected_timeout:
+            self._schedule_unconnected_check(kernel_id, self.unconnected_timeout - silence)
+            return False
+        self._started_at.pop(kernel_id, None)  # once: not again at the next check
+        self.log.warning("Shutting down kernel %s: no page connected to it within %g s",
+                         kernel_id, self.unconnected_timeout)
+        await self.shutdown_kernel(kernel_id)
+        return True
 
     def owner_ok(self, kernel_id: str, token: str | None) -> bool:
         """Whether a request with session cookie ``token`` may use ``kernel_id``: always
@@ -423,15 +532,11 @@ class CappedKernelManager(AsyncMappingKernelManager):
         self._request_info_sent.add(kernel_id)
 
     async def cull_kernel_if_idle(self, kernel_id):
-        # Voila's subclass returns before this for the kernels of its preheated pool
-        started = self._started_at.get(kernel_id)
-        if (self.unconnected_timeout > 0 and started is not None and kernel_id not in self._connected_once
-                and kernel_id not in self._rendering
-                and time.monotonic() - started > self.unconnected_timeout and kernel_id in self):
-            self._started_at.pop(kernel_id, None)  # once: not again at the next check
-            self.log.warning("Shutting down kernel %s: no page connected to it within %g s",
-                             kernel_id, self.unconnected_timeout)
-            await self.shutdown_kernel(kernel_id)
+        # Voila's subclass returns before this for the kernels of its preheated pool. A kernel
+        # handed to a page that has not connected yet is the unconnected rule's, not the idle
+        # culler's: its page may still be loading (its idle time starts at the hand-out).
+        if kernel_id in self._rendering or self._unconnected_silence(kernel_id) is not None:
+            await self._shutdown_if_unconnected(kernel_id)
             return None
         return await super().cull_kernel_if_idle(kernel_id)
 
@@ -455,6 +560,11 @@ class CappedKernelManager(AsyncMappingKernelManager):
         self._rendering.discard(kernel_id)
         self._preheated.discard(kernel_id)
         self._request_info_sent.discard(kernel_id)
+        self._ready.discard(kernel_id)
+        self._pool_of.pop(kernel_id, None)
+        owners = set(self._owner.values())
+        for token in [t for t in self._seen if t not in owners]:
+            del self._seen[token]
         OncePerKernelRequestInfoHandler.kernel_gone(kernel_id)
         self._kernel_gone()
         return km
@@ -492,6 +602,7 @@ class CappedKernelManager(AsyncMappingKernelManager):
                 self.fill_if_needed(delay=0, notebook_name=name)
             except Exception:  # noqa: BLE001 - upkeep must never break a shutdown
                 self.log.exception("could not refill the kernel pool of %s", name)
+            self._log_pool(name)
 
 
 def frame_is_sane(frame: bytes, v1: bool) -> bool:

@@ -206,6 +206,16 @@ class SaucerVoila(Voila):
             return listen(port, address, **kwargs)
 
         self.app.listen = with_timeouts
+        # every finished request of a page's browser tells the kernel manager that the page
+        # is still loading (see CappedKernelManager.session_active)
+        log_request = self.app.log_request
+        active = getattr(self.kernel_manager, "session_active", None)
+        if active is not None:
+            def log_and_note(handler: web.RequestHandler) -> None:
+                active(session_token(handler))
+                log_request(handler)
+
+            self.app.log_request = log_and_note
         super().listen()
 
 
