@@ -41,9 +41,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 sys.path.insert(0, str(ROOT / "tests" / "serving"))
 
+from class_load import one_change, percentile, phi_hat_values  # noqa: E402
+from widget_client import WidgetSession, expected_readouts  # noqa: E402
+
 from conftest import serve  # noqa: E402
-from saucer_edu.serving.client import WidgetSession, expected_readouts  # noqa: E402
-from saucer_edu.serving.load import one_change, percentile, phi_hat_values  # noqa: E402
 
 MiB = 2**20
 

@@ -22,8 +22,8 @@ import pytest
 from test_app import READY
 
 from saucer_edu import app
+from saucer_edu import state as st
 from saucer_edu.serving import launch
-from saucer_edu.serving.client import expected_readouts
 
 pytestmark = pytest.mark.browser
 
@@ -114,7 +114,7 @@ def _check_app(page_factory, url: str, foreign_extensions_allowed: bool = False)
     pg = page_factory(viewport={"width": 1400, "height": 1000})
     pg.goto(url)
     pg.wait_for_function(READY, timeout=90_000)
-    want = expected_readouts()  # the library's values for the default state
+    want = st.readout_texts(st.evaluate(st.AppState()))  # the library's values for the default state
     for name in ("mean-speed", "mean-velocity", "energy-ratio", "Lambda"):
         assert pg.inner_text(f".saucer-{name}") == want[name], name
     assert int(pg.get_attribute(".saucer-view", "data-draws")) > 0

@@ -30,7 +30,8 @@ ROOT = Path(__file__).resolve().parents[2]
 if importlib.util.find_spec("saucer_edu") is None:  # not installed: use the source tree
     sys.path.insert(0, str(ROOT / "src"))
 
-from saucer_edu.serving.client import expected_readouts  # noqa: E402
+from widget_client import expected_readouts  # noqa: E402
+
 from saucer_edu.serving.launch import free_port, voila_server  # noqa: E402
 
 OUTPUT = Path(__file__).resolve().parent / "output"

@@ -22,9 +22,9 @@ import psutil
 import pytest
 from tornado.httpclient import AsyncHTTPClient, HTTPClientError, HTTPRequest
 from tornado.websocket import websocket_connect
+from widget_client import WidgetSession, expected_readouts, kernel_id_from_page
 
 from conftest import run, serve
-from saucer_edu.serving.client import WidgetSession, expected_readouts, kernel_id_from_page
 
 
 @pytest.fixture(scope="module")

@@ -16,9 +16,9 @@ import time
 import urllib.request
 
 import pytest
+from widget_client import PageError, WidgetSession, expected_readouts
 
 from conftest import alive, run, serve, type_phi_hat
-from saucer_edu.serving.client import PageError, WidgetSession, expected_readouts
 
 KERNEL_ID_JS = "JSON.parse(document.getElementById('jupyter-config-data').textContent).kernelId"
 

@@ -1,7 +1,7 @@
 """Property-based fuzzing of the served app over the widget protocol (hypothesis).
 
 Each test case is one app session (a page's kernel, driven by
-:class:`saucer_edu.serving.client.WidgetSession`) that receives a random sequence of widget
+:class:`widget_client.WidgetSession`) that receives a random sequence of widget
 messages: updates of any model id (the app's or made up) with any trait and any JSON value --
 NaN, infinities, huge integers, nested containers, megabyte strings -- with or without binary
 buffers and buffer paths; custom messages, unknown methods, malformed ``data``; and, mixed in,
@@ -38,9 +38,9 @@ import threading
 import pytest
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as hs
+from widget_client import WidgetSession, expected_readouts, parse_readouts
 
 from saucer_edu import state as st
-from saucer_edu.serving.client import WidgetSession, expected_readouts, parse_readouts
 
 SESSIONS = int(os.environ.get("SAUCER_FUZZ_SESSIONS", "6"))
 #: shrinking replays a failing session many times (minutes against a server): off unless asked

@@ -7,8 +7,9 @@ Latencies are printed, never asserted (figures belong to docs/performance.md).
 
 from __future__ import annotations
 
+from class_load import run_load
+
 from conftest import run
-from saucer_edu.serving.load import run_load
 
 SESSIONS, CHANGES = 4, 10
 

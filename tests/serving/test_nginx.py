@@ -23,9 +23,9 @@ import time
 from pathlib import Path
 
 import pytest
+from widget_client import WidgetSession, expected_readouts
 
 from conftest import OUTPUT, ROOT, run, serve, type_phi_hat, unavailable
-from saucer_edu.serving.client import WidgetSession, expected_readouts
 from saucer_edu.serving.launch import free_port
 
 GUIDE = ROOT / "docs" / "deploy.md"

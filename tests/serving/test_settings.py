@@ -252,7 +252,8 @@ def test_the_log_filter_lets_a_burst_through_then_counts_what_it_leaves_out():
 
 @pytest.mark.parametrize("v1", [True, False], ids=["v1", "legacy"])
 def test_comm_messages_are_recognised_in_both_protocols(v1):
-    from saucer_edu.serving.client import _encode_v1
+    from widget_client import _encode_v1
+
     from saucer_edu.serving.server import client_comm_message
 
     def frame(msg_type, content):

@@ -16,9 +16,10 @@ import time
 import urllib.request
 from pathlib import Path
 
+from widget_client import WidgetSession, expected_readouts
+
 from conftest import run
 from saucer_edu.dashboards.exports import MIN_INTERVAL
-from saucer_edu.serving.client import WidgetSession, expected_readouts
 
 MB = "x" * 2**20
 BAD_SLIDER = [99.0, -1e9, None, "NaN", "inf", "-Infinity", "1e400", [1, 2], {"a": 1}, True, MB]

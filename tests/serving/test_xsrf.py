@@ -21,9 +21,9 @@ import uuid
 from urllib.parse import urlencode
 
 import pytest
+from widget_client import WidgetSession, kernel_id_from_page
 
 from conftest import run, type_phi_hat
-from saucer_edu.serving.client import WidgetSession, kernel_id_from_page
 
 KERNEL_ID_JS = "JSON.parse(document.getElementById('jupyter-config-data').textContent).kernelId"
 EVIL = "http://evil.example"

@@ -5,9 +5,13 @@
   that keeps tracebacks and malformed frames away (both named in ``voila.json``).
 * :mod:`saucer_edu.serving.kernel` runs in each student's kernel: errors raised inside
   widget callbacks become a short message in the app instead of a traceback.
-* :mod:`saucer_edu.serving.client` drives a served app over the kernel websocket (the widget
-  protocol, no browser): ``python -m saucer_edu.serving.client URL`` checks a deployment.
-* :mod:`saucer_edu.serving.load` runs many such sessions at once (tests, benchmarks).
+* :mod:`saucer_edu.serving.lean_kernel` starts each student's kernel (no debugger, a memory
+  limit, and -- opted into in ``voila.json`` -- the ipykernel tunings of
+  :mod:`saucer_edu.adapters.ipykernel`).
+
+The client that drives a served app over the widget protocol (tests, benchmarks, checking a
+deployment) is test tooling and lives with the serving tests (``tests/serving/widget_client.py``,
+``tests/serving/class_load.py``), not in the package.
 
 Nothing here is imported by ``import saucer_edu`` or by :mod:`saucer_edu.dashboards`: the app
 notebook (``apps/saucer.ipynb``) wires :mod:`~saucer_edu.serving.kernel` into the app.

@@ -6,7 +6,7 @@ readouts of the previous one have arrived (ipywidgets' front end keeps at most o
 per model in flight), optionally after a pause. Every readout is compared with
 :func:`saucer_edu.state.evaluate`.
 
-    python -m saucer_edu.serving.load http://127.0.0.1:8866/ --sessions 4 --changes 10
+    python tests/serving/class_load.py http://127.0.0.1:8866/ --sessions 4 --changes 10
 
 Point it only at a server you run: it starts one kernel per session.
 """
@@ -20,7 +20,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-from .client import WidgetSession, expected_readouts, parse_readouts
+from widget_client import WidgetSession, expected_readouts, parse_readouts
 
 __all__ = ["SessionResult", "LoadResult", "run_load", "one_change", "percentile", "phi_hat_values"]
 

@@ -441,7 +441,7 @@ def parse_readouts(markup: str) -> dict[str, str]:
 def expected_readouts(**params: object) -> dict[str, str]:
     """The readouts the app must show for these parameters: :func:`saucer_edu.state.readout_texts`
     of :func:`saucer_edu.state.evaluate` (the text the dashboard shows, formatted in one place)."""
-    from .. import state as st
+    from saucer_edu import state as st
 
     return st.readout_texts(st.evaluate(st.AppState().replace(**params)))
 
