@@ -51,8 +51,20 @@ upgrade() {
   cp uv.lock build/uv.lock.before
   cp binder/requirements.txt build/requirements.txt.before
   lock --upgrade
+  # first the framework internals the app relies on (tests/adapters): when a new version
+  # changed them, say which and stop, before the long suite
+  if ! (setup && "$VENV/bin/python" -m pytest tests/adapters -q -p no:cacheprovider); then
+    echo "" >&2
+    echo "upgrade stopped: a new framework version changed internals saucer_edu relies on" >&2
+    echo "(the failures above name the package, its version and the internal; the adapters" >&2
+    echo "are in src/saucer_edu/adapters/). The previous lock is restored." >&2
+    cp build/uv.lock.before uv.lock
+    cp build/requirements.txt.before binder/requirements.txt
+    setup
+    return 1
+  fi
   # the tests in a process of their own: `set -e` holds there (it does not inside an `if`)
-  if setup && bash ./run.sh test; then
+  if bash ./run.sh test; then
     echo "uv.lock upgraded and tested: review 'git diff uv.lock binder/requirements.txt' and commit"
   else
     echo "tests failed with the upgraded lock: the previous lock is restored" >&2

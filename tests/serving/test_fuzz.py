@@ -15,6 +15,8 @@ a button). After each step and at the end of a session:
   range, step and type it was built with, each choice inside its options, each view's code
   (``_esm``, ``_css``) as built, and the share link names a valid state;
 * the kernel built no model the page opened, and every model of the app is still there;
+* a message larger than the server takes (``websocket_max_message_size``) closes the websocket
+  with 1009 and never reaches the kernel; the session goes on over a new websocket;
 * the readouts equal :func:`saucer_edu.state.evaluate` of the state the app shows in its share
   link (compared as numbers: the link has 6 significant digits).
 
@@ -38,8 +40,11 @@ import threading
 import pytest
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as hs
+from tornado.iostream import StreamClosedError
+from tornado.websocket import WebSocketClosedError
 from widget_client import WidgetSession, expected_readouts, parse_readouts
 
+from saucer_edu import app as st_app
 from saucer_edu import state as st
 
 SESSIONS = int(os.environ.get("SAUCER_FUZZ_SESSIONS", "6"))
@@ -47,6 +52,9 @@ SESSIONS = int(os.environ.get("SAUCER_FUZZ_SESSIONS", "6"))
 SHRINK = bool(os.environ.get("SAUCER_FUZZ_SHRINK"))
 STEPS = int(os.environ.get("SAUCER_FUZZ_STEPS", "50"))
 TIMEOUT = 60.0
+#: the largest message the server takes from a browser (``websocket_max_message_size`` of the
+#: shipped settings); a larger one closes the websocket (1009): the values below go beyond it
+MAX_MESSAGE = st_app.settings()["Voila"]["tornado_settings"]["websocket_max_message_size"]
 ABS_TOL = 1e-6  #: readouts compared with the share link's state (6 digits): absolute slack
 
 #: traits a control's model is built with and the browser must not be able to change
@@ -248,6 +256,7 @@ class AppSession:
         self.initial: dict[str, dict] = {}
         self.sent: list[str] = []
         self.page_comms: set[str] = set()  #: comm ids the page itself opened (comm_open rule)
+        self.oversized = 0  #: messages above the server's size limit (the websocket closed)
         self._remember()
         self.app_models = set(self.initial)  #: the models the app built
 
@@ -268,12 +277,33 @@ class AppSession:
     def _by_model(self, *names: str) -> list[str]:
         return [mid for mid in self._ids() if kind_of(self.s.models[mid]) in names]
 
-    def _send_update(self, mid: str, state: object, buffer_paths=None, buffers=None) -> None:
+    def _send(self, msg_type: str, content: dict, **kwargs) -> bool:
+        """Send one message; ``False`` if it was larger than the server takes
+        (``websocket_max_message_size``): then the server must have closed the websocket
+        with 1009 (message too big), the kernel never saw the message, and the session goes
+        on over a new websocket, as a page's reconnection would."""
+        try:
+            self._run(self.s.send(msg_type, content, **kwargs))
+        except (WebSocketClosedError, StreamClosedError):  # closed while the frame was written
+            if self.s.last_frame_size <= MAX_MESSAGE:
+                raise
+        if self.s.last_frame_size <= MAX_MESSAGE:
+            return True
+        with contextlib.suppress(ConnectionError):  # the close: no message matches
+            self._run(self.s.wait_for(lambda m: False, TIMEOUT))
+        assert self.s.closed and self.s.ws.close_code == 1009, (
+            f"a frame of {self.s.last_frame_size} B (limit {MAX_MESSAGE}) did not close the "
+            f"websocket with 1009: {self.s.close_reason or 'still open'}")
+        self.oversized += 1
+        self._run(self.s.connect())
+        return False
+
+    def _send_update(self, mid: str, state: object, buffer_paths=None, buffers=None) -> bool:
         self.sent.append(f"update {mid[:8]} {repr(state)[:120]}"
                          + (f" buffers={len(buffers)}" if buffers else ""))
-        self._run(self.s.send("comm_msg", {"comm_id": mid, "data": {
+        return self._send("comm_msg", {"comm_id": mid, "data": {
             "method": "update", "state": built(state), "buffer_paths": built(buffer_paths or [])}},
-            buffers=buffers))
+            buffers=buffers)
 
     # ---- rules: what the browser (or anyone with the page's kernel id) may send --------------
     def _model(self, data) -> str:
@@ -307,8 +337,8 @@ class AppSession:
             paths = [[pick(data, keys, "path") if data.draw(hs.booleans(), label="trait?") else
                       data.draw(hs.integers(0, 3) | hs.text(max_size=5), label="path")
                       for _ in range(data.draw(hs.integers(1, 3), label="depth"))] for _ in buffers]
-        self._send_update(mid, state, paths, buffers)
-        if before is None:
+        delivered = self._send_update(mid, state, paths, buffers)
+        if before is None or not delivered:
             return
         why = refusal(before, built(state), bool(buffers or paths))
         if not why:
@@ -349,7 +379,7 @@ class AppSession:
         else:  # an update whose state is not a dict
             body = {"method": "update", "state": data.draw(SCALARS | hs.lists(SCALARS, max_size=3))}
         self.sent.append(f"comm_msg {mid[:8]} {repr(body)[:120]}")
-        self._run(self.s.send("comm_msg", {"comm_id": mid, "data": built(body)}))
+        self._send("comm_msg", {"comm_id": mid, "data": built(body)})
 
     def comm_message(self, data) -> None:
         """A ``comm_open`` or ``comm_close`` from the page: a widget model of any kind and state
@@ -377,7 +407,7 @@ class AppSession:
                 self.page_comms.add(cid)
             self.sent.append(f"comm_open {cid[:8]} {target[:30]!r} {repr(state)[:80]}"
                              + (f" buffer {len(buffers[0])} B" if buffers else ""))
-            self._run(self.s.send("comm_open", content, metadata={"version": "2.1.0"}, buffers=buffers))
+            self._send("comm_open", content, metadata={"version": "2.1.0"}, buffers=buffers)
             return
         if kind == "close app":
             cid = pick(data, sorted(self.app_models), "app model")
@@ -386,7 +416,7 @@ class AppSession:
         else:
             cid = data.draw(hs.uuids().map(lambda u: u.hex), label="comm id")
         self.sent.append(f"comm_close {cid[:8]} ({kind})")
-        self._run(self.s.send("comm_close", {"comm_id": cid, "data": {}}))
+        self._send("comm_close", {"comm_id": cid, "data": {}})
 
     def student_move(self, data) -> None:
         """A move a control makes: the app must follow it."""

@@ -154,85 +154,8 @@ def test_lean_kernels_run_code_without_the_debugger_and_use_less_memory():
     assert uss[True] < uss[False] - 4, uss
 
 
-def test_a_lean_kernel_delivers_every_message_in_order_and_without_holding_it(tmp_path):
-    """The lean kernel wakes its IOPub thread once per loop step instead of once per message:
-    nothing is lost or reordered (400 messages of one step), and a message sent inside a long
-    computation still leaves at once (progress while the step runs), not when it ends.
-
-    No clock decides it: after each progress message the kernel's loop waits until the client
-    says it has that message (a file the client's hook writes). A message held back to the
-    step's end would make the loop wait for ever; it gives up after 60 s and says so."""
-    km, kc = _start_kernel(True)
-    try:
-        code = ("from IPython.display import display\n"
-                "import os, time\n"
-                f"d = {str(tmp_path)!r}\n"
-                "for i in range(400): display(i)\n"
-                "held = []\n"
-                "for i in range(4):\n"
-                "    display(f'progress {i}')\n"
-                "    t = time.monotonic()\n"
-                "    while not os.path.exists(os.path.join(d, f'got{i}')):\n"
-                "        if time.monotonic() - t > 60: held.append(i); break\n"
-                "print('held', held)\n")
-        shown: list[str] = []
-        printed: list[str] = []
-
-        def hook(m):
-            if m["msg_type"] == "display_data":
-                shown.append(m["content"]["data"]["text/plain"])
-                if "progress" in shown[-1]:
-                    i = shown[-1].strip("'").split()[-1]
-                    (tmp_path / f"got{i}").write_text("")
-            elif m["msg_type"] == "stream":
-                printed.append(m["content"]["text"])
-
-        reply = kc.execute_interactive(code, timeout=400, output_hook=hook)
-        assert reply["content"]["status"] == "ok"
-    finally:
-        kc.stop_channels()
-        km.shutdown_kernel(now=True)
-    assert shown == [str(i) for i in range(400)] + [f"'progress {i}'" for i in range(4)]
-    # every progress message reached the client while the kernel's loop was still running
-    assert "".join(printed).strip() == "held []", printed
-
-
-@pytest.mark.parametrize("widget_busy", [False, True])
-def test_a_lean_kernel_for_the_app_sends_idle_but_no_busy_for_a_widget_message(widget_busy):
-    """With the app's settings a widget message (``comm_msg``) is answered with ``idle`` only
-    (the front ends wait for it); running code still gets ``busy`` then ``idle``. Without
-    them (a JupyterLab behind the hub) a widget message gets both, as ipykernel sends them."""
-    assert app.settings()["LeanKernelManager"]["widget_busy"] is False
-    km, kc = _start_kernel(True, widget_busy=widget_busy)
-    try:
-        kc.execute_interactive("x = 1", timeout=60)
-        while True:  # drain what that request published
-            try:
-                kc.get_iopub_msg(timeout=0.5)
-            except Exception:  # noqa: BLE001 - queue.Empty: nothing more
-                break
-
-        def statuses(send) -> list[str]:
-            msg_id = send()
-            got = []
-            while "idle" not in got:
-                m = kc.get_iopub_msg(timeout=20)
-                if m["parent_header"].get("msg_id") == msg_id and m["msg_type"] == "status":
-                    got.append(m["content"]["execution_state"])
-            return got
-
-        def comm_msg() -> str:
-            msg = kc.session.msg("comm_msg", {"comm_id": "no-such-comm", "data": {}})
-            kc.shell_channel.send(msg)
-            return msg["header"]["msg_id"]
-
-        widget = ["busy", "idle"] if widget_busy else ["idle"]
-        assert statuses(comm_msg) == widget
-        assert statuses(lambda: kc.execute("y = 2")) == ["busy", "idle"]
-        assert statuses(comm_msg) == widget
-    finally:
-        kc.stop_channels()
-        km.shutdown_kernel(now=True)
+# what the ipykernel patches do (message order, no busy for widget messages):
+# tests/adapters/test_ipykernel_internals.py
 
 
 def test_the_log_filter_lets_a_burst_through_then_counts_what_it_leaves_out():

@@ -129,6 +129,7 @@ class WidgetSession:
     keep: int = 5000  #: most messages kept in :attr:`received` (a flood must not eat memory)
     dropped: int = 0  #: messages removed from the front of :attr:`received`
     _tracebacks: list[str] = field(default_factory=list)
+    last_frame_size: int = 0  #: bytes of the last frame :meth:`send` sent
 
     # ------------------------------------------------------------------ opening
     @classmethod
@@ -250,11 +251,13 @@ class WidgetSession:
         """Send one message; returns its ``msg_id``."""
         msg = self._msg(msg_type, content, channel, metadata)
         if self.v1:
-            await self.ws.write_message(_encode_v1(msg, buffers), binary=True)
+            frame: bytes | str = _encode_v1(msg, buffers)
         elif buffers:
             raise ValueError("buffers need the v1 protocol in this client")
         else:
-            await self.ws.write_message(json.dumps(msg))
+            frame = json.dumps(msg)
+        self.last_frame_size = len(frame if isinstance(frame, bytes) else frame.encode("utf8"))
+        await self.ws.write_message(frame, binary=isinstance(frame, bytes))
         return msg["header"]["msg_id"]
 
     async def send_raw(self, text: str | bytes) -> None:

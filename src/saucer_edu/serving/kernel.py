@@ -27,6 +27,8 @@ import traceback
 import weakref
 from collections.abc import Callable
 
+from ..adapters import ipykernel as ipk
+
 __all__ = ["page_query_string", "report_callback_errors", "short_message"]
 
 _sinks: list[weakref.ref] = []
@@ -94,9 +96,9 @@ def _server_log(text: str) -> None:
     of the original descriptor it keeps is written to directly.
     """
     data = f"[saucer_edu kernel] {text.rstrip()}\n".encode("utf8", "replace")
-    fd = getattr(sys.stderr, "_original_stdstream_copy", None)
+    fd = ipk.original_fd(sys.stderr)
     try:
-        if isinstance(fd, int):
+        if fd is not None:
             os.write(fd, data)
         else:
             sys.__stderr__.buffer.write(data)
@@ -106,8 +108,7 @@ def _server_log(text: str) -> None:
 
 
 def _in_callback(ip) -> bool:
-    parent = getattr(ip, "parent_header", None) or {}
-    return parent.get("header", {}).get("msg_type") in _CALLBACK_MSGS
+    return ipk.parent_msg_type(ip) in _CALLBACK_MSGS
 
 
 class _ToServerLog(logging.Handler):

@@ -63,7 +63,7 @@ from tornado.websocket import WebSocketHandler
 from traitlets import Bool, Float, Integer
 from voila.request_info_handler import RequestInfoSocketHandler
 
-from .lean_kernel import MEMORY_LIMIT, NO_WIDGET_BUSY
+from .lean_kernel import IPYKERNEL_PATCHES, MEMORY_LIMIT, NO_WIDGET_BUSY
 
 __all__ = ["CappedKernelManager", "GuardedWebsocketConnection", "LeanKernelManager",
            "OncePerKernelRequestInfoHandler", "RepeatFilter", "SESSION_COOKIE",
@@ -116,19 +116,29 @@ class LeanKernelManager(ServerKernelManager):
              "with; beyond it an allocation fails with MemoryError and the app says the session "
              "ran out of memory, instead of one page taking the server's memory.")
 
+    ipykernel_patches = Bool(False, config=True, help=(
+        "Opt in to two tunings of ipykernel's internals (saucer_edu.adapters.ipykernel): the "
+        "messages of one step of the kernel's loop wake its IOPub thread once or twice instead "
+        "of once each, and output streams with nothing to send are not flushed. They pay on a "
+        "class server, where many kernels share few cores (the app's settings turn them on); "
+        "a kernel whose ipykernel changed those internals runs without them and says so in the log."))
+
     def format_kernel_cmd(self, extra_arguments: list[str] | None = None) -> list[str]:
         cmd = super().format_kernel_cmd(extra_arguments)
-        return lean_kernel_cmd(cmd, widget_busy=self.widget_busy,
-                               memory_limit=self.memory_limit) if self.lean else cmd
+        return lean_kernel_cmd(cmd, widget_busy=self.widget_busy, memory_limit=self.memory_limit,
+                               ipykernel_patches=self.ipykernel_patches) if self.lean else cmd
 
 
-def lean_kernel_cmd(cmd: list[str], widget_busy: bool = True, memory_limit: int = 0) -> list[str]:
+def lean_kernel_cmd(cmd: list[str], widget_busy: bool = True, memory_limit: int = 0,
+                    ipykernel_patches: bool = False) -> list[str]:
     """The command line of a lean kernel for the command line ``cmd`` of a kernel spec
     (unchanged unless it is ``python -m ipykernel_launcher ...``); ``widget_busy=False``
-    adds the lean kernel's ``--no-widget-busy``, ``memory_limit`` [MiB] its address-space limit."""
+    adds the lean kernel's ``--no-widget-busy``, ``memory_limit`` [MiB] its address-space
+    limit, ``ipykernel_patches`` its ``--ipykernel-patches``."""
     if cmd[1:3] == ["-m", LAUNCHER]:
         return [cmd[0], "-m", LEAN_LAUNCHER, *cmd[3:], "--HistoryManager.enabled=False",
                 *([] if widget_busy else [NO_WIDGET_BUSY]),
+                *([IPYKERNEL_PATCHES] if ipykernel_patches else []),
                 *([f"{MEMORY_LIMIT}{int(memory_limit)}"] if memory_limit > 0 else [])]
     return list(cmd)
 
