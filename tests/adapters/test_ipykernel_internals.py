@@ -55,6 +55,7 @@ def test_instances_carry_the_attributes_the_patches_read():
         ctx.destroy(linger=0)  # the thread never ran: its sockets are closed here
 
 
+@pytest.mark.slow  # a kernel or a subprocess
 def test_the_debugger_is_off_when_debugpy_cannot_be_imported():
     code = ("from saucer_edu.adapters import ipykernel as ipk; ipk.disable_debugger(); "
             "import ipykernel.debugger as d; print(d._is_debugpy_available)")
@@ -102,6 +103,7 @@ def _output(kc, code: str) -> str:
     return "".join(out).strip()
 
 
+@pytest.mark.slow  # a kernel or a subprocess
 def test_the_app_kernel_applies_every_patch_and_writes_to_the_server_log():
     km, kc = _start_kernel()
     try:
@@ -117,6 +119,7 @@ def test_the_app_kernel_applies_every_patch_and_writes_to_the_server_log():
                    "True\ntail"), f"{VERSION}: {got!r}"
 
 
+@pytest.mark.slow  # a kernel or a subprocess
 def test_a_patched_kernel_delivers_every_message_in_order_and_without_holding_it(tmp_path):
     """The patched kernel wakes its IOPub thread once per loop step instead of once per
     message: nothing is lost or reordered (400 messages of one step), and a message sent
@@ -162,6 +165,7 @@ def test_a_patched_kernel_delivers_every_message_in_order_and_without_holding_it
     assert "".join(printed).strip() == "held []", f"{VERSION}: a message was held back: {printed}"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("widget_busy", [False, True])
 def test_a_widget_message_gets_idle_but_no_busy_with_the_apps_settings(widget_busy):
     """With the app's settings a widget message (``comm_msg``) is answered with ``idle`` only
