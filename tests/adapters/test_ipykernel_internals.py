@@ -8,6 +8,7 @@ in this process.
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 import textwrap
@@ -89,7 +90,9 @@ def _start_kernel(widget_busy: bool = False, patches: bool = True):
                                    ipykernel_patches=patches)
 
     km = SyncLean(kernel_name="python3")
-    km.start_kernel()
+    # as a server starts it: ipykernel watches no file descriptors in a process of pytest's
+    env = {k: v for k, v in os.environ.items() if k != "PYTEST_CURRENT_TEST"}
+    km.start_kernel(env=env)
     kc = km.client()
     kc.start_channels()
     kc.wait_for_ready(timeout=60)
