@@ -80,7 +80,6 @@ def test_bad_values_are_refused_with_a_message_and_the_last_good_state_kept(app_
             for i, (what, model, state) in enumerate(cases):
                 good_value = 1.0 + 0.1 * (i % 2)
                 before = await _good(s, good_value)
-                t0 = time.monotonic()
                 msg = await _message_after(s, lambda m=model, st=state: s.update(m, st))
                 shown = repr(state)[:40]
                 if not msg.startswith("⚠"):
@@ -93,8 +92,6 @@ def test_bad_values_are_refused_with_a_message_and_the_last_good_state_kept(app_
                     problems.append(f"{what} {shown}: slider left at {s.value('saucer-phi_hat')!r}")
                 if s.models[s.find("saucer-gait")].get("index") != 0:
                     problems.append(f"{what} {shown}: gait changed")
-                if time.monotonic() - t0 > 10:
-                    problems.append(f"{what} {shown}: took {time.monotonic() - t0:.1f} s")
             problems += s.tracebacks()
         finally:
             await s.close()

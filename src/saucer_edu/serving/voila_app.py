@@ -18,6 +18,10 @@ handler, put in place of it by :meth:`SaucerVoila.init_handlers`:
 * ``logout``: clears the cookies and goes back to the app (Jupyter Server's handler answered
   HTTP 500: Voila has no ``logout.html``).
 
+Every finished request tells the kernel manager that the browser of its session cookie is
+still there (:meth:`~saucer_edu.serving.server.CappedKernelManager.session_active`: a page
+still loading its scripts keeps its kernel past the unconnected timeout).
+
 And on the process: every request's headers must arrive within :attr:`SaucerVoila.header_timeout`
 seconds (a slowloris connection is closed), the soft limit of open files is raised to the
 hard limit and ZMQ's socket limit with it, and no log line can repeat without bound
