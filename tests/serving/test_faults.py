@@ -3,6 +3,8 @@
 * a kernel killed mid-session: the page says so and offers a reload; the reload works;
 * a Voila restart (SIGTERM, and even SIGKILL) leaves no kernel process behind;
 * a callback that raises: a short message, no traceback anywhere, the session goes on;
+* a callback that asks for more memory than a kernel may have: that session says so, the
+  others go on;
 * a failing notebook cell: no traceback in the page;
 * the cap on kernels: a "server full" page, and a place again once a tab closes;
 * closed tabs give their kernels back; idle kernels are culled and the page says so.
@@ -120,6 +122,42 @@ def test_a_raising_callback_shows_a_short_message_and_the_session_goes_on(faulty
     assert "secret-detail" not in repr(messages), "an exception's detail reached the client"
     log = faulty_server.log_text()
     assert "secret-detail-in-observer" in log and "ZeroDivisionError" in log  # for the lecturer
+
+
+def test_a_session_that_asks_for_too_much_memory_is_told_so_and_nobody_else_notices(faulty_server):
+    """A callback that allocates more than a kernel may have (``LeanKernelManager.memory_limit``,
+    4 GiB asked for here): the allocation fails in that kernel alone, whose page says the
+    session ran out of memory and which goes on answering; its memory did not grow; another
+    student's session on the same server works throughout."""
+    async def go():
+        s = await WidgetSession.open(faulty_server.url)
+        other = await WidgetSession.open(faulty_server.url)
+        try:
+            kernel = faulty_server.kernels()[s.kernel_id]
+            before = kernel.memory_info().rss
+            n, box = s.count, s.find("saucer-message")
+            await s.custom(s.find("saucer-test-hog"), {"event": "click"})
+            await s.wait_for(lambda m: m.msg_type == "comm_msg" and m.content.get("comm_id") == box
+                             and bool(m.content.get("data", {}).get("state", {}).get("value")), 60, since=n)
+            message = s.message()
+            grown = kernel.memory_info().rss - before
+            want = {}
+            for session, value in ((s, 1.3), (other, 0.7)):  # both still compute
+                want[session.kernel_id] = expected_readouts(phi_hat=value)["mean-speed"]
+                await session.update(session.find("saucer-phi_hat"), {"value": value})
+            for session in (s, other):
+                await session.wait_for(lambda m, x=session: x.readouts().get("mean-speed")
+                                       == want[x.kernel_id], 60)
+            return message, grown, s.tracebacks() + other.tracebacks(), kernel.is_running()
+        finally:
+            await s.close()
+            await other.close()
+
+    message, grown, tracebacks, running = run(go(), 240)
+    assert message.startswith("⚠ This session ran out of memory"), message
+    assert running and not tracebacks
+    assert grown < 64 * 2**20, f"the kernel grew by {grown / 2**20:.0f} MiB"
+    assert "MemoryError" in faulty_server.log_text()  # the lecturer sees what happened
 
 
 def test_a_failing_cell_shows_no_traceback_in_the_page():
