@@ -66,6 +66,7 @@ def test_the_app_command_serves_the_packaged_settings_and_template():
     assert app.notebook().is_file() and (app.config_dir() / "voila.json").is_file()
     cmd = launch.voila_command(None, 1234)
     assert f"--Voila.config_file_paths={app.config_dir()}" in cmd and str(app.notebook()) in cmd
+    assert cmd[1:3] == ["-m", "saucer_edu.serving.voila_app"]  # the app's own Voila
     assert launch.voila_env({})["JUPYTER_PATH"].split(os.pathsep)[0] == str(app.jupyter_dir())
     # the repository's app notebook is the packaged one (a link), so both serve the same app
     assert (ROOT / "apps" / "saucer.ipynb").resolve() == app.notebook().resolve()
@@ -153,82 +154,42 @@ def test_lean_kernels_run_code_without_the_debugger_and_use_less_memory():
     assert uss[True] < uss[False] - 4, uss
 
 
-def test_a_lean_kernel_delivers_every_message_in_order_and_without_holding_it(tmp_path):
-    """The lean kernel wakes its IOPub thread once per loop step instead of once per message:
-    nothing is lost or reordered (400 messages of one step), and a message sent inside a long
-    computation still leaves at once (progress while the step runs), not when it ends.
-
-    No clock decides it: after each progress message the kernel's loop waits until the client
-    says it has that message (a file the client's hook writes). A message held back to the
-    step's end would make the loop wait for ever; it gives up after 60 s and says so."""
-    km, kc = _start_kernel(True)
-    try:
-        code = ("from IPython.display import display\n"
-                "import os, time\n"
-                f"d = {str(tmp_path)!r}\n"
-                "for i in range(400): display(i)\n"
-                "held = []\n"
-                "for i in range(4):\n"
-                "    display(f'progress {i}')\n"
-                "    t = time.monotonic()\n"
-                "    while not os.path.exists(os.path.join(d, f'got{i}')):\n"
-                "        if time.monotonic() - t > 60: held.append(i); break\n"
-                "print('held', held)\n")
-        shown: list[str] = []
-        printed: list[str] = []
-
-        def hook(m):
-            if m["msg_type"] == "display_data":
-                shown.append(m["content"]["data"]["text/plain"])
-                if "progress" in shown[-1]:
-                    i = shown[-1].strip("'").split()[-1]
-                    (tmp_path / f"got{i}").write_text("")
-            elif m["msg_type"] == "stream":
-                printed.append(m["content"]["text"])
-
-        reply = kc.execute_interactive(code, timeout=400, output_hook=hook)
-        assert reply["content"]["status"] == "ok"
-    finally:
-        kc.stop_channels()
-        km.shutdown_kernel(now=True)
-    assert shown == [str(i) for i in range(400)] + [f"'progress {i}'" for i in range(4)]
-    # every progress message reached the client while the kernel's loop was still running
-    assert "".join(printed).strip() == "held []", printed
+# what the ipykernel patches do (message order, no busy for widget messages):
+# tests/adapters/test_ipykernel_internals.py
 
 
-@pytest.mark.parametrize("widget_busy", [False, True])
-def test_a_lean_kernel_for_the_app_sends_idle_but_no_busy_for_a_widget_message(widget_busy):
-    """With the app's settings a widget message (``comm_msg``) is answered with ``idle`` only
-    (the front ends wait for it); running code still gets ``busy`` then ``idle``. Without
-    them (a JupyterLab behind the hub) a widget message gets both, as ipykernel sends them."""
-    assert app.settings()["LeanKernelManager"]["widget_busy"] is False
-    km, kc = _start_kernel(True, widget_busy=widget_busy)
-    try:
-        kc.execute_interactive("x = 1", timeout=60)
-        while True:  # drain what that request published
-            try:
-                kc.get_iopub_msg(timeout=0.5)
-            except Exception:  # noqa: BLE001 - queue.Empty: nothing more
-                break
+def test_the_log_filter_lets_a_burst_through_then_counts_what_it_leaves_out():
+    import logging
 
-        def statuses(send) -> list[str]:
-            msg_id = send()
-            got = []
-            while "idle" not in got:
-                m = kc.get_iopub_msg(timeout=20)
-                if m["parent_header"].get("msg_id") == msg_id and m["msg_type"] == "status":
-                    got.append(m["content"]["execution_state"])
-            return got
+    from saucer_edu.serving.server import RepeatFilter
 
-        def comm_msg() -> str:
-            msg = kc.session.msg("comm_msg", {"comm_id": "no-such-comm", "data": {}})
-            kc.shell_channel.send(msg)
-            return msg["header"]["msg_id"]
+    f = RepeatFilter(burst=3, window=3600)
+    rec = lambda msg, *args: logging.LogRecord("x", logging.WARNING, "f", 1, msg, args, None)  # noqa: E731
+    passed = [f.filter(rec("Dropped %s", i)) for i in range(100)]
+    assert passed == [True] * 3 + [False] * 97 and f.suppressed == 97
+    assert f.filter(rec("another line"))  # another kind of line is not held back
+    f.window = 0.0  # the window is over: the next line says how many were left out
+    r = rec("Dropped %s", 1)
+    assert f.filter(r) and "97 more like this" in r.getMessage()
 
-        widget = ["busy", "idle"] if widget_busy else ["idle"]
-        assert statuses(comm_msg) == widget
-        assert statuses(lambda: kc.execute("y = 2")) == ["busy", "idle"]
-        assert statuses(comm_msg) == widget
-    finally:
-        kc.stop_channels()
-        km.shutdown_kernel(now=True)
+
+@pytest.mark.parametrize("v1", [True, False], ids=["v1", "legacy"])
+def test_comm_messages_are_recognised_in_both_protocols(v1):
+    from widget_client import _encode_v1
+
+    from saucer_edu.serving.server import client_comm_message
+
+    def frame(msg_type, content):
+        msg = {"header": {"msg_type": msg_type}, "parent_header": {}, "metadata": {},
+               "content": content, "channel": "shell"}
+        if v1:
+            return _encode_v1(msg)
+        return json.dumps(msg)
+
+    assert client_comm_message(frame("comm_open", {"comm_id": "a", "target_name": "jupyter.widget"}), v1) \
+        == ("comm_open", {"comm_id": "a", "target_name": "jupyter.widget"})
+    assert client_comm_message(frame("comm_close", {"comm_id": "a"}), v1) == ("comm_close", {"comm_id": "a"})
+    # a widget update whose text mentions comm_open is not one
+    assert client_comm_message(frame("comm_msg", {"comm_id": "a", "data": {"text": "comm_open"}}), v1) is None
+    assert client_comm_message(frame("comm_msg", {"comm_id": "a"}), v1) is None
+    assert client_comm_message(b"comm_open" + b"\0" * 9, True) == ("comm_open", {})  # unparsable: refused

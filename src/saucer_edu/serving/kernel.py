@@ -27,6 +27,8 @@ import traceback
 import weakref
 from collections.abc import Callable
 
+from ..adapters import ipykernel as ipk
+
 __all__ = ["page_query_string", "report_callback_errors", "short_message"]
 
 _sinks: list[weakref.ref] = []
@@ -38,6 +40,9 @@ _LOGGERS = ("Comm", "ipykernel.comm")
 def short_message(exc: BaseException | type | None) -> str:
     """The sentence a student sees for an unexpected error (no traceback, no detail)."""
     name = exc.__name__ if isinstance(exc, type) else type(exc).__name__ if exc is not None else "error"
+    if name == "MemoryError":
+        return ("This session ran out of memory (each session on the server has a limit). "
+                "The last good values are kept; reload the page to start afresh.")
     return (f"Something went wrong in the app ({name}). The last good values are kept; "
             "if the app stops answering, reload the page.")
 
@@ -91,9 +96,9 @@ def _server_log(text: str) -> None:
     of the original descriptor it keeps is written to directly.
     """
     data = f"[saucer_edu kernel] {text.rstrip()}\n".encode("utf8", "replace")
-    fd = getattr(sys.stderr, "_original_stdstream_copy", None)
+    fd = ipk.original_fd(sys.stderr)
     try:
-        if isinstance(fd, int):
+        if fd is not None:
             os.write(fd, data)
         else:
             sys.__stderr__.buffer.write(data)
@@ -103,8 +108,7 @@ def _server_log(text: str) -> None:
 
 
 def _in_callback(ip) -> bool:
-    parent = getattr(ip, "parent_header", None) or {}
-    return parent.get("header", {}).get("msg_type") in _CALLBACK_MSGS
+    return ipk.parent_msg_type(ip) in _CALLBACK_MSGS
 
 
 class _ToServerLog(logging.Handler):
