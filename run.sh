@@ -132,6 +132,7 @@ quick() {
   env_current || setup
   node_current || need_node
   "$VENV/bin/ruff" check src tests benchmarks deploy
+  "$VENV/bin/ruff" format --check --quiet .   # the whole tree's Python (pyproject: not notebooks)
   npm run --silent lint
   "$VENV/bin/python" -m pytest -q -m "not slow and not browser" --ignore=tests/browser \
     --ignore=tests/serving "$@"
@@ -142,6 +143,7 @@ tests() {
   need_debs
   node_current || need_node
   "$VENV/bin/ruff" check src tests benchmarks deploy
+  "$VENV/bin/ruff" format --check --quiet .   # the whole tree's Python (pyproject: not notebooks)
   npm run --silent check-bundle   # the shipped static/view.js is the bundle of js/
   npm run --silent lint
   if [ "$#" -gt 0 ]; then
