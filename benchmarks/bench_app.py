@@ -43,8 +43,13 @@ sys.path.insert(0, str(ROOT / "src"))
 from saucer_edu import app  # noqa: E402
 from saucer_edu.serving.launch import voila_server  # noqa: E402
 
-ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
-        "--disable-component-update", "--no-first-run"]
+ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--no-first-run",
+]
 
 # In-page probe: time from a keydown on the slider to the next change of the target.
 PROBE = """
@@ -96,8 +101,9 @@ def pct(xs, p):
 
 def slider_latency(page, slider_sel: str, target_sel: str, attr: str | None, n: int = 25):
     page.evaluate(PROBE, [target_sel, attr])
-    handle = page.locator(f"{slider_sel} .noUi-handle, {slider_sel} .slider-handle, "
-                          f"{slider_sel} [role=slider]").first
+    handle = page.locator(
+        f"{slider_sel} .noUi-handle, {slider_sel} .slider-handle, {slider_sel} [role=slider]"
+    ).first
     handle.focus()
     lat = []
     for i in range(n):
@@ -168,17 +174,14 @@ def bench_app(p) -> dict:
         # refills (Voila waits fill_delay after a page takes the kernel, then the new
         # kernel runs the notebook for ~3 s)
         settle = _fill_delay() + 6.0
-        nav_window = time_navigations(p, url, ".saucer-view[data-draws]", NAV_RUNS, settle,
-                                      open_window=True)
-        nav = time_navigations(p, url, ".saucer-view[data-draws]", NAV_RUNS, settle,
-                               open_window=False)
+        nav_window = time_navigations(p, url, ".saucer-view[data-draws]", NAV_RUNS, settle, open_window=True)
+        nav = time_navigations(p, url, ".saucer-view[data-draws]", NAV_RUNS, settle, open_window=False)
         out["nav_window_s"] = nav_window
         out["nav_s"] = nav
     return out
 
 
-def time_navigations(p, url: str, ready: str, runs: int, settle: float,
-                     open_window: bool) -> list[float]:
+def time_navigations(p, url: str, ready: str, runs: int, settle: float, open_window: bool) -> list[float]:
     """Seconds from navigating to ``url`` until ``ready`` is on the page, ``runs`` times.
 
     ``open_window``: a student's open browser window (its own profile: nothing cached)
@@ -208,8 +211,10 @@ def time_navigations(p, url: str, ready: str, runs: int, settle: float,
         except PlaywrightTimeoutError:  # reported, not hidden: the page is kept as a picture
             shot = Path(tempfile.gettempdir()) / f"saucer_nav_timeout_{len(out)}.png"
             pg.screenshot(path=str(shot))
-            print(f"navigation to {url}: {ready!r} not shown within "
-                  f"{NAV_TIMEOUT_MS / 1000:g} s (screenshot {shot})")
+            print(
+                f"navigation to {url}: {ready!r} not shown within "
+                f"{NAV_TIMEOUT_MS / 1000:g} s (screenshot {shot})"
+            )
             out.append(float("nan"))
         b.close()
     if browser is not None:
@@ -219,8 +224,9 @@ def time_navigations(p, url: str, ready: str, runs: int, settle: float,
 
 def bench_baseline_latency(p) -> list[float]:
     """Slider -> pixels of the plain interact notebook (the baseline), nothing else."""
-    with voila_server("benchmarks/baseline_interact.ipynb", "--template=lab",
-                      "--preheat_kernel=False") as url:
+    with voila_server(
+        "benchmarks/baseline_interact.ipynb", "--template=lab", "--preheat_kernel=False"
+    ) as url:
         browser = launch(p)
         page = browser.new_page(viewport={"width": 1400, "height": 1000})
         page.goto(url)
@@ -232,8 +238,9 @@ def bench_baseline_latency(p) -> list[float]:
 
 
 def bench_baseline(p) -> dict:
-    with voila_server("benchmarks/baseline_interact.ipynb", "--template=lab",
-                      "--preheat_kernel=False") as url:
+    with voila_server(
+        "benchmarks/baseline_interact.ipynb", "--template=lab", "--preheat_kernel=False"
+    ) as url:
         browser = launch(p)
         page = browser.new_page(viewport={"width": 1400, "height": 1000})
         page.goto(url)
@@ -243,8 +250,7 @@ def bench_baseline(p) -> dict:
         browser.close()
         # default Voila navigation (no preheat) for reference
         nav = time_navigations(p, url, ".jp-OutputArea-output img", 3, 0.0, open_window=False)
-        nav_window = time_navigations(p, url, ".jp-OutputArea-output img", 3, 0.0,
-                                      open_window=True)
+        nav_window = time_navigations(p, url, ".jp-OutputArea-output img", 3, 0.0, open_window=True)
     return {"baseline_latency": lat, "baseline_nav_s": nav, "baseline_nav_window_s": nav_window}
 
 
@@ -304,8 +310,11 @@ def _set_flow(page, on: bool) -> None:
     want = "on" if on else "off"
     if page.get_attribute(".saucer-view", "data-flow") != want:
         page.click(".saucer-flow-toggle")
-    page.wait_for_function("(w) => { const v = document.querySelector('.saucer-view');"
-                           " return v.dataset.flow === w && v.dataset.animating === 'false'; }", arg=want)
+    page.wait_for_function(
+        "(w) => { const v = document.querySelector('.saucer-view');"
+        " return v.dataset.flow === w && v.dataset.animating === 'false'; }",
+        arg=want,
+    )
 
 
 def bench_flow(p) -> dict:
@@ -332,8 +341,7 @@ def bench_flow(p) -> dict:
                     out["msgs_on"] += len(ws_frames) - n0
                 out[key]["fps"].append(fps)
                 out[key]["dt"] += dts
-                out[key]["lat"] += slider_latency(page, ".saucer-phi_hat", ".saucer-view",
-                                                  "data-draws", n=14)
+                out[key]["lat"] += slider_latency(page, ".saucer-phi_hat", ".saucer-view", "data-draws", n=14)
         out["segments"] = int(page.get_attribute(".saucer-view", "data-flow-segments") or 0)
         browser.close()
     return out
@@ -343,26 +351,36 @@ def report_flow(f: dict) -> None:
     for key in ("off", "on"):
         r = f[key]
         dt = r["dt"] or [float("nan")]
-        print(f"fluid layer {key:>3}: animation {statistics.mean(r['fps']):.1f} frames/s "
-              f"(rounds {', '.join(f'{x:.1f}' for x in r['fps'])}), frame interval median "
-              f"{statistics.median(dt):.1f} ms, p95 {pct(dt, 95):.1f} ms, script per frame median "
-              f"{statistics.median(r['js'] or [float('nan')]):.2f} ms; slider -> pixels median "
-              f"{statistics.median(r['lat']):.1f} ms, p90 {pct(r['lat'], 90):.1f} ms (n={len(r['lat'])})")
+        print(
+            f"fluid layer {key:>3}: animation {statistics.mean(r['fps']):.1f} frames/s "
+            f"(rounds {', '.join(f'{x:.1f}' for x in r['fps'])}), frame interval median "
+            f"{statistics.median(dt):.1f} ms, p95 {pct(dt, 95):.1f} ms, script per frame median "
+            f"{statistics.median(r['js'] or [float('nan')]):.2f} ms; slider -> pixels median "
+            f"{statistics.median(r['lat']):.1f} ms, p90 {pct(r['lat'], 90):.1f} ms (n={len(r['lat'])})"
+        )
     ratio = statistics.median(f["on"]["lat"]) / statistics.median(f["off"]["lat"])
-    print(f"fluid layer: slider -> pixels on/off (median) {ratio:.2f} (target <= 1.3); "
-          f"frames/s on {statistics.mean(f['on']['fps']):.1f} (target >= 50); "
-          f"{f.get('msgs_on', 0)} messages to the kernel while playing with it on; "
-          f"{f['segments']} streamline pieces in the last frame")
+    print(
+        f"fluid layer: slider -> pixels on/off (median) {ratio:.2f} (target <= 1.3); "
+        f"frames/s on {statistics.mean(f['on']['fps']):.1f} (target >= 50); "
+        f"{f.get('msgs_on', 0)} messages to the kernel while playing with it on; "
+        f"{f['segments']} streamline pieces in the last frame"
+    )
 
 
 def report_panels(panels: dict, b: list[float]) -> None:
     c, v = panels["charts"], panels["view"]
-    print(f"every panel open, slider -> pixels of the last panel (charts): median "
-          f"{statistics.median(c):.1f} ms, p90 {pct(c, 90):.1f} ms (n={len(c)}; target <= 40 ms)")
-    print(f"every panel open, slider -> pixels of the view and shape space: median "
-          f"{statistics.median(v):.1f} ms, p90 {pct(v, 90):.1f} ms (n={len(v)})")
-    print(f"every panel open, ratio to the interact baseline (median, charts): "
-          f"{statistics.median(c) / statistics.median(b):.2f} (target <= 0.3)")
+    print(
+        f"every panel open, slider -> pixels of the last panel (charts): median "
+        f"{statistics.median(c):.1f} ms, p90 {pct(c, 90):.1f} ms (n={len(c)}; target <= 40 ms)"
+    )
+    print(
+        f"every panel open, slider -> pixels of the view and shape space: median "
+        f"{statistics.median(v):.1f} ms, p90 {pct(v, 90):.1f} ms (n={len(v)})"
+    )
+    print(
+        f"every panel open, ratio to the interact baseline (median, charts): "
+        f"{statistics.median(c) / statistics.median(b):.2f} (target <= 0.3)"
+    )
     print(f"shape-space panel drawn {panels['shape_draws']} times (with the view's frames)")
 
 
@@ -383,8 +401,10 @@ def bench_static(p, runs: int = 25) -> dict:
     import threading
 
     out_dir = Path(tempfile.mkdtemp(prefix="saucer_static_"))
-    subprocess.run(["node", "js/build_static.mjs", "--outdir", str(out_dir)], cwd=ROOT,
-                   check=True, capture_output=True)
+    subprocess.run(
+        ["node", "js/build_static.mjs", "--outdir", str(out_dir)], cwd=ROOT, check=True, capture_output=True
+    )
+
     class Quiet(http.server.SimpleHTTPRequestHandler):
         def log_message(self, *args) -> None:  # no line per request
             pass
@@ -407,8 +427,7 @@ def bench_static(p, runs: int = 25) -> dict:
         page = browser.new_page(viewport={"width": 1400, "height": 1000})
         page.goto(url)
         page.wait_for_selector(".saucer-view[data-drawn-version='1']", timeout=30_000)
-        out["latency"] = slider_latency(page, ".saucer-phi_hat", ".saucer-view", "data-draws",
-                                        n=runs)
+        out["latency"] = slider_latency(page, ".saucer-phi_hat", ".saucer-view", "data-draws", n=runs)
         cdp = page.context.new_cdp_session(page)
         cdp.send("Performance.enable")
 
@@ -426,12 +445,12 @@ def bench_static(p, runs: int = 25) -> dict:
             page.wait_for_function(
                 "(n) => Number(document.querySelector('.saucer-view').dataset.drawnVersion) >= n"
                 " && document.querySelector('.saucer-view').dataset.animating === 'false'",
-                arg=v0 + i + 1)
+                arg=v0 + i + 1,
+            )
         out["cpu_ms_per_change"] = 1000.0 * (task_s() - t0) / changes
         page.click(".saucer-plots-toggle")
         page.wait_for_selector(".saucer-charts[data-charts]", timeout=30_000)
-        out["charts_latency"] = slider_latency(page, ".saucer-phi_hat", ".saucer-charts", None,
-                                               n=runs)
+        out["charts_latency"] = slider_latency(page, ".saucer-phi_hat", ".saucer-charts", None, n=runs)
         browser.close()
     finally:
         server.shutdown()
@@ -440,16 +459,24 @@ def bench_static(p, runs: int = 25) -> dict:
 
 def report_static(s: dict, baseline: list[float] | None) -> None:
     a, c = s["latency"], s["charts_latency"]
-    print(f"static edition, slider -> pixels of the view: median {statistics.median(a):.1f} ms, "
-          f"p90 {pct(a, 90):.1f} ms (n={len(a)}; target <= 16.7 ms, one frame)")
-    print(f"static edition, plots open, slider -> pixels of the charts: median "
-          f"{statistics.median(c):.1f} ms, p90 {pct(c, 90):.1f} ms (n={len(c)})")
+    print(
+        f"static edition, slider -> pixels of the view: median {statistics.median(a):.1f} ms, "
+        f"p90 {pct(a, 90):.1f} ms (n={len(a)}; target <= 16.7 ms, one frame)"
+    )
+    print(
+        f"static edition, plots open, slider -> pixels of the charts: median "
+        f"{statistics.median(c):.1f} ms, p90 {pct(c, 90):.1f} ms (n={len(c)})"
+    )
     if baseline:
-        print(f"static edition, ratio to the interact baseline (median, view): "
-              f"{statistics.median(a) / statistics.median(baseline):.3f} (target <= 0.2)")
+        print(
+            f"static edition, ratio to the interact baseline (median, view): "
+            f"{statistics.median(a) / statistics.median(baseline):.3f} (target <= 0.2)"
+        )
     f = s["first_pixels_s"]
-    print(f"static edition, first pixels from 127.0.0.1: median {statistics.median(f):.3f} s, "
-          f"max {max(f):.3f} s (n={len(f)}; target <= 0.5 s)")
+    print(
+        f"static edition, first pixels from 127.0.0.1: median {statistics.median(f):.3f} s, "
+        f"max {max(f):.3f} s (n={len(f)}; target <= 0.5 s)"
+    )
     print(f"static edition, page bytes: {s['bytes']} ({s['bytes'] / 1024:.0f} KiB, not compressed)")
     print(f"static edition, browser CPU per change (TaskDuration): {s['cpu_ms_per_change']:.1f} ms")
 
@@ -458,8 +485,7 @@ def main() -> None:
     import os
 
     load0 = os.getloadavg()
-    print(f"load average before: {load0[0]:.2f} {load0[1]:.2f} {load0[2]:.2f} "
-          f"({os.cpu_count()} cores)")
+    print(f"load average before: {load0[0]:.2f} {load0[1]:.2f} {load0[2]:.2f} ({os.cpu_count()} cores)")
     if "--flow" in sys.argv[1:]:
         with sync_playwright() as p:
             report_flow(bench_flow(p))
@@ -469,8 +495,10 @@ def main() -> None:
         with sync_playwright() as p:
             stat = bench_static(p)
             base = bench_baseline_latency(p)
-        print(f"slider -> pixels, baseline: median {statistics.median(base):.1f} ms, "
-              f"p90 {pct(base, 90):.1f} ms (interact + %matplotlib inline)")
+        print(
+            f"slider -> pixels, baseline: median {statistics.median(base):.1f} ms, "
+            f"p90 {pct(base, 90):.1f} ms (interact + %matplotlib inline)"
+        )
         report_static(stat, base)
         print(f"load average after: {os.getloadavg()[0]:.2f}")
         return
@@ -478,8 +506,10 @@ def main() -> None:
         with sync_playwright() as p:
             panels = bench_panels(p)
             base = bench_baseline_latency(p)
-        print(f"slider -> pixels, baseline: median {statistics.median(base):.1f} ms, "
-              f"p90 {pct(base, 90):.1f} ms (interact + %matplotlib inline)")
+        print(
+            f"slider -> pixels, baseline: median {statistics.median(base):.1f} ms, "
+            f"p90 {pct(base, 90):.1f} ms (interact + %matplotlib inline)"
+        )
         report_panels(panels, base)
         print(f"load average after: {os.getloadavg()[0]:.2f}")
         return
@@ -493,35 +523,47 @@ def main() -> None:
     report_static(stat, base["baseline_latency"])
     report_flow(flow)
     a, b = app["app_latency"], base["baseline_latency"]
-    print(f"slider -> pixels, app:      median {statistics.median(a):.1f} ms, "
-          f"p90 {pct(a, 90):.1f} ms (n={len(a)}; targets 25 / 40 ms)")
-    print(f"slider -> pixels, baseline: median {statistics.median(b):.1f} ms, "
-          f"p90 {pct(b, 90):.1f} ms (interact + %matplotlib inline)")
-    print(f"ratio app/baseline (median): {statistics.median(a) / statistics.median(b):.2f} "
-          f"(target <= 0.3)")
+    print(
+        f"slider -> pixels, app:      median {statistics.median(a):.1f} ms, "
+        f"p90 {pct(a, 90):.1f} ms (n={len(a)}; targets 25 / 40 ms)"
+    )
+    print(
+        f"slider -> pixels, baseline: median {statistics.median(b):.1f} ms, "
+        f"p90 {pct(b, 90):.1f} ms (interact + %matplotlib inline)"
+    )
+    print(f"ratio app/baseline (median): {statistics.median(a) / statistics.median(b):.2f} (target <= 0.3)")
     from saucer_edu import state as st
 
     want = st.evaluate(st.AppState().replace(phi_hat=float(app["burst_values"][1]))).speed
     ok = abs(float(app["burst_speed"]) - want) <= 1e-5 * want
-    print(f"burst: final readout {'matches' if ok else 'DOES NOT match'} the closed form "
-          f"for the final phi_hat ({want:.6g})")
-    print(f"burst of 30 steps: final trajectory on screen {app['burst_settle_ms']:.0f} ms after "
-          f"the last key (target <= 100 ms), last redraw of any kind at "
-          f"{app['burst_last_draw_ms']:.0f} ms; {app['burst_versions']} trajectories drawn; "
-          f"phi_hat {app['burst_values'][0]} -> {app['burst_values'][1]}, speed shown "
-          f"{app['burst_speed']}")
-    print(f"animation: {app['fps']:.1f} frames/s, {app['kernel_msgs_during_play']} messages "
-          f"from the page to the kernel during 3 s of playback (targets >= 55, 0)")
-    for key, what in (("nav_window_s", "open browser window, new profile"),
-                      ("nav_s", "new browser process")):
+    print(
+        f"burst: final readout {'matches' if ok else 'DOES NOT match'} the closed form "
+        f"for the final phi_hat ({want:.6g})"
+    )
+    print(
+        f"burst of 30 steps: final trajectory on screen {app['burst_settle_ms']:.0f} ms after "
+        f"the last key (target <= 100 ms), last redraw of any kind at "
+        f"{app['burst_last_draw_ms']:.0f} ms; {app['burst_versions']} trajectories drawn; "
+        f"phi_hat {app['burst_values'][0]} -> {app['burst_values'][1]}, speed shown "
+        f"{app['burst_speed']}"
+    )
+    print(
+        f"animation: {app['fps']:.1f} frames/s, {app['kernel_msgs_during_play']} messages "
+        f"from the page to the kernel during 3 s of playback (targets >= 55, 0)"
+    )
+    for key, what in (("nav_window_s", "open browser window, new profile"), ("nav_s", "new browser process")):
         n = app[key]
-        print(f"navigation to first pixels ({what}): median {_median(n):.2f} s "
-              f"(all {', '.join(f'{x:.2f}' for x in n)}; target <= 1.5 s){_timeouts(n)}")
-    print(f"default Voila, baseline notebook (no preheat): median "
-          f"{_median(base['baseline_nav_window_s']):.2f} s in an open window"
-          f"{_timeouts(base['baseline_nav_window_s'])}, "
-          f"{_median(base['baseline_nav_s']):.2f} s with a new browser process"
-          f"{_timeouts(base['baseline_nav_s'])}")
+        print(
+            f"navigation to first pixels ({what}): median {_median(n):.2f} s "
+            f"(all {', '.join(f'{x:.2f}' for x in n)}; target <= 1.5 s){_timeouts(n)}"
+        )
+    print(
+        f"default Voila, baseline notebook (no preheat): median "
+        f"{_median(base['baseline_nav_window_s']):.2f} s in an open window"
+        f"{_timeouts(base['baseline_nav_window_s'])}, "
+        f"{_median(base['baseline_nav_s']):.2f} s with a new browser process"
+        f"{_timeouts(base['baseline_nav_s'])}"
+    )
     print(f"load average after: {os.getloadavg()[0]:.2f}")
 
 
@@ -533,6 +575,7 @@ def _median(xs: list[float]) -> float:
 def _timeouts(xs: list[float]) -> str:
     n = sum(x != x for x in xs)
     return f" -- {n} of {len(xs)} timed out (nan), median of the others" if n else ""
+
 
 if __name__ == "__main__":
     main()

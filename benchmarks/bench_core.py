@@ -43,8 +43,10 @@ def timeit(fn, repeat: int = 20, min_time: float = 0.2) -> float:
 
 
 def machine() -> str:
-    return f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores, " \
-           f"Python {platform.python_version()}, numpy {np.__version__}"
+    return (
+        f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+        f"Python {platform.python_version()}, numpy {np.__version__}"
+    )
 
 
 ROBOT = se.Robot(M=1.0, m=0.5, mu1=0.3, mu2=1.2, J_body=0.2, J_fluid=0.1, j=0.05)
@@ -76,10 +78,12 @@ def bench_grid() -> None:
     t_fast = timeit(fast)
     t_dense = timeit(dense)
     t_naive = timeit(naive, repeat=3) * 10
-    print(f"[grid] closed-form mean velocity, 200x200 (phi_hat, psi), 3 Fourier terms: "
-          f"open grid {t_fast * 1e3:.2f} ms, dense meshgrid {t_dense * 1e3:.2f} ms "
-          f"(target <= 10 ms); per-point loop {t_naive * 1e3:.0f} ms; "
-          f"ratio {t_naive / t_fast:.0f}x (open), {t_naive / t_dense:.0f}x (dense)")
+    print(
+        f"[grid] closed-form mean velocity, 200x200 (phi_hat, psi), 3 Fourier terms: "
+        f"open grid {t_fast * 1e3:.2f} ms, dense meshgrid {t_dense * 1e3:.2f} ms "
+        f"(target <= 10 ms); per-point loop {t_naive * 1e3:.0f} ms; "
+        f"ratio {t_naive / t_fast:.0f}x (open), {t_naive / t_dense:.0f}x (dense)"
+    )
 
 
 def bench_exact_trajectory() -> None:
@@ -90,20 +94,20 @@ def bench_exact_trajectory() -> None:
     }
     for name, g in gaits.items():
         t = timeit(lambda g=g: se.exact_trajectory(ROBOT, g, 1.0, periods=4, samples=2000))
-        t_sim = timeit(lambda g=g: se.simulate(ROBOT, g, 1.0, periods=4, samples=2000),
-                       repeat=5)
+        t_sim = timeit(lambda g=g: se.simulate(ROBOT, g, 1.0, periods=4, samples=2000), repeat=5)
         tr = se.exact_trajectory(ROBOT, g, 1.0, periods=4, samples=2000)
         ref = se.simulate(ROBOT, g, 1.0, periods=4, samples=2000)
         err = max(np.max(np.abs(tr.X - ref.X)), np.max(np.abs(tr.Y - ref.Y)))
-        print(f"[trajectory] {name:10s} 4 periods x 2000 samples (X, X0, V*, sigma, spin): "
-              f"{t * 1e3:.2f} ms (target <= 5 ms); simulate() {t_sim * 1e3:.2f} ms; "
-              f"max |X - X_sim| = {err:.1e}")
+        print(
+            f"[trajectory] {name:10s} 4 periods x 2000 samples (X, X0, V*, sigma, spin): "
+            f"{t * 1e3:.2f} ms (target <= 5 ms); simulate() {t_sim * 1e3:.2f} ms; "
+            f"max |X - X_sim| = {err:.1e}"
+        )
 
 
 def naive_rhs_factory(robot: se.Robot, g: se.Zigzag, omega: float):
     """Pure-Python right-hand side (math module, scalars) of eqs. dotphi and uv."""
-    d1, d2, j, J, l1, l2 = robot.delta1, robot.delta2, robot.j, robot.J, robot.lambda1, \
-        robot.lambda2
+    d1, d2, j, J, l1, l2 = robot.delta1, robot.delta2, robot.j, robot.J, robot.lambda1, robot.lambda2
     k1, k2 = g.kappas(robot)
     cpsi, spsi = math.cos(g.psi), math.sin(g.psi)
     a, b = dict(g.a), dict(g.b)
@@ -112,9 +116,11 @@ def naive_rhs_factory(robot: se.Robot, g: se.Zigzag, omega: float):
     def rhs(t, y):
         tau = omega * t
         z = sum(c / n * math.sin(n * tau) for n, c in a.items()) - sum(
-            c / n * math.cos(n * tau) for n, c in b.items())
+            c / n * math.cos(n * tau) for n, c in b.items()
+        )
         zt = sum(c * math.cos(n * tau) for n, c in a.items()) + sum(
-            c * math.sin(n * tau) for n, c in b.items())
+            c * math.sin(n * tau) for n, c in b.items()
+        )
         phit = ph * math.cos(tau)
         sigma = omega / j * (k1 * z * zt - phit * (J + k2 * z * z))
         xi, eta, xit, etat = z * cpsi, z * spsi, omega * zt * cpsi, omega * zt * spsi
@@ -142,27 +148,34 @@ def bench_simulate() -> None:
     for deg in (8, 12, 16, 24, 32):
         # fixed-degree runs (4 panels, no refinement) for the error/cost table
         def run(deg=deg):
-            return sm._simulate_chebyshev(ROBOT, g, omega, T, np.array([0.0, T]), 1.0,
-                                          degree=deg)
+            return sm._simulate_chebyshev(ROBOT, g, omega, T, np.array([0.0, T]), 1.0, degree=deg)
+
         res = run()
         e = float(np.hypot(res["X"][-1] - exact[0], res["Y"][-1] - exact[1])) / scale
-        print(f"    chebyshev degree {deg:2d} x {res['info']['panels']} panels "
-              f"({res['info']['evaluations']:4d} evaluations): error {e:.1e}, "
-              f"{timeit(run) * 1e3:.2f} ms")
+        print(
+            f"    chebyshev degree {deg:2d} x {res['info']['panels']} panels "
+            f"({res['info']['evaluations']:4d} evaluations): error {e:.1e}, "
+            f"{timeit(run) * 1e3:.2f} ms"
+        )
     t_lib = timeit(lambda: se.simulate(ROBOT, g, omega, periods=1, rtol=1e-12))
     e_lib = err_of(se.simulate(ROBOT, g, omega, periods=1, rtol=1e-12))
-    print(f"    simulate() default (rtol 1e-12, 201 output samples): error {e_lib:.1e}, "
-          f"{t_lib * 1e3:.2f} ms (target <= 50 ms at 1e-9)")
+    print(
+        f"    simulate() default (rtol 1e-12, 201 output samples): error {e_lib:.1e}, "
+        f"{t_lib * 1e3:.2f} ms (target <= 50 ms at 1e-9)"
+    )
     rhs = naive_rhs_factory(ROBOT, g, omega)
     for method, rtol in (("RK45", 1e-10), ("RK45", 1e-11), ("DOP853", 1e-11)):
+
         def naive(method=method, rtol=rtol):
-            return solve_ivp(rhs, (0, T), [g.phi0, 0.0, 0.0], method=method, rtol=rtol,
-                             atol=rtol * 1e-2)
+            return solve_ivp(rhs, (0, T), [g.phi0, 0.0, 0.0], method=method, rtol=rtol, atol=rtol * 1e-2)
+
         sol = naive()
         e = float(np.hypot(sol.y[1, -1] - exact[0], sol.y[2, -1] - exact[1])) / scale
         t = timeit(naive, repeat=5)
-        print(f"    naive solve_ivp {method} pure-Python RHS rtol={rtol:g}: error {e:.1e}, "
-              f"{sol.nfev} evaluations, {t * 1e3:.1f} ms; ratio to simulate() {t / t_lib:.0f}x")
+        print(
+            f"    naive solve_ivp {method} pure-Python RHS rtol={rtol:g}: error {e:.1e}, "
+            f"{sol.nfev} evaluations, {t * 1e3:.1f} ms; ratio to simulate() {t / t_lib:.0f}x"
+        )
 
 
 if __name__ == "__main__":

@@ -18,8 +18,13 @@ sys.path.insert(0, str(ROOT / "tests" / "serving"))
 
 from conftest import serve  # noqa: E402
 
-FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
-         "--disable-component-update", "--no-first-run"]
+FLAGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--no-first-run",
+]
 
 
 def main() -> int:
@@ -47,8 +52,10 @@ def main() -> int:
         n = len(sizes)
         page.wait_for_timeout(3000)  # a benchmark, not a test: let the last frames go out
         browser.close()
-    print(f"frames sent by the page: {len(sizes)} ({n} before the last wait); "
-          f"largest {max(sizes) if sizes else 0} B; five largest {sorted(sizes)[-5:]}")
+    print(
+        f"frames sent by the page: {len(sizes)} ({n} before the last wait); "
+        f"largest {max(sizes) if sizes else 0} B; five largest {sorted(sizes)[-5:]}"
+    )
     return 0
 
 

@@ -49,14 +49,20 @@ BREAKDOWN = [
     ("scipy.special", "import scipy.special"),
     ("ipywidgets, anywidget", "import ipywidgets, anywidget"),
     ("saucer_edu.core, saucer_edu.state", "import saucer_edu.core, saucer_edu.state"),
-    ("saucer_edu.dashboards (view), saucer_edu.serving.kernel",
-     "import saucer_edu.dashboards, saucer_edu.serving.kernel"),
+    (
+        "saucer_edu.dashboards (view), saucer_edu.serving.kernel",
+        "import saucer_edu.dashboards, saucer_edu.serving.kernel",
+    ),
     ("Dashboard() built, first update (plots panel closed)", "app = saucer_edu.dashboards.Dashboard()"),
-    ("10 presets applied (every gait and robot mode)",
-     "for n in saucer_edu.state.preset_names(): app.apply_preset(n)"),
+    (
+        "10 presets applied (every gait and robot mode)",
+        "for n in saucer_edu.state.preset_names(): app.apply_preset(n)",
+    ),
     ("plots panel opened (arrays for the browser-drawn charts)", "app.charts_toggle.value = True"),
-    ("most efficient gait, 10 presets again with every panel open",
-     "app.apply_most_efficient()\nfor n in saucer_edu.state.preset_names(): app.apply_preset(n)"),
+    (
+        "most efficient gait, 10 presets again with every panel open",
+        "app.apply_most_efficient()\nfor n in saucer_edu.state.preset_names(): app.apply_preset(n)",
+    ),
     ("-- not in a session that never exports: --", ""),
     ("matplotlib (exports: PNG, GIF)", "import matplotlib.figure, saucer_edu.plots"),
     ("scipy.integrate, scipy.optimize", "import scipy.integrate, scipy.optimize"),
@@ -90,8 +96,14 @@ def memory_breakdown() -> list[tuple[str, float, float]]:
     try:
         proc = psutil.Process(km.provisioner.process.pid)
         time.sleep(1.0)
-        rows = [("bare lean ipykernel (no debugpy, no history; its launcher is in saucer_edu, "
-                 "whose package brings numpy and scipy.special)", uss(proc), float("nan"))]
+        rows = [
+            (
+                "bare lean ipykernel (no debugpy, no history; its launcher is in saucer_edu, "
+                "whose package brings numpy and scipy.special)",
+                uss(proc),
+                float("nan"),
+            )
+        ]
         for name, code in BREAKDOWN:
             if not code:
                 rows.append((name, float("nan"), float("nan")))
@@ -107,11 +119,21 @@ def memory_breakdown() -> list[tuple[str, float, float]]:
         km.shutdown_kernel(now=True)
 
 
-async def phase(url: str, sessions: int, changes: int, pause: float, keep: list | None,
-                check: bool = True, on_ready=None):
-    return await run_load(url, sessions, changes, pause_s=pause, timeout=120, keep=keep,
-                          close=keep is None, seed=0 if pause == 0 else 100, check=check,
-                          on_ready=on_ready)
+async def phase(
+    url: str, sessions: int, changes: int, pause: float, keep: list | None, check: bool = True, on_ready=None
+):
+    return await run_load(
+        url,
+        sessions,
+        changes,
+        pause_s=pause,
+        timeout=120,
+        keep=keep,
+        close=keep is None,
+        seed=0 if pause == 0 else 100,
+        check=check,
+        on_ready=on_ready,
+    )
 
 
 class CpuMeter:
@@ -141,9 +163,11 @@ class CpuMeter:
 
     def stop(self) -> None:
         t1 = self._now()
-        self.used = {"server": t1["server"] - self.t0["server"],
-                     "client": t1["client"] - self.t0["client"],
-                     "kernels": sum(c - self.t0["kernels"].get(pid, c) for pid, c in t1["kernels"].items())}
+        self.used = {
+            "server": t1["server"] - self.t0["server"],
+            "client": t1["client"] - self.t0["client"],
+            "kernels": sum(c - self.t0["kernels"].get(pid, c) for pid, c in t1["kernels"].items()),
+        }
 
 
 async def close_all(sessions: list[WidgetSession]) -> None:
@@ -159,17 +183,26 @@ def main() -> int:
     ap.add_argument("--sessions", type=int, default=20)
     ap.add_argument("--changes", type=int, default=50)
     ap.add_argument("--pauses", default="0.5,2", help="mean pauses of the paced phases [s]")
-    ap.add_argument("--notebook", default="apps/saucer.ipynb",
-                    help="e.g. benchmarks/app_with_plots.ipynb: every panel open (plots, energy "
-                         "budget; the shape-space panel is always open)")
+    ap.add_argument(
+        "--notebook",
+        default="apps/saucer.ipynb",
+        help="e.g. benchmarks/app_with_plots.ipynb: every panel open (plots, energy "
+        "budget; the shape-space panel is always open)",
+    )
     ap.add_argument("--no-breakdown", action="store_true", help="skip the kernel memory breakdown")
-    ap.add_argument("--no-floor", action="store_true",
-                    help="skip the floor: the same drag on benchmarks/floor_slider.ipynb")
+    ap.add_argument(
+        "--no-floor",
+        action="store_true",
+        help="skip the floor: the same drag on benchmarks/floor_slider.ipynb",
+    )
     a = ap.parse_args()
     load0 = os.getloadavg()
-    print(f"# {a.sessions} sessions x {a.changes} changes; machine: {platform.machine()}, "
-          f"{psutil.cpu_count()} cores, {psutil.virtual_memory().total / 2**30:.0f} GiB, "
-          f"Python {platform.python_version()}; load average before: {load0[0]:.2f}", flush=True)
+    print(
+        f"# {a.sessions} sessions x {a.changes} changes; machine: {platform.machine()}, "
+        f"{psutil.cpu_count()} cores, {psutil.virtual_memory().total / 2**30:.0f} GiB, "
+        f"Python {platform.python_version()}; load average before: {load0[0]:.2f}",
+        flush=True,
+    )
     out: dict = {}
     print(f"# notebook: {a.notebook}", flush=True)
     with serve(a.notebook, name="bench-load") as server:
@@ -179,8 +212,9 @@ def main() -> int:
         try:
             t0 = time.monotonic()
             meter = CpuMeter(server.proc)
-            drag = loop.run_until_complete(phase(server.url, a.sessions, a.changes, 0.0, keep,
-                                                 on_ready=meter.start))
+            drag = loop.run_until_complete(
+                phase(server.url, a.sessions, a.changes, 0.0, keep, on_ready=meter.start)
+            )
             meter.stop()
             out["drag"] = drag
             out["cpu"] = meter.used
@@ -207,8 +241,8 @@ def main() -> int:
                 meter = CpuMeter(server.proc)
                 kept: list[WidgetSession] = []
                 out["floor"] = loop.run_until_complete(
-                    phase(server.url, a.sessions, a.changes, 0.0, kept, check=False,
-                          on_ready=meter.start))
+                    phase(server.url, a.sessions, a.changes, 0.0, kept, check=False, on_ready=meter.start)
+                )
                 meter.stop()  # before closing: the kernels' counters go with them
                 out["floor_cpu"] = meter.used
                 loop.run_until_complete(close_all(kept))
@@ -226,47 +260,66 @@ def main() -> int:
     wrong = sum(r.summary()["wrong"] for r in runs)
     errors = sum(r.summary()["errors"] for r in runs)
     tracebacks = sum(r.summary()["tracebacks"] for r in runs)
-    print(f"\nchanges answered {total} of {len(runs) * a.sessions * a.changes}; wrong readouts {wrong}; "
-          f"errors {errors}; tracebacks {tracebacks}")
+    print(
+        f"\nchanges answered {total} of {len(runs) * a.sessions * a.changes}; wrong readouts {wrong}; "
+        f"errors {errors}; tracebacks {tracebacks}"
+    )
     for r in runs:
         for s in r.sessions:
             for line in (s.errors + s.wrong)[:2]:
                 print(f"  session {s.index}: {line}")
     print("\n| what | target | measured |\n|---|---|---|")
-    print(f"| update latency, {a.sessions} sessions dragging at once (no pause): p50 / p90 / p99 / max "
-          f"| p90 <= 150 ms | {fmt(d['p50_ms'])} / **{fmt(d['p90_ms'])}** / {fmt(d['p99_ms'])} / "
-          f"{fmt(d['max_ms'])} ms |")
+    print(
+        f"| update latency, {a.sessions} sessions dragging at once (no pause): p50 / p90 / p99 / max "
+        f"| p90 <= 150 ms | {fmt(d['p50_ms'])} / **{fmt(d['p90_ms'])}** / {fmt(d['p99_ms'])} / "
+        f"{fmt(d['max_ms'])} ms |"
+    )
     n_drag = max(1, d["changes"])
     cpu = {k: 1000 * x / n_drag for k, x in out["cpu"].items()}
-    print(f"| CPU per change while dragging: kernels / server / load generator | | "
-          f"{cpu['kernels']:.1f} / {cpu['server']:.1f} / {cpu['client']:.1f} ms "
-          f"({sum(cpu.values()):.1f} ms on {psutil.cpu_count()} cores) |")
+    print(
+        f"| CPU per change while dragging: kernels / server / load generator | | "
+        f"{cpu['kernels']:.1f} / {cpu['server']:.1f} / {cpu['client']:.1f} ms "
+        f"({sum(cpu.values()):.1f} ms on {psutil.cpu_count()} cores) |"
+    )
     if "floor" in out:
         f = out["floor"].summary()
         fc = {k: 1000 * x / max(1, f["changes"]) for k, x in out["floor_cpu"].items()}
-        print(f"| floor, same run: {a.sessions} sessions dragging a slider that sets one HTML "
-              f"(`benchmarks/floor_slider.ipynb`): p50 / p90 | | {fmt(f['p50_ms'])} / "
-              f"**{fmt(f['p90_ms'])}** ms; CPU per change {fc['kernels']:.1f} / {fc['server']:.1f} / "
-              f"{fc['client']:.1f} ms |")
+        print(
+            f"| floor, same run: {a.sessions} sessions dragging a slider that sets one HTML "
+            f"(`benchmarks/floor_slider.ipynb`): p50 / p90 | | {fmt(f['p50_ms'])} / "
+            f"**{fmt(f['p90_ms'])}** ms; CPU per change {fc['kernels']:.1f} / {fc['server']:.1f} / "
+            f"{fc['client']:.1f} ms |"
+        )
         print(f"| app over floor (p90s), same run | | {d['p90_ms'] / f['p90_ms']:.2f} |")
     for pause, q in paced:
-        print(f"| update latency, {a.sessions} sessions, pause after each readout uniform in "
-              f"[0, {2 * pause:g}] s: p50 / p90 / p99 / max | p90 <= 150 ms | {fmt(q['p50_ms'])} / "
-              f"**{fmt(q['p90_ms'])}** / {fmt(q['p99_ms'])} / {fmt(q['max_ms'])} ms |")
-    print(f"| changes answered with readouts equal to `evaluate` | all | {total - wrong} of "
-          f"{len(runs) * a.sessions * a.changes} |")
-    print(f"| kernel USS per session: mean / min / max | <= 70 MB | **{fmt(mean_uss)}** / "
-          f"{fmt(min(session_uss))} / {fmt(max(session_uss))} MiB "
-          f"(mean {mean_uss * MiB / 1e6:.0f} MB; PSS mean "
-          f"{fmt(statistics.fmean(session_pss))} MiB) |")
-    print(f"| server (Voila) USS: idle / with {a.sessions} sessions | | {fmt(out['server_uss'][0])} / "
-          f"{fmt(out['server_uss'][1])} MiB ({per_server:.1f} MiB per session) |")
+        print(
+            f"| update latency, {a.sessions} sessions, pause after each readout uniform in "
+            f"[0, {2 * pause:g}] s: p50 / p90 / p99 / max | p90 <= 150 ms | {fmt(q['p50_ms'])} / "
+            f"**{fmt(q['p90_ms'])}** / {fmt(q['p99_ms'])} / {fmt(q['max_ms'])} ms |"
+        )
+    print(
+        f"| changes answered with readouts equal to `evaluate` | all | {total - wrong} of "
+        f"{len(runs) * a.sessions * a.changes} |"
+    )
+    print(
+        f"| kernel USS per session: mean / min / max | <= 70 MB | **{fmt(mean_uss)}** / "
+        f"{fmt(min(session_uss))} / {fmt(max(session_uss))} MiB "
+        f"(mean {mean_uss * MiB / 1e6:.0f} MB; PSS mean "
+        f"{fmt(statistics.fmean(session_pss))} MiB) |"
+    )
+    print(
+        f"| server (Voila) USS: idle / with {a.sessions} sessions | | {fmt(out['server_uss'][0])} / "
+        f"{fmt(out['server_uss'][1])} MiB ({per_server:.1f} MiB per session) |"
+    )
     print(f"| sessions per GiB (kernel USS + server share) | | {1024 / (mean_uss + per_server):.1f} |")
     starts = [s.start_s for s in out["drag"].sessions if s.kernel_id]
-    print(f"| session start, {a.sessions} page requests at once: first / median / last ready | | "
-          f"{min(starts):.1f} / {percentile(starts, 50):.1f} / {max(starts):.1f} s |")
-    print(f"| session start rate ({a.sessions} requests at once) | | "
-          f"{d['start_rate_per_s']:.2f} sessions/s |")
+    print(
+        f"| session start, {a.sessions} page requests at once: first / median / last ready | | "
+        f"{min(starts):.1f} / {percentile(starts, 50):.1f} / {max(starts):.1f} s |"
+    )
+    print(
+        f"| session start rate ({a.sessions} requests at once) | | {d['start_rate_per_s']:.2f} sessions/s |"
+    )
     print(f"| kernels left after closing all sessions (pool: 1) | 1 | {out['left']}, {out['left2']} |")
     print(f"\nwall time {out['wall']:.0f} s; load average after: {os.getloadavg()[0]:.2f}")
     print("\nKernel memory, imports one by one in a fresh kernel (USS, MiB):\n")

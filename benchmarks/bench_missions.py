@@ -44,6 +44,8 @@ if __name__ == "__main__":
         t_plan = median_time(plan)
         panel.open_level(lvl.number, list(legs))
         t_click = median_time(panel.sail)
-        print(f"[missions] level {lvl.number}: {route.periods:3d} periods; sail {t_sail * 1e3:7.1f} ms, "
-              f"plan it for me {t_plan * 1e3:7.1f} ms, Sail click {t_click * 1e3:7.1f} ms "
-              f"({len(panel.view.path)} bytes to the browser)")
+        print(
+            f"[missions] level {lvl.number}: {route.periods:3d} periods; sail {t_sail * 1e3:7.1f} ms, "
+            f"plan it for me {t_plan * 1e3:7.1f} ms, Sail click {t_click * 1e3:7.1f} ms "
+            f"({len(panel.view.path)} bytes to the browser)"
+        )

@@ -38,6 +38,8 @@ if __name__ == "__main__":
         t_plan = median_time(lambda pts=pts: se.plan_route(robot, pts))
         traj = route.trajectory()
         t_sim = median_time(route.trajectory, repeat=3)
-        print(f"[routes] {n:3d} waypoints: {len(route.legs):3d} legs, {route.periods:5d} periods; "
-              f"plan_route {t_plan * 1e3:8.1f} ms, trajectory() {t_sim * 1e3:8.1f} ms "
-              f"({traj.info['panels']} panels)")
+        print(
+            f"[routes] {n:3d} waypoints: {len(route.legs):3d} legs, {route.periods:5d} periods; "
+            f"plan_route {t_plan * 1e3:8.1f} ms, trajectory() {t_sim * 1e3:8.1f} ms "
+            f"({traj.info['panels']} panels)"
+        )

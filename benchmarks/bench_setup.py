@@ -51,23 +51,28 @@ def main() -> int:
             uv_s.append(_timed(["bash", "run.sh", "setup"], repo, env))
             base = Path(tmp) / f"pip-{i}"
             _clone(base)
-            pip_s.append(_timed([python, "-m", "venv", ".venv"], base, env)
-                         + _timed([".venv/bin/python", "-m", "pip", "install", "--quiet",
-                                   "-e", ".[lab,test]"], base, env))
-            print(f"run {i + 1}: run.sh setup {uv_s[-1]:.1f} s, pip baseline {pip_s[-1]:.1f} s",
-                  flush=True)
+            pip_s.append(
+                _timed([python, "-m", "venv", ".venv"], base, env)
+                + _timed(
+                    [".venv/bin/python", "-m", "pip", "install", "--quiet", "-e", ".[lab,test]"], base, env
+                )
+            )
+            print(f"run {i + 1}: run.sh setup {uv_s[-1]:.1f} s, pip baseline {pip_s[-1]:.1f} s", flush=True)
         if a.cold:
             repo = Path(tmp) / "uv-cold"
             _clone(repo)
-            cold_env = dict(env, UV_CACHE_DIR=str(Path(tmp) / "empty-uv-cache"),
-                            PIP_NO_CACHE_DIR="1")
+            cold_env = dict(env, UV_CACHE_DIR=str(Path(tmp) / "empty-uv-cache"), PIP_NO_CACHE_DIR="1")
             cold_s.append(_timed(["bash", "run.sh", "setup"], repo, cold_env))
     load = os.getloadavg()[0]
     print(f"\nPython {sys.version.split()[0]}, {os.cpu_count()} cores, load average {load:.1f}")
-    print(f"bash run.sh setup, fresh clone, warm uv cache: median {statistics.median(uv_s):.1f} s "
-          f"({', '.join(f'{s:.1f}' for s in uv_s)})")
-    print(f"baseline venv + pip install -e .[lab,test], warm pip cache: median "
-          f"{statistics.median(pip_s):.1f} s ({', '.join(f'{s:.1f}' for s in pip_s)})")
+    print(
+        f"bash run.sh setup, fresh clone, warm uv cache: median {statistics.median(uv_s):.1f} s "
+        f"({', '.join(f'{s:.1f}' for s in uv_s)})"
+    )
+    print(
+        f"baseline venv + pip install -e .[lab,test], warm pip cache: median "
+        f"{statistics.median(pip_s):.1f} s ({', '.join(f'{s:.1f}' for s in pip_s)})"
+    )
     print(f"ratio run.sh setup / pip baseline: {statistics.median(uv_s) / statistics.median(pip_s):.2f}")
     if cold_s:
         print(f"bash run.sh setup, fresh clone, empty uv cache: {cold_s[0]:.1f} s")

@@ -76,8 +76,15 @@ def uss(p: psutil.Process) -> float:
         return float("nan")
 
 
-async def student(s: WidgetSession, i: int, t0: float, end: float, interval: float,
-                  expected: dict[float, dict[str, str]], soak: Soak) -> None:
+async def student(
+    s: WidgetSession,
+    i: int,
+    t0: float,
+    end: float,
+    interval: float,
+    expected: dict[float, dict[str, str]],
+    soak: Soak,
+) -> None:
     slider, readouts = s.find("saucer-phi_hat"), s.find("saucer-readouts")
     values = phi_hat_values(int((end - t0) / interval) + 2, seed=7000 + i)
     k = 0
@@ -107,15 +114,17 @@ async def student(s: WidgetSession, i: int, t0: float, end: float, interval: flo
     soak.tracebacks += s.tracebacks()
 
 
-async def watch(server, ids: set[str], t0: float, end: float, every: float,
-                rows: list[MemoryRow]) -> None:
+async def watch(server, ids: set[str], t0: float, end: float, every: float, rows: list[MemoryRow]) -> None:
     while True:
         kernels = {kid: uss(p) for kid, p in server.kernels().items() if kid in ids}
         rows.append(MemoryRow(time.monotonic() - t0, kernels, uss(server.proc), os.getloadavg()[0]))
         with contextlib.suppress(psutil.Error):  # a running record, should the run be cut short
-            print(f"# t={rows[-1].t / 60:.1f} min: server USS {rows[-1].server:.1f} MiB, RSS "
-                  f"{server.proc.memory_info().rss / MiB:.1f} MiB; session kernels {len(kernels)} of "
-                  f"{len(ids)}; load {rows[-1].load:.2f}", flush=True)
+            print(
+                f"# t={rows[-1].t / 60:.1f} min: server USS {rows[-1].server:.1f} MiB, RSS "
+                f"{server.proc.memory_info().rss / MiB:.1f} MiB; session kernels {len(kernels)} of "
+                f"{len(ids)}; load {rows[-1].load:.2f}",
+                flush=True,
+            )
         left = end - time.monotonic()
         if left <= 0:
             return
@@ -126,25 +135,37 @@ async def soak_run(server, sessions: int, minutes: float, interval: float, every
     grid = [round(-4.5 + 0.01 * j, 2) for j in range(901)]
     expected = {v: expected_readouts(phi_hat=v) for v in grid}
     t_open = time.monotonic()
-    opened = await asyncio.gather(*(WidgetSession.open(server.url, timeout=600) for _ in range(sessions)),
-                                  return_exceptions=True)
+    opened = await asyncio.gather(
+        *(WidgetSession.open(server.url, timeout=600) for _ in range(sessions)), return_exceptions=True
+    )
     open_s = time.monotonic() - t_open
     live = [s for s in opened if isinstance(s, WidgetSession)]
     failed = [f"{type(e).__name__}: {e}"[:200] for e in opened if not isinstance(e, WidgetSession)]
     ids = {s.kernel_id for s in live}
-    print(f"# {len(live)} of {sessions} sessions opened in {open_s:.0f} s", *failed[:3], sep="\n#   ",
-          flush=True)
+    print(
+        f"# {len(live)} of {sessions} sessions opened in {open_s:.0f} s",
+        *failed[:3],
+        sep="\n#   ",
+        flush=True,
+    )
     soak, rows = Soak(errors=[f"open: {x}" for x in failed]), []
     t0 = time.monotonic()
     end = t0 + 60 * minutes
     try:
-        await asyncio.gather(watch(server, ids, t0, end, every, rows),
-                             *(student(s, i, t0, end, interval, expected, soak) for i, s in enumerate(live)))
+        await asyncio.gather(
+            watch(server, ids, t0, end, every, rows),
+            *(student(s, i, t0, end, interval, expected, soak) for i, s in enumerate(live)),
+        )
     finally:
         if not rows or time.monotonic() - t0 - rows[-1].t > 1.0:  # the end, if not sampled just now
-            rows.append(MemoryRow(time.monotonic() - t0,
-                                  {kid: uss(p) for kid, p in server.kernels().items() if kid in ids},
-                                  uss(server.proc), os.getloadavg()[0]))
+            rows.append(
+                MemoryRow(
+                    time.monotonic() - t0,
+                    {kid: uss(p) for kid, p in server.kernels().items() if kid in ids},
+                    uss(server.proc),
+                    os.getloadavg()[0],
+                )
+            )
         before_close = len(server.kernels())
         t_close = time.monotonic()
         await asyncio.gather(*(s.close() for s in live), return_exceptions=True)
@@ -170,18 +191,25 @@ def main() -> int:
     ap.add_argument("--minutes", type=float, default=30.0)
     ap.add_argument("--interval", type=float, default=1.0, help="seconds between a session's changes")
     ap.add_argument("--every", type=float, default=30.0, help="seconds between memory samples")
-    ap.add_argument("--tracemalloc", metavar="DIR", default="",
-                    help="trace the server's allocations and write a snapshot to DIR every "
-                         "--snapshot-every seconds (compare them with benchmarks/tracemalloc_diff.py)")
+    ap.add_argument(
+        "--tracemalloc",
+        metavar="DIR",
+        default="",
+        help="trace the server's allocations and write a snapshot to DIR every "
+        "--snapshot-every seconds (compare them with benchmarks/tracemalloc_diff.py)",
+    )
     ap.add_argument("--snapshot-every", type=float, default=300.0)
     a = ap.parse_args()
     if a.sessions < 1 or a.minutes <= 0 or a.interval <= 0 or a.every <= 0:
         ap.error("--sessions, --minutes, --interval and --every must be positive")
     load0 = os.getloadavg()
-    print(f"# soak: {a.sessions} sessions, one change per {a.interval:g} s each, {a.minutes:g} min; "
-          f"machine: {platform.machine()}, {psutil.cpu_count()} cores, "
-          f"{psutil.virtual_memory().total / 2**30:.0f} GiB, Python {platform.python_version()}; "
-          f"load average before: {load0[0]:.2f} / {load0[1]:.2f} / {load0[2]:.2f}", flush=True)
+    print(
+        f"# soak: {a.sessions} sessions, one change per {a.interval:g} s each, {a.minutes:g} min; "
+        f"machine: {platform.machine()}, {psutil.cpu_count()} cores, "
+        f"{psutil.virtual_memory().total / 2**30:.0f} GiB, Python {platform.python_version()}; "
+        f"load average before: {load0[0]:.2f} / {load0[1]:.2f} / {load0[2]:.2f}",
+        flush=True,
+    )
     if a.tracemalloc:
         os.environ["SAUCER_TRACEMALLOC"] = str(Path(a.tracemalloc).resolve())
         os.environ["SAUCER_TRACEMALLOC_EVERY"] = f"{a.snapshot_every:g}"
@@ -189,7 +217,8 @@ def main() -> int:
     with serve("apps/saucer.ipynb", cap, name="bench-soak") as server:
         server_idle = uss(server.proc)
         soak, rows, ids, open_s, left, left_total, pool, close_s = asyncio.run(
-            soak_run(server, a.sessions, a.minutes, a.interval, a.every))
+            soak_run(server, a.sessions, a.minutes, a.interval, a.every)
+        )
     load1 = os.getloadavg()
 
     duration = 60 * a.minutes
@@ -208,40 +237,61 @@ def main() -> int:
     lat = [ms for _, ms, _ in soak.samples]
     changes_expected = a.sessions * int(duration / a.interval)
 
-    print(f"\nsessions opened {len(ids)} of {a.sessions} in {open_s:.1f} s; changes answered "
-          f"{len(lat)} of {soak.sent} sent ({changes_expected} planned); wrong readouts "
-          f"{len(soak.wrong)}; errors {len(soak.errors)}; tracebacks {len(soak.tracebacks)}; "
-          f"changes sent late (previous readouts after their slot) {soak.late}")
+    print(
+        f"\nsessions opened {len(ids)} of {a.sessions} in {open_s:.1f} s; changes answered "
+        f"{len(lat)} of {soak.sent} sent ({changes_expected} planned); wrong readouts "
+        f"{len(soak.wrong)}; errors {len(soak.errors)}; tracebacks {len(soak.tracebacks)}; "
+        f"changes sent late (previous readouts after their slot) {soak.late}"
+    )
     for line in (soak.errors + soak.wrong + soak.tracebacks)[:10]:
         print(f"  {line}")
     print("\n| what | goal | measured |\n|---|---|---|")
     if per:
-        print(f"| kernel USS growth per session, after warm-up ({warm.t:.0f} s) to the end "
-              f"({rows[-1].t / 60:.1f} min): median / max | <= 5 % | {statistics.median(per):+.1f} % / "
-              f"**{max(per):+.1f} %** |")
-        print(f"| kernel USS, all {len(u1)} session kernels: after warm-up / at the end | | "
-              f"{tot0:.0f} / {tot1:.0f} MiB ({100 * (tot1 - tot0) / tot0:+.1f} %; mean "
-              f"{tot1 / len(u1):.1f} MiB per kernel) |")
+        print(
+            f"| kernel USS growth per session, after warm-up ({warm.t:.0f} s) to the end "
+            f"({rows[-1].t / 60:.1f} min): median / max | <= 5 % | {statistics.median(per):+.1f} % / "
+            f"**{max(per):+.1f} %** |"
+        )
+        print(
+            f"| kernel USS, all {len(u1)} session kernels: after warm-up / at the end | | "
+            f"{tot0:.0f} / {tot1:.0f} MiB ({100 * (tot1 - tot0) / tot0:+.1f} %; mean "
+            f"{tot1 / len(u1):.1f} MiB per kernel) |"
+        )
         s0 = [v for k, v in first_row.kernels.items() if k in u1 and v == v]
         if s0:
-            print(f"| kernel USS, all session kernels: at the first change / at the end | | "
-                  f"{sum(s0):.0f} / {tot1:.0f} MiB ({100 * (tot1 - sum(s0)) / sum(s0):+.1f} %) |")
-    print(f"| server (Voila) USS: idle / after warm-up / at the end | | {server_idle:.0f} / "
-          f"{warm.server:.0f} / {rows[-1].server:.0f} MiB |")
-    print(f"| latency, first tenth after warm-up: p50 / p90 / p99 | | {percentile(early, 50):.0f} / "
-          f"{percentile(early, 90):.0f} / {percentile(early, 99):.0f} ms ({len(early)} changes) |")
-    print(f"| latency, last tenth: p50 / p90 / p99 | no drift | {percentile(late, 50):.0f} / "
-          f"{percentile(late, 90):.0f} / {percentile(late, 99):.0f} ms ({len(late)} changes) |")
-    print(f"| latency trend (least squares over all changes after warm-up) | ~0 | "
-          f"{slope:+.2f} ms per 10 min |")
+            print(
+                f"| kernel USS, all session kernels: at the first change / at the end | | "
+                f"{sum(s0):.0f} / {tot1:.0f} MiB ({100 * (tot1 - sum(s0)) / sum(s0):+.1f} %) |"
+            )
+    print(
+        f"| server (Voila) USS: idle / after warm-up / at the end | | {server_idle:.0f} / "
+        f"{warm.server:.0f} / {rows[-1].server:.0f} MiB |"
+    )
+    print(
+        f"| latency, first tenth after warm-up: p50 / p90 / p99 | | {percentile(early, 50):.0f} / "
+        f"{percentile(early, 90):.0f} / {percentile(early, 99):.0f} ms ({len(early)} changes) |"
+    )
+    print(
+        f"| latency, last tenth: p50 / p90 / p99 | no drift | {percentile(late, 50):.0f} / "
+        f"{percentile(late, 90):.0f} / {percentile(late, 99):.0f} ms ({len(late)} changes) |"
+    )
+    print(
+        f"| latency trend (least squares over all changes after warm-up) | ~0 | {slope:+.2f} ms per 10 min |"
+    )
     top = max(lat) if lat else float("nan")
-    print(f"| latency, whole run: p50 / p90 / p99 / max | | {percentile(lat, 50):.0f} / "
-          f"{percentile(lat, 90):.0f} / {percentile(lat, 99):.0f} / {top:.0f} ms |")
+    print(
+        f"| latency, whole run: p50 / p90 / p99 / max | | {percentile(lat, 50):.0f} / "
+        f"{percentile(lat, 90):.0f} / {percentile(lat, 99):.0f} / {top:.0f} ms |"
+    )
     print(f"| readouts equal to `evaluate` | all | {len(lat) - len(soak.wrong)} of {len(lat)} |")
-    print(f"| session kernels left after closing every session | 0 | **{len(left)}** "
-          f"(kernels running {close_s:.0f} s after closing: {left_total}, the preheated pool: {pool}) |")
-    print(f"\nload average after: {load1[0]:.2f} / {load1[1]:.2f} / {load1[2]:.2f} "
-          "(other work ran on the machine at the same time)")
+    print(
+        f"| session kernels left after closing every session | 0 | **{len(left)}** "
+        f"(kernels running {close_s:.0f} s after closing: {left_total}, the preheated pool: {pool}) |"
+    )
+    print(
+        f"\nload average after: {load1[0]:.2f} / {load1[1]:.2f} / {load1[2]:.2f} "
+        "(other work ran on the machine at the same time)"
+    )
 
     print("\nTime series (every sample row; latency over the changes since the previous row):\n")
     print("| t [min] | kernel USS median / max [MiB] | server USS [MiB] | latency p50 / p90 [ms] | load |")

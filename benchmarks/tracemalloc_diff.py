@@ -29,7 +29,7 @@ def main() -> int:
     t1 = sum(s.size for s in s1.statistics("filename"))
     print(f"traced: {t0 / KiB**2:.1f} MiB -> {t1 / KiB**2:.1f} MiB ({(t1 - t0) / KiB:+.0f} KiB)\n")
     print("| growth [KiB] | blocks | where (file:line) |\n|---|---|---|")
-    for d in s1.compare_to(s0, "lineno")[:a.top]:
+    for d in s1.compare_to(s0, "lineno")[: a.top]:
         f = d.traceback[0]
         where = f.filename.split("site-packages/")[-1]
         print(f"| {d.size_diff / KiB:+.0f} | {d.count_diff:+d} | {where}:{f.lineno} |")

@@ -45,8 +45,11 @@ c.JupyterHub.port = int(os.environ.get("SAUCER_HUB_PORT", "8000"))
 c.JupyterHub.hub_ip = "127.0.0.1"
 c.JupyterHub.hub_port = int(os.environ.get("SAUCER_HUB_INTERNAL_PORT", "8081"))
 c.ConfigurableHTTPProxy.api_url = f"http://127.0.0.1:{os.environ.get('SAUCER_PROXY_API_PORT', '8001')}"
-chp = os.environ.get("SAUCER_CHP") or shutil.which("configurable-http-proxy") or str(
-    REPO / "build" / "node" / "node_modules" / ".bin" / "configurable-http-proxy")
+chp = (
+    os.environ.get("SAUCER_CHP")
+    or shutil.which("configurable-http-proxy")
+    or str(REPO / "build" / "node" / "node_modules" / ".bin" / "configurable-http-proxy")
+)
 c.ConfigurableHTTPProxy.command = [chp]
 
 # ---------------------------------------------------------------- state

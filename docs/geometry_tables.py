@@ -50,16 +50,25 @@ def table_most_efficient() -> str:
     rows = [
         ("best φ̂ [rad]", _g(x1, 6), _g(x6, 6), _g(xi, 6)),
         ("energy ratio ⟨Ṽ*²⟩/V̄*²", _g(r1), _g(r6), _g(ri)),
-        ("speed at equal effort, V̄*/(ω\\|Λ\\|)", _g(simple.W()[1]), _g(best6.W()[1]),
-         _g(math.sqrt(So_inf))),
-        ("speed relative to the simplest gait", "1", _g(best6.W()[1] / simple.W()[1]),
-         _g(math.sqrt(So_inf) / simple.W()[1])),
+        ("speed at equal effort, V̄*/(ω\\|Λ\\|)", _g(simple.W()[1]), _g(best6.W()[1]), _g(math.sqrt(So_inf))),
+        (
+            "speed relative to the simplest gait",
+            "1",
+            _g(best6.W()[1] / simple.W()[1]),
+            _g(math.sqrt(So_inf) / simple.W()[1]),
+        ),
         ("non-zero coefficients", "1 (b_1)", f"{nz6} ({_coeffs(best6)})", "all b_odd ∝ J_n(φ̂)"),
-        ("highest harmonic needed (optimum within 1e-3 / 1e-6 of the limit)", "—",
-         f"{need[1e-3]} / {need[1e-6]}", "—"),
+        (
+            "highest harmonic needed (optimum within 1e-3 / 1e-6 of the limit)",
+            "—",
+            f"{need[1e-3]} / {need[1e-6]}",
+            "—",
+        ),
     ]
-    head = ("| | simplest gait (Example 2) | most efficient, `terms=6` | most efficient, "
-            "all harmonics |\n|---|---|---|---|\n")
+    head = (
+        "| | simplest gait (Example 2) | most efficient, `terms=6` | most efficient, "
+        "all harmonics |\n|---|---|---|---|\n"
+    )
     return head + "".join(f"| {a} | {b} | {c} | {d} |\n" for a, b, c, d in rows)
 
 
@@ -75,9 +84,12 @@ def table_convergence() -> str:
 
 
 def _smooth_best_phi_hat() -> float:
-    res = optimize.minimize_scalar(lambda x: -(special.j1(x) + special.jv(3, x)),
-                                   bounds=(0.5, 4.0), method="bounded",
-                                   options={"xatol": 1e-12})
+    res = optimize.minimize_scalar(
+        lambda x: -(special.j1(x) + special.jv(3, x)),
+        bounds=(0.5, 4.0),
+        method="bounded",
+        options={"xatol": 1e-12},
+    )
     return float(res.x)
 
 
@@ -88,9 +100,11 @@ def budget_gaits() -> dict[str, se.Gait]:
         "tumbling, r = 1/√2": se.Tumbling(xi0=r, eta0=0.0),
         "simplest zigzag, b_1 = 1": se.Zigzag(psi=0.0, phi_hat=se.best_phi_hat(1)[0], b={1: 1.0}),
         "most efficient zigzag, terms=6": se.Zigzag.most_efficient(
-            psi=0.0, phi_hat=se.best_phi_hat(6)[0], terms=6),
-        "smooth start, k = 3, ζ̂ = 1/√2": se.SmoothStart(psi=0.0, phi_hat=_smooth_best_phi_hat(),
-                                                         zeta_hat=r, k=3),
+            psi=0.0, phi_hat=se.best_phi_hat(6)[0], terms=6
+        ),
+        "smooth start, k = 3, ζ̂ = 1/√2": se.SmoothStart(
+            psi=0.0, phi_hat=_smooth_best_phi_hat(), zeta_hat=r, k=3
+        ),
     }
 
 
@@ -120,29 +134,58 @@ def table_cost() -> str:
     """Speed, the paper's energy ratio, and the kinetic-energy ratio: with L_total = 0, without
     the spin part, and with the mean spin removed (L_total = -j sigma-bar)."""
     robot = se.examples.default_robot()
-    head = ["gait", "mean speed V̄/(ωL)", "energy ratio (paper)", "actuator spin share",
-            "kinetic-energy ratio (L = 0)", "without the spin part", "σ̄/ω",
-            "kinetic-energy ratio (L = −jσ̄)"]
+    head = [
+        "gait",
+        "mean speed V̄/(ωL)",
+        "energy ratio (paper)",
+        "actuator spin share",
+        "kinetic-energy ratio (L = 0)",
+        "without the spin part",
+        "σ̄/ω",
+        "kinetic-energy ratio (L = −jσ̄)",
+    ]
     out = "| " + " | ".join(head) + " |\n|" + "---|" * len(head) + "\n"
     for name, (g, b) in _budgets().items():
         ref = 0.5 * b.total_mass * b.mean_speed**2
         sbar = mean_spin(robot, g)
         b_l = se.energy_budget(robot, g, L_total=-robot.j * sbar)
-        cells = [name, _g(b.mean_speed), _g(g.energy_ratio(robot)),
-                 f"{100 * b.fractions()['actuator_spin']:.4g} %", _g(b.kinetic_energy_ratio),
-                 _g((b.total - b.actuator_spin) / ref),
-                 _g(sbar if abs(sbar) > 1e-9 * robot.J / robot.j else 0.0),
-                 _g(b_l.kinetic_energy_ratio)]
+        cells = [
+            name,
+            _g(b.mean_speed),
+            _g(g.energy_ratio(robot)),
+            f"{100 * b.fractions()['actuator_spin']:.4g} %",
+            _g(b.kinetic_energy_ratio),
+            _g((b.total - b.actuator_spin) / ref),
+            _g(sbar if abs(sbar) > 1e-9 * robot.J / robot.j else 0.0),
+            _g(b_l.kinetic_energy_ratio),
+        ]
         out += "| " + " | ".join(cells) + " |\n"
     return out
 
 
 def table_robot() -> str:
     r = se.examples.default_robot()
-    vals = [("M", r.M), ("m", r.m), ("μ₁", r.mu1), ("μ₂", r.mu2), ("J^b", r.J_body),
-            ("J^f", r.J_fluid), ("j", r.j), ("λ₁", r.lambda1), ("λ₂", r.lambda2), ("Λ", r.Lambda)]
-    return ("| " + " | ".join(k for k, _ in vals) + " |\n|" + "---|" * len(vals) + "\n| "
-            + " | ".join(_g(x) for _, x in vals) + " |\n")
+    vals = [
+        ("M", r.M),
+        ("m", r.m),
+        ("μ₁", r.mu1),
+        ("μ₂", r.mu2),
+        ("J^b", r.J_body),
+        ("J^f", r.J_fluid),
+        ("j", r.j),
+        ("λ₁", r.lambda1),
+        ("λ₂", r.lambda2),
+        ("Λ", r.Lambda),
+    ]
+    return (
+        "| "
+        + " | ".join(k for k, _ in vals)
+        + " |\n|"
+        + "---|" * len(vals)
+        + "\n| "
+        + " | ".join(_g(x) for _, x in vals)
+        + " |\n"
+    )
 
 
 TABLES = {
@@ -156,6 +199,7 @@ TABLES = {
 
 def render(text: str) -> str:
     """``text`` with every ``<!-- table:NAME -->...<!-- /table -->`` block regenerated."""
+
     def repl(m: re.Match) -> str:
         return f"<!-- table:{m.group(1)} -->\n{TABLES[m.group(1)]()}<!-- /table -->"
 

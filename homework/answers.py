@@ -47,8 +47,17 @@ class Answers:
     def standard(self, *, sign: bool = True, factors: tuple[str, ...] = ("twice", "half")) -> None:
         """Sign, factors of 2 (each also with the sign wrong)."""
         r = self.reference
-        scale = {"twice": 2.0, "half": 0.5, "2pi_big": 2 * math.pi, "2pi_small": 1 / (2 * math.pi),
-                 "cm": 100.0, "kmh": 3.6, "minutes": 1 / 60, "per_minute": 60.0, "percent": 100.0}
+        scale = {
+            "twice": 2.0,
+            "half": 0.5,
+            "2pi_big": 2 * math.pi,
+            "2pi_small": 1 / (2 * math.pi),
+            "cm": 100.0,
+            "kmh": 3.6,
+            "minutes": 1 / 60,
+            "per_minute": 60.0,
+            "percent": 100.0,
+        }
         if sign:
             self.add("sign", -r)
         for f in factors:
@@ -64,6 +73,7 @@ def _answers(qid: str):
     def deco(f: Callable[[dict], Answers]) -> Callable[[dict], Answers]:
         _COMPUTE[qid] = f
         return f
+
     return deco
 
 
@@ -91,8 +101,9 @@ def coeffs(d: dict | None) -> dict[int, float]:
 
 
 def zigzag_of(p: dict) -> core.Zigzag:
-    return core.Zigzag(psi=num(p["psi"]), phi_hat=num(p["phi_hat"]), a=coeffs(p.get("a")),
-                       b=coeffs(p.get("b")))
+    return core.Zigzag(
+        psi=num(p["psi"]), phi_hat=num(p["phi_hat"]), a=coeffs(p.get("a")), b=coeffs(p.get("b"))
+    )
 
 
 # ---- hw1 --------------------------------------------------------------------------------
@@ -116,7 +127,7 @@ def _hw1_q2(p: dict) -> Answers:
     r = robot_of(p)
     a = Answers(np.asarray(r.lambda2))
     a.standard()
-    a.add("misprint", _lam(r.m, r.M, r.mu1))      # M2 = M^b + mu1 as printed (E1)
+    a.add("misprint", _lam(r.m, r.M, r.mu1))  # M2 = M^b + mu1 as printed (E1)
     a.add("no_fluid", _lam(r.m, r.M))
     return a
 
@@ -126,7 +137,7 @@ def _hw1_q3(p: dict) -> Answers:
     r = robot_of(p)
     a = Answers(np.asarray(r.Lambda))
     a.standard()
-    a.add("zero", r.lambda1 - _lam(r.m, r.M, r.mu1))   # misprinted M2, or no fluid: exactly 0
+    a.add("zero", r.lambda1 - _lam(r.m, r.M, r.mu1))  # misprinted M2, or no fluid: exactly 0
     return a
 
 
@@ -143,7 +154,7 @@ def _hw1_q4(p: dict) -> Answers:
 
 def _ellipse_mistakes(a: Answers, g: np.ndarray, h: np.ndarray) -> None:
     a.standard()
-    a.add("mass_share", g * (1 - h) / (1 + h))        # g where m/(M + m) belongs
+    a.add("mass_share", g * (1 - h) / (1 + h))  # g where m/(M + m) belongs
     # virtual masses written without their π (rho beta^2, rho alpha^2), the area with it:
     # in units of rho beta^2, M + m = pi h, mu1 = 1, mu2 = h^2
     share = g / (1 + g)
@@ -173,7 +184,7 @@ def _hw1_q7(p: dict) -> Answers:
     a = Answers(np.asarray(h))
     a.standard()
     a.add("reciprocal", 1.0 / h)
-    c = abs(lam) / g                                   # g where m/(M + m) belongs
+    c = abs(lam) / g  # g where m/(M + m) belongs
     a.add("mass_share", (1 + c) / (1 - c))
     return a
 
@@ -192,14 +203,23 @@ def _hw1_q8(p: dict) -> Answers:
     a.add("lambdas_swapped", x0(phi, r.lambda1 * xi, r.lambda2 * eta))
     a.add("body_axes", -np.array([r.lambda2 * xi, r.lambda1 * eta]))
     a.add("rotation_back", x0(-phi, r.lambda2 * xi, r.lambda1 * eta))
-    a.add("deg", x0(math.radians(phi), r.lambda2 * xi, r.lambda1 * eta))   # calculator in degrees
+    a.add("deg", x0(math.radians(phi), r.lambda2 * xi, r.lambda1 * eta))  # calculator in degrees
     a.add("deg_fed", x0(math.degrees(phi), r.lambda2 * xi, r.lambda1 * eta))  # degrees into cos
     return a
 
 
 # ---- hw2 --------------------------------------------------------------------------------
-def _simplest(psi: float, phi_hat: float, b1: float, lam: float, w: float, *, order: int = 1,
-              derivative: bool = False, deg: str = "") -> np.ndarray:
+def _simplest(
+    psi: float,
+    phi_hat: float,
+    b1: float,
+    lam: float,
+    w: float,
+    *,
+    order: int = 1,
+    derivative: bool = False,
+    deg: str = "",
+) -> np.ndarray:
     """ωΛb₁J(φ̂)(sin ψ, cos ψ) with one slip: the Bessel order, J′ for J, angles in degrees.
 
     ``deg``: "mode"/"fed" for ψ (a calculator in degrees; degrees fed to numpy), "phi_mode" /
@@ -223,7 +243,7 @@ def _hw2_q1(p: dict) -> Answers:
     ref = mean_velocity(r, zigzag_of(p), w)
     a = Answers(ref)
     a.standard()
-    a.mistakes["abs_Lambda"] = a.mistakes["sign"]        # |Λ| for Λ gives exactly the sign slip
+    a.mistakes["abs_Lambda"] = a.mistakes["sign"]  # |Λ| for Λ gives exactly the sign slip
     a.add("swapped", ref[::-1])
     a.add("small_angle", examples.linear_mean_velocity(r.Lambda, w, psi, ph, b1))
     for n in (0, 2):
@@ -288,7 +308,7 @@ def _smooth_phi_star(p: dict) -> float:
     closed = w * abs(r.Lambda * num(p["zeta_hat"]) * _smooth_speed_factor(ref, k))
     assert abs(s[1] - closed) <= 1e-8 * closed, (s[1], closed)
     vertex = ref + h * (s[0] - s[2]) / (2 * (s[0] - 2 * s[1] + s[2]))
-    assert abs(vertex - ref) < 1e-3 * h, (vertex, ref)     # O(h^2) of the cubic term
+    assert abs(vertex - ref) < 1e-3 * h, (vertex, ref)  # O(h^2) of the cubic term
     return ref
 
 
@@ -301,12 +321,12 @@ def _hw2_q2(p: dict) -> Answers:
     a.standard(sign=False)
     a.add("deg", math.degrees(ref))
     a.add("in_pi", ref / math.pi)
-    a.add("value_not_argument", _smooth_speed_factor(ref, k))      # S(φ̂*) for φ̂*
+    a.add("value_not_argument", _smooth_speed_factor(ref, k))  # S(φ̂*) for φ̂*
     # J for J': where the combination vanishes instead of where it peaks
     a.add("zero_not_max", _first_root(lambda x: _smooth_speed_factor(x, k), 1.0, 6.0))
     # the sign in front of J_k (the paper's print is right for k = 5; E11 applied where it is not)
     a.add("sign_Jk", _smooth_argmax(k, wrong))
-    a.add("dropped_term", _phi_star())                              # J1 alone: Example 2's optimum
+    a.add("dropped_term", _phi_star())  # J1 alone: Example 2's optimum
     # wrong orders: the k = 3 smooth start (printed and corrected signs), k - 1
     a.add("bessel_order_3p", _smooth_argmax(3, -1.0))
     a.add("bessel_order_3m", _smooth_argmax(3, 1.0))
@@ -324,28 +344,31 @@ def _hw2_q3(p: dict) -> Answers:
     tr = core.simulate(r, _smooth_gait(p, ph), omega=w, periods=1, samples=2049)
     ref = float(tr.energy_ratio())
     S = _smooth_speed_factor(ph, k)
-    assert abs(ref - (1 / S**2 - 1)) < 1e-9 * ref, (ref, 1 / S**2 - 1)   # Parseval, closed form
+    assert abs(ref - (1 / S**2 - 1)) < 1e-9 * ref, (ref, 1 / S**2 - 1)  # Parseval, closed form
     a = Answers(np.asarray(ref))
     a.standard(sign=False)
-    a.add("no_parseval_half", 2 / S**2 - 1)           # <cos^2> taken as 1
-    a.add("one_harmonic", 1 / (2 * S**2) - 1)         # <zeta_tau^2> of one harmonic (Example 2's)
+    a.add("no_parseval_half", 2 / S**2 - 1)  # <cos^2> taken as 1
+    a.add("one_harmonic", 1 / (2 * S**2) - 1)  # <zeta_tau^2> of one harmonic (Example 2's)
     a.add("total", 1 / S**2)
     a.add("inverse", 1 / ref)
     # eq. energy as printed (E4): omega^2 Lambda^2 multiplies only the first term
     lam2 = (w * r.Lambda) ** 2
-    a.add("misprint", (lam2 * num(p["zeta_hat"]) ** 2 - (num(p["zeta_hat"]) * S) ** 2)
-          / (lam2 * (num(p["zeta_hat"]) * S) ** 2))
+    a.add(
+        "misprint",
+        (lam2 * num(p["zeta_hat"]) ** 2 - (num(p["zeta_hat"]) * S) ** 2)
+        / (lam2 * (num(p["zeta_hat"]) * S) ** 2),
+    )
     wrong = -((-1.0) ** ((k - 1) // 2))
     a.add("sign_Jk", 1 / _smooth_speed_factor(_smooth_argmax(k, wrong), k, wrong) ** 2 - 1)
     p1 = _phi_star()
     a.add("dropped_term", 1 / float(special.j1(p1)) ** 2 - 1)
-    a.add("simplest_phi", 1 / _smooth_speed_factor(p1, k) ** 2 - 1)   # Example 2's φ̂ reused
-    a.add("example2", 1 / (2 * float(special.j1(p1)) ** 2) - 1)       # Example 2's ratio copied
+    a.add("simplest_phi", 1 / _smooth_speed_factor(p1, k) ** 2 - 1)  # Example 2's φ̂ reused
+    a.add("example2", 1 / (2 * float(special.j1(p1)) ** 2) - 1)  # Example 2's ratio copied
     x3 = _smooth_argmax(3, -1.0)
     a.add("bessel_order_3", 1 / _smooth_speed_factor(x3, 3, -1.0) ** 2 - 1)
-    x3m = _smooth_argmax(3, 1.0)                                       # J1 - J3 at its maximum
+    x3m = _smooth_argmax(3, 1.0)  # J1 - J3 at its maximum
     a.add("bessel_order_3m", 1 / _smooth_speed_factor(x3m, 3, 1.0) ** 2 - 1)
-    a.add("bessel_order_3m_at", 1 / _smooth_speed_factor(ph, 3, 1.0) ** 2 - 1)   # at φ̂* itself
+    a.add("bessel_order_3m_at", 1 / _smooth_speed_factor(ph, 3, 1.0) ** 2 - 1)  # at φ̂* itself
     x4 = _smooth_argmax(4, 1.0)
     a.add("bessel_order_4", 1 / _smooth_speed_factor(x4, 4, 1.0) ** 2 - 1)
     return a
@@ -354,10 +377,14 @@ def _hw2_q3(p: dict) -> Answers:
 def _W(p: dict, *, keep: Callable[[str, int], bool], source: str = "zeta_tau") -> np.ndarray:
     """(W₁, W₂) = (Σ aₙJₙ, Σ bₙJₙ) over the kept terms, from ζ_τ's (or, slip, ζ's) coefficients."""
     ph, a, b = num(p["phi_hat"]), coeffs(p.get("a")), coeffs(p.get("b"))
-    if source == "zeta":        # zeta = Σ (aₙ sin nτ − bₙ cos nτ)/n: its own cosine/sine coefficients
+    if source == "zeta":  # zeta = Σ (aₙ sin nτ − bₙ cos nτ)/n: its own cosine/sine coefficients
         a, b = {n: -c / n for n, c in b.items()}, {n: c / n for n, c in a.items()}
-    return np.array([sum(c * special.jv(n, ph) for n, c in a.items() if keep("a", n)),
-                     sum(c * special.jv(n, ph) for n, c in b.items() if keep("b", n))])
+    return np.array(
+        [
+            sum(c * special.jv(n, ph) for n, c in a.items() if keep("a", n)),
+            sum(c * special.jv(n, ph) for n, c in b.items() if keep("b", n)),
+        ]
+    )
 
 
 def _surviving(kind: str, n: int) -> bool:
@@ -368,7 +395,7 @@ def _surviving(kind: str, n: int) -> bool:
 def _hw2_q4(p: dict) -> Answers:
     g = zigzag_of(p)
     zt, ph = g.zeta_tau(_GRID), g.phi(_GRID)
-    ref = np.array([np.mean(zt * np.cos(ph)), np.mean(zt * np.sin(ph))])   # the averages of V-final
+    ref = np.array([np.mean(zt * np.cos(ph)), np.mean(zt * np.sin(ph))])  # the averages of V-final
     a = Answers(ref)
     a.standard()
     a.add("swapped", ref[::-1])
@@ -397,7 +424,8 @@ def _hw2_q5(p: dict) -> Answers:
     # eq. energy as printed (E4): ω²Λ² multiplies only the first term
     r = robot_of(p)
     printed = (_ratio(p, W, subtract=False) * float(W @ W) * r.Lambda**2 - float(W @ W)) / (
-        r.Lambda**2 * float(W @ W))
+        r.Lambda**2 * float(W @ W)
+    )
     a.add("misprint", printed)
     return a
 
@@ -427,7 +455,7 @@ def _hw3_q1(p: dict) -> Answers:
 @_answers("hw3.q2")
 def _hw3_q2(p: dict) -> Answers:
     x = num(p["phi_hat"])
-    r = core.Robot.from_lambdas(0.25, 0.125)          # any robot: the ratio does not depend on it
+    r = core.Robot.from_lambdas(0.25, 0.125)  # any robot: the ratio does not depend on it
     exact = speed(r, examples.simplest_zigzag(0.0, x, 1.0), 1.0)
     lin = float(np.hypot(*examples.linear_mean_velocity(r.Lambda, 1.0, 0.0, x, 1.0)))
     a = Answers(np.asarray((lin - exact) / exact))
@@ -449,7 +477,7 @@ def _fitted_exponent(p: dict) -> float:
 @_answers("hw3.q3")
 def _hw3_q3(p: dict) -> Answers:
     fit = _fitted_exponent(p)
-    ref = round(fit)                   # the scaling law's integer exponent, from simulated speeds
+    ref = round(fit)  # the scaling law's integer exponent, from simulated speeds
     assert abs(fit - ref) < 0.02, fit
     a = Answers(np.asarray(float(ref)))
     a.add("sign", -float(ref))
@@ -500,8 +528,8 @@ def _hw3_q6(p: dict) -> Answers:
     a.add("no_two", w * (r.J + nu0) / r.j)
     a.add("nu_no_half", w * (r.J + 2 * 2 * nu0) / r.j)
     a.add("delta_minus", w * (r.J + rho2 * (r.delta2 - r.delta1)) / r.j)
-    a.add("no_inertia", w * r.J / r.j)                          # the inertia term left out
-    a.add("actuator_inertia", w * (r.J_body + r.J_fluid + 2 * nu0) / r.j)   # J^b + J^f for J
+    a.add("no_inertia", w * r.J / r.j)  # the inertia term left out
+    a.add("actuator_inertia", w * (r.J_body + r.J_fluid + 2 * nu0) / r.j)  # J^b + J^f for J
     a.add("omega", a.reference / w)
     return a
 
@@ -533,8 +561,9 @@ def _hw3_q8(p: dict) -> Answers:
     t = _zigzag_time(p, 2 * math.pi * f)
     a = Answers(np.asarray(t))
     a.standard(factors=("twice", "half", "2pi_big", "minutes"))
-    tumbling = num(p["distance"]) / speed(_si_robot(p), core.Tumbling(xi0=0.0, eta0=num(p["b1"])),
-                                          2 * math.pi * f)
+    tumbling = num(p["distance"]) / speed(
+        _si_robot(p), core.Tumbling(xi0=0.0, eta0=num(p["b1"])), 2 * math.pi * f
+    )
     a.add("tumbling", tumbling)
     a.add("rounded", t * 2 * math.pi / 6.0)
     return a
@@ -593,8 +622,7 @@ def table_of(question: str) -> tuple[tuple[float, ...], dict[str, tuple[str, ...
 
     def store(label: str, value: np.ndarray, tol: float, part: str | None = None) -> None:
         for i, item in enumerate(_feedback.items_of(value, q.kind)):
-            cells = (_feedback.cells_near(item, tol) if part is None
-                     else _feedback.parts_near(item, tol, part))
+            cells = _feedback.cells_near(item, tol) if part is None else _feedback.parts_near(item, tol, part)
             for c in cells:
                 entries.setdefault(_feedback.digest(question, tol, i, c), set()).add(label)
 
@@ -632,15 +660,24 @@ def table_of(question: str) -> tuple[tuple[float, ...], dict[str, tuple[str, ...
 
 def render_table() -> str:
     """The text of ``src/saucer_edu/homework/_table.py``."""
-    lines = ['"""Salted hashes of the rounded reference answers and modelled mistakes (generated).',
-             "", "Written by ``python homework/build.py`` from ``homework/answers.py``; do not edit.",
-             "See :mod:`saucer_edu.homework._feedback` for how a value becomes a hash.", '"""', "",
-             "LEVELS: dict[str, tuple[float, ...]] = {"]
+    lines = [
+        '"""Salted hashes of the rounded reference answers and modelled mistakes (generated).',
+        "",
+        "Written by ``python homework/build.py`` from ``homework/answers.py``; do not edit.",
+        "See :mod:`saucer_edu.homework._feedback` for how a value becomes a hash.",
+        '"""',
+        "",
+        "LEVELS: dict[str, tuple[float, ...]] = {",
+    ]
     tables = {q.id: table_of(q.id) for q in NUMERIC}
     for qid, (lv, _) in tables.items():
         lines.append(f"    {qid!r}: {lv!r},")
-    lines += ["}", "", "#: Labels that stand for one and the same wrong value (all are named).",
-              "SAME: dict[str, tuple[tuple[str, ...], ...]] = {"]
+    lines += [
+        "}",
+        "",
+        "#: Labels that stand for one and the same wrong value (all are named).",
+        "SAME: dict[str, tuple[tuple[str, ...], ...]] = {",
+    ]
     for qid in tables:
         groups = same_value_groups(qid)
         if groups:

@@ -69,8 +69,7 @@ def build(source: Path, variant: str) -> nbformat.NotebookNode:
     src = nbformat.read(source, as_version=4)
     out = nbformat.v4.new_notebook()
     out.metadata = copy.deepcopy(src.metadata)
-    out.metadata["saucer_edu"] = {"generated_from": f"homework/source/{source.name}",
-                                  "variant": variant}
+    out.metadata["saucer_edu"] = {"generated_from": f"homework/source/{source.name}", "variant": variant}
     if variant == "instructor":
         out.cells.append(_banner(source.name))
     for cell in src.cells:
@@ -103,8 +102,11 @@ def render(nb: nbformat.NotebookNode) -> str:
 
 def targets() -> list[tuple[Path, str, Path]]:
     """(source, variant, output path) for every homework source."""
-    return [(src, variant, HERE / variant / src.name)
-            for src in sorted(SOURCES.glob("hw*.ipynb")) for variant in VARIANTS]
+    return [
+        (src, variant, HERE / variant / src.name)
+        for src in sorted(SOURCES.glob("hw*.ipynb"))
+        for variant in VARIANTS
+    ]
 
 
 def table_text() -> str:
@@ -130,10 +132,15 @@ def stale(table: bool = True) -> list[Path]:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--check", action="store_true",
-                        help="only check that the committed builds are up to date")
-    parser.add_argument("--nbgrader", metavar="COURSE", type=Path,
-                        help="write an nbgrader course folder (source/ and nbgrader_config.py)")
+    parser.add_argument(
+        "--check", action="store_true", help="only check that the committed builds are up to date"
+    )
+    parser.add_argument(
+        "--nbgrader",
+        metavar="COURSE",
+        type=Path,
+        help="write an nbgrader course folder (source/ and nbgrader_config.py)",
+    )
     args = parser.parse_args(argv)
     if args.nbgrader:
         sys.path.insert(0, str(HERE))

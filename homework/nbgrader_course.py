@@ -112,8 +112,13 @@ def _sibling(name: str):
 
 
 def _meta(grade_id: str, *, grade: bool, solution: bool, points: int = 0) -> dict:
-    m = {"grade": grade, "solution": solution, "locked": not solution, "grade_id": grade_id,
-         "schema_version": 3}
+    m = {
+        "grade": grade,
+        "solution": solution,
+        "locked": not solution,
+        "grade_id": grade_id,
+        "schema_version": 3,
+    }
     if grade:
         m["points"] = points
     return m
@@ -125,23 +130,29 @@ def _hidden_test(question: str, name: str) -> tuple[str, int]:
     from saucer_edu.homework._questions import QUESTIONS
 
     q = QUESTIONS[question]
-    head = (f"# Autograded: {question}. The test is hidden: it runs when your homework is "
-            "marked.\n### BEGIN HIDDEN TESTS\n")
+    head = (
+        f"# Autograded: {question}. The test is hidden: it runs when your homework is "
+        "marked.\n### BEGIN HIDDEN TESTS\n"
+    )
     tail = "\n### END HIDDEN TESTS"
     if q.kind == "design":
-        body = ("from saucer_edu.homework import check as _check\n"
-                f"assert _check({question!r}, {name}).correct, {question!r}")
+        body = (
+            "from saucer_edu.homework import check as _check\n"
+            f"assert _check({question!r}, {name}).correct, {question!r}"
+        )
         return head + body + tail, DESIGN_POINTS
     ref = np.ravel(answers.reference(question)).tolist()
     if q.kind == "function":
         value = f"[float({name}(_g, _h)) for _g, _h in {list(q.samples)!r}]"
     else:
         value = f"_np.asarray({name}, dtype=float)"
-    body = ("import numpy as _np\n"
-            f"_a = _np.ravel({value})\n"
-            f"_r = _np.array({ref!r})\n"
-            f"assert _a.shape == _r.shape and _np.all(_np.isfinite(_a)), {question!r}\n"
-            f"assert _np.linalg.norm(_a - _r) <= {q.rtol!r} * _np.linalg.norm(_r), {question!r}")
+    body = (
+        "import numpy as _np\n"
+        f"_a = _np.ravel({value})\n"
+        f"_r = _np.array({ref!r})\n"
+        f"assert _a.shape == _r.shape and _np.all(_np.isfinite(_a)), {question!r}\n"
+        f"assert _np.linalg.norm(_a - _r) <= {q.rtol!r} * _np.linalg.norm(_r), {question!r}"
+    )
     return head + body + tail, AUTO_POINTS
 
 
@@ -162,20 +173,19 @@ def source_notebook(src: Path) -> nbformat.NotebookNode:
             new.outputs, new.execution_count = [], None
         if "solution" in tags:
             if cell.cell_type == "code":
-                new.source = (f"{build.stub_for(cell)}\n### BEGIN SOLUTION\n{cell.source}\n"
-                              "### END SOLUTION")
+                new.source = f"{build.stub_for(cell)}\n### BEGIN SOLUTION\n{cell.source}\n### END SOLUTION"
                 new.metadata["nbgrader"] = _meta(cell.id, grade=False, solution=True)
             else:
-                new.metadata["nbgrader"] = _meta(cell.id, grade=True, solution=True,
-                                                 points=MANUAL_POINTS)
+                new.metadata["nbgrader"] = _meta(cell.id, grade=True, solution=True, points=MANUAL_POINTS)
         out.cells.append(new)
         m = _CHECK.match(cell.source.strip()) if cell.cell_type == "code" else None
         if m:
             source, points = _hidden_test(m.group(1), m.group(2))
             test = nbformat.v4.new_code_cell(source)
             test.id = f"{cell.id}-test"
-            test.metadata["nbgrader"] = _meta("test_" + m.group(1).replace(".", "_"), grade=True,
-                                              solution=False, points=points)
+            test.metadata["nbgrader"] = _meta(
+                "test_" + m.group(1).replace(".", "_"), grade=True, solution=False, points=points
+            )
             out.cells.append(test)
     nbformat.validate(out)
     return out
@@ -198,5 +208,8 @@ def write_course(root: Path) -> list[Path]:
 def points(homework: str) -> dict[str, int]:
     """Autograded points per test cell id of one homework (for tests and lecturers)."""
     nb = source_notebook(HERE / "source" / f"{homework}.ipynb")
-    return {c.metadata["nbgrader"]["grade_id"]: c.metadata["nbgrader"]["points"] for c in nb.cells
-            if c.metadata.get("nbgrader", {}).get("grade") and c.cell_type == "code"}
+    return {
+        c.metadata["nbgrader"]["grade_id"]: c.metadata["nbgrader"]["points"]
+        for c in nb.cells
+        if c.metadata.get("nbgrader", {}).get("grade") and c.cell_type == "code"
+    }

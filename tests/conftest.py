@@ -43,8 +43,13 @@ def omega(request) -> float:
 
 
 CHROMIUM = os.environ.get("SAUCER_CHROMIUM", "/usr/bin/chromium")
-CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
-                 "--disable-component-update", "--no-first-run"]
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--no-first-run",
+]
 
 
 def _browser_unavailable(reason: str) -> None:
@@ -57,8 +62,9 @@ def _browser_unavailable(reason: str) -> None:
 def browser():
     """Headless system Chromium (skipped with a reason when missing, unless ``CI`` is set)."""
     if not Path(CHROMIUM).exists():
-        _browser_unavailable(f"Chromium not found at {CHROMIUM} (install the Debian package "
-                             "'chromium' or set SAUCER_CHROMIUM)")
+        _browser_unavailable(
+            f"Chromium not found at {CHROMIUM} (install the Debian package 'chromium' or set SAUCER_CHROMIUM)"
+        )
     try:
         from playwright.sync_api import sync_playwright
     except ImportError:

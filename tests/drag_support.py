@@ -48,6 +48,5 @@ def quadratic_drag_speeds(robot: se.Robot, gait, k: float, periods: int) -> np.n
         return [U, V, -k * sp * U, -k * sp * V]
 
     te = 2 * np.pi * np.arange(periods + 1)
-    sol = solve_ivp(rhs, (0, te[-1]), [0.0, 0.0, 0.0, 0.0], t_eval=te, method="DOP853",
-                    rtol=1e-9, atol=1e-12)
+    sol = solve_ivp(rhs, (0, te[-1]), [0.0, 0.0, 0.0, 0.0], t_eval=te, method="DOP853", rtol=1e-9, atol=1e-12)
     return np.hypot(np.diff(sol.y[0]), np.diff(sol.y[1])) / (2 * np.pi)

@@ -55,14 +55,22 @@ def rail_psi_printed(case: str, Lambda: float, omega: float, W1: float, W2: floa
     return -omega * Lambda * W1 * np.array([np.cos(psi), -np.sin(psi)])
 
 
-def sigma_sin_printed(r: se.Robot, tau, omega: float, psi: float, phi_hat: float, b1: float,
-                      kappas=kappas_printed):
+def sigma_sin_printed(
+    r: se.Robot, tau, omega: float, psi: float, phi_hat: float, b1: float, kappas=kappas_printed
+):
     """Eq. sigma-sin as printed: 2 j sigma / omega = -phi^(2J + k2 b1^2) cos tau
     + k1 b1^2 sin 2 tau + k2 b1^2 phi^ cos 3 tau."""
     k1, k2 = kappas(r, psi)
     b2 = b1 * b1
-    return omega / (2 * r.j) * (-phi_hat * (2 * r.J + k2 * b2) * np.cos(tau)
-                                + k1 * b2 * np.sin(2 * tau) + k2 * b2 * phi_hat * np.cos(3 * tau))
+    return (
+        omega
+        / (2 * r.j)
+        * (
+            -phi_hat * (2 * r.J + k2 * b2) * np.cos(tau)
+            + k1 * b2 * np.sin(2 * tau)
+            + k2 * b2 * phi_hat * np.cos(3 * tau)
+        )
+    )
 
 
 def WJ_printed(Lambda: float, omega: float, psi: float, phi_hat: float, zeta_hat: float, k: int):

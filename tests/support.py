@@ -16,8 +16,9 @@ ROBOTS = {
 
 GAITS = {
     "zigzag-design": se.Zigzag(psi=0.3, phi_hat=1.84, a={2: 0.1}, b={1: 0.5}),
-    "zigzag-rich": se.Zigzag(psi=-1.1, phi_hat=2.7, a={1: 0.2, 2: -0.3, 4: 0.15},
-                             b={1: 0.4, 2: 0.1, 3: -0.25, 5: 0.05}),
+    "zigzag-rich": se.Zigzag(
+        psi=-1.1, phi_hat=2.7, a={1: 0.2, 2: -0.3, 4: 0.15}, b={1: 0.4, 2: 0.1, 3: -0.25, 5: 0.05}
+    ),
     "zigzag-small": se.Zigzag(psi=0.7, phi_hat=0.05, b={1: 0.1}),
     "tumbling": se.Tumbling(xi0=0.4, eta0=-0.25),
     "smooth-k3": se.SmoothStart(psi=0.5, phi_hat=1.2, zeta_hat=0.4, k=3),

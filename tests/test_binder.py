@@ -37,8 +37,7 @@ except ImportError:  # Python 3.10 (pytest brings tomli there)
 
 ROOT = Path(__file__).resolve().parents[1]
 BINDER = ROOT / "binder"
-REQUIRED = {"numpy", "scipy", "matplotlib", "ipywidgets", "anywidget", "voila", "jupyterlab",
-            "ipykernel"}
+REQUIRED = {"numpy", "scipy", "matplotlib", "ipywidgets", "anywidget", "voila", "jupyterlab", "ipykernel"}
 #: Notebooks executed in the fresh environment: a lecture, an instructor homework, the app.
 SMOKE = ["notebooks/02_tumbling.ipynb", "homework/instructor/hw3.ipynb", "apps/saucer.ipynb"]
 _PIN = re.compile(r"^([A-Za-z0-9][A-Za-z0-9._-]*)==([A-Za-z0-9.+!-]+)$")
@@ -91,8 +90,9 @@ def test_every_requirement_is_pinned_with_hashes_and_the_app_stack_is_there():
         assert hashes and all(h.startswith("sha256:") for h in hashes), f"no hashes for {req}"
     p = pins()
     assert {_norm(n) for n in REQUIRED} <= set(p)
-    assert not {"pytest", "hypothesis", "ruff", "playwright", "uv"} & set(p), \
+    assert not {"pytest", "hypothesis", "ruff", "playwright", "uv"} & set(p), (
         "test tools do not belong on Binder"
+    )
     assert "saucer-edu" not in p, "the package itself is installed by postBuild"
 
 
@@ -100,13 +100,29 @@ def test_binder_requirements_are_the_runtime_part_of_the_lock():
     """``binder/requirements.txt`` is exactly what ``bash run.sh lock`` exports from uv.lock
     (``uv export --frozen`` reads the lock only: no resolution, no package index)."""
     assert UV.exists(), f"uv is a test dependency (in uv.lock) but {UV} is missing"
-    res = subprocess.run([str(UV), "export", "--quiet", "--frozen", "--no-dev", "--extra", "lab",
-                          "--no-emit-project", "--no-header", "--offline"],
-                         cwd=ROOT, capture_output=True, text=True, timeout=120,
-                         env={**os.environ, "UV_PYTHON_DOWNLOADS": "never"})
+    res = subprocess.run(
+        [
+            str(UV),
+            "export",
+            "--quiet",
+            "--frozen",
+            "--no-dev",
+            "--extra",
+            "lab",
+            "--no-emit-project",
+            "--no-header",
+            "--offline",
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env={**os.environ, "UV_PYTHON_DOWNLOADS": "never"},
+    )
     assert res.returncode == 0, res.stderr
-    assert res.stdout == (BINDER / "requirements.txt").read_text(), \
+    assert res.stdout == (BINDER / "requirements.txt").read_text(), (
         "binder/requirements.txt is not the lock's runtime part: run `bash run.sh lock`"
+    )
 
 
 def test_the_lock_was_resolved_from_this_pyproject():
@@ -178,12 +194,25 @@ def test_runtime_and_postbuild():
     assert "server extension enable" in text and "voila" in text
 
 
-_SKIP = {".git", ".venv", "venv", "build", "dist", "__pycache__", ".pytest_cache", ".ruff_cache",
-         ".hypothesis", ".ipynb_checkpoints", "output", "node_modules"}
+_SKIP = {
+    ".git",
+    ".venv",
+    "venv",
+    "build",
+    "dist",
+    "__pycache__",
+    ".pytest_cache",
+    ".ruff_cache",
+    ".hypothesis",
+    ".ipynb_checkpoints",
+    "output",
+    "node_modules",
+}
 
 
 def _copy_repo(dest: Path) -> None:
     """Copy the working tree as Binder would see it (without environments and build output)."""
+
     def ignore(_dir, names):
         return {n for n in names if n in _SKIP or n.endswith(".egg-info")}
 
@@ -192,7 +221,7 @@ def _copy_repo(dest: Path) -> None:
         (dest / "README.md").write_text("saucer_edu\n")
 
 
-_RUNNER = textwrap.dedent('''
+_RUNNER = textwrap.dedent("""
     import json, sys, nbclient, nbformat
     probe = "import sys, json, saucer_edu; print('KERNEL', json.dumps([sys.prefix, saucer_edu.__file__]))"
     for path in sys.argv[1:]:
@@ -206,14 +235,17 @@ _RUNNER = textwrap.dedent('''
         assert prefix == sys.prefix, (prefix, sys.prefix)
         assert location.startswith(sys.prefix), location
         print("executed", path, "with", location)
-''')
+""")
 
 
 def _run(cmd, **kw) -> subprocess.CompletedProcess:
     res = subprocess.run(cmd, capture_output=True, text=True, **kw)
     if res.returncode != 0:
-        pytest.fail(f"{' '.join(map(str, cmd))} failed ({res.returncode}):\n{res.stdout[-3000:]}\n"
-                    f"{res.stderr[-3000:]}", pytrace=False)
+        pytest.fail(
+            f"{' '.join(map(str, cmd))} failed ({res.returncode}):\n{res.stdout[-3000:]}\n"
+            f"{res.stderr[-3000:]}",
+            pytrace=False,
+        )
     return res
 
 
@@ -222,17 +254,23 @@ def test_fresh_environment_from_binder_files_runs_the_notebooks(tmp_path):
     repo = tmp_path / "repo"
     repo.mkdir()
     _copy_repo(repo)
-    env = {k: v for k, v in os.environ.items()
-           if k not in ("VIRTUAL_ENV", "PYTHONPATH", "PYTHONHOME", "JUPYTER_PATH", "JUPYTER_CONFIG_DIR")}
+    env = {
+        k: v
+        for k, v in os.environ.items()
+        if k not in ("VIRTUAL_ENV", "PYTHONPATH", "PYTHONHOME", "JUPYTER_PATH", "JUPYTER_CONFIG_DIR")
+    }
     env["PATH"] = f"{venv / 'bin'}{os.pathsep}{env.get('PATH', '')}"
-    env["JUPYTER_DATA_DIR"] = str(tmp_path / "jupyter-data")   # no user-level kernel specs
+    env["JUPYTER_DATA_DIR"] = str(tmp_path / "jupyter-data")  # no user-level kernel specs
     env["JUPYTER_CONFIG_DIR"] = str(tmp_path / "jupyter-config")
     env["PIP_DISABLE_PIP_VERSION_CHECK"] = "1"
     py = str(venv / "bin" / "python")
 
     _run([sys.executable, "-m", "venv", str(venv)], env=env, timeout=300)
-    _run([py, "-m", "pip", "install", "--quiet", "-r", str(repo / "binder" / "requirements.txt")],
-         env=env, timeout=1500)
+    _run(
+        [py, "-m", "pip", "install", "--quiet", "-r", str(repo / "binder" / "requirements.txt")],
+        env=env,
+        timeout=1500,
+    )
     _run(["bash", str(repo / "binder" / "postBuild")], cwd=repo, env=env, timeout=600)
 
     freeze = _run([py, "-m", "pip", "freeze", "--all"], env=env).stdout
@@ -252,7 +290,7 @@ def test_fresh_environment_from_binder_files_runs_the_notebooks(tmp_path):
         assert (share / f.name).read_bytes() == f.read_bytes(), f.name
 
     ext = _run([str(venv / "bin" / "jupyter"), "server", "extension", "list"], env=env)
-    text = re.sub(r"\x1b\[[0-9;]*m", "", ext.stdout + ext.stderr)   # drop colour codes
+    text = re.sub(r"\x1b\[[0-9;]*m", "", ext.stdout + ext.stderr)  # drop colour codes
     assert re.search(r"voila\S*\s+enabled", text), text
 
     script = tmp_path / "run_notebooks.py"

@@ -110,8 +110,9 @@ def test_vectorised_mean_velocity_matches_scalar():
 def test_exact_trajectory_many_periods_drift(robot, gait):
     ex = se.exact_trajectory(robot, gait, omega=2.0, periods=4, samples=2000)
     assert ex.X[0] == 0.0 and ex.Y[0] == 0.0
-    np.testing.assert_allclose(ex.mean_velocity(), gait.mean_velocity(robot, 2.0),
-                               atol=1e-12 * scale_of(robot, gait))
+    np.testing.assert_allclose(
+        ex.mean_velocity(), gait.mean_velocity(robot, 2.0), atol=1e-12 * scale_of(robot, gait)
+    )
 
 
 def test_dense_meshgrid_equals_open_grid():

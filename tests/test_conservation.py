@@ -20,8 +20,9 @@ def _rebuilt(robot, gait, omega, method):
     V = derivative_of_samples(tr.t, tr.Y)
     Om = derivative_of_samples(tr.t, tr.phi)
     P = kin.total_momentum(robot, tr.phi, U, V, tr.xi, tr.eta, tr.xi_t, tr.eta_t, Om)
-    L = kin.total_angular_momentum(robot, tr.X, tr.Y, tr.phi, U, V, tr.xi, tr.eta, tr.xi_t,
-                                   tr.eta_t, Om, tr.sigma)
+    L = kin.total_angular_momentum(
+        robot, tr.X, tr.Y, tr.phi, U, V, tr.xi, tr.eta, tr.xi_t, tr.eta_t, Om, tr.sigma
+    )
     p_scale = robot.m * np.max(np.hypot(tr.xi_t, tr.eta_t))
     l_scale = robot.J * np.max(np.abs(Om)) + robot.j * np.max(np.abs(tr.sigma))
     return np.max(np.abs(P)) / p_scale, np.max(np.abs(L)) / l_scale
@@ -43,6 +44,5 @@ def test_conservation_detects_a_wrong_trajectory(robot):
     tr = se.simulate(robot, g, omega=1.0, periods=1, samples=1201)
     U = derivative_of_samples(tr.t, tr.X)
     V = derivative_of_samples(tr.t, tr.Y)
-    P = kin.total_momentum(robot, tr.phi + 1e-3, U, V, tr.xi, tr.eta, tr.xi_t, tr.eta_t,
-                           tr.Omega)
+    P = kin.total_momentum(robot, tr.phi + 1e-3, U, V, tr.xi, tr.eta, tr.xi_t, tr.eta_t, tr.Omega)
     assert np.max(np.abs(P)) / (robot.m * np.max(np.hypot(tr.xi_t, tr.eta_t))) > 1e-5

@@ -75,8 +75,9 @@ def node() -> str:
 
 def run_engine(node: str, items: list[dict]) -> list[dict]:
     """One Node.js process for the whole batch."""
-    r = subprocess.run([node, str(BATCH)], input=json.dumps(items), capture_output=True,
-                       text=True, cwd=ROOT, timeout=1800)
+    r = subprocess.run(
+        [node, str(BATCH)], input=json.dumps(items), capture_output=True, text=True, cwd=ROOT, timeout=1800
+    )
     assert r.returncode == 0, r.stderr[-4000:]
     out = json.loads(r.stdout)
     assert len(out["results"]) == len(items)
@@ -160,17 +161,55 @@ def bad_states() -> list[str]:
     out = []
     for p in st.PARAMS.values():
         lo, hi = p.bounds
-        for text in ("abc", "", "nan", "inf", "-1e999", "1" * 65, f"{lo - 1:.6g}", f"{hi * 2 + 1:.6g}",
-                     "1_0", "0x10", "1e", ".", "True"):
+        for text in (
+            "abc",
+            "",
+            "nan",
+            "inf",
+            "-1e999",
+            "1" * 65,
+            f"{lo - 1:.6g}",
+            f"{hi * 2 + 1:.6g}",
+            "1_0",
+            "0x10",
+            "1e",
+            ".",
+            "True",
+        ):
             if text == "1_0" and "drag" in p.groups:
                 continue  # 10 to Python: a drag, which the engine leaves out
             out.append(f"{p.key}={text}")
-    out += ["gait=crawl", "robot=rocket", "units=furlongs", "k=4", "k=x", "k=nan", "k=17", "k=3.5",
-            "projector=maybe", "a=1", "b=1,2", "colour=red", "a-b=1", "%CF%88=1", "preset=ex9",
-            "preset=" + "x" * 80, "psi=%FF", "psi=%E2%88%92" + "9", "gait=smooth&zeta_hat=0",
-            "gait=tumbling&xi0=0&eta0=0", "b1=0", "gait=zigzag&b1=0&a2=0",
-            "psi=0.3&" + "x" * 4100, "Gait=zigzag", "lambda1=0.5&lambda1=1.5", "lambda1=1.5&lambda1=0.5",
-            "robot=physical&M=-1", "omega=0", "k=5&gait=smooth&k=2"]
+    out += [
+        "gait=crawl",
+        "robot=rocket",
+        "units=furlongs",
+        "k=4",
+        "k=x",
+        "k=nan",
+        "k=17",
+        "k=3.5",
+        "projector=maybe",
+        "a=1",
+        "b=1,2",
+        "colour=red",
+        "a-b=1",
+        "%CF%88=1",
+        "preset=ex9",
+        "preset=" + "x" * 80,
+        "psi=%FF",
+        "psi=%E2%88%92" + "9",
+        "gait=smooth&zeta_hat=0",
+        "gait=tumbling&xi0=0&eta0=0",
+        "b1=0",
+        "gait=zigzag&b1=0&a2=0",
+        "psi=0.3&" + "x" * 4100,
+        "Gait=zigzag",
+        "lambda1=0.5&lambda1=1.5",
+        "lambda1=1.5&lambda1=0.5",
+        "robot=physical&M=-1",
+        "omega=0",
+        "k=5&gait=smooth&k=2",
+    ]
     return out
 
 
@@ -182,8 +221,13 @@ def reference(query: str) -> dict:
         s = st.evaluate(state)
     except ValueError as e:
         return {"error": str(e)}
-    return {"state": state, "summary": s, "rows": st.readouts(s), "panel": st.shape_panel(s),
-            "charts": st.charts(s)}
+    return {
+        "state": state,
+        "summary": s,
+        "rows": st.readouts(s),
+        "panel": st.shape_panel(s),
+        "charts": st.charts(s),
+    }
 
 
 def amplitude(s: st.Summary) -> float:
@@ -228,7 +272,7 @@ def split_angle(text: str) -> tuple[str, float | None]:
     m = _ANGLE.search(text)
     if m is None:
         return text, None
-    return text[:m.start(1)] + text[m.end(1):], float(m.group(1).replace("\u2212", "-"))
+    return text[: m.start(1)] + text[m.end(1) :], float(m.group(1).replace("\u2212", "-"))
 
 
 def same_angle(a: float | None, b: float | None) -> bool:
@@ -282,8 +326,7 @@ def compare(query: str, ref: dict, eng: dict, step: int) -> list[str]:
         m.same("energy ratio", er, s.energy_ratio)
     else:
         m.check("energy ratio", er, s.energy_ratio, 0.0)
-    m.check("simulated mean velocity", n["simulated_mean_velocity"], s.simulated_mean_velocity,
-            uscale)
+    m.check("simulated mean velocity", n["simulated_mean_velocity"], s.simulated_mean_velocity, uscale)
     m.check("inertial radius", n["inertial_radius"], s.inertial_radius)
     m.check("displacement", n["displacement"], s.displacement, 2 * math.pi * vscale / w)
     for k in ("lambda1", "lambda2", "Lambda", "J", "delta1", "delta2"):
@@ -306,9 +349,16 @@ def compare(query: str, ref: dict, eng: dict, step: int) -> list[str]:
             m.check("kinetic-energy ratio", ke, want)
     # the trajectory the view animates
     tr = s.trajectory
-    groups = {"X": ("X", "Y"), "Y": ("X", "Y"), "X0": ("X0", "Y0"), "Y0": ("X0", "Y0"),
-              "U_star": ("U_star", "V_star"), "V_star": ("U_star", "V_star"),
-              "xi": ("xi", "eta"), "eta": ("xi", "eta")}
+    groups = {
+        "X": ("X", "Y"),
+        "Y": ("X", "Y"),
+        "X0": ("X0", "Y0"),
+        "Y0": ("X0", "Y0"),
+        "U_star": ("U_star", "V_star"),
+        "V_star": ("U_star", "V_star"),
+        "xi": ("xi", "eta"),
+        "eta": ("xi", "eta"),
+    }
     for k, got in eng["arrays"].items():
         scale = max(float(np.max(np.abs(getattr(tr, g)))) for g in groups.get(k, (k,)))
         m.check(f"trajectory {k}", got, sub(getattr(tr, k), step), scale)
@@ -328,12 +378,17 @@ def compare(query: str, ref: dict, eng: dict, step: int) -> list[str]:
     m.same("units", v["units"], s.length_unit)
     strip_keys = ("mean-speed", "mean-direction", "energy-ratio")
     after = lambda u: u if u == "°" else f" {u}" if u else ""  # noqa: E731
-    m.same("strip", v["strip"], [[lab, f"{text}{after(u)}"] for k, lab, text, u in ref["rows"]
-                                 if k in strip_keys])
-    spoken = "; ".join(f"{lab} {text}{after(u)}" for k, lab, text, u in ref["rows"]
-                       if k != "agreement").replace("-", "\u2212")
-    eng_spoken = "; ".join(p for p in v["announce"].rstrip(".").split("; ")
-                           if not p.startswith("closed form vs simulation"))
+    m.same(
+        "strip",
+        v["strip"],
+        [[lab, f"{text}{after(u)}"] for k, lab, text, u in ref["rows"] if k in strip_keys],
+    )
+    spoken = "; ".join(
+        f"{lab} {text}{after(u)}" for k, lab, text, u in ref["rows"] if k != "agreement"
+    ).replace("-", "\u2212")
+    eng_spoken = "; ".join(
+        p for p in v["announce"].rstrip(".").split("; ") if not p.startswith("closed form vs simulation")
+    )
     (es, ea), (rs, ra) = split_angle(eng_spoken), split_angle(spoken.rstrip("."))
     m.same("spoken readouts", es, rs)
     if not same_angle(ea, ra):
@@ -357,11 +412,17 @@ def compare(query: str, ref: dict, eng: dict, step: int) -> list[str]:
         m.check("grid zeta", sh["grid_zeta"], r.zeta)
         m.check("field", sh["field"], r.field, abs(s.robot.Lambda))
         m.same("winding numbers", sh["winding"], ",".join(str(int(x)) for x in r.winding.ravel()))
-        m.same("grid size", (info["n_loop"], info["n_phi"], info["n_zeta"]),
-               (p.loop.phi.size, r.phi.size, r.zeta.size))
+        m.same(
+            "grid size",
+            (info["n_loop"], info["n_phi"], info["n_zeta"]),
+            (p.loop.phi.size, r.phi.size, r.zeta.size),
+        )
         hx, hy = (r.phi[-1] - r.phi[0]) / (r.phi.size - 1), (r.zeta[-1] - r.zeta[0]) / (r.zeta.size - 1)
-        m.check("extent", info["extent"], [r.phi[0] - hx / 2, r.phi[-1] + hx / 2,
-                                           r.zeta[0] - hy / 2, r.zeta[-1] + hy / 2])
+        m.check(
+            "extent",
+            info["extent"],
+            [r.phi[0] - hx / 2, r.phi[-1] + hx / 2, r.zeta[0] - hy / 2, r.zeta[-1] + hy / 2],
+        )
     # charts
     charts = ref["charts"]
     m.same("charts", [c["key"] for c in eng["charts"]], [c.key for c in charts])
@@ -371,8 +432,11 @@ def compare(query: str, ref: dict, eng: dict, step: int) -> list[str]:
         m.same(f"chart {c.key} categories", ec["categories"], list(c.categories))
         m.same(f"chart {c.key} tick labels", [t for _, t in ec["xticks"]], [t for _, t in c.xticks])
         m.check(f"chart {c.key} ticks", [x for x, _ in ec["xticks"]], [x for x, _ in c.xticks])
-        m.same(f"chart {c.key} series", [(q["name"], q["style"], q["color"]) for q in ec["series"]],
-               [(q.name, q.style, q.color) for q in c.series])
+        m.same(
+            f"chart {c.key} series",
+            [(q["name"], q["style"], q["color"]) for q in ec["series"]],
+            [(q.name, q.style, q.color) for q in c.series],
+        )
         xs = max(float(np.max(np.abs(q.x))) if np.size(q.x) else 0.0 for q in c.series)
         ys = max(float(np.max(np.abs(q.y))) if np.size(q.y) else 0.0 for q in c.series)
         if c.equal:  # a path: X and Y share one scale
@@ -397,16 +461,19 @@ def compare(query: str, ref: dict, eng: dict, step: int) -> list[str]:
                 m.check("most efficient b", me["b"], best.b, 1.0)
                 back = st.AppState.from_query(me["query"])
                 m.same("most efficient link: gait", back.gait, best.gait)
-                m.check("most efficient link", [back[k] for k in st.PARAMS],
-                        [best[k] for k in st.PARAMS], 1.0)
+                m.check(
+                    "most efficient link", [back[k] for k in st.PARAMS], [best[k] for k in st.PARAMS], 1.0
+                )
     return m
 
 
 @pytest.fixture(scope="module")
 def batch(node):
     queries = random_states(N_STATES)
-    items = [{"query": q, "full": i % FULL_EVERY == 0, "step": STEP,
-              "most_efficient": "gait=tumbling" not in q} for i, q in enumerate(queries)]
+    items = [
+        {"query": q, "full": i % FULL_EVERY == 0, "step": STEP, "most_efficient": "gait=tumbling" not in q}
+        for i, q in enumerate(queries)
+    ]
     return queries, items, run_engine(node, items)
 
 
@@ -418,8 +485,9 @@ def test_states_cover_every_family_preset_and_edge():
     assert {s.robot for s in states} == set(st.ROBOT_MODES)
     assert {s.units for s in states} == set(st.UNITS)
     assert {s.k for s in states if s.gait == "smooth"} == set(st.K_CHOICES)
-    assert set(st.preset_names()) <= {q.split("&")[0][len("preset="):] for q in queries
-                                      if q.startswith("preset=")}
+    assert set(st.preset_names()) <= {
+        q.split("&")[0][len("preset=") :] for q in queries if q.startswith("preset=")
+    }
     for p in _IDEAL:  # both ends of every range are drawn
         lo, hi = p.bounds
         vals = [s[p.name] for s in states]

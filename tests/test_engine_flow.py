@@ -62,20 +62,36 @@ def node() -> str:
 
 def run_js(node: str, cases: list[dict]) -> list[dict]:
     script = SCRIPT.replace("MODULE", json.dumps(MODULE.as_uri()))
-    r = subprocess.run([node, "--input-type=module", "-e", script], input=json.dumps({"cases": cases}),
-                       capture_output=True, text=True, timeout=300, cwd=ROOT)
+    r = subprocess.run(
+        [node, "--input-type=module", "-e", script],
+        input=json.dumps({"cases": cases}),
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=ROOT,
+    )
     assert r.returncode == 0, r.stderr
-    return [{k: np.array([np.nan if x is None else x for x in v], dtype=float) for k, v in c.items()}
-            for c in json.loads(r.stdout)]
+    return [
+        {k: np.array([np.nan if x is None else x for x in v], dtype=float) for k, v in c.items()}
+        for c in json.loads(r.stdout)
+    ]
 
 
 def robots(rng: np.random.Generator) -> list[se.Robot]:
-    out = [se.Robot.from_ellipse(aspect=1.0), se.Robot.from_ellipse(aspect=12.0, alpha=0.3),
-           se.Robot.from_ellipse(aspect=1 / 8, alpha=2.0), se.Robot.from_lambdas(0.3, 0.45)]
+    out = [
+        se.Robot.from_ellipse(aspect=1.0),
+        se.Robot.from_ellipse(aspect=12.0, alpha=0.3),
+        se.Robot.from_ellipse(aspect=1 / 8, alpha=2.0),
+        se.Robot.from_lambdas(0.3, 0.45),
+    ]
     for _ in range(8):
-        out.append(se.Robot.from_ellipse(mass_ratio=float(rng.uniform(0.1, 0.9)),
-                                         aspect=float(np.exp(rng.uniform(-2.5, 2.5))),
-                                         alpha=float(np.exp(rng.uniform(-2, 2)))))
+        out.append(
+            se.Robot.from_ellipse(
+                mass_ratio=float(rng.uniform(0.1, 0.9)),
+                aspect=float(np.exp(rng.uniform(-2.5, 2.5))),
+                alpha=float(np.exp(rng.uniform(-2, 2))),
+            )
+        )
         l1, l2 = rng.uniform(0.05, 0.45, size=2)
         out.append(se.Robot.from_lambdas(float(l1), float(l2)))
     return out
@@ -84,10 +100,14 @@ def robots(rng: np.random.Generator) -> list[se.Robot]:
 def points(rng: np.random.Generator, a: float, b: float, n: int = 60) -> tuple[np.ndarray, np.ndarray]:
     """Points inside, on and near the hull, and far from it, in body axes [m]."""
     th = rng.uniform(0, 2 * np.pi, n)
-    r = np.concatenate([rng.uniform(0.2, 0.99, n // 6),  # inside the hull
-                        np.ones(n // 6),  # on it
-                        1 + rng.exponential(0.3, n // 3),  # near it
-                        np.exp(rng.uniform(1, 6, n - 2 * (n // 6) - n // 3))])  # far
+    r = np.concatenate(
+        [
+            rng.uniform(0.2, 0.99, n // 6),  # inside the hull
+            np.ones(n // 6),  # on it
+            1 + rng.exponential(0.3, n // 3),  # near it
+            np.exp(rng.uniform(1, 6, n - 2 * (n // 6) - n // 3)),
+        ]
+    )  # far
     xi, eta = a * r * np.cos(th), b * r * np.sin(th)
     return np.append(xi, [3 * a, 0.0, -a]), np.append(eta, [0.0, 2 * b + a, 0.0])
 
@@ -103,21 +123,36 @@ def test_the_browser_flow_equals_the_library_flow(node):
             flow = se.hull_flow(robot, U, V, Om)
             a, b = flow.semi_axes
             xi, eta = points(rng, a, b)
-            cases.append({"a": a, "b": b, "U": float(U), "V": float(V), "Om": float(Om),
-                          "xi": xi.tolist(), "eta": eta.tolist()})
+            cases.append(
+                {
+                    "a": a,
+                    "b": b,
+                    "U": float(U),
+                    "V": float(V),
+                    "Om": float(Om),
+                    "xi": xi.tolist(),
+                    "eta": eta.tolist(),
+                }
+            )
             u, v = flow.velocity(xi, eta)
             uB, vB = flow.velocity(xi, eta, frame="body")
             r = np.hypot(xi / a, eta / b)
             q = abs(U) + abs(V) + abs(Om) * max(a, b)  # a speed scale [m/s]
             rigid = np.hypot(U, V) + abs(Om) * np.hypot(xi, eta)
-            expected.append({
-                "phi": (flow.potential(xi, eta), q * max(a, b) / r),
-                "psi": (flow.stream(xi, eta), q * max(a, b) / r),
-                "psiB": (flow.stream(xi, eta, frame="body"),
-                         q * max(a, b) / r + rigid * np.hypot(xi, eta)),
-                "u": (u, q / r**2), "v": (v, q / r**2),
-                "uB": (uB, q / r**2 + rigid), "vB": (vB, q / r**2 + rigid),
-            })
+            expected.append(
+                {
+                    "phi": (flow.potential(xi, eta), q * max(a, b) / r),
+                    "psi": (flow.stream(xi, eta), q * max(a, b) / r),
+                    "psiB": (
+                        flow.stream(xi, eta, frame="body"),
+                        q * max(a, b) / r + rigid * np.hypot(xi, eta),
+                    ),
+                    "u": (u, q / r**2),
+                    "v": (v, q / r**2),
+                    "uB": (uB, q / r**2 + rigid),
+                    "vB": (vB, q / r**2 + rigid),
+                }
+            )
     got = run_js(node, cases)
     assert len(got) == len(expected) >= 80
     compared = 0
@@ -129,8 +164,7 @@ def test_the_browser_flow_equals_the_library_flow(node):
             scale = np.maximum(np.abs(want[~nan]), size[~nan])
             err = np.abs(js[key][~nan] - want[~nan])
             worst = int(np.argmax(err / scale))
-            assert np.all(err <= RTOL * scale), (key, case, worst, js[key][~nan][worst],
-                                                 want[~nan][worst])
+            assert np.all(err <= RTOL * scale), (key, case, worst, js[key][~nan][worst], want[~nan][worst])
             compared += err.size
     assert compared > 20_000
 
@@ -142,8 +176,9 @@ def test_a_translating_circle_has_the_textbook_flow(node):
     th = np.linspace(0, 2 * np.pi, 13)
     rr = np.array([1.0, 1.5, 4.0])[:, None]
     xi, eta = (R * rr * np.cos(th)).ravel(), (R * rr * np.sin(th)).ravel()
-    js = run_js(node, [{"a": R, "b": R, "U": U, "V": 0.0, "Om": 0.0, "xi": xi.tolist(),
-                        "eta": eta.tolist()}])[0]
+    js = run_js(
+        node, [{"a": R, "b": R, "U": U, "V": 0.0, "Om": 0.0, "xi": xi.tolist(), "eta": eta.tolist()}]
+    )[0]
     r2 = xi**2 + eta**2
     np.testing.assert_allclose(js["phi"], -U * R**2 * xi / r2, rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(js["psi"], U * R**2 * eta / r2, rtol=1e-12, atol=1e-15)
@@ -151,14 +186,18 @@ def test_a_translating_circle_has_the_textbook_flow(node):
 
 @pytest.mark.slow  # node in a subprocess
 def test_bad_input_is_a_range_error_naming_it(node):
-    script = (f"import {{ hullFlow }} from {json.dumps(MODULE.as_uri())};\n" "const msgs = [];\n"
-              "for (const args of [[0, 1, 0, 0, 0], [1, 1, NaN, 0, 0], [1, 1, 0, 0, Infinity]]) {\n"
-              "  try { hullFlow(...args); msgs.push('no error'); } catch (e) {"
-              " msgs.push(`${e.name}: ${e.message}`); }\n}\n"
-              "try { hullFlow(1, 1, 0, 0, 0).stream(2, 0, 'wind'); } catch (e) { msgs.push(e.message); }\n"
-              "console.log(JSON.stringify(msgs));")
-    r = subprocess.run([node, "--input-type=module", "-e", script], capture_output=True, text=True,
-                       timeout=60, cwd=ROOT)
+    script = (
+        f"import {{ hullFlow }} from {json.dumps(MODULE.as_uri())};\n"
+        "const msgs = [];\n"
+        "for (const args of [[0, 1, 0, 0, 0], [1, 1, NaN, 0, 0], [1, 1, 0, 0, Infinity]]) {\n"
+        "  try { hullFlow(...args); msgs.push('no error'); } catch (e) {"
+        " msgs.push(`${e.name}: ${e.message}`); }\n}\n"
+        "try { hullFlow(1, 1, 0, 0, 0).stream(2, 0, 'wind'); } catch (e) { msgs.push(e.message); }\n"
+        "console.log(JSON.stringify(msgs));"
+    )
+    r = subprocess.run(
+        [node, "--input-type=module", "-e", script], capture_output=True, text=True, timeout=60, cwd=ROOT
+    )
     assert r.returncode == 0, r.stderr
     msgs = json.loads(r.stdout)
     assert msgs[0].startswith("RangeError: semi-axes")

@@ -19,8 +19,7 @@ R = se.Robot(M=1.0, m=0.5, mu1=0.3, mu2=1.2, J_body=0.2, J_fluid=0.1, j=0.05)
 
 def _controls_with_sigma(g, sigma_fn):
     """The gait's actuator motion with another spin sigma(tau) (so phi is integrated)."""
-    return se.Controls(xi=g.xi, eta=g.eta, sigma=sigma_fn, xi_tau=g.xi_tau, eta_tau=g.eta_tau,
-                       phi0=g.phi0)
+    return se.Controls(xi=g.xi, eta=g.eta, sigma=sigma_fn, xi_tau=g.xi_tau, eta_tau=g.eta_tau, phi0=g.phi0)
 
 
 def test_E1_M2_contains_mu2():
@@ -37,10 +36,15 @@ def test_E2_phi_tilde_numerator():
     """eq. phi-tilde prints d1 xi_tau eta_tau - d2 xi_tau eta_tau; eq. dotphi gives
     d1 xi_tau eta - d2 xi eta_tau. Only the latter makes phi follow phi^ sin tau."""
     g = se.Zigzag(psi=0.7, phi_hat=1.0, b={1: 0.8}, a={2: 0.3})
-    bad = se.simulate(R, _controls_with_sigma(g, lambda t: printed.sigma_phi_tilde_printed(
-        R, g, t, 1.0)), periods=1, samples=201)
-    good = se.simulate(R, _controls_with_sigma(g, lambda t: g.sigma_inverse(R, t, 1.0)),
-                       periods=1, samples=201)
+    bad = se.simulate(
+        R,
+        _controls_with_sigma(g, lambda t: printed.sigma_phi_tilde_printed(R, g, t, 1.0)),
+        periods=1,
+        samples=201,
+    )
+    good = se.simulate(
+        R, _controls_with_sigma(g, lambda t: g.sigma_inverse(R, t, 1.0)), periods=1, samples=201
+    )
     assert np.max(np.abs(bad.phi - g.phi(bad.tau))) > 1e-2
     assert np.max(np.abs(good.phi - g.phi(good.tau))) < 1e-10
 
@@ -52,8 +56,7 @@ def test_E3_UV_sign_of_second_component():
     tr = se.simulate(R, g, omega=1.0, periods=1, samples=101)
     bad = printed.V_star_UV_printed(R, g, tr.tau, 1.0)
     assert np.max(np.abs(bad[1] - tr.V_star)) > 1e-2
-    good = R.Lambda * g.zeta_tau(tr.tau) * np.array(
-        [np.cos(g.psi - tr.phi), -np.sin(g.psi - tr.phi)])
+    good = R.Lambda * g.zeta_tau(tr.tau) * np.array([np.cos(g.psi - tr.phi), -np.sin(g.psi - tr.phi)])
     np.testing.assert_allclose(good, [tr.U_star, tr.V_star], atol=1e-12)
 
 
@@ -81,8 +84,12 @@ def test_E5_E6_kappa_signs():
     assert k1 == pytest.approx(-p1) and k2 != pytest.approx(p2)
     dp, dm = R.delta2 + R.delta1, R.delta2 - R.delta1
     assert k2 == pytest.approx(0.5 * (dp + dm * math.cos(2 * g.psi)))
-    bad = se.simulate(R, _controls_with_sigma(g, lambda t: printed.sigma_dotphi1_printed(
-        R, g, t, 1.0)), periods=1, samples=201)
+    bad = se.simulate(
+        R,
+        _controls_with_sigma(g, lambda t: printed.sigma_dotphi1_printed(R, g, t, 1.0)),
+        periods=1,
+        samples=201,
+    )
     assert np.max(np.abs(bad.phi - g.phi(bad.tau))) > 1e-2
     good = se.simulate(R, g, periods=1, samples=201)
     assert np.max(np.abs(good.phi - g.phi(good.tau))) < 1e-10
@@ -92,28 +99,28 @@ def test_E5_E6_kappa_signs():
 def test_E7_rail_psi_signs(case):
     """eq. rail-psi prints a leading minus; eq. V-final (and simulation) give plus."""
     psi = 0.6
-    g = se.examples.example1_gait(case, 1.9, {1: 1.0, 3: 0.2} if case == "W1=0" else {2: 1.0},
-                                  psi=psi)
+    g = se.examples.example1_gait(case, 1.9, {1: 1.0, 3: 0.2} if case == "W1=0" else {2: 1.0}, psi=psi)
     W1, W2 = g.W()
     v_sim = se.simulate(R, g, periods=1).mean_velocity()
-    np.testing.assert_allclose(se.examples.example1_mean_velocity(case, R.Lambda, 1.0, W1, W2,
-                                                                  psi), v_sim, atol=1e-12)
-    np.testing.assert_allclose(printed.rail_psi_printed(case, R.Lambda, 1.0, W1, W2, psi),
-                               -v_sim, atol=1e-12)
+    np.testing.assert_allclose(
+        se.examples.example1_mean_velocity(case, R.Lambda, 1.0, W1, W2, psi), v_sim, atol=1e-12
+    )
+    np.testing.assert_allclose(printed.rail_psi_printed(case, R.Lambda, 1.0, W1, W2, psi), -v_sim, atol=1e-12)
 
 
 def test_E17_example1_cosine_terms_swim_along_the_rail():
     """Example 1 over-generalised: oscillating along one body axis propels along the other for
     sine terms (W1 = 0) only; cosine terms on the same rail swim along the rail."""
-    cosine = se.Zigzag(psi=0.0, phi_hat=2.0, a={2: 1.0})        # W2 = 0, rail along xi
-    sine = se.Zigzag(psi=0.0, phi_hat=2.0, b={1: 1.0})          # W1 = 0, rail along xi
+    cosine = se.Zigzag(psi=0.0, phi_hat=2.0, a={2: 1.0})  # W2 = 0, rail along xi
+    sine = se.Zigzag(psi=0.0, phi_hat=2.0, b={1: 1.0})  # W1 = 0, rail along xi
     for g, along in ((cosine, 0), (sine, 1)):
         v_sim = se.simulate(R, g, periods=1).mean_velocity()
         assert abs(v_sim[along]) > 1e3 * abs(v_sim[1 - along]), v_sim
         np.testing.assert_allclose(g.mean_velocity(R), v_sim, atol=1e-12)
     W1, _ = cosine.W()
-    np.testing.assert_allclose(se.simulate(R, cosine, periods=1).mean_velocity(),
-                               R.Lambda * W1 * np.array([1.0, 0.0]), atol=1e-12)
+    np.testing.assert_allclose(
+        se.simulate(R, cosine, periods=1).mean_velocity(), R.Lambda * W1 * np.array([1.0, 0.0]), atol=1e-12
+    )
     # rail along eta: again along the rail, omega Lambda W1 (0, -1)
     v_eta = se.simulate(R, se.Zigzag(psi=math.pi / 2, phi_hat=2.0, a={2: 1.0}), periods=1).mean_velocity()
     np.testing.assert_allclose(v_eta, R.Lambda * W1 * np.array([0.0, -1.0]), atol=1e-12)
@@ -127,10 +134,11 @@ def test_E18_removing_the_mean_spin_needs_minus_j_sigma_bar():
     tau = 2 * np.pi * np.arange(4096) / 4096
     sbar = float(np.mean(g.sigma(R, tau)))
     assert sbar > 1.0
-    L = kin.total_angular_momentum(R, tr.X, tr.Y, tr.phi, tr.U, tr.V, tr.xi, tr.eta, tr.xi_t,
-                                   tr.eta_t, tr.Omega, tr.sigma - sbar)
+    L = kin.total_angular_momentum(
+        R, tr.X, tr.Y, tr.phi, tr.U, tr.V, tr.xi, tr.eta, tr.xi_t, tr.eta_t, tr.Omega, tr.sigma - sbar
+    )
     np.testing.assert_allclose(L, -R.j * sbar, atol=1e-10)
-    assert np.max(np.abs(L - R.j * sbar)) > R.j * sbar      # the printed sign is off by 2 j sigma_bar
+    assert np.max(np.abs(L - R.j * sbar)) > R.j * sbar  # the printed sign is off by 2 j sigma_bar
     b0, b1 = se.energy_budget(R, g), se.energy_budget(R, g, L_total=-R.j * sbar)
     assert b1.actuator_spin < 0.02 * b0.actuator_spin
     assert b1.total - b1.actuator_spin == pytest.approx(b0.total - b0.actuator_spin, rel=1e-13)
@@ -140,12 +148,19 @@ def test_E8_example2_zeta_is_the_derivative():
     """Examples 2, 4, 5 print zeta(tau) = b1 sin tau, but eq. V-sin needs zeta_tau = b1 sin tau:
     the literal zeta = b1 sin tau has zeta_tau = b1 cos tau, W1 = W2 = 0 and does not swim."""
     psi, ph, b1 = 0.3, 1.84, 1.0
-    literal = se.Controls(xi=lambda t: b1 * np.sin(t) * np.cos(psi),
-                          eta=lambda t: b1 * np.sin(t) * np.sin(psi),
-                          sigma=lambda t: se.inverse_sigma(
-                              R, 1.0, b1 * np.sin(t) * np.cos(psi), b1 * np.sin(t) * np.sin(psi),
-                              b1 * np.cos(t) * np.cos(psi), b1 * np.cos(t) * np.sin(psi),
-                              ph * np.cos(t)))
+    literal = se.Controls(
+        xi=lambda t: b1 * np.sin(t) * np.cos(psi),
+        eta=lambda t: b1 * np.sin(t) * np.sin(psi),
+        sigma=lambda t: se.inverse_sigma(
+            R,
+            1.0,
+            b1 * np.sin(t) * np.cos(psi),
+            b1 * np.sin(t) * np.sin(psi),
+            b1 * np.cos(t) * np.cos(psi),
+            b1 * np.cos(t) * np.sin(psi),
+            ph * np.cos(t),
+        ),
+    )
     v_lit = se.simulate(R, literal, periods=1).mean_velocity()
     assert np.hypot(*v_lit) < 1e-12
     v_vsin = R.Lambda * b1 * special.j1(ph) * np.array([np.sin(psi), np.cos(psi)])
@@ -165,8 +180,12 @@ def test_E9_sigma_sin(psi):
     for kap in (printed.kappas_printed, lambda r, p: g.kappas(r)):
         bad_sigma = printed.sigma_sin_printed(R, tau, 1.0, psi, ph, b1, kap)
         assert np.max(np.abs(bad_sigma - corrected)) > 1e-2 * np.max(np.abs(corrected))
-    bad = se.simulate(R, _controls_with_sigma(g, lambda t: printed.sigma_sin_printed(
-        R, t, 1.0, psi, ph, b1)), periods=1, samples=201)
+    bad = se.simulate(
+        R,
+        _controls_with_sigma(g, lambda t: printed.sigma_sin_printed(R, t, 1.0, psi, ph, b1)),
+        periods=1,
+        samples=201,
+    )
     assert np.max(np.abs(bad.phi - g.phi(bad.tau))) > 1e-3
 
 

@@ -84,8 +84,10 @@ def _check(q, value):
 
 def _hits_mistake(q, value) -> bool:
     v = np.asarray(value, float)
-    return any(np.linalg.norm(v - t.value) <= 0.02 * np.linalg.norm(t.value)
-               for t in answers.compute(q.id).mistakes.values())
+    return any(
+        np.linalg.norm(v - t.value) <= 0.02 * np.linalg.norm(t.value)
+        for t in answers.compute(q.id).mistakes.values()
+    )
 
 
 def _fmt(x: float) -> set[str]:
@@ -159,9 +161,12 @@ def test_each_modelled_slip_is_named(q):
         assert len(fb.message) <= _feedback.MAX_SLIP_MESSAGE, (q.id, label, fb)
         if fb.message.startswith(COINCIDENCE):
             assert fb.status == "ambiguous"
-            near = [m for m, t in ans.mistakes.items() if not _same_value(t.value, target.value)
-                    and np.linalg.norm(t.value - target.value)
-                    <= 2 * q.loose * np.linalg.norm(target.value)]
+            near = [
+                m
+                for m, t in ans.mistakes.items()
+                if not _same_value(t.value, target.value)
+                and np.linalg.norm(t.value - target.value) <= 2 * q.loose * np.linalg.norm(target.value)
+            ]
             assert near, (q.id, label, "a coincidence needs a different slip close by")
             continue
         assert own.message in fb.message, (q.id, label, fb)
@@ -188,7 +193,7 @@ def test_every_pair_of_slips(q):
             assert not re.search(r"\d", fb.message), fb
         for lab, tl in ans.mistakes.items():
             kin = [t for x, t in ans.mistakes.items() if answers._label_of(x) == answers._label_of(lab)]
-            if any(_same_value(t.value, tm.value) for t in kin):   # one slip, one value, one message
+            if any(_same_value(t.value, tm.value) for t in kin):  # one slip, one value, one message
                 continue
             own_l = _feedback.slip_of(answers._label_of(lab), q.slips).message
             named = own_l in fb.message and own_l not in own_m
@@ -200,7 +205,7 @@ def test_every_pair_of_slips(q):
             if after.status in ("correct", "close"):
                 dangerous += 1
                 assert not named, (q.id, m, lab)
-    if q.id == "hw2.q2":     # the coincidences of the issue: S(φ̂*) against φ̂*/π, 2 × the zero
+    if q.id == "hw2.q2":  # the coincidences of the issue: S(φ̂*) against φ̂*/π, 2 × the zero
         assert dangerous >= 2
 
 
@@ -212,14 +217,14 @@ def test_coincidences_of_the_issue_are_said_as_such():
 
     star = float(reference("hw2.q2"))
     peak = float(special.j1(star) - special.jv(5, star))
-    assert abs(peak / (star / np.pi) - 1) < 1e-3                     # the coincidence itself
+    assert abs(peak / (star / np.pi) - 1) < 1e-3  # the coincidence itself
     zero = answers._first_root(lambda x: special.j1(x) - special.jv(5, x), 1.0, 6.0)
     assert abs(zero / (2 * star) - 1) < 1e-2
     for value in (peak, zero):
         fb = homework.check("hw2.q2", value)
         assert fb.message.startswith(COINCIDENCE) and fb.status == "ambiguous", fb
         assert "π" not in fb.message and "factor of 2" not in fb.message, fb
-    assert homework.check("hw2.q2", peak * np.pi).status in ("correct", "close")   # why not say it
+    assert homework.check("hw2.q2", peak * np.pi).status in ("correct", "close")  # why not say it
 
 
 def test_listed_slips_of_the_issue_are_recognised():
@@ -227,15 +232,15 @@ def test_listed_slips_of_the_issue_are_recognised():
 
     lam = se.Robot.from_lambdas(2 / 9, 1 / 9).Lambda
     psi, ph = 0.3, 1.2
-    for x in (np.degrees(ph), np.radians(ph)):                  # hw2.q1: φ̂ in degrees
+    for x in (np.degrees(ph), np.radians(ph)):  # hw2.q1: φ̂ in degrees
         fb = homework.check("hw2.q1", lam * special.j1(x) * np.array([np.sin(psi), np.cos(psi)]))
         assert fb.status == "units" and "degrees" in fb.message, fb
-    star = float(reference("hw2.q2"))                            # hw2.q3: J₁ − J₃ for J₁ − J₅
+    star = float(reference("hw2.q2"))  # hw2.q3: J₁ − J₃ for J₁ − J₅
     x3 = answers._first_root(lambda x: special.jvp(1, x) - special.jvp(3, x), 0.5, 3.5)
     for x in (x3, star):
         fb = homework.check("hw2.q3", 1 / (special.j1(x) - special.jv(3, x)) ** 2 - 1)
         assert fb.status == "bessel" and "wrong order" in fb.message, fb
-    w = _questions.num(QUESTIONS["hw2.q6"].params["omega"])     # hw2.q6: ω² for ω
+    w = _questions.num(QUESTIONS["hw2.q6"].params["omega"])  # hw2.q6: ω² for ω
     fb = homework.check("hw2.q6", float(reference("hw2.q6")) * w)
     assert fb.status == "factor" and "power" in fb.message, fb
 
@@ -271,8 +276,11 @@ def test_named_slips_are_short_and_leave_the_ladder_for_later():
 
 def test_hints_state_concepts_not_recipes():
     texts = [t for q in QUESTIONS.values() for t in _all_texts(q)]
-    for recipe in ("order of the second term is k", "sign in front of the second Bessel term",
-                   "from δ⁺ and the orbit radius"):
+    for recipe in (
+        "order of the second term is k",
+        "sign in front of the second Bessel term",
+        "from δ⁺ and the orbit radius",
+    ):
         assert not any(recipe in t for t in texts), recipe
     steps = {qid: QUESTIONS[qid].ladder.step for qid in ("hw3.q7", "hw3.q8", "hw3.q9")}
     assert len(set(steps.values())) == 3 and "m/s" not in steps["hw3.q9"].split(",")[-1]
@@ -284,12 +292,12 @@ def test_no_feedback_reveals_the_reference(q):
     """Not after any modelled slip, and not at the top of the hint ladder."""
     refs = set().union(*(_fmt(v) for v in np.ravel(_ref(q)) if v != 0 and not float(v).is_integer()))
     homework.reset()
-    for target in answers.compute(q.id).mistakes.values():   # no reset: the ladder climbs
+    for target in answers.compute(q.id).mistakes.values():  # no reset: the ladder climbs
         msg = homework.check(q.id, _answer(q, target.value)).message
         for s in refs:
             assert s not in msg, (q.id, s, msg)
     if len(answers.compute(q.id).mistakes) >= homework.LADDER_AFTER[-1] and q.kind != "function":
-        msg = homework.check(q.id, _answer(q, 1.57 * _ref(q) + 0.0123)).message   # unexplained
+        msg = homework.check(q.id, _answer(q, 1.57 * _ref(q) + 0.0123)).message  # unexplained
         assert q.ladder.step in msg, msg
         for s in refs:
             assert s not in msg, (q.id, s, msg)
@@ -298,8 +306,11 @@ def test_no_feedback_reveals_the_reference(q):
 @pytest.mark.parametrize("q", NUMERIC, ids=[q.id for q in NUMERIC])
 def test_close_and_wrong(q):
     r = _ref(q)
-    free = [f for f in (1.03, 0.965, 1.015, 0.988, 1.045, 1.02)
-            if abs(f - 1) > 1.4 * q.rtol and not _hits_mistake(q, r * f)]
+    free = [
+        f
+        for f in (1.03, 0.965, 1.015, 0.988, 1.045, 1.02)
+        if abs(f - 1) > 1.4 * q.rtol and not _hits_mistake(q, r * f)
+    ]
     assert free, q.id
     for f in free:
         fb = _check(q, r * f)
@@ -336,7 +347,7 @@ def test_wrong_bessel_order_is_not_called_a_factor_pi():
     psi, ph = 0.3, 1.2
     assert float(_questions.num(p["phi_hat"])) == ph
     v = lam * special.jv(2, ph) * np.array([np.sin(psi), np.cos(psi)])
-    assert abs(special.jv(2, ph) / special.j1(ph) * np.pi - 1) < 5e-3   # the coincidence
+    assert abs(special.jv(2, ph) / special.j1(ph) * np.pi - 1) < 5e-3  # the coincidence
     fb = homework.check("hw2.q1", v)
     assert fb.status == "bessel" and "wrong order" in fb.message, fb
     assert "π" not in fb.message
@@ -359,9 +370,9 @@ def test_degrees_inside_vectors_are_recognised():
         c, s = np.cos(angle), np.sin(angle)
         return -np.array([c * R.lambda2 * xi - s * R.lambda1 * eta, s * R.lambda2 * xi + c * R.lambda1 * eta])
 
-    fb = homework.check("hw1.q8", x0(np.degrees(phi)))          # 28.6 fed to cos and sin
+    fb = homework.check("hw1.q8", x0(np.degrees(phi)))  # 28.6 fed to cos and sin
     assert fb.status == "units" and "degrees" in fb.message, fb
-    fb = homework.check("hw1.q8", x0(np.radians(phi)))          # a calculator in degree mode
+    fb = homework.check("hw1.q8", x0(np.radians(phi)))  # a calculator in degree mode
     # a rotation by half a degree is within 1% of none: body axes explain it as well, so this
     # is a coincidence, said as such, naming the units and the axes to look at
     assert fb.message.startswith(COINCIDENCE) and fb.status == "ambiguous", fb
@@ -396,15 +407,15 @@ def test_exponent_trap_does_not_give_the_exponent_away():
 
 
 def test_known_misprints_and_misconceptions():
-    assert homework.check("hw2.q2", 1.8412).status == "trap"                       # Example 2's optimum
-    assert "Example 2" in homework.check("hw2.q3", 0.4768).message                  # Example 2's ratio
-    assert homework.check("hw2.q3", 2.0).status == "close"                          # a round guess fails
-    assert "E1" in homework.check("hw1.q2", float(reference("hw1.q1"))).message   # M2 = M + mu1
+    assert homework.check("hw2.q2", 1.8412).status == "trap"  # Example 2's optimum
+    assert "Example 2" in homework.check("hw2.q3", 0.4768).message  # Example 2's ratio
+    assert homework.check("hw2.q3", 2.0).status == "close"  # a round guess fails
+    assert "E1" in homework.check("hw1.q2", float(reference("hw1.q1"))).message  # M2 = M + mu1
     assert "E14" in homework.check("hw3.q7", float(reference("hw3.q7")) * 6 / (2 * np.pi)).message
     assert homework.check("hw3.q3", 2.0).status == "trap"
-    assert homework.check("hw3.q3", 2.9962).correct                                  # a fitted exponent
-    assert homework.check("hw3.q5", -1.5).status == "frame"                          # -omega: body frame
-    assert homework.check("hw1.q3", 0.0).status == "misprint"                        # Λ = 0 with E1
+    assert homework.check("hw3.q3", 2.9962).correct  # a fitted exponent
+    assert homework.check("hw3.q5", -1.5).status == "frame"  # -omega: body frame
+    assert homework.check("hw1.q3", 0.0).status == "misprint"  # Λ = 0 with E1
 
 
 def test_two_slips_that_explain_one_answer_are_both_named():
@@ -421,7 +432,7 @@ def test_hint_ladder():
     r = float(reference("hw2.q3"))
     first = homework.check("hw2.q3", 3.0 * r)
     assert q.ladder.concept not in first.message
-    again = homework.check("hw2.q3", 3.0 * r)                    # the same answer: no new rung
+    again = homework.check("hw2.q3", 3.0 * r)  # the same answer: no new rung
     assert q.ladder.concept not in again.message
     second = homework.check("hw2.q3", 3.1 * r)
     assert q.ladder.concept in second.message and q.ladder.equation not in second.message
@@ -442,10 +453,10 @@ def test_search_loops_are_slowed(monkeypatch):
     for k in range(homework.THROTTLE_AFTER + 3):
         homework.check("hw1.q1", 10.0 + k)
     assert len(slept) == 3 and all(s == homework.THROTTLE_SECONDS for s in slept)
-    homework.report("hw1", {"answer_q1": 99.0})                 # report() is throttled as well
+    homework.report("hw1", {"answer_q1": 99.0})  # report() is throttled as well
     assert len(slept) == 4
-    homework.reset()            # ... and reset(), which starts the hint ladder again, lifts it
-    homework.check("hw1.q1", 200.0)                              # (as homework/README.md says)
+    homework.reset()  # ... and reset(), which starts the hint ladder again, lifts it
+    homework.check("hw1.q1", 200.0)  # (as homework/README.md says)
     assert len(slept) == 4
 
 
@@ -457,12 +468,16 @@ def test_the_table_inverts_offline():
 
     def cells(q, tol, label, lo, hi):
         step = tol / _feedback.CELLS_PER_TOL
-        return [(k * step, sgn) for sgn in (1, -1) for k in range(math.floor(lo / step), math.ceil(hi / step))
-                if label in _table.TABLE[q.id].get(_feedback.digest(q.id, tol, 0, (k, sgn)), ())]
+        return [
+            (k * step, sgn)
+            for sgn in (1, -1)
+            for k in range(math.floor(lo / step), math.ceil(hi / step))
+            if label in _table.TABLE[q.id].get(_feedback.digest(q.id, tol, 0, (k, sgn)), ())
+        ]
 
     recovered = 0
     for q in (q for q in NUMERIC if q.kind == "number"):
-        coarse = cells(q, _feedback.CLOSE_RTOL, "close", -12.0, 8.0)     # where it is, roughly
+        coarse = cells(q, _feedback.CLOSE_RTOL, "close", -12.0, 8.0)  # where it is, roughly
         assert coarse, q.id
         centre, sgn = coarse[len(coarse) // 2]
         fine = [c for c in cells(q, q.rtol, "ref", centre - 0.1, centre + 0.1) if c[1] == sgn]
@@ -506,15 +521,25 @@ def test_design_questions():
     assert homework.check("hw2.q8", efficient).correct
     # exercise 8 says the simplest zigzag, even at its fastest, has an energy ratio above 0.45
     best = se.examples.simplest_optimum()
-    ratio = se.simulate(R, se.examples.simplest_zigzag(0.0, best.phi_hat, 1.0), periods=1,
-                        samples=2049).energy_ratio()
+    ratio = se.simulate(
+        R, se.examples.simplest_zigzag(0.0, best.phi_hat, 1.0), periods=1, samples=2049
+    ).energy_ratio()
     assert ratio > _questions.num(QUESTIONS["hw2.q8"].params["max_energy_ratio"]) == 0.45
 
 
-@pytest.mark.parametrize("answer, status", [
-    (None, "unanswered"), (..., "unanswered"), ("0.25", "invalid"), (True, "invalid"),
-    (float("nan"), "invalid"), (np.inf, "invalid"), ([1.0, 2.0], "invalid"), (object(), "invalid"),
-])
+@pytest.mark.parametrize(
+    "answer, status",
+    [
+        (None, "unanswered"),
+        (..., "unanswered"),
+        ("0.25", "invalid"),
+        (True, "invalid"),
+        (float("nan"), "invalid"),
+        (np.inf, "invalid"),
+        ([1.0, 2.0], "invalid"),
+        (object(), "invalid"),
+    ],
+)
 def test_odd_input_never_raises(answer, status):
     assert homework.check("hw1.q1", answer).status == status
     if not isinstance(answer, list):
@@ -543,9 +568,11 @@ def test_checker_does_not_need_widgets_or_plots():
     import subprocess
     import sys
 
-    code = ("import sys; import saucer_edu.homework as h; "
-            "bad = [m for m in ('ipywidgets', 'matplotlib', 'anywidget') if m in sys.modules]; "
-            "print(bad); assert not bad")
+    code = (
+        "import sys; import saucer_edu.homework as h; "
+        "bad = [m for m in ('ipywidgets', 'matplotlib', 'anywidget') if m in sys.modules]; "
+        "print(bad); assert not bad"
+    )
     subprocess.run([sys.executable, "-c", code], check=True)
 
 
@@ -592,8 +619,12 @@ def test_instructor_version_passes_every_check(name):
     from test_notebooks import execute
 
     nb = execute(ROOT / "homework" / "instructor" / f"{name}.ipynb")
-    verdicts = [o["data"]["text/plain"] for c in nb.cells for o in c.get("outputs", [])
-                if o.get("data", {}).get("text/plain", "").startswith(("✅", "❌", "⏳", "🟡", "⚠️"))]
+    verdicts = [
+        o["data"]["text/plain"]
+        for c in nb.cells
+        for o in c.get("outputs", [])
+        if o.get("data", {}).get("text/plain", "").startswith(("✅", "❌", "⏳", "🟡", "⚠️"))
+    ]
     assert len(verdicts) == len(homework.questions(name))
     assert all(v.startswith("✅") for v in verdicts), verdicts
 
@@ -625,11 +656,13 @@ def test_smooth_start_answers_are_not_what_the_lectures_compute():
 
     best = se.examples.simplest_optimum().phi_hat
     R = se.Robot.from_lambdas(2 / 9, 1 / 9)
-    simplest = se.simulate(R, se.examples.simplest_zigzag(0.0, best, 1.0), periods=1,
-                           samples=2049).energy_ratio()
+    simplest = se.simulate(
+        R, se.examples.simplest_zigzag(0.0, best, 1.0), periods=1, samples=2049
+    ).energy_ratio()
     x3 = optimize.brentq(lambda x: special.jvp(1, x) + special.jvp(3, x), 1.0, 3.0)
-    k3 = se.simulate(R, se.SmoothStart(psi=0.0, phi_hat=x3, zeta_hat=0.5, k=3), periods=1,
-                     samples=2049).energy_ratio()
+    k3 = se.simulate(
+        R, se.SmoothStart(psi=0.0, phi_hat=x3, zeta_hat=0.5, k=3), periods=1, samples=2049
+    ).energy_ratio()
     for qid, lecture in (("hw2.q2", best), ("hw2.q2", x3), ("hw2.q3", simplest), ("hw2.q3", k3)):
         r = float(reference(qid))
         assert abs(lecture - r) > 4 * QUESTIONS[qid].rtol * r, (qid, lecture)
@@ -646,8 +679,9 @@ def test_smooth_start_closed_forms_against_simulation():
     R = se.Robot.from_lambdas(2 / 9, 1 / 9)
     for ph, psi, zh, w in ((0.7, 0.4, 0.5, 1.0), (1.813, -1.1, 0.3, 2.0), (2.6, 2.5, 1.0, 0.5)):
         s = special.j1(ph) - special.jv(5, ph)
-        tr = se.simulate(R, se.SmoothStart(psi=psi, phi_hat=ph, zeta_hat=zh, k=5), omega=w,
-                         periods=1, samples=2049)
+        tr = se.simulate(
+            R, se.SmoothStart(psi=psi, phi_hat=ph, zeta_hat=zh, k=5), omega=w, periods=1, samples=2049
+        )
         v = w * R.Lambda * zh * s * np.array([np.sin(psi), np.cos(psi)])
         assert np.allclose(tr.mean_velocity(), v, rtol=1e-8, atol=1e-12), (ph, psi)
         assert tr.energy_ratio() == pytest.approx(1 / s**2 - 1, rel=1e-8)
@@ -659,8 +693,9 @@ def test_smooth_start_closed_forms_against_simulation():
 
     peak = simulated_speed(star)
     assert all(simulated_speed(star + d) < peak for d in (-0.02, -0.005, 0.005, 0.02))
-    assert float(reference("hw2.q3")) == pytest.approx(1 / (special.j1(star) - special.jv(5, star))**2 - 1,
-                                                        rel=1e-9)
+    assert float(reference("hw2.q3")) == pytest.approx(
+        1 / (special.j1(star) - special.jv(5, star)) ** 2 - 1, rel=1e-9
+    )
 
 
 def test_stated_tolerances_are_the_checkers():
@@ -688,11 +723,12 @@ def test_no_one_liner_of_the_package_prints_an_answer():
     for f in CHECKER_DIR.glob("*.py"):
         text = f.read_text(encoding="utf-8")
         assert "import answers" not in text and "homework/answers" not in text.replace(
-            "``homework/answers.py``", ""), f
+            "``homework/answers.py``", ""
+        ), f
     # the table holds hashes and labels only: no float other than the tolerances
     from saucer_edu.homework import _table
 
-    floats = {v for lv in _table.LEVELS.values() for v in lv}      # tolerances: one digit each
+    floats = {v for lv in _table.LEVELS.values() for v in lv}  # tolerances: one digit each
     assert all(0 < v <= _feedback.CLOSE_RTOL and float(f"{v:.0e}") == v for v in floats), floats
     for entries in _table.TABLE.values():
         for k, labels in entries.items():
@@ -716,6 +752,7 @@ def test_teaching_guide_lists_the_slips_each_question_recognises():
 
 def test_a_lost_pi_in_the_ellipse_derivation():
     """hw1.q5: virtual masses written without their π (the area with it) is named, not 'wrong'."""
+
     def lost_pi(g, h):
         share = g / (1 + g)
         return share * (np.pi / (np.pi + h) - np.pi * h / (np.pi * h + 1))
@@ -732,7 +769,7 @@ def test_rounding_grid_holds_every_answer_within_the_tolerance(tol):
     for _ in range(300):
         mag, ang = math.exp(rng.uniform(-8, 8)), rng.uniform(-math.pi, math.pi)
         if rng.random() < 0.1:
-            ang = math.pi - rng.uniform(0, tol)                  # next to the seam
+            ang = math.pi - rng.uniform(0, tol)  # next to the seam
         target = np.array([mag * math.cos(ang), mag * math.sin(ang)])
         stored = set(_feedback.cells_near(target, tol))
         dm, da = rng.uniform(-0.99, 0.99, 2) * tol

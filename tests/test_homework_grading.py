@@ -28,21 +28,24 @@ ROOT = Path(__file__).resolve().parents[1]
 SETS = ("hw1", "hw2", "hw3")
 #: One typical slip per set: (solution cell id, line appended to it, question that loses points)
 SLIPS = {
-    "hw1": ("hw1-12", "answer_q3 = lam1 - lam2", "hw1.q3"),              # the order in Λ
-    "hw2": ("hw2-10", "answer_q3 = 1 / (2 * S_max**2) - 1", "hw2.q3"),   # <ζ_τ²> of one harmonic
+    "hw1": ("hw1-12", "answer_q3 = lam1 - lam2", "hw1.q3"),  # the order in Λ
+    "hw2": ("hw2-10", "answer_q3 = 1 / (2 * S_max**2) - 1", "hw2.q3"),  # <ζ_τ²> of one harmonic
     "hw3": ("hw3-26", "answer_q7 = 1.5 * abs(robot.Lambda) * 0.2", "hw3.q7"),  # Hz as rad/s
 }
 
 pytestmark = [
-    pytest.mark.skipif(shutil.which("nbgrader", path=str(Path(sys.executable).parent)) is None,
-                       reason="nbgrader is not installed (test extra)"),
+    pytest.mark.skipif(
+        shutil.which("nbgrader", path=str(Path(sys.executable).parent)) is None,
+        reason="nbgrader is not installed (test extra)",
+    ),
     pytest.mark.slow,  # runs nbgrader on the homework
 ]
 
 
 def _course_module():
-    spec = importlib.util.spec_from_file_location("homework_nbgrader_course",
-                                                  ROOT / "homework" / "nbgrader_course.py")
+    spec = importlib.util.spec_from_file_location(
+        "homework_nbgrader_course", ROOT / "homework" / "nbgrader_course.py"
+    )
     mod = importlib.util.module_from_spec(spec)
     sys.modules[spec.name] = mod
     spec.loader.exec_module(mod)
@@ -52,13 +55,20 @@ def _course_module():
 def _nbgrader(course: Path, *args: str) -> None:
     env = dict(os.environ)
     env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}"  # alembic
-    proc = subprocess.run([str(Path(sys.executable).parent / "nbgrader"), *args], cwd=course,
-                          env=env, capture_output=True, text=True, timeout=1800)
+    proc = subprocess.run(
+        [str(Path(sys.executable).parent / "nbgrader"), *args],
+        cwd=course,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=1800,
+    )
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
 
 
-def _submission(release: nbformat.NotebookNode, source: nbformat.NotebookNode, kind: str,
-                homework: str) -> nbformat.NotebookNode:
+def _submission(
+    release: nbformat.NotebookNode, source: nbformat.NotebookNode, kind: str, homework: str
+) -> nbformat.NotebookNode:
     """A student's notebook: the released one with answers filled in (or not)."""
     nb = nbformat.from_dict(release)
     solutions = {c.id: c.source for c in source.cells}
@@ -78,7 +88,7 @@ def graded(tmp_path_factory):
     course = tmp_path_factory.mktemp("course")
     course_mod.write_course(course)
     out, maximum = {}, {}
-    _nbgrader(course, "generate_assignment", "*")            # every set in one run
+    _nbgrader(course, "generate_assignment", "*")  # every set in one run
     for hw in SETS:
         release = nbformat.read(course / "release" / hw / f"{hw}.ipynb", as_version=4)
         source = nbformat.read(course / "source" / hw / f"{hw}.ipynb", as_version=4)
@@ -87,7 +97,7 @@ def graded(tmp_path_factory):
             path.parent.mkdir(parents=True)
             nbformat.write(_submission(release, source, kind, hw), path)
         maximum[hw] = course_mod.points(hw)
-    _nbgrader(course, "autograde", "*")                      # nine submissions in one run
+    _nbgrader(course, "autograde", "*")  # nine submissions in one run
     from nbgrader.api import Gradebook
 
     with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gb:
@@ -164,17 +174,19 @@ def test_the_guide_as_written(tmp_path):
     for command in _guide_commands():
         if command in NOT_RUN:
             continue
-        if command.startswith("cp ~/Downloads/alice/"):          # alice's upload, downloaded
+        if command.startswith("cp ~/Downloads/alice/"):  # alice's upload, downloaded
             release = nbformat.read(cwd / "release" / "hw1" / "hw1.ipynb", as_version=4)
             source = nbformat.read(cwd / "source" / "hw1" / "hw1.ipynb", as_version=4)
-            nbformat.write(_submission(release, source, "slip", "hw1"),
-                           home / "Downloads" / "alice" / "hw1.ipynb")
+            nbformat.write(
+                _submission(release, source, "slip", "hw1"), home / "Downloads" / "alice" / "hw1.ipynb"
+            )
         if command.startswith("cd "):
             cwd = Path(os.path.expanduser(command[3:].split("#")[0].strip().replace("~", str(home), 1)))
             assert cwd.is_dir(), command
             continue
-        proc = subprocess.run(["bash", "-c", command], cwd=cwd, env=env, capture_output=True,
-                              text=True, timeout=1800)
+        proc = subprocess.run(
+            ["bash", "-c", command], cwd=cwd, env=env, capture_output=True, text=True, timeout=1800
+        )
         assert proc.returncode == 0, (command, proc.stdout[-3000:], proc.stderr[-3000:])
         outputs[command] = proc.stdout + proc.stderr
     course = home / "course"
@@ -188,7 +200,8 @@ def test_the_guide_as_written(tmp_path):
 
     rows = list(csv.DictReader((course / "grades.csv").open(encoding="utf-8")))
     assert [(r["student_id"], float(r["score"]), float(r["max_score"])) for r in rows] == [
-        ("alice", 7.0, 10.0)], rows          # 8 autograded points, one lost; derivation: 0 of 2
+        ("alice", 7.0, 10.0)
+    ], rows  # 8 autograded points, one lost; derivation: 0 of 2
     feedback = (course / "feedback" / "alice" / "hw1" / "hw1.html").read_text(encoding="utf-8")
     autograded = (course / "autograded" / "alice" / "hw1" / "hw1.ipynb").read_text(encoding="utf-8")
     assert "BEGIN HIDDEN TESTS" in autograded and "Traceback" in autograded  # what is taken out

@@ -19,10 +19,15 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 STATIC = ROOT / "src" / "saucer_edu" / "static"
-LINTED = ["js", "src/saucer_edu/static/view.css",  # as "lint" in package.json
-          "src/saucer_edu/static/slider.css", "src/saucer_edu/static/charts.css",
-          "src/saucer_edu/static/mission.css",
-          "biome.json", "package.json"]
+LINTED = [
+    "js",
+    "src/saucer_edu/static/view.css",  # as "lint" in package.json
+    "src/saucer_edu/static/slider.css",
+    "src/saucer_edu/static/charts.css",
+    "src/saucer_edu/static/mission.css",
+    "biome.json",
+    "package.json",
+]
 TIMEOUT_S = 600
 
 
@@ -90,10 +95,20 @@ def test_biome_lint_and_format_clean(node):
 
 def test_pure_modules_use_no_dom():
     """Trajectory, looping, camera and playback maths run anywhere (node --test has no DOM)."""
-    pure = ["view/trajectory", "view/looping", "view/camera", "view/playback", "view/scene",
-            "charts/spec", "shape/model", "view/describe", "slider/keys", "static/model",
-            "mission/course",
-            *sorted(f"engine/{p.stem}" for p in (ROOT / "js" / "engine").glob("*.js"))]
+    pure = [
+        "view/trajectory",
+        "view/looping",
+        "view/camera",
+        "view/playback",
+        "view/scene",
+        "charts/spec",
+        "shape/model",
+        "view/describe",
+        "slider/keys",
+        "static/model",
+        "mission/course",
+        *sorted(f"engine/{p.stem}" for p in (ROOT / "js" / "engine").glob("*.js")),
+    ]
     for name in pure:
         text = (ROOT / "js" / f"{name}.js").read_text()
         for word in ("document", "window", "requestAnimationFrame", "canvas.", "ctx."):

@@ -28,9 +28,23 @@ def test_core_imports_no_gui_or_plotting():
 SRC = Path(__file__).resolve().parents[1] / "src" / "saucer_edu"
 
 #: Each core module may import only modules before it (at the top or inside a function).
-CORE_ORDER = ("_validate", "robot", "kinematics", "optimal", "gaits", "trajectory", "drag",
-              "simulate", "controls", "shape_space", "energy", "examples", "routes", "flow",
-              "missions")
+CORE_ORDER = (
+    "_validate",
+    "robot",
+    "kinematics",
+    "optimal",
+    "gaits",
+    "trajectory",
+    "drag",
+    "simulate",
+    "controls",
+    "shape_space",
+    "energy",
+    "examples",
+    "routes",
+    "flow",
+    "missions",
+)
 
 
 def _relative_imports(path: Path, package: str) -> set[str]:
@@ -44,17 +58,21 @@ def _relative_imports(path: Path, package: str) -> set[str]:
             elif node.level == 1:
                 out.update(a.name for a in node.names)
             elif node.level == 0 and node.module and node.module.startswith(package + "."):
-                out.add(node.module[len(package) + 1:].split(".")[0])
+                out.add(node.module[len(package) + 1 :].split(".")[0])
         elif isinstance(node, ast.Import):
-            out.update(a.name[len(package) + 1:].split(".")[0] for a in node.names
-                       if a.name.startswith(package + "."))
+            out.update(
+                a.name[len(package) + 1 :].split(".")[0]
+                for a in node.names
+                if a.name.startswith(package + ".")
+            )
     return out
 
 
 def test_core_modules_import_each_other_in_one_order():
     modules = {p.stem for p in (SRC / "core").glob("*.py")} - {"__init__"}
-    assert modules == set(CORE_ORDER), ("add a new core module to CORE_ORDER, after what it "
-                                        f"imports: {sorted(modules ^ set(CORE_ORDER))}")
+    assert modules == set(CORE_ORDER), (
+        f"add a new core module to CORE_ORDER, after what it imports: {sorted(modules ^ set(CORE_ORDER))}"
+    )
     problems = []
     for i, name in enumerate(CORE_ORDER):
         later = set(CORE_ORDER[i:])
@@ -66,8 +84,10 @@ def test_core_modules_import_each_other_in_one_order():
 
 def test_the_order_check_sees_imports_inside_functions(tmp_path):
     f = tmp_path / "m.py"
-    f.write_text("from . import kinematics as kin\n\ndef g():\n    from .simulate import simulate\n"
-                 "    import saucer_edu.core.examples\n")
+    f.write_text(
+        "from . import kinematics as kin\n\ndef g():\n    from .simulate import simulate\n"
+        "    import saucer_edu.core.examples\n"
+    )
     assert _relative_imports(f, "saucer_edu.core") == {"kinematics", "simulate", "examples"}
 
 
@@ -79,8 +99,10 @@ def test_dashboards_import_nothing_from_serving():
         tree = ast.parse(path.read_text(encoding="utf8"))
         parents = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.level == 2}
         assert "serving" not in mods and not any(m and m.startswith("serving") for m in parents), path
-    code = ("import sys\nfrom saucer_edu.dashboards import Dashboard\nDashboard()\n"
-            "print([m for m in sys.modules if m.startswith('saucer_edu.serving')])\n")
+    code = (
+        "import sys\nfrom saucer_edu.dashboards import Dashboard\nDashboard()\n"
+        "print([m for m in sys.modules if m.startswith('saucer_edu.serving')])\n"
+    )
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert res.returncode == 0, res.stderr
     assert res.stdout.strip() == "[]", res.stdout
@@ -94,36 +116,43 @@ def _imports_of_package(folder: Path) -> dict[Path, set[str]]:
         mods = set()
         for node in ast.walk(ast.parse(path.read_text(encoding="utf8"))):
             if isinstance(node, ast.ImportFrom) and node.level == 2:
-                mods.update([node.module.split(".")[0]] if node.module else
-                            [a.name for a in node.names])
-            elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module \
-                    and node.module.startswith("saucer_edu."):
+                mods.update([node.module.split(".")[0]] if node.module else [a.name for a in node.names])
+            elif (
+                isinstance(node, ast.ImportFrom)
+                and node.level == 0
+                and node.module
+                and node.module.startswith("saucer_edu.")
+            ):
                 mods.add(node.module.split(".")[1])
             elif isinstance(node, ast.Import):
-                mods.update(a.name.split(".")[1] for a in node.names
-                            if a.name.startswith("saucer_edu."))
+                mods.update(a.name.split(".")[1] for a in node.names if a.name.startswith("saucer_edu."))
         out[path] = mods
     return out
 
 
 def test_the_import_check_sees_parent_package_imports(tmp_path):
-    (tmp_path / "m.py").write_text("from .. import state as st\nfrom ..core import x\n"
-                                   "def f():\n    import saucer_edu.plots\n"
-                                   "from .guard import g\n")
+    (tmp_path / "m.py").write_text(
+        "from .. import state as st\nfrom ..core import x\n"
+        "def f():\n    import saucer_edu.plots\n"
+        "from .guard import g\n"
+    )
     assert _imports_of_package(tmp_path)[tmp_path / "m.py"] == {"state", "core", "plots"}
 
 
 def test_widgets_import_no_app_module():
     """A widget draws what it is sent: it may use the adapters, nothing else of the package."""
-    bad = {p.name: m - {"adapters"} for p, m in _imports_of_package(SRC / "widgets").items()
-           if m - {"adapters"}}
+    bad = {
+        p.name: m - {"adapters"} for p, m in _imports_of_package(SRC / "widgets").items() if m - {"adapters"}
+    }
     assert not bad, bad
 
 
 def test_dashboards_reach_the_physics_through_state_only():
     """No ``core`` in the dashboards; matplotlib figures (``plots``) only for the exports."""
-    bad = {p.name: m & {"core", "plots"} - ({"plots"} if p.name == "exports.py" else set())
-           for p, m in _imports_of_package(SRC / "dashboards").items()}
+    bad = {
+        p.name: m & {"core", "plots"} - ({"plots"} if p.name == "exports.py" else set())
+        for p, m in _imports_of_package(SRC / "dashboards").items()
+    }
     assert not any(bad.values()), bad
 
 
@@ -146,7 +175,8 @@ def test_state_is_pure():
 #: Private attributes of ipywidgets the app needs (adapters/ipywidgets.py wraps them).
 IPYWIDGETS_INTERNALS = re.compile(
     r"_property_lock|_lock_property|\._send\(|_widget_construction_callback|_handle_custom_msg"
-    r"|_msg_callbacks")
+    r"|_msg_callbacks"
+)
 
 
 def test_framework_internals_only_in_the_adapters():
@@ -162,7 +192,11 @@ def test_framework_internals_only_in_the_adapters():
 
 
 def test_the_internals_check_finds_them():
-    for line in ("with self._lock_property(text=t):", "'value' in w._property_lock",
-                 "self._send({'method': 'echo_update'})", "W.Widget._widget_construction_callback"):
+    for line in (
+        "with self._lock_property(text=t):",
+        "'value' in w._property_lock",
+        "self._send({'method': 'echo_update'})",
+        "W.Widget._widget_construction_callback",
+    ):
         assert IPYWIDGETS_INTERNALS.search(line), line
     assert not IPYWIDGETS_INTERNALS.search("self._really_send(*args)")

@@ -30,15 +30,21 @@ def test_added_mass_widget_gives_the_robots_lambdas():
     r = se.Robot(M=1.0, m=0.5, mu1=0.4, mu2=1.6, J_body=0.25, J_fluid=0.1, j=0.02)
     assert w.result["Lambda"] == pytest.approx(r.Lambda, rel=1e-14)
     assert _number_after(w.readout, "Λ = λ2 − λ1 =") == pytest.approx(r.Lambda, abs=1e-4)
-    w.set(mu2=0.4)                                  # a circle: equal added masses
+    w.set(mu2=0.4)  # a circle: equal added masses
     assert w.result["Lambda"] == 0.0 and "no swimming" in w.readout
     assert w.image.value[:4] == b"\x89PNG"
 
 
-@pytest.mark.parametrize("mu1, mu2, shape", [(0.5, 2.0, "long along ξ, aspect 2 : 1"),
-                                             (2.0, 0.5, "long along η, aspect 2 : 1"),
-                                             (0.8, 0.8, "a circle"), (0.0, 3.0, "a flat plate along ξ"),
-                                             (0.0, 0.0, "no fluid")])
+@pytest.mark.parametrize(
+    "mu1, mu2, shape",
+    [
+        (0.5, 2.0, "long along ξ, aspect 2 : 1"),
+        (2.0, 0.5, "long along η, aspect 2 : 1"),
+        (0.8, 0.8, "a circle"),
+        (0.0, 3.0, "a flat plate along ξ"),
+        (0.0, 0.0, "no fluid"),
+    ],
+)
 def test_added_mass_widget_draws_the_hull_the_added_masses_imply(mu1, mu2, shape):
     """An ellipse of semi-axes a (along xi), b (along eta) has mu1 = rho pi b^2 and
     mu2 = rho pi a^2 (Robot.from_ellipse): the drawn hull has a / b = sqrt(mu2 / mu1)."""
@@ -88,7 +94,7 @@ def test_bessel_widget_optimum_and_reversal():
     assert w.result["speed"] == pytest.approx(np.hypot(*g.mean_velocity(R)), rel=1e-14)
     assert _number_after(w.readout, "energy ratio") == pytest.approx(g.energy_ratio(), rel=1e-3)
     assert "reversed" not in w.readout
-    w.set(phi_hat=4.5)                              # beyond the first zero of J1 (3.8317)
+    w.set(phi_hat=4.5)  # beyond the first zero of J1 (3.8317)
     assert "reversed" in w.readout
     assert _number_after(w.readout, "swings ±") == pytest.approx(math.degrees(4.5), abs=0.5)
 
@@ -110,7 +116,7 @@ def test_engineering_widget_speed_and_fit():
     robot = se.Robot.from_ellipse(mass_ratio=0.5, aspect=2.0, alpha=0.5)
     V = se.Tumbling(xi0=0.0, eta0=0.2).mean_velocity(robot, 2 * math.pi)
     assert w.result["speed"] == pytest.approx(np.hypot(*V), rel=1e-14)
-    assert not w.result["fits"] and "does NOT fit" in w.readout     # 20 cm + 8.3 cm > 25 cm
+    assert not w.result["fits"] and "does NOT fit" in w.readout  # 20 cm + 8.3 cm > 25 cm
     # the disc radius is the robot's own: j = m r^2 / 2, r = beta / 3 by default
     assert w.result["r"] == pytest.approx(robot.semi_axes[1] / 3, rel=1e-12)
     w.set(amplitude_cm=16.0)
@@ -135,17 +141,17 @@ def test_browser_values_are_untrusted():
     assert "between" in w.message.value
     from_browser(w.sliders["phi_hat"], {"value": -0.5})
     assert "between" in w.message.value
-    from_browser(w.sliders["phi_hat"], {"max": 1e9})              # only a slider's value may change
+    from_browser(w.sliders["phi_hat"], {"max": 1e9})  # only a slider's value may change
     assert "not allowed" in w.message.value and w.sliders["phi_hat"].max == lw.PHI_HAT_MAX
-    from_browser(w.image, {"value": b"x"})                        # nor anything else of the widget
+    from_browser(w.image, {"value": b"x"})  # nor anything else of the widget
     assert "not allowed" in w.message.value
-    assert (w.values(), w.readout) == before            # nothing changed, still working
+    assert (w.values(), w.readout) == before  # nothing changed, still working
     w.set(phi_hat=2.0)
     assert w.message.value == "" and w.result["gait"].phi_hat == 2.0
     with pytest.raises(ValueError, match="no slider named"):
         w.set(omega=3.0)
     k = lw.smooth_start_k()
-    from_browser(k.sliders["k"], {"value": 4.0})      # in range but not odd: the library refuses
+    from_browser(k.sliders["k"], {"value": 4.0})  # in range but not odd: the library refuses
     assert "k must be an odd integer" in k.message.value and k.values() == {"k": 3.0}
 
 
@@ -178,24 +184,28 @@ def test_drag_widget_shows_the_library_and_says_what_happens():
     robot = se.examples.default_robot()
     gait = se.examples.simplest_zigzag(0.3, se.examples.simplest_optimum().phi_hat, 1.0)
     ideal = float(np.hypot(*gait.mean_velocity(robot)))
-    assert w.result["steady"] is None and "no drag" in w.readout     # starts without drag
+    assert w.result["steady"] is None and "no drag" in w.readout  # starts without drag
     assert np.allclose(w.result["speeds"], ideal, rtol=1e-8)
-    w.set(c_xi=0.05, c_eta=0.05)                                    # isotropic: it stops
+    w.set(c_xi=0.05, c_eta=0.05)  # isotropic: it stops
     assert w.result["speeds"][-1] < 1e-4 * ideal and w.result["steady"] == pytest.approx(0, abs=1e-12)
-    w.set(c_xi=0.05, c_eta=0.2)                                     # anisotropic: it drifts
+    w.set(c_xi=0.05, c_eta=0.2)  # anisotropic: it drifts
     steady = np.hypot(*se.steady_mean_velocity(robot, gait, 1.0, se.LinearDrag(0.05, 0.2)))
     assert w.result["steady"] == pytest.approx(steady, rel=1e-12)
     assert _number_after(w.readout, "after long times") == pytest.approx(steady, abs=1e-4)
     per = se.mean_velocity_per_period(robot, gait, 1.0, se.LinearDrag(0.05, 0.2), lw.DRAG_PERIODS)
     assert np.allclose(w.result["speeds"], np.hypot(per[:, 0], per[:, 1]), rtol=1e-12)
-    from_browser(w.sliders["c_eta"], {"value": -0.1})                 # refused, still working
+    from_browser(w.sliders["c_eta"], {"value": -0.1})  # refused, still working
     assert "between" in w.message.value and w.values() == {"c_xi": 0.05, "c_eta": 0.2}
 
 
 def test_flow_widget_energy_is_computed_from_the_flow_and_equals_the_added_masses():
     w = lw.flow()
-    for setting in ({"U": 1.0, "V": 0.0, "Omega": 0.0}, {"U": 0.0, "V": 1.0},
-                    {"U": 0.3, "V": -0.7, "Omega": 1.3}, {"aspect": 3.5}):
+    for setting in (
+        {"U": 1.0, "V": 0.0, "Omega": 0.0},
+        {"U": 0.0, "V": 1.0},
+        {"U": 0.3, "V": -0.7, "Omega": 1.3},
+        {"aspect": 3.5},
+    ):
         w.set(**setting)
         v = w.values()
         r = se.Robot.from_ellipse(mass_ratio=0.5, aspect=v["aspect"], alpha=0.5)
@@ -204,12 +214,12 @@ def test_flow_widget_energy_is_computed_from_the_flow_and_equals_the_added_masse
         assert w.result["energy"] == pytest.approx(w.result["flow"].kinetic_energy(), rel=1e-14)
         assert _number_after(w.readout, "T =") == pytest.approx(T, rel=1e-3)
         assert w.image.value[:4] == b"\x89PNG"
-    w.set(U=0.0, V=0.0, Omega=1.0, aspect=1.0)               # a turning circle
+    w.set(U=0.0, V=0.0, Omega=1.0, aspect=1.0)  # a turning circle
     assert w.result["energy"] == 0.0 and "no fluid moves" in w.readout
     w.set(U=0.7, V=0.7, Omega=0.0, aspect=2.0)
     angle = _number_after(w.readout, "impulse points at")
     assert angle == pytest.approx(math.degrees(math.atan(4.0)), abs=0.5)
-    from_browser(w.sliders["aspect"], {"value": 0.2})        # below the slider: refused, still working
+    from_browser(w.sliders["aspect"], {"value": 0.2})  # below the slider: refused, still working
     assert "between" in w.message.value and w.values()["aspect"] == 2.0
 
 
@@ -224,7 +234,7 @@ def test_flow_pictures_draw_what_the_library_computes():
     plots.flow_field(se.hull_flow(robot, 1.0, 0.0, 0.0), ax=ax, frame="body")
     mesh = ax.collections[0]
     speed = mesh.get_array()
-    assert np.ma.count_masked(speed) > 0                     # inside the hull: no colour
+    assert np.ma.count_masked(speed) > 0  # inside the hull: no colour
     # seen from the body, the fluid is fastest beside the hull: U (1 + β/α) = 1.5 m/s exactly there
     assert 0.97 * 1.5 < float(speed.max()) <= 1.5 * (1 + 1e-12)
     circle = se.Robot.from_ellipse(mass_ratio=0.5, aspect=1.0, alpha=0.5)
@@ -232,6 +242,6 @@ def test_flow_pictures_draw_what_the_library_computes():
     plots.flow_field(se.hull_flow(circle, 0.0, 0.0, 2.0), ax=Figure().add_subplot())
     g = se.examples.simplest_zigzag(0.3, 1.84, 0.15)
     fig = plots.one_period(robot, g, omega=2 * math.pi, instants=4)
-    assert len(fig.axes) == 2 * 4 + 1 + 1                   # flow row, shape row, impulse, colour bar
+    assert len(fig.axes) == 2 * 4 + 1 + 1  # flow row, shape row, impulse, colour bar
     with pytest.raises(ValueError, match="instants"):
         plots.one_period(robot, g, instants=3)

@@ -95,15 +95,18 @@ def test_plan_it_for_me_draws_the_planners_route_beside_the_students():
     assert "Its legs:" in m.score.value
 
 
-@pytest.mark.parametrize("zeta, periods, turn, words", [
-    ("nan", "5", "0", "ζ̂ must be finite"),
-    ("abc", "5", "0", "ζ̂ must be a number"),
-    ("0.9", "5", "0", "outside the hull"),
-    ("0.5", "2.5", "0", "periods must be a whole number"),
-    ("0.5", "0", "0", "do nothing"),
-    ("0.5", "5", "400", "turn must be between"),
-    ("0.5", "101", "0", "periods must be between"),
-])
+@pytest.mark.parametrize(
+    "zeta, periods, turn, words",
+    [
+        ("nan", "5", "0", "ζ̂ must be finite"),
+        ("abc", "5", "0", "ζ̂ must be a number"),
+        ("0.9", "5", "0", "outside the hull"),
+        ("0.5", "2.5", "0", "periods must be a whole number"),
+        ("0.5", "0", "0", "do nothing"),
+        ("0.5", "5", "400", "turn must be between"),
+        ("0.5", "101", "0", "periods must be between"),
+    ],
+)
 def test_bad_input_shows_a_message_and_keeps_the_route(zeta, periods, turn, words):
     m = MissionMode()
     m.open_level(1)
@@ -155,8 +158,9 @@ def test_a_link_opens_the_level_and_sails_its_route():
     assert "x0,y-2" in m.link.value
 
 
-@pytest.mark.parametrize("text", ["9", "1/n5,znan", "1/n5,z0.9", "1,x0.2,y0", "x" * 2000,
-                                  "1/" + "/".join(["t5"] * 30)])
+@pytest.mark.parametrize(
+    "text", ["9", "1/n5,znan", "1/n5,z0.9", "1,x0.2,y0", "x" * 2000, "1/" + "/".join(["t5"] * 30)]
+)
 def test_a_bad_link_shows_a_message_and_changes_nothing(text):
     m = MissionMode()
     m.apply_link("2/t90,n5,z0.54")
@@ -172,7 +176,9 @@ def test_a_bad_link_shows_a_message_and_changes_nothing(text):
 
 def test_split_query_takes_the_mission_out():
     assert split_query("?preset=example1&mission=2/t90,n5,z0.5&psi=0.3") == (
-        "preset=example1&psi=0.3", "2/t90,n5,z0.5")
+        "preset=example1&psi=0.3",
+        "2/t90,n5,z0.5",
+    )
     assert split_query("gait=zigzag") == ("gait=zigzag", None)
     assert split_query("?a2=0.1&b1=%20x") == ("?a2=0.1&b1=%20x", None)  # untouched
     assert split_query("mission=2%2Ft90%2Cn5%2Cz0.5")[1] == "2/t90,n5,z0.5"
@@ -212,8 +218,7 @@ def test_the_app_holds_mission_mode_and_a_link_opens_it():
     # the app's current gait (a smooth start now) is a leg of the route
     d.mission.gait.value = len(ms.GAITS)
     type_leg(d.mission, "0.3", "2", "0")
-    assert d.mission.legs[-1] == ms.MissionLeg(periods=2, zeta_hat=0.3, phi_hat=d.state.phi_hat,
-                                              k=d.state.k)
+    assert d.mission.legs[-1] == ms.MissionLeg(periods=2, zeta_hat=0.3, phi_hat=d.state.phi_hat, k=d.state.k)
     d.apply_query("mission=7")
     assert "level 7 does not exist" in d.mission.message.value and d.mission.level.number == 2
 

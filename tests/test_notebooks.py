@@ -32,16 +32,54 @@ ALL = LECTURES + STUDENT + INSTRUCTOR + APPS
 STORED_CLEAN = LECTURES + STUDENT + INSTRUCTOR + sorted((ROOT / "homework" / "source").glob("*.ipynb"))
 
 EXPECTED_LECTURES = [
-    "00_added_mass_and_the_fluid", "01_equations_of_motion", "02_tumbling", "03_zigzag", "04_examples_1_to_3",
-    "05_small_amplitudes", "06_engineering_estimates", "07_validation_and_errata",
+    "00_added_mass_and_the_fluid",
+    "01_equations_of_motion",
+    "02_tumbling",
+    "03_zigzag",
+    "04_examples_1_to_3",
+    "05_small_amplitudes",
+    "06_engineering_estimates",
+    "07_validation_and_errata",
 ]
 #: Equation labels of the paper's LaTeX source.
 PAPER_LABELS = {
-    "matrix1", "matrix2", "matrix3", "matrix4", "momentum", "momentum1", "uv0", "uv", "XYdot",
-    "XYdot1", "XYdot2", "inertial", "L1", "L2", "L3a", "dotphi", "V-tilde", "phi-tilde", "Lambda",
-    "contr-funct-1", "V-tumbl", "tilde", "UV", "dotphi1", "solution-form", "Bessel", "V-final",
-    "energy", "rail-0pi", "rail-psi", "V-sin", "sigma-sin", "rest", "solution-form1", "WJ",
-    "linear-phi", "Gener-linear",
+    "matrix1",
+    "matrix2",
+    "matrix3",
+    "matrix4",
+    "momentum",
+    "momentum1",
+    "uv0",
+    "uv",
+    "XYdot",
+    "XYdot1",
+    "XYdot2",
+    "inertial",
+    "L1",
+    "L2",
+    "L3a",
+    "dotphi",
+    "V-tilde",
+    "phi-tilde",
+    "Lambda",
+    "contr-funct-1",
+    "V-tumbl",
+    "tilde",
+    "UV",
+    "dotphi1",
+    "solution-form",
+    "Bessel",
+    "V-final",
+    "energy",
+    "rail-0pi",
+    "rail-psi",
+    "V-sin",
+    "sigma-sin",
+    "rest",
+    "solution-form1",
+    "WJ",
+    "linear-phi",
+    "Gener-linear",
 }
 _PROBE = "import sys as _s, json as _j; print('KERNEL ' + _j.dumps([_s.executable, _s.prefix]))"
 
@@ -56,8 +94,9 @@ def execute(path: Path, timeout: int = 300) -> nbformat.NotebookNode:
     probe = nbformat.v4.new_code_cell(_PROBE)
     probe.id = "test-kernel-probe"
     nb.cells.insert(0, probe)
-    client = nbclient.NotebookClient(nb, kernel_name="python3", timeout=timeout,
-                                     resources={"metadata": {"path": str(path.parent)}})
+    client = nbclient.NotebookClient(
+        nb, kernel_name="python3", timeout=timeout, resources={"metadata": {"path": str(path.parent)}}
+    )
     client.execute()
     return nb
 
@@ -77,11 +116,11 @@ def test_notebook_executes(path):
     nb = execute(path)
     executable, prefix = kernel_of(nb)
     assert os.path.abspath(prefix) == os.path.abspath(sys.prefix), (
-        f"kernel python3 runs {executable}, not the test environment's {sys.executable}")
-    errors = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs
-              if o.output_type == "error"]
+        f"kernel python3 runs {executable}, not the test environment's {sys.executable}"
+    )
+    errors = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs if o.output_type == "error"]
     assert not errors
-    if path in LECTURES:      # what the lectures print, for tests/test_secrecy_of_outputs.py
+    if path in LECTURES:  # what the lectures print, for tests/test_secrecy_of_outputs.py
         from executed import store
 
         store(path, nb)

@@ -117,8 +117,10 @@ def test_example5_speed_is_quadratic_in_amplitudes():
     """Example 5: phi^ ~ b1 ~ eps gives |V*| ~ eps^2 with Lambda fixed."""
     r = se.Robot.from_lambdas(0.3, 0.1)
     eps = np.array([0.005, 0.01, 0.02, 0.04])
-    speeds = [np.hypot(*se.simulate(r, se.Zigzag(psi=0.3, phi_hat=e, b={1: e}), periods=1)
-                       .mean_velocity()) for e in eps]
+    speeds = [
+        np.hypot(*se.simulate(r, se.Zigzag(psi=0.3, phi_hat=e, b={1: e}), periods=1).mean_velocity())
+        for e in eps
+    ]
     assert np.polyfit(np.log(eps), np.log(speeds), 1)[0] == pytest.approx(2.0, abs=0.01)
 
 

@@ -11,15 +11,22 @@ pytestmark = pytest.mark.slow  # hypothesis: many simulations
 
 pos = st.floats(0.05, 5.0)
 nonneg = st.floats(0.0, 5.0)
-robots = st.builds(se.Robot, M=pos, m=pos, mu1=nonneg, mu2=nonneg, J_body=nonneg,
-                   J_fluid=nonneg, j=st.floats(0.01, 2.0))
+robots = st.builds(
+    se.Robot, M=pos, m=pos, mu1=nonneg, mu2=nonneg, J_body=nonneg, J_fluid=nonneg, j=st.floats(0.01, 2.0)
+)
 coef = st.floats(-1.0, 1.0).filter(lambda c: abs(c) > 1e-3)
 fourier = st.dictionaries(st.integers(1, 6), coef, min_size=1, max_size=4)
 
 
 @settings(max_examples=40, deadline=None)
-@given(robot=robots, psi=st.floats(-np.pi, np.pi), phi_hat=st.floats(-3.0, 3.0),
-       a=fourier, b=fourier, omega=st.floats(0.2, 8.0))
+@given(
+    robot=robots,
+    psi=st.floats(-np.pi, np.pi),
+    phi_hat=st.floats(-3.0, 3.0),
+    a=fourier,
+    b=fourier,
+    omega=st.floats(0.2, 8.0),
+)
 def test_zigzag_closed_forms_vs_simulation(robot, psi, phi_hat, a, b, omega):
     g = se.Zigzag(psi=psi, phi_hat=phi_hat, a=a, b=b)
     tr = se.simulate(robot, g, omega=omega, periods=1, samples=513)
@@ -46,8 +53,13 @@ def test_tumbling_vs_simulation(robot, xi0, eta0, omega):
 
 
 @settings(max_examples=25, deadline=None)
-@given(robot=robots, psi=st.floats(-np.pi, np.pi), phi_hat=st.floats(-3.0, 3.0),
-       zeta_hat=coef, k=st.sampled_from([3, 5, 7, 9, 11]))
+@given(
+    robot=robots,
+    psi=st.floats(-np.pi, np.pi),
+    phi_hat=st.floats(-3.0, 3.0),
+    zeta_hat=coef,
+    k=st.sampled_from([3, 5, 7, 9, 11]),
+)
 def test_smooth_start_vs_simulation(robot, psi, phi_hat, zeta_hat, k):
     g = se.SmoothStart(psi=psi, phi_hat=phi_hat, zeta_hat=zeta_hat, k=k)
     tr = se.simulate(robot, g, omega=1.0, periods=1, samples=513)

@@ -81,14 +81,14 @@ ANSWERS: dict[str, list[tuple[str, ...]]] = {
 #: notebook -> the numbers of its conceptual questions (the lecturer's guide gives the setting
 #: that reveals each)
 CONCEPTUAL: dict[str, tuple[int, ...]] = {
-    "00_added_mass_and_the_fluid.ipynb": (2, 3, 4),   # impulse along?, circle, double speed
-    "01_equations_of_motion.ipynb": (1, 2, 4, 5),      # circle, swap, no fluid, same added mass
-    "02_tumbling.ipynb": (2, 4, 5),                   # double, opposite offset, quarter turn
-    "03_zigzag.ipynb": (3, 4, 5),                     # turn the rail, half a turn, along the rail
-    "04_examples_1_to_3.ipynb": (5, 6),               # freeze the rocking, double it
-    "05_small_amplitudes.ipynb": (4, 5),              # ten times smaller, always too fast?
-    "06_engineering_estimates.ipynb": (4, 5),         # double f, halve A and double f
-    "07_validation_and_errata.ipynb": (4, 5),         # direction right?, larger k
+    "00_added_mass_and_the_fluid.ipynb": (2, 3, 4),  # impulse along?, circle, double speed
+    "01_equations_of_motion.ipynb": (1, 2, 4, 5),  # circle, swap, no fluid, same added mass
+    "02_tumbling.ipynb": (2, 4, 5),  # double, opposite offset, quarter turn
+    "03_zigzag.ipynb": (3, 4, 5),  # turn the rail, half a turn, along the rail
+    "04_examples_1_to_3.ipynb": (5, 6),  # freeze the rocking, double it
+    "05_small_amplitudes.ipynb": (4, 5),  # ten times smaller, always too fast?
+    "06_engineering_estimates.ipynb": (4, 5),  # double f, halve A and double f
+    "07_validation_and_errata.ipynb": (4, 5),  # direction right?, larger k
 }
 LECTURES = sorted((ROOT / "notebooks").glob("*.ipynb"))
 
@@ -114,14 +114,18 @@ def test_every_lecture_is_listed():
 @pytest.mark.parametrize("path", LECTURES, ids=[p.stem for p in LECTURES])
 def test_questions_come_before_their_answers(path):
     nb = nbformat.read(path, as_version=4)
-    where = [i for i, c in enumerate(nb.cells)
-             if c.cell_type == "markdown" and "## One idea, one widget" in c.source]
+    where = [
+        i
+        for i, c in enumerate(nb.cells)
+        if c.cell_type == "markdown" and "## One idea, one widget" in c.source
+    ]
     assert len(where) == 1, "one widget section per lecture"
     q = where[0]
     section = nb.cells[q].source.split("## One idea, one widget", 1)[1].split("\n## ", 1)[0]
     asked = re.findall(r"^\d+\. (.+)$", section, flags=re.M)
     assert len(asked) == len(ANSWERS[path.name]), (
-        f"{path.name} asks {len(asked)} questions; list the answer words of each in ANSWERS")
+        f"{path.name} asks {len(asked)} questions; list the answer words of each in ANSWERS"
+    )
     # at least two of them conceptual (a change to the robot or the gait whose outcome is a
     # direction, a yes/no or a trend, not a number to compute), as CONCEPTUAL declares
     assert len(CONCEPTUAL[path.name]) >= 2 and max(CONCEPTUAL[path.name]) <= len(asked)
@@ -129,9 +133,12 @@ def test_questions_come_before_their_answers(path):
     assert nb.cells[q + 1].cell_type == "code" and "lecture_widgets." in nb.cells[q + 1].source
     # run everything before the questions, and look at what it shows
     before = nbformat.v4.new_notebook(cells=[c for c in nb.cells[:q]], metadata=nb.metadata)
-    nbclient.NotebookClient(before, timeout=300, kernel_name="python3",
-                            resources={"metadata": {"path": str(path.parent)}}).execute()
+    nbclient.NotebookClient(
+        before, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(path.parent)}}
+    ).execute()
     shown = _squash("\n".join(_text_of(c) for c in before.cells))
     for k, words in enumerate(ANSWERS[path.name], start=1):
         for w in words:
-            assert _squash(w) not in shown, f"{path.name}: the answer to question {k} ({w!r}) is shown before it"
+            assert _squash(w) not in shown, (
+                f"{path.name}: the answer to question {k} ({w!r}) is shown before it"
+            )

@@ -49,9 +49,9 @@ def test_geometry_body_angle_rail_and_actuator(phi, psi, zeta):
     actuator = next(p for p in ax.patches if isinstance(p, Circle))
     assert body.angle == pytest.approx(np.degrees(phi))
     a, b = body.width / 2, body.height / 2
-    half = a * b / np.hypot(b * np.cos(psi), a * np.sin(psi))   # the body's half-width along the rail
+    half = a * b / np.hypot(b * np.cos(psi), a * np.sin(psi))  # the body's half-width along the rail
     xi, eta = zeta * half * np.cos(psi), zeta * half * np.sin(psi)
-    x, y = se.kinematics.rotate(phi, xi, eta)                   # body axes -> lab axes
+    x, y = se.kinematics.rotate(phi, xi, eta)  # body axes -> lab axes
     assert np.allclose(actuator.center, np.array(body.center) + [x, y])
     # the actuator is inside the hull: (xi/a)^2 + (eta/b)^2 = zeta^2 < 1
     assert (xi / a) ** 2 + (eta / b) ** 2 == pytest.approx(zeta**2)
@@ -65,11 +65,15 @@ def test_bad_input_names_the_parameter(kw):
 
 
 def test_shipped_svg_is_current():
-    res = subprocess.run([sys.executable, str(ROOT / "docs" / "make_figures.py"), "--check"],
-                         capture_output=True, text=True, cwd=ROOT)
+    res = subprocess.run(
+        [sys.executable, str(ROOT / "docs" / "make_figures.py"), "--check"],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+    )
     assert res.returncode == 0, res.stdout + res.stderr
     svg = (ROOT / "src" / "saucer_edu" / "static" / "robot.svg").read_text(encoding="utf-8")
-    assert svg.startswith("<?xml") and "<text" in svg      # text stays text: searchable, scalable
+    assert svg.startswith("<?xml") and "<text" in svg  # text stays text: searchable, scalable
     assert (ROOT / "docs" / "img" / "robot.png").stat().st_size > 10_000
 
 

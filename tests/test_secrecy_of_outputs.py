@@ -71,7 +71,7 @@ def _forms(qid: str, v: float) -> set[str]:
 
 
 def _found(form: str, text: str) -> re.Match | None:
-    return re.search(rf"(?<![\d.]){re.escape(form)}", text)    # more digits may follow
+    return re.search(rf"(?<![\d.]){re.escape(form)}", text)  # more digits may follow
 
 
 def test_lectures_and_site_print_no_homework_answer(printed):
@@ -83,8 +83,10 @@ def test_lectures_and_site_print_no_homework_answer(printed):
         for form in _forms(qid, v):
             for page, text in printed.items():
                 m = _found(form, text)
-                assert m is None, (f"{qid}: its answer {form} is printed by {page}: "
-                                   f"{text[max(0, m.start() - 80):m.end() + 20]!r}")
+                assert m is None, (
+                    f"{qid}: its answer {form} is printed by {page}: "
+                    f"{text[max(0, m.start() - 80) : m.end() + 20]!r}"
+                )
 
 
 def test_the_search_finds_what_the_lectures_printed_before(printed):

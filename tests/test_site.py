@@ -34,9 +34,15 @@ pytestmark = [pytest.mark.browser, pytest.mark.slow]  # builds the site, opens i
 
 @pytest.fixture(scope="module")
 def site():
-    res = subprocess.run([sys.executable, str(ROOT / "docs" / "site" / "build.py"), str(OUT)],
-                         capture_output=True, text=True, cwd=ROOT, timeout=3600)
+    res = subprocess.run(
+        [sys.executable, str(ROOT / "docs" / "site" / "build.py"), str(OUT)],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=3600,
+    )
     assert res.returncode == 0, (res.stdout + res.stderr)[-6000:]
+
     class Handler(http.server.SimpleHTTPRequestHandler):
         def log_message(self, *args):  # quiet
             pass
@@ -58,7 +64,7 @@ def site():
 def test_every_lecture_is_a_page_with_its_outputs(site):
     for stem in LECTURES:
         page = (OUT / f"{stem}.html").read_text(encoding="utf-8")
-        assert "cell_output" in page, stem                      # executed: outputs are there
+        assert "cell_output" in page, stem  # executed: outputs are there
         assert "data:image/png;base64" in page or "<img" in page, stem
         assert "Traceback (most recent call last)" not in page, stem
     # the lecturer's guide, with the answers, is not on the students' site
@@ -69,18 +75,25 @@ def _wait_for_math(page) -> None:
     """MathJax (served by the site itself) has typeset every formula: no raw TeX is left."""
     if page.locator(".math").count() == 0:
         return
-    page.wait_for_function("() => window.MathJax && MathJax.startup && MathJax.startup.promise "
-                           "&& document.querySelectorAll('mjx-container').length > 0", timeout=120_000)
+    page.wait_for_function(
+        "() => window.MathJax && MathJax.startup && MathJax.startup.promise "
+        "&& document.querySelectorAll('mjx-container').length > 0",
+        timeout=120_000,
+    )
     page.evaluate("MathJax.startup.promise.then(() => true)")
-    raw = page.evaluate("[...document.querySelectorAll('article p, article li')]"
-                        ".filter(e => /\\\\\\(|\\\\\\[/.test(e.innerText)).length")
+    raw = page.evaluate(
+        "[...document.querySelectorAll('article p, article li')]"
+        ".filter(e => /\\\\\\(|\\\\\\[/.test(e.innerText)).length"
+    )
     assert raw == 0, f"{raw} paragraphs still show raw TeX"
 
 
 def _math_errors(page) -> list[str]:
     """The messages of MathJax's error boxes on the page (after typesetting has finished)."""
-    return page.evaluate("[...document.querySelectorAll('mjx-merror')]"
-                         ".map(e => e.getAttribute('data-mjx-error') || e.textContent)")
+    return page.evaluate(
+        "[...document.querySelectorAll('mjx-merror')]"
+        ".map(e => e.getAttribute('data-mjx-error') || e.textContent)"
+    )
 
 
 def _tags(stem: str) -> list[str]:
@@ -103,9 +116,13 @@ def test_page_opens_without_broken_links_figures_or_errors(site, browser, stem):
     page.on("response", lambda r: failed.append(f"{r.url} (HTTP {r.status})") if r.status >= 400 else None)
     errors: list[str] = []
     page.on("pageerror", lambda e: errors.append(str(e)))
-    outside: list[str] = []     # the site loads nothing from elsewhere (no CDN): it works offline
-    page.on("request", lambda r: outside.append(r.url)
-            if not (r.url.startswith(site) or r.url.startswith("data:")) else None)
+    outside: list[str] = []  # the site loads nothing from elsewhere (no CDN): it works offline
+    page.on(
+        "request",
+        lambda r: (
+            outside.append(r.url) if not (r.url.startswith(site) or r.url.startswith("data:")) else None
+        ),
+    )
     try:
         page.goto(site + f"{stem}.html", wait_until="load")
         page.wait_for_load_state("networkidle")
@@ -119,22 +136,27 @@ def test_page_opens_without_broken_links_figures_or_errors(site, browser, stem):
         assert not missing, f"{stem}: labelled equations without their anchor: {missing}"
         for t in tags:
             # (instant: the theme scrolls smoothly, and the test must not wait for an animation)
-            assert page.evaluate("id => { const e = document.getElementById(id);"
-                                 " e.scrollIntoView({behavior: 'instant', block: 'center'});"
-                                 " const r = e.getBoundingClientRect();"
-                                 " return r.height > 0 && r.top >= 0 && r.bottom <= innerHeight; }",
-                                 f"mjx-eqn:{t}"), t
+            assert page.evaluate(
+                "id => { const e = document.getElementById(id);"
+                " e.scrollIntoView({behavior: 'instant', block: 'center'});"
+                " const r = e.getBoundingClientRect();"
+                " return r.height > 0 && r.top >= 0 && r.bottom <= innerHeight; }",
+                f"mjx-eqn:{t}",
+            ), t
         # no displayed formula is cut off behind a scrollbar at a desktop width
-        cut = page.evaluate("[...document.querySelectorAll('article div.math, article mjx-container"
-                            "[display=\"true\"]')].filter(e => e.scrollWidth > e.clientWidth + 1)"
-                            ".map(e => e.textContent.slice(0, 60))")
+        cut = page.evaluate(
+            "[...document.querySelectorAll('article div.math, article mjx-container"
+            '[display="true"]\')].filter(e => e.scrollWidth > e.clientWidth + 1)'
+            ".map(e => e.textContent.slice(0, 60))"
+        )
         assert cut == [], f"{stem}: formulas wider than the page: {cut}"
         assert not failed, failed
         assert not errors, errors
         assert not outside, outside
         broken_images = page.evaluate(
             "[...document.images].filter(i => !i.complete || i.naturalWidth === 0)"
-            ".map(i => i.src.slice(0, 80))")
+            ".map(i => i.src.slice(0, 80))"
+        )
         assert not broken_images, broken_images
         assert page.evaluate("document.images.length") >= 1
         hrefs = page.evaluate("[...document.querySelectorAll('a[href]')].map(a => a.href)")
@@ -163,8 +185,9 @@ def test_page_opens_without_broken_links_figures_or_errors(site, browser, stem):
 @pytest.mark.parametrize("stem", ["index", "02_tumbling", "06_engineering_estimates"])
 def test_readable_on_a_phone(site, browser, stem):
     """390 px wide (a phone): no sideways scrolling of the page; text at a readable size."""
-    ctx = browser.new_context(viewport={"width": 390, "height": 844}, device_scale_factor=2,
-                              is_mobile=True, has_touch=True)
+    ctx = browser.new_context(
+        viewport={"width": 390, "height": 844}, device_scale_factor=2, is_mobile=True, has_touch=True
+    )
     page = ctx.new_page()
     try:
         page.goto(site + f"{stem}.html", wait_until="load")
@@ -173,12 +196,14 @@ def test_readable_on_a_phone(site, browser, stem):
         page.screenshot(path=str(SHOTS / f"{stem}-390px.png"))
         width = page.evaluate("document.documentElement.scrollWidth")
         assert width <= 391, f"{stem}: the page is {width} px wide on a 390 px screen"
-        size = page.evaluate("parseFloat(getComputedStyle(document.querySelector('article p') "
-                             "|| document.body).fontSize)")
+        size = page.evaluate(
+            "parseFloat(getComputedStyle(document.querySelector('article p') || document.body).fontSize)"
+        )
         assert size >= 14
         wide_images = page.evaluate(
             "[...document.querySelectorAll('article img')]"
-            ".filter(i => i.getBoundingClientRect().right > 391).length")
+            ".filter(i => i.getBoundingClientRect().right > 391).length"
+        )
         assert wide_images == 0
     finally:
         ctx.close()

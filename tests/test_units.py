@@ -33,7 +33,7 @@ LECTURES = sorted((ROOT / "notebooks").glob("*.ipynb"))
 UNIT = re.compile(r"\[[^\]]+\]|dimensionless")
 
 #: reads the axes of a figure: what must carry a unit (also run inside the notebooks' kernel)
-AXES_READER = r'''
+AXES_READER = r"""
 import re as _re
 _NUMERIC = _re.compile(r"^[\s$\\{}()\d.,−+\-^eπ/×]*(mathdefault)?[\s$\\{}()\d.,−+\-^eπ/×]*$")
 def _axes_needing_units(fig):
@@ -48,12 +48,14 @@ def _axes_needing_units(fig):
                 continue
             out.append((ax.get_title(), name, axis.get_label().get_text()))
     return out
-'''
+"""
 _ns: dict = {}
 exec(AXES_READER, _ns)  # noqa: S102 - our own code, also run inside the notebooks' kernel
 _axes_needing_units = _ns["_axes_needing_units"]
 
-HOOK = AXES_READER + r'''
+HOOK = (
+    AXES_READER
+    + r"""
 import json as _json
 import matplotlib.backend_bases as _bb
 _SEEN = []
@@ -62,7 +64,8 @@ def _recording_print_figure(self, *args, **kwargs):
     _SEEN.extend(_axes_needing_units(self.figure))
     return _print_figure(self, *args, **kwargs)
 _bb.FigureCanvasBase.print_figure = _recording_print_figure
-'''
+"""
+)
 
 
 def _missing(found) -> list:
@@ -74,8 +77,9 @@ def test_every_notebook_axis_has_a_unit(path):
     nb = nbformat.read(path, as_version=4)
     nb.cells.insert(0, nbformat.v4.new_code_cell(HOOK))
     nb.cells.append(nbformat.v4.new_code_cell("print('AXES' + _json.dumps(_SEEN))"))
-    nbclient.NotebookClient(nb, timeout=600, kernel_name="python3",
-                            resources={"metadata": {"path": str(path.parent)}}).execute()
+    nbclient.NotebookClient(
+        nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(path.parent)}}
+    ).execute()
     text = "".join(o.get("text", "") for o in nb.cells[-1].outputs)
     found = json.loads(text.split("AXES", 1)[1])
     assert len(found) >= 4, f"{path.name}: the hook saw only {len(found)} axes"
@@ -83,8 +87,13 @@ def test_every_notebook_axis_has_a_unit(path):
 
 
 WIDGETS = {
-    "added_mass": {}, "tumbling": {}, "rail": {}, "bessel": {"phi_hat": 4.0}, "epsilon": {},
-    "engineering": {}, "smooth_start_k": {"k": 5},
+    "added_mass": {},
+    "tumbling": {},
+    "rail": {},
+    "bessel": {"phi_hat": 4.0},
+    "epsilon": {},
+    "engineering": {},
+    "smooth_start_k": {"k": 5},
 }
 
 
@@ -105,8 +114,14 @@ def test_every_plotting_function_axis_has_a_unit():
     tr = se.simulate(R, g, periods=2)
     si = se.examples.presets()["ex6-engineering"]
     tr_si = se.simulate(si.robot, si.gait, omega=si.omega, periods=1)
-    figs = [plots.trajectory(tr), plots.trajectory(tr_si, units="m"), plots.speed_vs_phi_hat(R, g),
-            plots.energy_split(tr), plots.sigma_of_tau(R, g), plots.robot_diagram()]
+    figs = [
+        plots.trajectory(tr),
+        plots.trajectory(tr_si, units="m"),
+        plots.speed_vs_phi_hat(R, g),
+        plots.energy_split(tr),
+        plots.sigma_of_tau(R, g),
+        plots.robot_diagram(),
+    ]
     for fig in figs:
         assert _missing(_axes_needing_units(fig)) == []
 

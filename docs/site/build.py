@@ -36,19 +36,27 @@ def stage() -> Path:
     # without a CDN; conf.py points mathjax_path at it
     mj = ROOT / "node_modules" / "mathjax" / "es5"
     if not (mj / "tex-chtml.js").exists():
-        raise SystemExit(f"MathJax not found in {mj}: run 'bash run.sh site' (npm ci installs "
-                         "the version package-lock.json pins)")
+        raise SystemExit(
+            f"MathJax not found in {mj}: run 'bash run.sh site' (npm ci installs "
+            "the version package-lock.json pins)"
+        )
     shutil.copytree(mj, src / "_mathjax" / "mathjax")
     # the app itself, computed in the browser (the static edition, js/build_static.mjs): the
     # site serves it as app/index.html (conf.py html_extra_path)
     node = shutil.which("node")
     if node is None:
-        raise SystemExit("Node.js not found: the site carries the static edition of the app, "
-                         "which esbuild builds (bash run.sh site installs the JS tools)")
+        raise SystemExit(
+            "Node.js not found: the site carries the static edition of the app, "
+            "which esbuild builds (bash run.sh site installs the JS tools)"
+        )
     import subprocess
 
-    subprocess.run([node, str(ROOT / "js" / "build_static.mjs"), "--outdir",
-                    str(src / "_app" / "app")], check=True, cwd=ROOT, capture_output=True)
+    subprocess.run(
+        [node, str(ROOT / "js" / "build_static.mjs"), "--outdir", str(src / "_app" / "app")],
+        check=True,
+        cwd=ROOT,
+        capture_output=True,
+    )
     return src
 
 

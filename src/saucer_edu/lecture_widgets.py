@@ -49,8 +49,17 @@ from . import core, plots
 from .widgets.guard import BrowserGuard
 
 __all__ = [
-    "LectureWidget", "Slider", "added_mass", "bessel", "drag", "engineering", "epsilon", "flow", "rail",
-    "smooth_start_k", "tumbling",
+    "LectureWidget",
+    "Slider",
+    "added_mass",
+    "bessel",
+    "drag",
+    "engineering",
+    "epsilon",
+    "flow",
+    "rail",
+    "smooth_start_k",
+    "tumbling",
 ]
 
 
@@ -93,9 +102,15 @@ class LectureWidget(W.VBox):
         ``readout(result) -> str``: plain text, one or two lines.
     """
 
-    def __init__(self, title: str, sliders: list[Slider], compute: Callable[..., dict],
-                 draw: Callable[[dict, Figure], None], readout: Callable[[dict], str],
-                 figsize: tuple[float, float] = (6.4, 3.6)) -> None:
+    def __init__(
+        self,
+        title: str,
+        sliders: list[Slider],
+        compute: Callable[..., dict],
+        draw: Callable[[dict, Figure], None],
+        readout: Callable[[dict], str],
+        figsize: tuple[float, float] = (6.4, 3.6),
+    ) -> None:
         self._compute, self._draw, self._readout, self._figsize = compute, draw, readout, figsize
         self.message = W.HTML(value="")
         self.message.add_class("saucer-lw-message")
@@ -105,10 +120,16 @@ class LectureWidget(W.VBox):
         self.sliders: dict[str, W.FloatSlider] = {}
         with self.guard.owning():
             for s in sliders:
-                w = W.FloatSlider(value=s.value, min=s.min, max=s.max, step=s.step,
-                                  description=s.label, continuous_update=False,
-                                  style={"description_width": "initial"},
-                                  layout=W.Layout(width="340px"))
+                w = W.FloatSlider(
+                    value=s.value,
+                    min=s.min,
+                    max=s.max,
+                    step=s.step,
+                    description=s.label,
+                    continuous_update=False,
+                    style={"description_width": "initial"},
+                    layout=W.Layout(width="340px"),
+                )
                 w.add_class(f"saucer-lw-{s.name}")
                 w.observe(self._changed, names="value")
                 self.sliders[s.name] = w
@@ -119,9 +140,15 @@ class LectureWidget(W.VBox):
             self.result: dict[str, Any] = {}
             self._good: dict[str, float] = {}
             head = W.HTML(f"<b>{html.escape(title)}</b>")
-            super().__init__([head, W.HBox(list(self.sliders.values()),
-                                           layout=W.Layout(flex_flow="row wrap")),
-                              self.image, self.text, self.message])
+            super().__init__(
+                [
+                    head,
+                    W.HBox(list(self.sliders.values()), layout=W.Layout(flex_flow="row wrap")),
+                    self.image,
+                    self.text,
+                    self.message,
+                ]
+            )
             self.add_class("saucer-lecture-widget")
             self.guard.add_root(self)
         self.update()
@@ -200,10 +227,12 @@ class LectureWidget(W.VBox):
 
         values = ", ".join(f"{html.escape(w.description)} = {w.value:g}" for w in self.sliders.values())
         img = base64.b64encode(self.image.value).decode("ascii")
-        return (f"<div class='saucer-lecture-widget-static'>{self.children[0].value}"
-                f"<div><i>{values}</i> (static snapshot: run the notebook to move the sliders)</div>"
-                f"<img src='data:image/png;base64,{img}' alt='{html.escape(self.readout)}' "
-                f"style='max-width:100%;height:auto'><div>{self.text.value}</div></div>")
+        return (
+            f"<div class='saucer-lecture-widget-static'>{self.children[0].value}"
+            f"<div><i>{values}</i> (static snapshot: run the notebook to move the sliders)</div>"
+            f"<img src='data:image/png;base64,{img}' alt='{html.escape(self.readout)}' "
+            f"style='max-width:100%;height:auto'><div>{self.text.value}</div></div>"
+        )
 
     def _repr_mimebundle_(self, **kwargs):
         data = super()._repr_mimebundle_(**kwargs) or {}
@@ -234,8 +263,7 @@ def implied_semi_axes(mu1: float, mu2: float, thinnest: float = 0.02) -> tuple[f
     return (max(a / big, thinnest), max(b / big, thinnest))
 
 
-def compute_flow(U: float, V: float, Omega: float, aspect: float = 2.0,
-                 length_m: float = 1.0) -> dict:
+def compute_flow(U: float, V: float, Omega: float, aspect: float = 2.0, length_m: float = 1.0) -> dict:
     """The flow round a neutrally buoyant ellipse in water moved by hand.
 
     Body velocity ``U``, ``V`` [m/s] along the body axes ξ (the long axis for ``aspect > 1``)
@@ -245,19 +273,27 @@ def compute_flow(U: float, V: float, Omega: float, aspect: float = 2.0,
     """
     robot = core.Robot.from_ellipse(mass_ratio=0.5, aspect=aspect, alpha=length_m / 2)
     flow = core.hull_flow(robot, U, V, Omega)
-    return {"robot": robot, "flow": flow, "energy": flow.kinetic_energy(),
-            "energy_added_masses": 0.5 * (robot.mu1 * U**2 + robot.mu2 * V**2
-                                          + robot.J_fluid * Omega**2),
-            "impulse": flow.impulse(), "angular_impulse": flow.angular_impulse()}
+    return {
+        "robot": robot,
+        "flow": flow,
+        "energy": flow.kinetic_energy(),
+        "energy_added_masses": 0.5 * (robot.mu1 * U**2 + robot.mu2 * V**2 + robot.J_fluid * Omega**2),
+        "impulse": flow.impulse(),
+        "angular_impulse": flow.angular_impulse(),
+    }
 
 
 def compute_added_mass(mu1: float, mu2: float, M: float = 1.0, m: float = 0.5) -> dict:
     """λ1, λ2, Λ of a robot with added masses ``mu1``, ``mu2`` [kg/m], and the hull they imply."""
     hull = implied_semi_axes(mu1, mu2)
-    robot = core.Robot(M=M, m=m, mu1=mu1, mu2=mu2, J_body=0.25, J_fluid=0.1, j=0.02,
-                       semi_axes=hull)
-    return {"robot": robot, "lambda1": robot.lambda1, "lambda2": robot.lambda2,
-            "Lambda": robot.Lambda, "hull": hull}
+    robot = core.Robot(M=M, m=m, mu1=mu1, mu2=mu2, J_body=0.25, J_fluid=0.1, j=0.02, semi_axes=hull)
+    return {
+        "robot": robot,
+        "lambda1": robot.lambda1,
+        "lambda2": robot.lambda2,
+        "Lambda": robot.Lambda,
+        "hull": hull,
+    }
 
 
 def compute_tumbling(xi0: float, eta0: float, omega: float = 1.0) -> dict:
@@ -290,22 +326,34 @@ def compute_bessel(phi_hat: float, b1: float = 1.0, psi: float = 0.3, omega: flo
     curve_phi = np.linspace(0, PHI_HAT_MAX, 400)
     Vc = core.zigzag_mean_velocity(robot.Lambda, omega, psi, curve_phi, None, {1: b1})
     curve = np.sign(robot.Lambda) * (direction @ Vc)
-    return {"robot": robot, "gait": gait, "V": V, "along": along,
-            "speed": float(np.hypot(*V)), "energy_ratio": gait.energy_ratio(robot),
-            "optimum": core.examples.simplest_optimum(), "omega": omega, "b1": b1,
-            "curve": (curve_phi, curve)}
+    return {
+        "robot": robot,
+        "gait": gait,
+        "V": V,
+        "along": along,
+        "speed": float(np.hypot(*V)),
+        "energy_ratio": gait.energy_ratio(robot),
+        "optimum": core.examples.simplest_optimum(),
+        "omega": omega,
+        "b1": b1,
+        "curve": (curve_phi, curve),
+    }
 
 
 def compute_epsilon(log10_eps: float, psi: float = 0.3, omega: float = 1.0) -> dict:
     """Example 5: φ̂ = b1 = ε; simulated speed and the linear law ½ω|Λ|ε²."""
-    eps = 10.0 ** log10_eps
+    eps = 10.0**log10_eps
     robot = core.examples.default_robot()
     gait = core.examples.simplest_zigzag(psi, eps, eps)
-    sim = float(np.hypot(*core.simulate(robot, gait, omega=omega, periods=1,
-                                        samples=257).mean_velocity()))
+    sim = float(np.hypot(*core.simulate(robot, gait, omega=omega, periods=1, samples=257).mean_velocity()))
     lin = float(np.hypot(*core.examples.linear_mean_velocity(robot.Lambda, omega, psi, eps, eps)))
-    return {"robot": robot, "eps": eps, "speed_sim": sim, "speed_linear": lin,
-            "exact": float(np.hypot(*gait.mean_velocity(robot, omega)))}
+    return {
+        "robot": robot,
+        "eps": eps,
+        "speed_sim": sim,
+        "speed_linear": lin,
+        "exact": float(np.hypot(*gait.mean_velocity(robot, omega))),
+    }
 
 
 def compute_engineering(frequency_hz: float, amplitude_cm: float, length_m: float = 1.0) -> dict:
@@ -317,18 +365,25 @@ def compute_engineering(frequency_hz: float, amplitude_cm: float, length_m: floa
     """
     robot = core.Robot.from_ellipse(mass_ratio=0.5, aspect=2.0, alpha=length_m / 2)
     alpha, beta = robot.semi_axes
-    r = math.sqrt(2.0 * robot.j / robot.m)             # the actuator disc: j = m r^2 / 2
+    r = math.sqrt(2.0 * robot.j / robot.m)  # the actuator disc: j = m r^2 / 2
     A = amplitude_cm / 100.0
     omega = 2 * math.pi * frequency_hz
     gait = core.Tumbling(xi0=0.0, eta0=A)
     V = gait.mean_velocity(robot, omega)
-    return {"robot": robot, "omega": omega, "A": A, "r": r, "alpha": alpha, "beta": beta,
-            "speed": float(np.hypot(*V)), "fits": A + r <= beta,
-            "tip_speed": omega * alpha}                # the body turns at -omega: tips at omega*alpha
+    return {
+        "robot": robot,
+        "omega": omega,
+        "A": A,
+        "r": r,
+        "alpha": alpha,
+        "beta": beta,
+        "speed": float(np.hypot(*V)),
+        "fits": A + r <= beta,
+        "tip_speed": omega * alpha,
+    }  # the body turns at -omega: tips at omega*alpha
 
 
-def compute_smooth_start_k(k: float, phi_hat: float = 2.0, zeta_hat: float = 0.5,
-                           psi: float = 0.4) -> dict:
+def compute_smooth_start_k(k: float, phi_hat: float = 2.0, zeta_hat: float = 0.5, psi: float = 0.4) -> dict:
     """Example 3's smooth start with odd ``k``: corrected and printed ``WJ``, and simulation."""
     kk = int(round(k))
     if kk != k or kk < 3 or kk % 2 == 0:
@@ -355,10 +410,15 @@ def compute_drag(c_xi: float, c_eta: float, periods: int = DRAG_PERIODS) -> dict
     gait = core.examples.simplest_zigzag(0.3, core.examples.simplest_optimum().phi_hat, 1.0)
     drag = core.LinearDrag(xi=c_xi, eta=c_eta)
     per = core.mean_velocity_per_period(robot, gait, 1.0, drag, periods)
-    steady = (float(np.hypot(*core.steady_mean_velocity(robot, gait, 1.0, drag)))
-              if c_xi + c_eta > 0 else None)
-    return {"robot": robot, "gait": gait, "drag": drag, "speeds": np.hypot(per[:, 0], per[:, 1]),
-            "steady": steady, "ideal": float(np.hypot(*gait.mean_velocity(robot)))}
+    steady = float(np.hypot(*core.steady_mean_velocity(robot, gait, 1.0, drag))) if c_xi + c_eta > 0 else None
+    return {
+        "robot": robot,
+        "gait": gait,
+        "drag": drag,
+        "speeds": np.hypot(per[:, 0], per[:, 1]),
+        "steady": steady,
+        "ideal": float(np.hypot(*gait.mean_velocity(robot))),
+    }
 
 
 # ---------------------------------------------------------------------------------------
@@ -383,23 +443,34 @@ def flow(U: float = 1.0, V: float = 0.0, Omega: float = 0.0, aspect: float = 2.0
         r, f = res["robot"], res["flow"]
         imp = res["impulse"]
         speed = math.hypot(f.U, f.V)
-        lines = [f"fluid kinetic energy T = {res['energy'] + 0.0:.4g} J/m (from the flow on the hull); "
-                 f"½(μ₁U² + μ₂V² + J^fΩ²) = {res['energy_added_masses']:.4g} J/m",
-                 f"μ₁ = {r.mu1:.4g} kg/m, μ₂ = {r.mu2:.4g} kg/m, J^f = {r.J_fluid:.4g} kg m; "
-                 f"fluid impulse ({imp[0] + 0.0:.4g}, {imp[1] + 0.0:.4g}) kg/s per m"]
+        lines = [
+            f"fluid kinetic energy T = {res['energy'] + 0.0:.4g} J/m (from the flow on the hull); "
+            f"½(μ₁U² + μ₂V² + J^fΩ²) = {res['energy_added_masses']:.4g} J/m",
+            f"μ₁ = {r.mu1:.4g} kg/m, μ₂ = {r.mu2:.4g} kg/m, J^f = {r.J_fluid:.4g} kg m; "
+            f"fluid impulse ({imp[0] + 0.0:.4g}, {imp[1] + 0.0:.4g}) kg/s per m",
+        ]
         if speed > 0 and math.hypot(*imp) > 0:
-            lines.append(f"the body moves at {math.degrees(math.atan2(f.V, f.U)):.0f}° to ξ, "
-                         f"the fluid's impulse points at {math.degrees(math.atan2(imp[1], imp[0])):.0f}°")
+            lines.append(
+                f"the body moves at {math.degrees(math.atan2(f.V, f.U)):.0f}° to ξ, "
+                f"the fluid's impulse points at {math.degrees(math.atan2(imp[1], imp[0])):.0f}°"
+            )
         if res["energy"] == 0.0:
             lines.append("no fluid moves")
         return "\n".join(lines)
 
-    return LectureWidget("Move and turn the ellipse: the fluid it moves (1 m long, in water)",
-                         [Slider("U", "U [m/s] (along ξ)", -1.0, 1.0, 0.05, U),
-                          Slider("V", "V [m/s] (along η)", -1.0, 1.0, 0.05, V),
-                          Slider("Omega", "Ω [rad/s]", -3.0, 3.0, 0.1, Omega),
-                          Slider("aspect", "aspect α/β", 1.0, 4.0, 0.1, aspect)],
-                         compute_flow, draw, readout, figsize=(10.0, 4.0))
+    return LectureWidget(
+        "Move and turn the ellipse: the fluid it moves (1 m long, in water)",
+        [
+            Slider("U", "U [m/s] (along ξ)", -1.0, 1.0, 0.05, U),
+            Slider("V", "V [m/s] (along η)", -1.0, 1.0, 0.05, V),
+            Slider("Omega", "Ω [rad/s]", -3.0, 3.0, 0.1, Omega),
+            Slider("aspect", "aspect α/β", 1.0, 4.0, 0.1, aspect),
+        ],
+        compute_flow,
+        draw,
+        readout,
+        figsize=(10.0, 4.0),
+    )
 
 
 def added_mass(mu1: float = 0.5, mu2: float = 2.0) -> LectureWidget:
@@ -410,34 +481,59 @@ def added_mass(mu1: float = 0.5, mu2: float = 2.0) -> LectureWidget:
         ax = fig.add_subplot(grid[0])
         robot = res["robot"] if res["hull"] is not None else res["robot"].set(semi_axes=(1.0, 1.0))
         plots.robot_diagram(robot, ax=ax)
-        ax.set_title("the hull these added masses imply" if res["hull"] is not None
-                     else "no fluid: no hull is implied (drawn round)", fontsize=9)
+        ax.set_title(
+            "the hull these added masses imply"
+            if res["hull"] is not None
+            else "no fluid: no hull is implied (drawn round)",
+            fontsize=9,
+        )
         bars = fig.add_subplot(grid[1])
         vals = [res["lambda1"], res["lambda2"], res["Lambda"]]
-        bars.bar([0, 1, 2], vals, color=[plots.PALETTE["body"], plots.PALETTE["body"],
-                                         plots.PALETTE["actuator"]])
+        bars.bar(
+            [0, 1, 2], vals, color=[plots.PALETTE["body"], plots.PALETTE["body"], plots.PALETTE["actuator"]]
+        )
         bars.axhline(0, color="#999", lw=0.8)
         bars.set_xticks([0, 1, 2], ["λ₁", "λ₂", "Λ"])
         bars.set(ylim=(-0.35, 0.55), ylabel="λ₁, λ₂, Λ [dimensionless]")
-        bars.text(2, res["Lambda"] + (0.03 if res["Lambda"] >= 0 else -0.03),
-                  f"{res['Lambda']:+.3f}", ha="center", va="bottom" if res["Lambda"] >= 0 else "top",
-                  fontsize=8)
+        bars.text(
+            2,
+            res["Lambda"] + (0.03 if res["Lambda"] >= 0 else -0.03),
+            f"{res['Lambda']:+.3f}",
+            ha="center",
+            va="bottom" if res["Lambda"] >= 0 else "top",
+            fontsize=8,
+        )
         bars.grid(alpha=0.3, axis="y")
 
     def readout(res):
         a, b = res["hull"] or (1.0, 1.0)
         mu1, mu2 = res["robot"].mu1, res["robot"].mu2
-        shape = ("no fluid" if res["hull"] is None else "a circle" if a == b
-                 else f"a flat plate along {'ξ' if mu1 == 0 else 'η'}" if min(mu1, mu2) == 0
-                 else f"long along {'ξ' if a > b else 'η'}, aspect {max(a, b) / min(a, b):.3g} : 1")
-        return (f"λ1 = {res['lambda1']:.4f}, λ2 = {res['lambda2']:.4f}, "
-                f"Λ = λ2 − λ1 = {res['Lambda']:+.4f}; hull: {shape}"
-                + ("  (no swimming: Λ = 0)" if res["Lambda"] == 0 else ""))
+        shape = (
+            "no fluid"
+            if res["hull"] is None
+            else "a circle"
+            if a == b
+            else f"a flat plate along {'ξ' if mu1 == 0 else 'η'}"
+            if min(mu1, mu2) == 0
+            else f"long along {'ξ' if a > b else 'η'}, aspect {max(a, b) / min(a, b):.3g} : 1"
+        )
+        return (
+            f"λ1 = {res['lambda1']:.4f}, λ2 = {res['lambda2']:.4f}, "
+            f"Λ = λ2 − λ1 = {res['Lambda']:+.4f}; hull: {shape}"
+            + ("  (no swimming: Λ = 0)" if res["Lambda"] == 0 else "")
+        )
 
-    return LectureWidget("Added masses, the hull they imply, and Λ (M = 1, m = 0.5)",
-                         [Slider("mu1", "μ₁ (along ξ)", 0.0, 3.0, 0.05, mu1),
-                          Slider("mu2", "μ₂ (along η)", 0.0, 3.0, 0.05, mu2)],
-                         compute_added_mass, draw, readout, figsize=(7.0, 3.8))
+    return LectureWidget(
+        "Added masses, the hull they imply, and Λ (M = 1, m = 0.5)",
+        [
+            Slider("mu1", "μ₁ (along ξ)", 0.0, 3.0, 0.05, mu1),
+            Slider("mu2", "μ₂ (along η)", 0.0, 3.0, 0.05, mu2),
+        ],
+        compute_added_mass,
+        draw,
+        readout,
+        figsize=(7.0, 3.8),
+    )
 
 
 def tumbling(xi0: float = 0.4, eta0: float = -0.25) -> LectureWidget:
@@ -458,13 +554,18 @@ def tumbling(xi0: float = 0.4, eta0: float = -0.25) -> LectureWidget:
 
     def readout(res):
         V = res["V"]
-        return (f"V̄* = ({V[0]:+.4f}, {V[1]:+.4f}), heading {math.degrees(math.atan2(V[1], V[0])):.0f}°, "
-                f"speed {np.hypot(*V):.4f} (Λ = {res['robot'].Lambda:.4f}, ω = 1)")
+        return (
+            f"V̄* = ({V[0]:+.4f}, {V[1]:+.4f}), heading {math.degrees(math.atan2(V[1], V[0])):.0f}°, "
+            f"speed {np.hypot(*V):.4f} (Λ = {res['robot'].Lambda:.4f}, ω = 1)"
+        )
 
-    return LectureWidget("Tumbling: where does the robot go from offset (ξ₀, η₀)?",
-                         [Slider("xi0", "ξ₀", -1.0, 1.0, 0.05, xi0),
-                          Slider("eta0", "η₀", -1.0, 1.0, 0.05, eta0)],
-                         compute_tumbling, draw, readout)
+    return LectureWidget(
+        "Tumbling: where does the robot go from offset (ξ₀, η₀)?",
+        [Slider("xi0", "ξ₀", -1.0, 1.0, 0.05, xi0), Slider("eta0", "η₀", -1.0, 1.0, 0.05, eta0)],
+        compute_tumbling,
+        draw,
+        readout,
+    )
 
 
 def rail(psi_deg: float = 30.0) -> LectureWidget:
@@ -473,23 +574,41 @@ def rail(psi_deg: float = 30.0) -> LectureWidget:
     def draw(res, fig):
         ax = fig.add_subplot()
         psi = res["gait"].psi
-        ax.plot([-math.cos(psi), math.cos(psi)], [-math.sin(psi), math.sin(psi)],
-                color=plots.PALETTE["trail"], lw=5, alpha=0.6, label="rail (body at φ = 0)")
+        ax.plot(
+            [-math.cos(psi), math.cos(psi)],
+            [-math.sin(psi), math.sin(psi)],
+            color=plots.PALETTE["trail"],
+            lw=5,
+            alpha=0.6,
+            label="rail (body at φ = 0)",
+        )
         _arrow(ax, 10 * res["V"], plots.PALETTE["mean"], "10 × V̄* (closed form)")
         ax.plot(*(10 * res["V_sim"]), "o", color=plots.PALETTE["actuator"], label="10 × V̄ simulated")
-        ax.set(aspect="equal", xlim=(-1.2, 1.2), ylim=(-1.2, 1.2),
-               xlabel="X [dimensionless]", ylabel="Y [dimensionless]")
+        ax.set(
+            aspect="equal",
+            xlim=(-1.2, 1.2),
+            ylim=(-1.2, 1.2),
+            xlabel="X [dimensionless]",
+            ylabel="Y [dimensionless]",
+        )
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="lower left")
 
     def readout(res):
         V, Vs = res["V"], res["V_sim"]
-        return (f"ψ = {math.degrees(res['gait'].psi):.0f}°: V̄* = ({V[0]:+.5f}, {V[1]:+.5f}), heading "
-                f"{math.degrees(math.atan2(V[1], V[0])):.1f}°; simulated ({Vs[0]:+.5f}, {Vs[1]:+.5f})")
+        return (
+            f"ψ = {math.degrees(res['gait'].psi):.0f}°: V̄* = ({V[0]:+.5f}, {V[1]:+.5f}), heading "
+            f"{math.degrees(math.atan2(V[1], V[0])):.1f}°; simulated ({Vs[0]:+.5f}, {Vs[1]:+.5f})"
+        )
 
-    return LectureWidget("Zigzag on a rail at slope ψ: ζ_τ = sin τ, φ = 1.2 sin τ",
-                         [Slider("psi_deg", "ψ [deg]", -180.0, 180.0, 5.0, psi_deg)],
-                         compute_rail, draw, readout, figsize=(4.6, 4.0))
+    return LectureWidget(
+        "Zigzag on a rail at slope ψ: ζ_τ = sin τ, φ = 1.2 sin τ",
+        [Slider("psi_deg", "ψ [deg]", -180.0, 180.0, 5.0, psi_deg)],
+        compute_rail,
+        draw,
+        readout,
+        figsize=(4.6, 4.0),
+    )
 
 
 #: Largest body swing of the notebook 4 widget [rad]: just past the questions' 4.5 (the second
@@ -505,27 +624,43 @@ def bessel(phi_hat: float = 1.0) -> LectureWidget:
         ax.plot(*res["curve"], color=plots.PALETTE["body"], lw=2, label="ω|Λ|b₁ J₁(φ̂)")
         opt = res["optimum"]
         ax.axvline(opt.phi_hat, color="k", ls=":", lw=1, label=f"optimum φ̂* = {opt.phi_hat:.4f}")
-        ax.plot([res["gait"].phi_hat], [-res["along"] if res["robot"].Lambda < 0 else res["along"]],
-                "o", color=plots.PALETTE["actuator"], ms=9, label="this gait")
+        ax.plot(
+            [res["gait"].phi_hat],
+            [-res["along"] if res["robot"].Lambda < 0 else res["along"]],
+            "o",
+            color=plots.PALETTE["actuator"],
+            ms=9,
+            label="this gait",
+        )
         ax.axhline(0, color="#999", lw=0.8)
-        ax.axvspan(math.pi, PHI_HAT_MAX, color="#ddd", alpha=0.5, lw=0,
-                   label="φ̂ > π: swings past a half turn")
+        ax.axvspan(
+            math.pi, PHI_HAT_MAX, color="#ddd", alpha=0.5, lw=0, label="φ̂ > π: swings past a half turn"
+        )
         ax.set(xlabel="φ̂ [rad]", ylabel="signed mean speed [dimensionless, ω = 1]")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="upper right")
 
     def readout(res):
         backwards = res["along"] * res["robot"].Lambda < 0
-        over = (" — past a half turn each way: it rocks over, no longer a gentle zigzag"
-                if res["gait"].phi_hat > math.pi else "")
+        over = (
+            " — past a half turn each way: it rocks over, no longer a gentle zigzag"
+            if res["gait"].phi_hat > math.pi
+            else ""
+        )
         swing = math.degrees(res["gait"].phi_hat)
-        return (f"φ̂ = {res['gait'].phi_hat:.3f} rad (body swings ±{swing:.0f}°{over}): "
-                f"speed {res['speed']:.5f}{' — reversed' if backwards else ''}, "
-                f"energy ratio {res['energy_ratio']:.4g}")
+        return (
+            f"φ̂ = {res['gait'].phi_hat:.3f} rad (body swings ±{swing:.0f}°{over}): "
+            f"speed {res['speed']:.5f}{' — reversed' if backwards else ''}, "
+            f"energy ratio {res['energy_ratio']:.4g}"
+        )
 
-    return LectureWidget("Example 2: the simplest zigzag's speed against its rocking φ̂",
-                         [Slider("phi_hat", "φ̂ [rad]", 0.0, PHI_HAT_MAX, 0.01, phi_hat)],
-                         compute_bessel, draw, readout)
+    return LectureWidget(
+        "Example 2: the simplest zigzag's speed against its rocking φ̂",
+        [Slider("phi_hat", "φ̂ [rad]", 0.0, PHI_HAT_MAX, 0.01, phi_hat)],
+        compute_bessel,
+        draw,
+        readout,
+    )
 
 
 def epsilon(log10_eps: float = -1.0) -> LectureWidget:
@@ -536,19 +671,26 @@ def epsilon(log10_eps: float = -1.0) -> LectureWidget:
         e = np.logspace(-3, 0, 50)
         k = 0.5 * abs(res["robot"].Lambda)
         ax.loglog(e, k * e**2, color=plots.PALETTE["body"], lw=2, label="½ω|Λ|ε² (linear law)")
-        ax.loglog([res["eps"]], [res["speed_sim"]], "o", color=plots.PALETTE["actuator"], ms=9,
-                  label="simulated")
+        ax.loglog(
+            [res["eps"]], [res["speed_sim"]], "o", color=plots.PALETTE["actuator"], ms=9, label="simulated"
+        )
         ax.set(xlabel="ε = φ̂ = b₁ [dimensionless]", ylabel="mean speed [dimensionless, ω = 1]")
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8, loc="upper left")
 
     def readout(res):
-        return (f"ε = {res['eps']:.4g}: simulated {res['speed_sim']:.4e}, ½ω|Λ|ε² = "
-                f"{res['speed_linear']:.4e} (ratio {res['speed_sim'] / res['speed_linear']:.4f})")
+        return (
+            f"ε = {res['eps']:.4g}: simulated {res['speed_sim']:.4e}, ½ω|Λ|ε² = "
+            f"{res['speed_linear']:.4e} (ratio {res['speed_sim'] / res['speed_linear']:.4f})"
+        )
 
-    return LectureWidget("Example 5: speed against the amplitude ε = φ̂ = b₁",
-                         [Slider("log10_eps", "log₁₀ ε", -3.0, 0.0, 0.05, log10_eps)],
-                         compute_epsilon, draw, readout)
+    return LectureWidget(
+        "Example 5: speed against the amplitude ε = φ̂ = b₁",
+        [Slider("log10_eps", "log₁₀ ε", -3.0, 0.0, 0.05, log10_eps)],
+        compute_epsilon,
+        draw,
+        readout,
+    )
 
 
 def engineering(frequency_hz: float = 1.0, amplitude_cm: float = 10.0) -> LectureWidget:
@@ -567,17 +709,29 @@ def engineering(frequency_hz: float = 1.0, amplitude_cm: float = 10.0) -> Lectur
         ax.grid(alpha=0.3)
 
     def readout(res):
-        fit = ("fits" if res["fits"] else
-               f"does NOT fit: disc edge at {100 * (res['A'] + res['r']):.1f} cm > β = "
-               f"{100 * res['beta']:.1f} cm")
-        return (f"speed {100 * res['speed']:.1f} cm/s; actuator disc (r = {100 * res['r']:.1f} cm) "
-                f"{fit}\nbody tips move at {res['tip_speed']:.2f} m/s "
-                f"({res['tip_speed'] / res['speed']:.0f}× the swimming speed)")
+        fit = (
+            "fits"
+            if res["fits"]
+            else f"does NOT fit: disc edge at {100 * (res['A'] + res['r']):.1f} cm > β = "
+            f"{100 * res['beta']:.1f} cm"
+        )
+        return (
+            f"speed {100 * res['speed']:.1f} cm/s; actuator disc (r = {100 * res['r']:.1f} cm) "
+            f"{fit}\nbody tips move at {res['tip_speed']:.2f} m/s "
+            f"({res['tip_speed'] / res['speed']:.0f}× the swimming speed)"
+        )
 
-    return LectureWidget("Example 6: a 1 m × 0.5 m robot tumbling in water",
-                         [Slider("frequency_hz", "f [Hz]", 0.1, 5.0, 0.1, frequency_hz),
-                          Slider("amplitude_cm", "A [cm]", 1.0, 30.0, 0.5, amplitude_cm)],
-                         compute_engineering, draw, readout, figsize=(5.2, 3.6))
+    return LectureWidget(
+        "Example 6: a 1 m × 0.5 m robot tumbling in water",
+        [
+            Slider("frequency_hz", "f [Hz]", 0.1, 5.0, 0.1, frequency_hz),
+            Slider("amplitude_cm", "A [cm]", 1.0, 30.0, 0.5, amplitude_cm),
+        ],
+        compute_engineering,
+        draw,
+        readout,
+        figsize=(5.2, 3.6),
+    )
 
 
 def smooth_start_k(k: float = 3) -> LectureWidget:
@@ -587,8 +741,7 @@ def smooth_start_k(k: float = 3) -> LectureWidget:
         ax = fig.add_subplot()
         names = ["simulated", "corrected WJ", "printed WJ"]
         vals = [res["simulated"], res["corrected"], res["printed"]]
-        ax.bar(names, vals, color=[plots.PALETTE["trail"], plots.PALETTE["body"],
-                                   plots.PALETTE["actuator"]])
+        ax.bar(names, vals, color=[plots.PALETTE["trail"], plots.PALETTE["body"], plots.PALETTE["actuator"]])
         ax.axhline(0, color="#999", lw=0.8)
         ax.set(ylabel="mean velocity along (sin ψ, cos ψ) [dimensionless]", title=f"k = {res['k']}")
         ax.grid(alpha=0.3, axis="y")
@@ -597,13 +750,20 @@ def smooth_start_k(k: float = 3) -> LectureWidget:
         # the simulation agrees with the corrected form to ~1e-16; 1e-12 separates right from wrong
         miss = res["printed"] - res["simulated"]
         ok = abs(miss) <= 1e-12
-        return (f"k = {res['k']}: simulated {res['simulated']:+.6f}, corrected {res['corrected']:+.6f}, "
-                f"printed {res['printed']:+.6f} (off by {miss:+.1e}) — the print is "
-                f"{'right' if ok else 'wrong'} for this k")
+        return (
+            f"k = {res['k']}: simulated {res['simulated']:+.6f}, corrected {res['corrected']:+.6f}, "
+            f"printed {res['printed']:+.6f} (off by {miss:+.1e}) — the print is "
+            f"{'right' if ok else 'wrong'} for this k"
+        )
 
-    return LectureWidget("Erratum E11: for which k is the printed WJ right?",
-                         [Slider("k", "k (odd)", 3, 11, 2, k)],
-                         compute_smooth_start_k, draw, readout, figsize=(5.2, 3.4))
+    return LectureWidget(
+        "Erratum E11: for which k is the printed WJ right?",
+        [Slider("k", "k (odd)", 3, 11, 2, k)],
+        compute_smooth_start_k,
+        draw,
+        readout,
+        figsize=(5.2, 3.4),
+    )
 
 
 def drag(c_xi: float = 0.0, c_eta: float = 0.0) -> LectureWidget:
@@ -612,8 +772,7 @@ def drag(c_xi: float = 0.0, c_eta: float = 0.0) -> LectureWidget:
     def draw(res, fig):
         ax = fig.add_subplot()
         k = np.arange(1, res["speeds"].size + 1)
-        ax.plot(k, res["speeds"], "o-", ms=3, color=plots.PALETTE["actuator"],
-                label="speed over each period")
+        ax.plot(k, res["speeds"], "o-", ms=3, color=plots.PALETTE["actuator"], label="speed over each period")
         ax.axhline(res["ideal"], color=plots.PALETTE["body"], ls="--", label="ideal fluid")
         if res["steady"] is not None:
             ax.axhline(res["steady"], color="#555", ls=":", label="after long times")
@@ -625,17 +784,29 @@ def drag(c_xi: float = 0.0, c_eta: float = 0.0) -> LectureWidget:
         s = res["speeds"]
         if res["steady"] is None:
             return f"no drag: the ideal speed {res['ideal']:.4f} in every period"
-        return (f"c_ξ = {res['drag'].xi:g}, c_η = {res['drag'].eta:g}: speed {s[0]:.4f} in period 1, "
-                f"{s[-1]:.3g} in period {s.size}\nafter long times {res['steady']:.4f} "
-                f"(ideal fluid {res['ideal']:.4f})")
+        return (
+            f"c_ξ = {res['drag'].xi:g}, c_η = {res['drag'].eta:g}: speed {s[0]:.4f} in period 1, "
+            f"{s[-1]:.3g} in period {s.size}\nafter long times {res['steady']:.4f} "
+            f"(ideal fluid {res['ideal']:.4f})"
+        )
 
-    return LectureWidget("Beyond the paper: a linear drag on the hull",
-                         [Slider("c_xi", "c_ξ", 0.0, 0.5, 0.01, c_xi),
-                          Slider("c_eta", "c_η", 0.0, 0.5, 0.01, c_eta)],
-                         compute_drag, draw, readout)
+    return LectureWidget(
+        "Beyond the paper: a linear drag on the hull",
+        [Slider("c_xi", "c_ξ", 0.0, 0.5, 0.01, c_xi), Slider("c_eta", "c_η", 0.0, 0.5, 0.01, c_eta)],
+        compute_drag,
+        draw,
+        readout,
+    )
 
 
 #: The widget of each lecture notebook, by notebook number.
 BY_LECTURE: Mapping[int, Callable[..., LectureWidget]] = {
-    0: flow, 1: added_mass, 2: tumbling, 3: rail, 4: bessel, 5: epsilon, 6: engineering, 7: smooth_start_k,
+    0: flow,
+    1: added_mass,
+    2: tumbling,
+    3: rail,
+    4: bessel,
+    5: epsilon,
+    6: engineering,
+    7: smooth_start_k,
 }

@@ -38,10 +38,10 @@ def course_json(lvl: ms.Level) -> dict:
     return {
         "title": f"Level {lvl.number}: {lvl.title}",
         "buoys": [{"x": q.x, "y": q.y, "radius": q.radius} for q in c.buoys],
-        "gates": [{"x": g.x, "y": g.y, "direction": g.direction,
-                   "posts": g.posts.tolist()} for g in c.gates],
-        "dock": None if c.dock is None else {"x": c.dock.x, "y": c.dock.y,
-                                             "heading": c.dock.heading, "radius": c.dock.radius},
+        "gates": [{"x": g.x, "y": g.y, "direction": g.direction, "posts": g.posts.tolist()} for g in c.gates],
+        "dock": None
+        if c.dock is None
+        else {"x": c.dock.x, "y": c.dock.y, "heading": c.dock.heading, "radius": c.dock.radius},
         "hull": [float(a), float(b)],
         "actuator_radius": math.sqrt(2.0 * robot.j / robot.m),
         "post_radius": ms.POST_RADIUS,
@@ -91,10 +91,16 @@ class MissionMode(W.VBox):
         self._planned: ms.Voyage | None = None
         self._buoy: tuple[float, float] | None = None
 
-        self.toggle = _named(W.ToggleButton(
-            value=False, icon="flag-checkered", description="Mission mode",
-            tooltip="games: reach buoys, pass gates, dock, with routes you build",
-            layout=W.Layout(width="auto")), "mission mode")
+        self.toggle = _named(
+            W.ToggleButton(
+                value=False,
+                icon="flag-checkered",
+                description="Mission mode",
+                tooltip="games: reach buoys, pass gates, dock, with routes you build",
+                layout=W.Layout(width="auto"),
+            ),
+            "mission mode",
+        )
         self.toggle.add_class("saucer-mission")
         self.toggle.observe(self._toggled, "value")
 
@@ -114,13 +120,17 @@ class MissionMode(W.VBox):
         # ---- level select
         self.level_buttons = []
         for lvl in ms.LEVELS:
-            b = _named(W.Button(description=f"{lvl.number}. {lvl.title}", tooltip=lvl.goal,
-                                layout=self._auto), f"level {lvl.number}")
+            b = _named(
+                W.Button(description=f"{lvl.number}. {lvl.title}", tooltip=lvl.goal, layout=self._auto),
+                f"level {lvl.number}",
+            )
             b.add_class(f"saucer-mission-level-{lvl.number}")
             b.on_click(lambda _b, n=lvl.number: self.open_level(n))
             self.level_buttons.append(b)
-        items = "".join(f"<li><b>{lvl.number}. {html.escape(lvl.title)}</b>: "
-                        f"{html.escape(lvl.goal)}</li>" for lvl in ms.LEVELS)
+        items = "".join(
+            f"<li><b>{lvl.number}. {html.escape(lvl.title)}</b>: {html.escape(lvl.goal)}</li>"
+            for lvl in ms.LEVELS
+        )
         robot = ms.mission_robot()
         a, b_ = robot.semi_axes or (1.0, 1.0)
         self.select_text = W.HTML(
@@ -128,9 +138,11 @@ class MissionMode(W.VBox):
             f"<ol class='saucer-mission-goals'>{items}</ol>"
             f"<p>Every level sails the same robot: an ellipse of semi-axes {a:g} m and "
             f"{b_:g} m, neutrally buoyant in water, its rail along the long axis, at "
-            f"ω = {ms.OMEGA:g} rad/s (one period {2 * math.pi / ms.OMEGA:.2f} s).</p>")
-        self.select_screen = W.VBox([self.select_text, W.HBox(
-            self.level_buttons, layout=W.Layout(flex_flow="row wrap"))])
+            f"ω = {ms.OMEGA:g} rad/s (one period {2 * math.pi / ms.OMEGA:.2f} s).</p>"
+        )
+        self.select_screen = W.VBox(
+            [self.select_text, W.HBox(self.level_buttons, layout=W.Layout(flex_flow="row wrap"))]
+        )
         self.select_screen.add_class("saucer-mission-select")
 
         # ---- level screen
@@ -138,41 +150,55 @@ class MissionMode(W.VBox):
         self.goal.add_class("saucer-mission-goal")
         self.view = MissionView(layout=W.Layout(width="100%"), period=2 * math.pi / ms.OMEGA)
         self.view.add_class("saucer-mission-view-widget")
-        self.gait = _named(W.Dropdown(options=self._gait_options(), value=0, description="gait",
-                                      layout=W.Layout(width="auto", max_width="100%")), "gait")
+        self.gait = _named(
+            W.Dropdown(
+                options=self._gait_options(),
+                value=0,
+                description="gait",
+                layout=W.Layout(width="auto", max_width="100%"),
+            ),
+            "gait",
+        )
         self.gait.add_class("saucer-mission-gait")
-        self.zeta = _named(W.Text(value="0.5", description="ζ̂ [m]",
-                                  layout=W.Layout(width="11em")), "amplitude ζ̂")
+        self.zeta = _named(
+            W.Text(value="0.5", description="ζ̂ [m]", layout=W.Layout(width="11em")), "amplitude ζ̂"
+        )
         self.zeta.add_class("saucer-mission-zeta")
-        self.periods = _named(W.Text(value="5", description="periods",
-                                     layout=W.Layout(width="11em")), "periods")
+        self.periods = _named(
+            W.Text(value="5", description="periods", layout=W.Layout(width="11em")), "periods"
+        )
         self.periods.add_class("saucer-mission-periods")
-        self.turn = _named(W.Text(value="0", description="turn [°]",
-                                  layout=W.Layout(width="11em")), "turn")
+        self.turn = _named(W.Text(value="0", description="turn [°]", layout=W.Layout(width="11em")), "turn")
         self.turn.add_class("saucer-mission-turn")
-        self.add_button = self._button("Add leg", "saucer-mission-add", "plus",
-                                       "add a leg: first the turn at rest, then the periods")
+        self.add_button = self._button(
+            "Add leg", "saucer-mission-add", "plus", "add a leg: first the turn at rest, then the periods"
+        )
         self.add_button.on_click(lambda _b: self.add_leg_from_fields())
         self.legs_html = W.HTML()
         self.legs_html.add_class("saucer-mission-legs")
-        self.remove_choice = _named(W.Dropdown(options=[("no legs", -1)], value=-1,
-                                               description="leg", layout=W.Layout(width="auto")),
-                                    "leg to remove")
+        self.remove_choice = _named(
+            W.Dropdown(options=[("no legs", -1)], value=-1, description="leg", layout=W.Layout(width="auto")),
+            "leg to remove",
+        )
         self.remove_choice.add_class("saucer-mission-remove-choice")
-        self.remove_button = self._button("Remove leg", "saucer-mission-remove", "minus",
-                                          "remove the chosen leg")
+        self.remove_button = self._button(
+            "Remove leg", "saucer-mission-remove", "minus", "remove the chosen leg"
+        )
         self.remove_button.on_click(lambda _b: self.remove_leg(self.remove_choice.value))
-        self.clear_button = self._button("Clear route", "saucer-mission-clear", "trash",
-                                         "remove every leg")
+        self.clear_button = self._button("Clear route", "saucer-mission-clear", "trash", "remove every leg")
         self.clear_button.on_click(lambda _b: self.set_legs([]))
-        self.sail_button = self._button("Sail", "saucer-mission-sail", "play",
-                                        "sail the route on this course and score it")
+        self.sail_button = self._button(
+            "Sail", "saucer-mission-sail", "play", "sail the route on this course and score it"
+        )
         self.sail_button.on_click(lambda _b: self.sail())
-        self.plan_button = self._button("Plan it for me", "saucer-mission-plan", "magic",
-                                        "the route planner's route for this course, to compare")
+        self.plan_button = self._button(
+            "Plan it for me",
+            "saucer-mission-plan",
+            "magic",
+            "the route planner's route for this course, to compare",
+        )
         self.plan_button.on_click(lambda _b: self.plan())
-        self.back_button = self._button("Levels", "saucer-mission-levels", "list",
-                                        "back to the level select")
+        self.back_button = self._button("Levels", "saucer-mission-levels", "list", "back to the level select")
         self.back_button.on_click(lambda _b: self.show_levels())
         self.score = W.HTML()
         self.score.add_class("saucer-mission-score")
@@ -181,19 +207,22 @@ class MissionMode(W.VBox):
         self.link = W.HTML()
         self.link.add_class("saucer-mission-link")
         wrap = W.Layout(flex_flow="row wrap", align_items="center")
-        builder = W.VBox([
-            W.HTML("<b>Your route</b> — a leg turns the body at rest (one period; a positive "
-                   "turn is anticlockwise), then runs whole periods of a smooth start of "
-                   "amplitude ζ̂ (negative: backwards)."),
-            W.HBox([self.gait], layout=wrap),
-            W.HBox([self.zeta, self.periods, self.turn, self.add_button], layout=wrap),
-            self.legs_html,
-            W.HBox([self.remove_choice, self.remove_button, self.clear_button], layout=wrap),
-            W.HBox([self.sail_button, self.plan_button, self.back_button], layout=wrap),
-        ])
+        builder = W.VBox(
+            [
+                W.HTML(
+                    "<b>Your route</b> — a leg turns the body at rest (one period; a positive "
+                    "turn is anticlockwise), then runs whole periods of a smooth start of "
+                    "amplitude ζ̂ (negative: backwards)."
+                ),
+                W.HBox([self.gait], layout=wrap),
+                W.HBox([self.zeta, self.periods, self.turn, self.add_button], layout=wrap),
+                self.legs_html,
+                W.HBox([self.remove_choice, self.remove_button, self.clear_button], layout=wrap),
+                W.HBox([self.sail_button, self.plan_button, self.back_button], layout=wrap),
+            ]
+        )
         builder.add_class("saucer-mission-builder")
-        self.level_screen = W.VBox([self.goal, self.view, self.message, self.score, builder,
-                                    self.link])
+        self.level_screen = W.VBox([self.goal, self.view, self.message, self.score, builder, self.link])
         self.level_screen.add_class("saucer-mission-level")
         self._show_legs()
 
@@ -220,7 +249,8 @@ class MissionMode(W.VBox):
             raise ValueError(
                 f"the app's gait is {gait!r}: only a smooth start joins legs at rest (a zigzag "
                 "or tumbling would have to jump into motion); switch the app to smooth start "
-                "or choose a gait of the list")
+                "or choose a gait of the list"
+            )
         return float(s.phi_hat), int(s.k)  # type: ignore[attr-defined]
 
     # ------------------------------------------------------------------ screens
@@ -252,9 +282,11 @@ class MissionMode(W.VBox):
         self._level, self._buoy = lvl, buoy
         self._legs = list(legs)
         self._voyage = self._planned = None
-        self.goal.value = (f"<h2 class='saucer-mission-heading'>Level {lvl.number}: "
-                           f"{html.escape(lvl.title)}</h2><p><b>Goal:</b> {html.escape(lvl.goal)}"
-                           f"</p><p><b>Task:</b> {html.escape(lvl.task)}</p>")
+        self.goal.value = (
+            f"<h2 class='saucer-mission-heading'>Level {lvl.number}: "
+            f"{html.escape(lvl.title)}</h2><p><b>Goal:</b> {html.escape(lvl.goal)}"
+            f"</p><p><b>Task:</b> {html.escape(lvl.task)}</p>"
+        )
         self.message.value = ""
         self.score.value = "<p>Build a route, then press <b>Sail</b>.</p>"
         with self.view.hold_sync():
@@ -287,18 +319,22 @@ class MissionMode(W.VBox):
         except ValueError:
             text = str(self._level.number)
         q = html.escape(urlencode({"mission": text}, safe="/,"), quote=True)
-        self.link.value = (f'<a class="saucer-mission-share" href="?{q}" target="_blank" '
-                           f'rel="noopener">Link to this challenge</a> '
-                           f'<code style="word-break:break-all">?{q}</code>')
+        self.link.value = (
+            f'<a class="saucer-mission-share" href="?{q}" target="_blank" '
+            f'rel="noopener">Link to this challenge</a> '
+            f'<code style="word-break:break-all">?{q}</code>'
+        )
 
     def add_leg_from_fields(self) -> None:
         """Read the builder's fields into a new leg (a message if they are bad)."""
         self._build()
         try:
-            leg = ms.MissionLeg(turn=_number("turn", self.turn.value),
-                                periods=_whole("periods", self.periods.value),
-                                zeta_hat=_number("zeta_hat", self.zeta.value),
-                                **dict(zip(("phi_hat", "k"), self._gait_params(), strict=True)))
+            leg = ms.MissionLeg(
+                turn=_number("turn", self.turn.value),
+                periods=_whole("periods", self.periods.value),
+                zeta_hat=_number("zeta_hat", self.zeta.value),
+                **dict(zip(("phi_hat", "k"), self._gait_params(), strict=True)),
+            )
             ms._legs([*self._legs, leg])
         except ValueError as e:
             self._error(f"Leg not added: {_plain_name(str(e))}")
@@ -406,8 +442,7 @@ class MissionMode(W.VBox):
             if v is None:
                 continue
             verdict = "passed" if v.passed else "not yet"
-            checks = "".join(f"<li>{'✓' if c.passed else '✗'} {html.escape(c.text)}</li>"
-                             for c in v.checks)
+            checks = "".join(f"<li>{'✓' if c.passed else '✗'} {html.escape(c.text)}</li>" for c in v.checks)
             legs = ""
             if who == "Planner's route":
                 legs = "<p>Its legs: " + html.escape("; ".join(_leg_text(x) for x in v.legs)) + "</p>"
@@ -417,7 +452,8 @@ class MissionMode(W.VBox):
                 f"{v.score.time:.1f}</span> s, energy <span class='saucer-mission-energy'>"
                 f"{v.score.energy / 1e3:.1f}</span> kJ/m (the kinetic energy the actuator "
                 f"supplies and takes back; nothing is lost in the ideal fluid).</p>"
-                f"<ul>{checks}</ul>{legs}</div>")
+                f"<ul>{checks}</ul>{legs}</div>"
+            )
         self.score.value = "".join(rows)
 
     # ------------------------------------------------------------------ links and errors
@@ -464,13 +500,17 @@ def _leg_text(leg: ms.MissionLeg) -> str:
     if leg.turn:
         parts.append(f"turn {leg.turn:+.1f}°".replace("-", "−"))
     if leg.periods:
-        parts.append(f"{leg.periods} period{'s' if leg.periods != 1 else ''} at ζ̂ = "
-                     f"{leg.zeta_hat:.3g} m (φ̂ = {leg.phi_hat:.3g} rad, k = {leg.k})"
-                     .replace("-", "−"))
+        parts.append(
+            f"{leg.periods} period{'s' if leg.periods != 1 else ''} at ζ̂ = "
+            f"{leg.zeta_hat:.3g} m (φ̂ = {leg.phi_hat:.3g} rad, k = {leg.k})".replace("-", "−")
+        )
     return ", then ".join(parts)
 
 
 def _verdict_words(v: ms.Voyage) -> str:
     head = "Passed" if v.passed else "Not yet"
-    return (f"{head}. " + " ".join(c.text for c in v.checks)
-            + f" Time {v.score.time:.0f} s, energy {v.score.energy / 1e3:.0f} kJ/m.")
+    return (
+        f"{head}. "
+        + " ".join(c.text for c in v.checks)
+        + f" Time {v.score.time:.0f} s, energy {v.score.energy / 1e3:.0f} kJ/m."
+    )

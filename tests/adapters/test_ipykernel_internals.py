@@ -23,9 +23,11 @@ VERSION = f"ipykernel {ipk.installed_version()}"
 
 def test_every_internal_the_patches_need_is_there():
     problems = ipk.missing()
-    assert not problems, (f"{VERSION}: the internals saucer_edu.adapters.ipykernel patches have "
-                          "changed; the served kernels run without the patches until the adapter "
-                          "is updated:\n  " + "\n  ".join(problems))
+    assert not problems, (
+        f"{VERSION}: the internals saucer_edu.adapters.ipykernel patches have "
+        "changed; the served kernels run without the patches until the adapter "
+        "is updated:\n  " + "\n  ".join(problems)
+    )
 
 
 def test_instances_carry_the_attributes_the_patches_read():
@@ -58,11 +60,15 @@ def test_instances_carry_the_attributes_the_patches_read():
 
 @pytest.mark.slow  # a kernel or a subprocess
 def test_the_debugger_is_off_when_debugpy_cannot_be_imported():
-    code = ("from saucer_edu.adapters import ipykernel as ipk; ipk.disable_debugger(); "
-            "import ipykernel.debugger as d; print(d._is_debugpy_available)")
+    code = (
+        "from saucer_edu.adapters import ipykernel as ipk; ipk.disable_debugger(); "
+        "import ipykernel.debugger as d; print(d._is_debugpy_available)"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
-    assert out.stdout.strip() == "False", (f"{VERSION}: the kernel would load the debugger "
-                                           f"(ipykernel.debugger): {out.stdout!r} {out.stderr[-400:]!r}")
+    assert out.stdout.strip() == "False", (
+        f"{VERSION}: the kernel would load the debugger "
+        f"(ipykernel.debugger): {out.stdout!r} {out.stderr[-400:]!r}"
+    )
 
 
 def test_apply_refuses_an_unknown_patch():
@@ -86,8 +92,9 @@ def _start_kernel(widget_busy: bool = False, patches: bool = True):
 
     class SyncLean(KernelManager):
         def format_kernel_cmd(self, extra_arguments=None):
-            return lean_kernel_cmd(super().format_kernel_cmd(extra_arguments), widget_busy=widget_busy,
-                                   ipykernel_patches=patches)
+            return lean_kernel_cmd(
+                super().format_kernel_cmd(extra_arguments), widget_busy=widget_busy, ipykernel_patches=patches
+            )
 
     km = SyncLean(kernel_name="python3")
     # as a server starts it: ipykernel watches no file descriptors in a process of pytest's
@@ -101,8 +108,11 @@ def _start_kernel(widget_busy: bool = False, patches: bool = True):
 
 def _output(kc, code: str) -> str:
     out: list[str] = []
-    kc.execute_interactive(code, timeout=120, output_hook=lambda m: out.append(
-        m["content"].get("text", "")) if m["msg_type"] == "stream" else None)
+    kc.execute_interactive(
+        code,
+        timeout=120,
+        output_hook=lambda m: out.append(m["content"].get("text", "")) if m["msg_type"] == "stream" else None,
+    )
     return "".join(out).strip()
 
 
@@ -110,16 +120,20 @@ def _output(kc, code: str) -> str:
 def test_the_app_kernel_applies_every_patch_and_writes_to_the_server_log():
     km, kc = _start_kernel()
     try:
-        got = _output(kc, textwrap.dedent("""\
+        got = _output(
+            kc,
+            textwrap.dedent("""\
             import sys
             from saucer_edu.adapters import ipykernel as ipk
             print(sorted(ipk._applied), isinstance(ipk.original_fd(sys.stderr), int))
-            sys.stdout.write('tail')"""))  # only empty flushes are skipped: all arrives
+            sys.stdout.write('tail')"""),
+        )  # only empty flushes are skipped: all arrives
     finally:
         kc.stop_channels()
         km.shutdown_kernel(now=True)
-    assert got == ("['batch_iopub_wakeups', 'no_busy_for_widget_messages', 'skip_empty_flushes'] "
-                   "True\ntail"), f"{VERSION}: {got!r}"
+    assert got == (
+        "['batch_iopub_wakeups', 'no_busy_for_widget_messages', 'skip_empty_flushes'] True\ntail"
+    ), f"{VERSION}: {got!r}"
 
 
 @pytest.mark.slow  # a kernel or a subprocess
@@ -134,17 +148,19 @@ def test_a_patched_kernel_delivers_every_message_in_order_and_without_holding_it
     step's end would make the loop wait for ever; it gives up after 60 s and says so."""
     km, kc = _start_kernel()
     try:
-        code = ("from IPython.display import display\n"
-                "import os, time\n"
-                f"d = {str(tmp_path)!r}\n"
-                "for i in range(400): display(i)\n"
-                "held = []\n"
-                "for i in range(4):\n"
-                "    display(f'progress {i}')\n"
-                "    t = time.monotonic()\n"
-                "    while not os.path.exists(os.path.join(d, f'got{i}')):\n"
-                "        if time.monotonic() - t > 60: held.append(i); break\n"
-                "print('held', held)\n")
+        code = (
+            "from IPython.display import display\n"
+            "import os, time\n"
+            f"d = {str(tmp_path)!r}\n"
+            "for i in range(400): display(i)\n"
+            "held = []\n"
+            "for i in range(4):\n"
+            "    display(f'progress {i}')\n"
+            "    t = time.monotonic()\n"
+            "    while not os.path.exists(os.path.join(d, f'got{i}')):\n"
+            "        if time.monotonic() - t > 60: held.append(i); break\n"
+            "print('held', held)\n"
+        )
         shown: list[str] = []
         printed: list[str] = []
 
@@ -162,8 +178,9 @@ def test_a_patched_kernel_delivers_every_message_in_order_and_without_holding_it
     finally:
         kc.stop_channels()
         km.shutdown_kernel(now=True)
-    assert shown == [str(i) for i in range(400)] + [f"'progress {i}'" for i in range(4)], \
+    assert shown == [str(i) for i in range(400)] + [f"'progress {i}'" for i in range(4)], (
         f"{VERSION}: messages lost or reordered"
+    )
     # every progress message reached the client while the kernel's loop was still running
     assert "".join(printed).strip() == "held []", f"{VERSION}: a message was held back: {printed}"
 

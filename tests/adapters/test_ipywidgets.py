@@ -27,8 +27,11 @@ def sent(monkeypatch):
     """Every message a widget sends to the browser, as ``(widget, msg)``."""
     out: list[tuple[W.Widget, dict]] = []
     orig = W.Widget._send
-    monkeypatch.setattr(W.Widget, "_send", lambda self, msg, buffers=None: (
-        out.append((self, msg)), orig(self, msg, buffers))[1])
+    monkeypatch.setattr(
+        W.Widget,
+        "_send",
+        lambda self, msg, buffers=None: (out.append((self, msg)), orig(self, msg, buffers))[1],
+    )
     return out
 
 
@@ -44,7 +47,8 @@ def test_set_as_shown_sets_without_sending(sent):
     assert not [m for x, m in sent if x is w], _fail("Widget._lock_property (the value was sent)")
     w.text = "2"  # and afterwards a value set by code is sent again
     assert [m for x, m in sent if x is w and "text" in m.get("state", {})], _fail(
-        "Widget._lock_property (the lock stays)")
+        "Widget._lock_property (the lock stays)"
+    )
 
 
 def test_set_by_browser_is_true_only_inside_a_browser_message():
@@ -61,8 +65,9 @@ def test_send_echo_sends_an_echo_update(sent):
     sent.clear()
     internals.send_echo(w, {"value": 0.5, "text": "0.5"})
     msgs = [m for x, m in sent if x is w]
-    assert msgs == [{"method": "echo_update", "state": {"value": 0.5, "text": "0.5"},
-                     "buffer_paths": []}], _fail("Widget._send")
+    assert msgs == [{"method": "echo_update", "state": {"value": 0.5, "text": "0.5"}, "buffer_paths": []}], (
+        _fail("Widget._send")
+    )
 
 
 def test_construction_callback_is_the_hook_set_by_the_public_api():
@@ -70,8 +75,7 @@ def test_construction_callback_is_the_hook_set_by_the_public_api():
     made: list[W.Widget] = []
     try:
         W.Widget.on_widget_constructed(made.append)
-        assert internals.construction_callback() == made.append, _fail(
-            "Widget._widget_construction_callback")
+        assert internals.construction_callback() == made.append, _fail("Widget._widget_construction_callback")
         w = _Probe()
         assert any(x is w for x in made), _fail("the widget construction callback")
     finally:

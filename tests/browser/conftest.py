@@ -67,8 +67,16 @@ def voila_server(output_dir):
             src = str(REPO_ROOT / "src")
             full["PYTHONPATH"] = src + (os.pathsep + full["PYTHONPATH"] if full.get("PYTHONPATH") else "")
             servers[key] = stack.enter_context(
-                launch.voila_server(nb, "--show_tracebacks=True", *voila_args, cwd=REPO_ROOT,
-                                    log=log, env=full, timeout=STARTUP_TIMEOUT_S))
+                launch.voila_server(
+                    nb,
+                    "--show_tracebacks=True",
+                    *voila_args,
+                    cwd=REPO_ROOT,
+                    log=log,
+                    env=full,
+                    timeout=STARTUP_TIMEOUT_S,
+                )
+            )
         return servers[key]
 
     atexit.register(stack.close)  # also on an interrupted session

@@ -48,7 +48,9 @@ def axe_violations(pg, axe_source: str) -> list[dict]:
             return r.violations.map(v => ({id: v.id, help: v.help,
               nodes: v.nodes.slice(0, 5).map(n => n.target.join(' ') + ' :: '
                                              + n.failureSummary.slice(0, 300))}));
-        }""", WCAG)
+        }""",
+        WCAG,
+    )
 
 
 def assert_no_violations(pg, axe_source: str, where: str) -> None:
@@ -64,15 +66,20 @@ def test_axe_every_gait_panel_and_projector(page_factory, app_url, axe_source, o
     pg = open_app(page_factory, app_url)
     assert_no_violations(pg, axe_source, "default state")
     pg.click(".saucer-plots-toggle")
-    pg.wait_for_function("() => { const c = document.querySelector('.saucer-charts');"
-                         " return c && Number(c.dataset.draws) > 0; }", timeout=60_000)
+    pg.wait_for_function(
+        "() => { const c = document.querySelector('.saucer-charts');"
+        " return c && Number(c.dataset.draws) > 0; }",
+        timeout=60_000,
+    )
     pg.click(".saucer-drawing-toggle")  # the robot's drawing with its description
     pg.wait_for_selector(".saucer-drawing figure, .saucer-drawing p")
     pg.click(".saucer-fourier .lm-TabBar-tab >> nth=1")  # the b_n tab
     pg.wait_for_selector(".saucer-b1")
     assert_no_violations(pg, axe_source, "zigzag, plots and drawing open, b_n tab")
-    for gait, robot, state in (("tumbling", "ellipse (SI)", st.AppState(gait="tumbling", robot="ellipse")),
-                               ("smooth start", "masses", st.AppState(gait="smooth", robot="physical"))):
+    for gait, robot, state in (
+        ("tumbling", "ellipse (SI)", st.AppState(gait="tumbling", robot="ellipse")),
+        ("smooth start", "masses", st.AppState(gait="smooth", robot="physical")),
+    ):
         charts = pg.evaluate(CHART_DRAWS)
         pg.click(f".saucer-gait button:text-is('{gait}')")
         pg.click(f".saucer-robot button:text-is('{robot}')")
@@ -101,8 +108,7 @@ def tab_to(pg, selector: str, limit: int = 250) -> int:
     """Press Tab until the focused element matches ``selector``; returns the presses."""
     for i in range(1, limit + 1):
         pg.keyboard.press("Tab")
-        if pg.evaluate("(s) => !!document.activeElement && document.activeElement.matches(s)",
-                       selector):
+        if pg.evaluate("(s) => !!document.activeElement && document.activeElement.matches(s)", selector):
             return i
     raise AssertionError(f"Tab never reached {selector} in {limit} presses")
 
@@ -156,12 +162,10 @@ def test_keyboard_alone_operates_the_app(page_factory, app_url, tmp_path):
     wait_playing(pg, True)
     wait_frame_changes(pg, f_start)  # it plays
     pg.keyboard.press(" ")
-    pg.wait_for_function("() => document.querySelector('.saucer-view').dataset.playing"
-                         " === 'false'")
+    pg.wait_for_function("() => document.querySelector('.saucer-view').dataset.playing === 'false'")
     f0 = int(pg.get_attribute(".saucer-view", "data-frame"))
     pg.keyboard.press("ArrowRight")
-    pg.wait_for_function("(f) => Number(document.querySelector('.saucer-view')"
-                         ".dataset.frame) !== f", arg=f0)
+    pg.wait_for_function("(f) => Number(document.querySelector('.saucer-view').dataset.frame) !== f", arg=f0)
     # the keyboard help, then back to the canvas
     pg.keyboard.press("?")
     pg.wait_for_selector("dialog.saucer-help[open]")
@@ -173,8 +177,7 @@ def test_keyboard_alone_operates_the_app(page_factory, app_url, tmp_path):
     # the play button of the bar, with Enter
     tab_to(pg, ".saucer-play")
     pg.keyboard.press("Enter")
-    pg.wait_for_function("() => document.querySelector('.saucer-view').dataset.playing"
-                         " === 'true'")
+    pg.wait_for_function("() => document.querySelector('.saucer-view').dataset.playing === 'true'")
     pg.keyboard.press("Enter")
     # export: Tab to the CSV button, Enter, a download link appears; Tab to it, Enter
     tab_to(pg, ".saucer-export-csv")
@@ -197,9 +200,11 @@ def test_tab_order_follows_reading_order(page_factory, app_url):
     order = []
     for _ in range(80):
         pg.keyboard.press("Tab")
-        order.append(pg.evaluate("""() => { const e = document.activeElement;
+        order.append(
+            pg.evaluate("""() => { const e = document.activeElement;
             const z = e.closest('.saucer-header, .saucer-left, .saucer-centre, .saucer-right');
-            return z ? z.className.match(/saucer-(header|left|centre|right)/)[1] : ''; }"""))
+            return z ? z.className.match(/saucer-(header|left|centre|right)/)[1] : ''; }""")
+        )
     zones = [z for i, z in enumerate(order) if z and (i == 0 or z != order[i - 1])]
     assert zones[:4] == ["header", "left", "centre", "right"], zones
 
@@ -253,8 +258,11 @@ def test_readouts_are_announced_once_they_settle(page_factory, app_url):
     wait_speed(pg, expected_speed(s))
     shown = pg.inner_text(".saucer-mean-speed")
     # the final readout is spoken (once the last update has been quiet for SETTLE_MS)
-    pg.wait_for_function(f"(t) => document.querySelector('{live}').textContent"
-                         ".replace(/\u2212/g, '-').includes(t)", arg=shown, timeout=30_000)
+    pg.wait_for_function(
+        f"(t) => document.querySelector('{live}').textContent.replace(/\u2212/g, '-').includes(t)",
+        arg=shown,
+        timeout=30_000,
+    )
     arrived, spoken = pg.evaluate("[window.__arrived, window.__spoken]")
     assert arrived, "no update of the view arrived"
     # at most one announcement per quiet spell of SETTLE_MS in the arrivals (a spell whose
@@ -277,8 +285,7 @@ def test_reduced_motion_nothing_plays_and_the_camera_jumps(page_factory, app_url
     d0 = int(pg.get_attribute(".saucer-view", "data-draws"))
     pg.focus(".saucer-canvas")
     pg.keyboard.press("f")  # follow -> whole path: a new camera target
-    pg.wait_for_function("(d) => Number(document.querySelector('.saucer-view').dataset.draws) > d",
-                         arg=d0)
+    pg.wait_for_function("(d) => Number(document.querySelector('.saucer-view').dataset.draws) > d", arg=d0)
     wait_view_idle(pg)
     assert int(pg.get_attribute(".saucer-view", "data-draws")) - d0 <= 2  # jumped, no glide
 
@@ -291,8 +298,7 @@ def test_without_reduced_motion_the_camera_glides(page_factory, app_url):
     d0 = int(pg.get_attribute(".saucer-view", "data-draws"))
     pg.focus(".saucer-canvas")
     pg.keyboard.press("f")
-    pg.wait_for_function("(d) => Number(document.querySelector('.saucer-view').dataset.draws) > d",
-                         arg=d0)
+    pg.wait_for_function("(d) => Number(document.querySelector('.saucer-view').dataset.draws) > d", arg=d0)
     wait_view_idle(pg)  # the glide is over
     assert int(pg.get_attribute(".saucer-view", "data-draws")) - d0 > 5
 
@@ -316,19 +322,23 @@ SMALL_TARGETS = """() => {
 
 def touch_drag(pg, x0: float, y0: float, x1: float, y1: float, steps: int = 8) -> None:
     cdp = pg.context.new_cdp_session(pg)
-    cdp.send("Input.dispatchTouchEvent", {"type": "touchStart",
-                                          "touchPoints": [{"x": x0, "y": y0}]})
+    cdp.send("Input.dispatchTouchEvent", {"type": "touchStart", "touchPoints": [{"x": x0, "y": y0}]})
     for i in range(1, steps + 1):
         x, y = x0 + (x1 - x0) * i / steps, y0 + (y1 - y0) * i / steps
-        cdp.send("Input.dispatchTouchEvent", {"type": "touchMove",
-                                              "touchPoints": [{"x": x, "y": y}]})
+        cdp.send("Input.dispatchTouchEvent", {"type": "touchMove", "touchPoints": [{"x": x, "y": y}]})
     cdp.send("Input.dispatchTouchEvent", {"type": "touchEnd", "touchPoints": []})
 
 
 @pytest.mark.parametrize("width,height", [(390, 844), (768, 1024)])
 def test_phone_and_tablet(page_factory, app_url, output_dir, width, height):
-    pg = open_app(page_factory, app_url, viewport={"width": width, "height": height},
-                  has_touch=True, is_mobile=True, device_scale_factor=2)
+    pg = open_app(
+        page_factory,
+        app_url,
+        viewport={"width": width, "height": height},
+        has_touch=True,
+        is_mobile=True,
+        device_scale_factor=2,
+    )
     wait_view_idle(pg)
     pg.screenshot(path=str(output_dir / f"a11y_{width}x{height}.png"))
     pg.screenshot(path=str(output_dir / f"a11y_{width}x{height}_full.png"), full_page=True)
@@ -337,11 +347,9 @@ def test_phone_and_tablet(page_factory, app_url, output_dir, width, height):
         return {view: top('.saucer-stage'), strip: top('.saucer-readout-strip'),
                 slider: top('.saucer-phi_hat'), presets: top('.saucer-presets'),
                 readouts: top('.saucer-readouts')}; }""")
-    assert max(tops["view"], tops["strip"]) < min(tops["slider"], tops["presets"],
-                                                  tops["readouts"]), tops
+    assert max(tops["view"], tops["strip"]) < min(tops["slider"], tops["presets"], tops["readouts"]), tops
     assert tops["strip"] < tops["view"] < tops["strip"] + 120, tops  # the strip just above it
-    stage_bottom = pg.evaluate("() => document.querySelector('.saucer-stage')"
-                               ".getBoundingClientRect().bottom")
+    stage_bottom = pg.evaluate("() => document.querySelector('.saucer-stage').getBoundingClientRect().bottom")
     assert stage_bottom <= height  # the animation in the first screen
     order = pg.evaluate("""() => ['.saucer-stage', '.saucer-controls', '.saucer-shape-space']
         .map((s) => document.querySelector(s)).filter((e) => e && !e.hidden)
@@ -361,8 +369,10 @@ def test_phone_and_tablet(page_factory, app_url, output_dir, width, height):
     v0 = float(thumb.get_attribute("aria-valuenow"))
     cx, cy = b["x"] + b["width"] / 2, b["y"] + b["height"] / 2
     touch_drag(pg, cx, cy, cx - 40, cy)
-    pg.wait_for_function("(v) => Math.abs(Number(document.querySelector("
-                         "'.saucer-phi_hat-text input').value) - v) > 0.05", arg=v0)
+    pg.wait_for_function(
+        "(v) => Math.abs(Number(document.querySelector('.saucer-phi_hat-text input').value) - v) > 0.05",
+        arg=v0,
+    )
     v1 = float(thumb.get_attribute("aria-valuenow"))
     assert v1 < v0
     wait_speed(pg, expected_speed(st.AppState().replace(phi_hat=v1)), rel=1e-4)
@@ -457,16 +467,14 @@ def test_no_cut_labels_and_plain_preset_names(page_factory, app_url, width):
         b = pg.locator(f".saucer-preset-{name}")
         assert b.inner_text().strip() == st.preset_label(name)
         assert b.get_attribute("title") == st.preset_tooltip(name)
-    assert pg.locator(".saucer-preset-ex2-simplest").inner_text().strip() == \
-        "Ex. 2 · simplest zigzag"
+    assert pg.locator(".saucer-preset-ex2-simplest").inner_text().strip() == "Ex. 2 · simplest zigzag"
     assert pg.evaluate(CUT) == []
     assert not pg.is_visible(".saucer-readout-strip")  # the readouts column shows them
     lab = pg.locator(".saucer-readouts td:first-child").filter(has_text="energy ratio ⟨|Ṽ*|²⟩/|V̄*|²")
     assert lab.count() == 1
     formula = lab.locator(".saucer-formula")
     box = formula.bounding_box()
-    line = pg.evaluate("(e) => parseFloat(getComputedStyle(e).lineHeight) || 20",
-                       lab.element_handle())
+    line = pg.evaluate("(e) => parseFloat(getComputedStyle(e).lineHeight) || 20", lab.element_handle())
     assert box["height"] < 1.6 * line  # the formula is never broken (the words may wrap)
     for f in pg.locator(".saucer-readouts .saucer-formula").all():
         assert f.bounding_box()["height"] < 1.6 * line, f.inner_text()

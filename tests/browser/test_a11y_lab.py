@@ -37,26 +37,38 @@ def lab(tmp_path_factory, output_dir):
         pytest.fail("jupyterlab is not installed in this environment")
     root = tmp_path_factory.mktemp("lab")
     nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell(
-        "from saucer_edu.dashboards import Dashboard\nDashboard(plots=True)")]
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
-                                 "language": "python"}
+    nb.cells = [
+        nbformat.v4.new_code_cell("from saucer_edu.dashboards import Dashboard\nDashboard(plots=True)")
+    ]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
     nbformat.write(nb, root / "dash.ipynb")
     port = launch.free_port()
     token = secrets.token_hex(16)
     env = dict(os.environ)
-    env["PYTHONPATH"] = str(REPO / "src") + (os.pathsep + env["PYTHONPATH"]
-                                             if env.get("PYTHONPATH") else "")
+    env["PYTHONPATH"] = str(REPO / "src") + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
     env["JUPYTER_CONFIG_DIR"] = str(root / ".jupyter")  # no user settings
     env["JUPYTER_RUNTIME_DIR"] = str(root / ".runtime")
     log = open(output_dir / "jupyterlab.log", "w")  # noqa: SIM115 - closed below
     proc = subprocess.Popen(
-        [sys.executable, "-m", "jupyterlab", "--no-browser", "--ServerApp.ip=127.0.0.1",
-         f"--ServerApp.port={port}", f"--IdentityProvider.token={token}",
-         f"--ServerApp.root_dir={root}", "--LabApp.news_url=", "--ServerApp.open_browser=False",
-         "--allow-root",  # CI containers run as root; the server listens on 127.0.0.1 only
-         "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate"],
-        cwd=root, env=env, stdout=log, stderr=subprocess.STDOUT)
+        [
+            sys.executable,
+            "-m",
+            "jupyterlab",
+            "--no-browser",
+            "--ServerApp.ip=127.0.0.1",
+            f"--ServerApp.port={port}",
+            f"--IdentityProvider.token={token}",
+            f"--ServerApp.root_dir={root}",
+            "--LabApp.news_url=",
+            "--ServerApp.open_browser=False",
+            "--allow-root",  # CI containers run as root; the server listens on 127.0.0.1 only
+            "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate",
+        ],
+        cwd=root,
+        env=env,
+        stdout=log,
+        stderr=subprocess.STDOUT,
+    )
     base = f"http://127.0.0.1:{port}"
     try:
         deadline = time.monotonic() + 120
@@ -95,6 +107,7 @@ LAB_STATE = """() => {
 def run_first_cell_until_drawn(pg, timeout_s: float = 300.0) -> None:
     """Run the notebook's cell and wait until the dashboard is drawn; accept any dialog
     JupyterLab shows on the way (e.g. a kernel choice: the default) -- all by condition."""
+
     def run() -> None:
         pg.click(".jp-Notebook .jp-Cell .cm-content")
         pg.keyboard.press("Shift+Enter")
@@ -111,8 +124,10 @@ def run_first_cell_until_drawn(pg, timeout_s: float = 300.0) -> None:
             pg.wait_for_function("() => !document.querySelector('.jp-Dialog .jp-mod-accept')")
         elif state == "unrun":
             run()
-            pg.wait_for_function("() => document.querySelector('.jp-Notebook .jp-Cell "
-                                 ".jp-InputPrompt').textContent.trim() !== '[ ]:'")
+            pg.wait_for_function(
+                "() => document.querySelector('.jp-Notebook .jp-Cell "
+                ".jp-InputPrompt').textContent.trim() !== '[ ]:'"
+            )
         if time.monotonic() > deadline:
             raise AssertionError("the dashboard was not drawn in JupyterLab")
 
@@ -122,8 +137,11 @@ def test_axe_on_the_dashboard_in_jupyterlab(page_factory, lab, output_dir):
     pg = page_factory(viewport={"width": 1400, "height": 1000})
     pg.goto(f"{base}/lab/tree/dash.ipynb?token={token}")
     pg.wait_for_selector(".jp-Notebook .jp-Cell .cm-content", timeout=120_000)
-    pg.wait_for_function("() => { const s = document.querySelector('.jp-Notebook-ExecutionIndicator,"
-                         " #jp-main-statusbar'); return !!s; }", timeout=120_000)
+    pg.wait_for_function(
+        "() => { const s = document.querySelector('.jp-Notebook-ExecutionIndicator,"
+        " #jp-main-statusbar'); return !!s; }",
+        timeout=120_000,
+    )
     run_first_cell_until_drawn(pg)
     charts = pg.get_attribute(".saucer-charts", "data-charts")
     assert charts == "speed energy-split sigma energy-budget", charts  # from the charts widget
@@ -138,5 +156,7 @@ def test_axe_on_the_dashboard_in_jupyterlab(page_factory, lab, output_dir):
             return r.violations.map(v => ({id: v.id, help: v.help,
               nodes: v.nodes.slice(0, 5).map(n => n.target.join(' ') + ' :: '
                                              + n.failureSummary.slice(0, 300))}));
-        }""", WCAG)
+        }""",
+        WCAG,
+    )
     assert v == [], "axe-core, dashboard in JupyterLab:\n" + json.dumps(v, indent=1, ensure_ascii=False)

@@ -46,9 +46,12 @@ def open_app(page_factory, url: str, query: str = "", **context):
         want = st.AppState.from_query(query) if query else st.AppState()
     except ValueError:
         return pg
-    pg.wait_for_function("(q) => { const e = document.querySelector('.saucer-share-query');"
-                         " return !!e && e.textContent.trim() === q; }",
-                         arg="?" + want.to_query(), timeout=60_000)
+    pg.wait_for_function(
+        "(q) => { const e = document.querySelector('.saucer-share-query');"
+        " return !!e && e.textContent.trim() === q; }",
+        arg="?" + want.to_query(),
+        timeout=60_000,
+    )
     speed = expected_speed(want)
     if speed > 0:
         wait_view_speed(pg, speed)
@@ -74,7 +77,9 @@ def wait_speed(pg, value: float, rel: float = 1e-4, timeout: float = 15_000) -> 
     pg.wait_for_function(
         """([v, rel]) => { const e = document.querySelector('.saucer-mean-speed');
              return e && Math.abs(Number(e.textContent) - v) <= rel * Math.abs(v) + 1e-12; }""",
-        arg=[value, rel], timeout=timeout)
+        arg=[value, rel],
+        timeout=timeout,
+    )
 
 
 def fmt_sig(x: float, sig: int = 3) -> str:
@@ -95,7 +100,10 @@ def wait_view_speed(pg, value: float, timeout: float = 30_000) -> None:
     """
     pg.wait_for_function(
         "(t) => (document.querySelector('.saucer-view').dataset.description || '')"
-        ".includes('mean speed of ' + t)", arg=fmt_sig(value), timeout=timeout)
+        ".includes('mean speed of ' + t)",
+        arg=fmt_sig(value),
+        timeout=timeout,
+    )
     wait_view_idle(pg)
 
 
@@ -114,8 +122,7 @@ def test_renders_without_errors_and_matches_core(page_factory, app_url, output_d
     pg = open_app(page_factory, app_url)
     s = st.AppState()
     assert speed_shown(pg) == pytest.approx(expected_speed(s), rel=1e-5)
-    assert float(pg.inner_text(".saucer-Lambda")) == pytest.approx(
-        s.build_robot()[0].Lambda, rel=1e-5)
+    assert float(pg.inner_text(".saucer-Lambda")) == pytest.approx(s.build_robot()[0].Lambda, rel=1e-5)
     er = s.build_gait().energy_ratio(s.build_robot()[0])
     assert float(pg.inner_text(".saucer-energy-ratio")) == pytest.approx(er, rel=1e-4)
     assert len(re.sub(r"\D", "", pg.inner_text(".saucer-mean-speed"))) >= 4  # 4+ digits
@@ -131,8 +138,9 @@ def test_slider_changes_readouts_and_view(page_factory, app_url):
     handle.focus()
     for _ in range(20):
         pg.keyboard.press("ArrowLeft")
-    pg.wait_for_function("() => Math.abs(Number(document.querySelector("
-                         "'.saucer-phi_hat-text input').value) - 1.64) < 0.006")
+    pg.wait_for_function(
+        "() => Math.abs(Number(document.querySelector('.saucer-phi_hat-text input').value) - 1.64) < 0.006"
+    )
     phi = float(pg.input_value(".saucer-phi_hat-text input"))
     # the box is written by the browser as the slider moves, before the kernel answers:
     # wait for the kernel's readout of the new value, then for the view's new trajectory
@@ -163,8 +171,9 @@ def test_each_preset_loads(page_factory, app_url, output_dir):
         s = st.preset_state(name)
         wait_speed(pg, expected_speed(s))
         title = examples.presets()[name].title.split(":")[0]
-        pg.wait_for_function("(t) => document.querySelector('.saucer-caption')"
-                             ".textContent.includes(t)", arg=title)
+        pg.wait_for_function(
+            "(t) => document.querySelector('.saucer-caption').textContent.includes(t)", arg=title
+        )
         wait_view_speed(pg, expected_speed(s))  # the preset's trajectory is on screen
         pg.screenshot(path=str(output_dir / f"app_preset_{name}.png"), full_page=True)
     pg.assert_no_console_errors()
@@ -176,7 +185,7 @@ def test_plots_open_on_request_and_follow_the_controls(page_factory, app_url, ou
     pg = open_app(page_factory, app_url)
     assert pg.locator(".saucer-charts").count() == 0  # closed: nothing drawn, nothing sent
     pg.click(".saucer-plots-toggle")
-    draws = ("() => Number(document.querySelector('.saucer-charts')?.dataset.draws || 0)")
+    draws = "() => Number(document.querySelector('.saucer-charts')?.dataset.draws || 0)"
     pg.wait_for_function(f"({draws})() > 0", timeout=30_000)
     first = pg.evaluate(f"({draws})()")
     labels = pg.locator(".saucer-chart").evaluate_all("cs => cs.map(c => c.getAttribute('aria-label'))")
@@ -197,34 +206,39 @@ def test_url_query_reproduces_state(page_factory, app_url):
     pg = open_app(page_factory, app_url, q)
     s = st.AppState.from_query(q)
     wait_speed(pg, expected_speed(s))
-    pg.wait_for_function("() => Number(document.querySelector("
-                         "'.saucer-lambda1-text input').value) === 0.3")  # its own widget
+    pg.wait_for_function(
+        "() => Number(document.querySelector('.saucer-lambda1-text input').value) === 0.3"
+    )  # its own widget
     link = pg.get_attribute(".saucer-share-link", "href")
     assert st.AppState.from_query(link.split("?", 1)[1]) == s
     pg2 = open_app(page_factory, app_url, "preset=ex3-smooth")
     wait_speed(pg2, expected_speed(st.preset_state("ex3-smooth")))
 
 
-@pytest.mark.parametrize("text,needle", [("banana", "not a number"), ("NaN", "finite"),
-                                         ("1e400", "finite"), ("12", "between")])
+@pytest.mark.parametrize(
+    "text,needle", [("banana", "not a number"), ("NaN", "finite"), ("1e400", "finite"), ("12", "between")]
+)
 def test_bad_typed_values(page_factory, app_url, text, needle):
     pg = open_app(page_factory, app_url)
     good = speed_shown(pg)
     type_value(pg, "phi_hat", text)
-    pg.wait_for_function("(n) => document.querySelector('.saucer-message')"
-                         ".textContent.includes(n)", arg=needle)
+    pg.wait_for_function(
+        "(n) => document.querySelector('.saucer-message').textContent.includes(n)", arg=needle
+    )
     assert speed_shown(pg) == good
     type_value(pg, "phi_hat", "1.1")  # the app keeps working
     wait_speed(pg, expected_speed(st.AppState().replace(phi_hat=1.1)))
-    pg.wait_for_function("() => document.querySelector('.saucer-message')"
-                         ".textContent.trim() === ''")  # the message is a widget of its own
+    pg.wait_for_function(
+        "() => document.querySelector('.saucer-message').textContent.trim() === ''"
+    )  # the message is a widget of its own
     pg.assert_no_console_errors()
 
 
 def test_bad_link_shows_message(page_factory, app_url):
     pg = open_app(page_factory, app_url, "phi_hat=oops&gait=zigzag")
-    pg.wait_for_function("() => document.querySelector('.saucer-message')"
-                         ".textContent.includes('Link not applied')")
+    pg.wait_for_function(
+        "() => document.querySelector('.saucer-message').textContent.includes('Link not applied')"
+    )
     wait_speed(pg, expected_speed(st.AppState()))
 
 
@@ -252,15 +266,15 @@ def test_the_number_box_shows_what_the_kernel_holds(page_factory, app_url, outpu
     box = ".saucer-phi_hat-text input"
     for _ in range(2):
         type_value(pg, "phi_hat", "abc")
-        pg.wait_for_function(f"() => document.querySelector('{box}').value === '1.84'",
-                             timeout=15_000)
+        pg.wait_for_function(f"() => document.querySelector('{box}').value === '1.84'", timeout=15_000)
         assert "not a number" in pg.inner_text(".saucer-message")
     type_value(pg, "phi_hat", "1.840")  # the kernel writes the value as it holds it
-    pg.wait_for_function(f"() => document.querySelector('{box}').value === '1.84'",
-                         timeout=15_000)
+    pg.wait_for_function(f"() => document.querySelector('{box}').value === '1.84'", timeout=15_000)
     type_value(pg, "M", "100")
-    pg.wait_for_function("() => document.querySelector('.saucer-M .slider-handle')"
-                         ".getAttribute('aria-valuenow') === '10'", timeout=15_000)
+    pg.wait_for_function(
+        "() => document.querySelector('.saucer-M .slider-handle').getAttribute('aria-valuenow') === '10'",
+        timeout=15_000,
+    )
     # the kernel has taken M = 100 (its readouts say so), and the box still says 100
     wait_speed(pg, expected_speed(st.AppState().replace(robot="physical", M=100.0)))
     assert pg.input_value(".saucer-M-text input") == "100"
@@ -285,17 +299,26 @@ def test_drag_control_shows_the_speed_per_period(page_factory, app_url):
     s = st.AppState().replace(drag_xi=0.05, drag_eta=0.2)
     robot, gait = s.build_robot()[0], s.build_gait()
     steady = float(np.hypot(*core.steady_mean_velocity(robot, gait, 1.0, core.LinearDrag(0.05, 0.2))))
-    pg.wait_for_function("""(t) => { const e = document.querySelector('.saucer-drag-speed');
+    pg.wait_for_function(
+        """(t) => { const e = document.querySelector('.saucer-drag-speed');
                                     return !!e && e.textContent.includes(t); }""",
-                         arg=f"settled; after long times {steady:.4g}", timeout=60_000)
+        arg=f"settled; after long times {steady:.4g}",
+        timeout=60_000,
+    )
     assert speed_shown(pg) == pytest.approx(expected_speed(s), rel=1e-5)  # ideal readouts stay
     link = pg.get_attribute(".saucer-share-link", "href")
     assert st.AppState.from_query(link.split("?", 1)[1]) == s
     pg.assert_no_console_errors()
     pg2 = open_app(page_factory, app_url, "gait=zigzag&drag_xi=0.05&drag_eta=0.05")
-    pg2.wait_for_function("() => { const e = document.querySelector('.saucer-drag-speed');"
-                          " return !!e && e.textContent.includes('decaying'); }", timeout=60_000)
-    pg2.click(".saucer-plots-toggle")               # the plots panel draws the drag chart too
-    pg2.wait_for_function("""() => [...document.querySelectorAll('.saucer-chart')].some(
-        c => (c.getAttribute('aria-label') || '').includes('with drag'))""", timeout=30_000)
+    pg2.wait_for_function(
+        "() => { const e = document.querySelector('.saucer-drag-speed');"
+        " return !!e && e.textContent.includes('decaying'); }",
+        timeout=60_000,
+    )
+    pg2.click(".saucer-plots-toggle")  # the plots panel draws the drag chart too
+    pg2.wait_for_function(
+        """() => [...document.querySelectorAll('.saucer-chart')].some(
+        c => (c.getAttribute('aria-label') || '').includes('with drag'))""",
+        timeout=30_000,
+    )
     pg2.assert_no_console_errors()

@@ -21,8 +21,12 @@ from saucer_edu.core import energy, shape_space
 
 pytestmark = pytest.mark.browser
 
-STATES = ["", "psi=0.7&phi_hat=2.4&b1=0.6&a2=0.3&b3=0.2", "preset=ex6-engineering",
-          "gait=tumbling&xi0=0.3&eta0=-0.2"]
+STATES = [
+    "",
+    "psi=0.7&phi_hat=2.4&b1=0.6&a2=0.3&b3=0.2",
+    "preset=ex6-engineering",
+    "gait=tumbling&xi0=0.3&eta0=-0.2",
+]
 
 
 @pytest.fixture(scope="module")
@@ -60,13 +64,15 @@ def test_readouts_and_panels_equal_the_library(page_factory, app_url, output_dir
             assert "no loop" in label
         else:
             assert "Shape space" in label and texts["displacement"] in label
-        pg.wait_for_function("() => Number(document.querySelector('.saucer-shape-space')"
-                             ".dataset.draws) > 0")
+        pg.wait_for_function("() => Number(document.querySelector('.saucer-shape-space').dataset.draws) > 0")
         panel.screenshot(path=str(output_dir / f"panel_shape_space_{i}.png"))
         pg.locator(".saucer-plots-toggle").click()
-        pg.wait_for_function("() => { const c = document.querySelector('.saucer-charts');"
-                             " return c && Number(c.dataset.draws) > 0 &&"
-                             " c.dataset.charts.includes('energy-budget'); }", timeout=30_000)
+        pg.wait_for_function(
+            "() => { const c = document.querySelector('.saucer-charts');"
+            " return c && Number(c.dataset.draws) > 0 &&"
+            " c.dataset.charts.includes('energy-budget'); }",
+            timeout=30_000,
+        )
         for c in pg.locator(".saucer-chart").all():
             assert c.get_attribute("role") == "img" and len(c.get_attribute("aria-label")) > 30
         pg.locator(".saucer-charts").screenshot(path=str(output_dir / f"panel_plots_{i}.png"))
@@ -113,9 +119,12 @@ def test_most_efficient_button_sets_the_optimum(page_factory, app_url, psi, phi_
     best = se.Zigzag.most_efficient(psi, phi_hat, terms=st.HARMONICS)
     robot, _ = st.AppState().build_robot()
     er = best.energy_ratio(robot)
-    pg.wait_for_function("""(v) => { const e = document.querySelector('.saucer-energy-ratio');
-        return e && Math.abs(Number(e.textContent) - v) <= 1e-4 * Math.abs(v); }""", arg=er,
-        timeout=20_000)
+    pg.wait_for_function(
+        """(v) => { const e = document.querySelector('.saucer-energy-ratio');
+        return e && Math.abs(Number(e.textContent) - v) <= 1e-4 * Math.abs(v); }""",
+        arg=er,
+        timeout=20_000,
+    )
     query = pg.inner_text(".saucer-share-query").lstrip("?")
     shown = st.AppState.from_query(query)
     coeffs = np.array(shown.a + shown.b)
@@ -129,11 +138,15 @@ def test_most_efficient_button_sets_the_optimum(page_factory, app_url, psi, phi_
 def test_panels_fit_a_phone(page_factory, app_url, output_dir):
     pg = page_factory(viewport={"width": 390, "height": 844})
     pg.goto(app_url)
-    pg.wait_for_function("() => { const v = document.querySelector('.saucer-view');"
-                         " return v && Number(v.dataset.draws) > 0; }", timeout=90_000)
+    pg.wait_for_function(
+        "() => { const v = document.querySelector('.saucer-view');"
+        " return v && Number(v.dataset.draws) > 0; }",
+        timeout=90_000,
+    )
     pg.locator(".saucer-plots-toggle").click()
-    pg.wait_for_function("() => Number(document.querySelector('.saucer-charts')?.dataset.draws) > 0",
-                         timeout=30_000)
+    pg.wait_for_function(
+        "() => Number(document.querySelector('.saucer-charts')?.dataset.draws) > 0", timeout=30_000
+    )
     for sel in (".saucer-shape-space", ".saucer-charts", ".saucer-chart"):
         box = pg.locator(sel).first.bounding_box()
         assert box["x"] >= -1 and box["x"] + box["width"] <= 391, (sel, box)
@@ -143,18 +156,24 @@ def test_panels_fit_a_phone(page_factory, app_url, output_dir):
 def test_projector_mode_enlarges_the_panels(page_factory, app_url, output_dir):
     pg = open_app(page_factory, app_url)
     pg.locator(".saucer-plots-toggle").click()
-    pg.wait_for_function("() => Number(document.querySelector('.saucer-charts')?.dataset.draws) > 0",
-                         timeout=30_000)
+    pg.wait_for_function(
+        "() => Number(document.querySelector('.saucer-charts')?.dataset.draws) > 0", timeout=30_000
+    )
     h0 = pg.locator(".saucer-chart").first.bounding_box()["height"]
     s0 = pg.locator(".saucer-shape-canvas").bounding_box()["height"]
     pg.locator(".saucer-projector-toggle input").check()
-    pg.wait_for_function("() => document.querySelector('.saucer-charts')"
-                         ".classList.contains('saucer-projector')", timeout=20_000)
+    pg.wait_for_function(
+        "() => document.querySelector('.saucer-charts').classList.contains('saucer-projector')",
+        timeout=20_000,
+    )
     # the panels grow (a condition: their new size is laid out on the next frames)
-    pg.wait_for_function("""([h0, s0]) =>
+    pg.wait_for_function(
+        """([h0, s0]) =>
         document.querySelector('.saucer-chart').getBoundingClientRect().height > h0
         && document.querySelector('.saucer-shape-canvas').getBoundingClientRect().height > s0""",
-        arg=[h0, s0], timeout=20_000)
+        arg=[h0, s0],
+        timeout=20_000,
+    )
     wait_view_idle(pg)
     pg.locator(".saucer-charts").screenshot(path=str(output_dir / "panel_plots_projector.png"))
     pg.locator(".saucer-shape-space").screenshot(path=str(output_dir / "panel_shape_space_projector.png"))

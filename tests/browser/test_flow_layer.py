@@ -46,8 +46,7 @@ def draws(pg) -> int:
 
 
 def wait_drawn_after(pg, d0: int) -> None:
-    pg.wait_for_function("(d) => Number(document.querySelector('.saucer-view').dataset.draws) > d",
-                         arg=d0)
+    pg.wait_for_function("(d) => Number(document.querySelector('.saucer-view').dataset.draws) > d", arg=d0)
     wait_view_idle(pg)
 
 
@@ -103,8 +102,11 @@ def test_no_kernel_messages_per_frame_while_playing_with_the_fluid(page_factory,
     wait_frame_changes(pg, 0)
     n_before = len(pg.ws_frames_sent)
     d0, t0 = draws(pg), pg.evaluate(TRACERS)
-    pg.wait_for_function("(d) => Number(document.querySelector('.saucer-view').dataset.draws) >= d",
-                         arg=d0 + 100, timeout=60_000)
+    pg.wait_for_function(
+        "(d) => Number(document.querySelector('.saucer-view').dataset.draws) >= d",
+        arg=d0 + 100,
+        timeout=60_000,
+    )
     sent = pg.ws_frames_sent[n_before:]
     t1 = pg.evaluate(TRACERS)
     pg.locator(".saucer-view").screenshot(path=str(output_dir / "flow_playing.png"))
@@ -113,8 +115,10 @@ def test_no_kernel_messages_per_frame_while_playing_with_the_fluid(page_factory,
     assert pg.get_attribute(".saucer-view", "data-kernel-msgs") == "0"
     # the tracers were carried along: they took steps and moved
     assert t1["n"] == t0["n"] > 50 and t1["steps"] > t0["steps"]
-    moved = sum(math.hypot(x1 - x0, y1 - y0) > 1e-6
-                for x0, y0, x1, y1 in zip(t0["X"], t0["Y"], t1["X"], t1["Y"], strict=True))
+    moved = sum(
+        math.hypot(x1 - x0, y1 - y0) > 1e-6
+        for x0, y0, x1, y1 in zip(t0["X"], t0["Y"], t1["X"], t1["Y"], strict=True)
+    )
     assert moved > t0["n"] // 2
     pg.assert_no_console_errors()
 
@@ -159,8 +163,11 @@ def test_reduced_motion_stops_the_tracers(page_factory, app_url):
     f0 = int(pg.get_attribute(".saucer-view", "data-frame"))
     wait_frame_changes(pg, f0)
     d0 = draws(pg)
-    pg.wait_for_function("(d) => Number(document.querySelector('.saucer-view').dataset.draws) >= d",
-                         arg=d0 + 20, timeout=60_000)
+    pg.wait_for_function(
+        "(d) => Number(document.querySelector('.saucer-view').dataset.draws) >= d",
+        arg=d0 + 20,
+        timeout=60_000,
+    )
     pg.click(".saucer-play")
     t1 = pg.evaluate(TRACERS)
     assert t1["steps"] == t0["steps"] == 0
@@ -202,7 +209,8 @@ def test_keyboard_description_and_axe(page_factory, app_url, axe_source):  # noq
 
 
 def test_a_robot_given_by_masses_draws_its_flow_round_the_ellipse_of_its_added_masses(
-        page_factory, app_url, output_dir):
+    page_factory, app_url, output_dir
+):
     pg = open_app(page_factory, app_url, query="robot=physical")
     turn_on(pg)
     note = pg.inner_text(".saucer-flow-note")

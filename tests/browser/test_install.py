@@ -30,17 +30,31 @@ pytestmark = pytest.mark.browser
 ROOT = Path(__file__).resolve().parents[2]
 UV = Path(sys.executable).with_name("uv")
 #: What the installed package must carry for ``saucer-edu app`` to serve the app.
-APP_FILES = ["saucer_edu/app/saucer.ipynb", "saucer_edu/app/voila.json",
-             "saucer_edu/app/jupyter/voila/templates/saucer/index.html.j2",
-             "saucer_edu/app/jupyter/voila/templates/saucer/conf.json",
-             "saucer_edu/app/jupyter/voila/templates/saucer/503.html",
-             "saucer_edu/static/view.js", "saucer_edu/static/view.css"]
+APP_FILES = [
+    "saucer_edu/app/saucer.ipynb",
+    "saucer_edu/app/voila.json",
+    "saucer_edu/app/jupyter/voila/templates/saucer/index.html.j2",
+    "saucer_edu/app/jupyter/voila/templates/saucer/conf.json",
+    "saucer_edu/app/jupyter/voila/templates/saucer/503.html",
+    "saucer_edu/static/view.js",
+    "saucer_edu/static/view.css",
+]
 
 
 def _clean_env(tmp: Path) -> dict[str, str]:
-    env = {k: v for k, v in os.environ.items()
-           if k not in ("VIRTUAL_ENV", "PYTHONPATH", "PYTHONHOME", "JUPYTER_PATH", "JUPYTER_CONFIG_DIR",
-                        "UV_PROJECT_ENVIRONMENT")}
+    env = {
+        k: v
+        for k, v in os.environ.items()
+        if k
+        not in (
+            "VIRTUAL_ENV",
+            "PYTHONPATH",
+            "PYTHONHOME",
+            "JUPYTER_PATH",
+            "JUPYTER_CONFIG_DIR",
+            "UV_PROJECT_ENVIRONMENT",
+        )
+    }
     env["JUPYTER_DATA_DIR"] = str(tmp / "jupyter-data")  # no user-level templates or kernels
     env["JUPYTER_CONFIG_DIR"] = str(tmp / "jupyter-config")
     env["UV_PYTHON_DOWNLOADS"] = "never"
@@ -50,8 +64,11 @@ def _clean_env(tmp: Path) -> dict[str, str]:
 def _run(cmd, **kw) -> str:
     res = subprocess.run([str(c) for c in cmd], capture_output=True, text=True, **kw)
     if res.returncode != 0:
-        pytest.fail(f"{' '.join(map(str, cmd))} failed ({res.returncode}):\n{res.stdout[-3000:]}\n"
-                    f"{res.stderr[-3000:]}", pytrace=False)
+        pytest.fail(
+            f"{' '.join(map(str, cmd))} failed ({res.returncode}):\n{res.stdout[-3000:]}\n"
+            f"{res.stderr[-3000:]}",
+            pytrace=False,
+        )
     return res.stdout
 
 
@@ -62,8 +79,11 @@ def installed(tmp_path_factory) -> Path:
     env = _clean_env(tmp)
     dist = tmp / "dist"
     # sdist first, then the wheel built from the sdist: both must carry the app
-    _run([UV, "build", "--quiet", "--no-build-isolation", "--python", sys.executable,
-          "--out-dir", dist, ROOT], env=env, timeout=600)
+    _run(
+        [UV, "build", "--quiet", "--no-build-isolation", "--python", sys.executable, "--out-dir", dist, ROOT],
+        env=env,
+        timeout=600,
+    )
     (wheel,) = dist.glob("saucer_edu-*.whl")
     (sdist,) = dist.glob("saucer_edu-*.tar.gz")
     names = set(zipfile.ZipFile(wheel).namelist())
@@ -76,8 +96,22 @@ def installed(tmp_path_factory) -> Path:
     venv = tmp / "venv"
     _run([UV, "venv", "--quiet", "--python", sys.executable, venv], env=env, timeout=300)
     req = tmp / "runtime.txt"
-    _run([UV, "export", "--quiet", "--frozen", "--no-dev", "--no-emit-project", "--no-header",
-          "--output-file", req], cwd=ROOT, env=env, timeout=120)
+    _run(
+        [
+            UV,
+            "export",
+            "--quiet",
+            "--frozen",
+            "--no-dev",
+            "--no-emit-project",
+            "--no-header",
+            "--output-file",
+            req,
+        ],
+        cwd=ROOT,
+        env=env,
+        timeout=120,
+    )
     py = venv / "bin" / "python"
     _run([UV, "pip", "install", "--quiet", "--python", py, "-r", req], env=env, timeout=1200)
     _run([UV, "pip", "install", "--quiet", "--no-deps", "--python", py, wheel], env=env, timeout=300)
@@ -93,8 +127,14 @@ def test_console_command_and_module_answer(installed, tmp_path):
     assert out.startswith("saucer_edu ")
     out = _run([installed / "bin" / "python", "-m", "saucer_edu", "app", "--help"], cwd=tmp_path, env=env)
     assert "--port" in out and "--ip" in out
-    res = subprocess.run([installed / "bin" / "saucer-edu", "app", "--port", "0"], cwd=tmp_path, env=env,
-                         capture_output=True, text=True, timeout=60)
+    res = subprocess.run(
+        [installed / "bin" / "saucer-edu", "app", "--port", "0"],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert res.returncode == 2 and "--port must be between 1 and 65535, got 0" in res.stderr
 
 
@@ -106,8 +146,12 @@ APP_EXTENSIONS = tuple(app.settings()["VoilaConfiguration"]["extension_allowlist
 
 def _foreign_extension_errors(pg) -> list[str]:
     """The page's errors that come from a JupyterLab extension the app does not load."""
-    return [e for e in pg.console_errors if "/voila/labextensions/" in e
-            and not any(f"/voila/labextensions/{name}/" in e for name in APP_EXTENSIONS)]
+    return [
+        e
+        for e in pg.console_errors
+        if "/voila/labextensions/" in e
+        and not any(f"/voila/labextensions/{name}/" in e for name in APP_EXTENSIONS)
+    ]
 
 
 def _check_app(page_factory, url: str, foreign_extensions_allowed: bool = False):
@@ -125,24 +169,32 @@ def _check_app(page_factory, url: str, foreign_extensions_allowed: bool = False)
     return pg
 
 
-def test_installed_console_command_serves_the_app_from_any_folder(installed, tmp_path, page_factory,
-                                                                  output_dir):
+def test_installed_console_command_serves_the_app_from_any_folder(
+    installed, tmp_path, page_factory, output_dir
+):
     elsewhere = tmp_path / "somewhere-else"
     elsewhere.mkdir()
     env = _clean_env(tmp_path)
     log = output_dir / "installed-app.log"
-    with launch.voila_server(command=[str(installed / "bin" / "saucer-edu"), "app"], cwd=elsewhere,
-                             env=env, log=log) as url:
+    with launch.voila_server(
+        command=[str(installed / "bin" / "saucer-edu"), "app"], cwd=elsewhere, env=env, log=log
+    ) as url:
         pg = _check_app(page_factory, url)
         # the saucer template: no request leaves the machine, and its connection watch is there
         assert pg.external_requests == [], pg.external_requests
         assert pg.evaluate("() => !!(window.WebSocket && window.WebSocket.__saucerWatched)")
         # the server and its kernels run the fresh environment's Python, not this one's
-        server = next(p for p in psutil.process_iter(["cmdline"])
-                      if f"--port={url.rstrip('/').rsplit(':', 1)[1]}" in (p.info["cmdline"] or []))
+        server = next(
+            p
+            for p in psutil.process_iter(["cmdline"])
+            if f"--port={url.rstrip('/').rsplit(':', 1)[1]}" in (p.info["cmdline"] or [])
+        )
         assert server.info["cmdline"][0].startswith(str(installed)), server.info["cmdline"]
-        kernels = [k for k in server.children(recursive=True)
-                   if any(os.path.basename(a).startswith("kernel-") for a in k.cmdline())]
+        kernels = [
+            k
+            for k in server.children(recursive=True)
+            if any(os.path.basename(a).startswith("kernel-") for a in k.cmdline())
+        ]
         assert kernels and all(k.cmdline()[0].startswith(str(installed)) for k in kernels)
         pg.screenshot(path=str(output_dir / "installed-app.png"))
         # no error while serving (what the kernels print while the server shuts down is not the app's)
@@ -156,6 +208,10 @@ def test_plain_voila_from_the_repository_serves_a_working_app(page_factory, outp
     env = _clean_env(tmp_path)
     env["PYTHONPATH"] = str(ROOT / "src")
     log = output_dir / "plain-voila.log"
-    with launch.voila_server(command=[sys.executable, "-m", "voila", "apps/saucer.ipynb", "--no-browser",
-                                      "--Voila.ip=127.0.0.1"], cwd=ROOT, env=env, log=log) as url:
+    with launch.voila_server(
+        command=[sys.executable, "-m", "voila", "apps/saucer.ipynb", "--no-browser", "--Voila.ip=127.0.0.1"],
+        cwd=ROOT,
+        env=env,
+        log=log,
+    ) as url:
         _check_app(page_factory, url, foreign_extensions_allowed=True)

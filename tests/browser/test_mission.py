@@ -77,8 +77,9 @@ def test_keyboard_only_level_select_build_sail_and_plan(page_factory, url, outpu
     assert f"Time {want.score.time:.1f} s" in text and f"energy {want.score.energy / 1e3:.1f} kJ/m" in text
     pg.wait_for_function(VIEW_DONE, arg=0)
     # announced: the verdict reaches the polite live region
-    pg.wait_for_function("() => (document.querySelector('.saucer-mission-live')"
-                         "?.textContent || '').startsWith('Passed.')")
+    pg.wait_for_function(
+        "() => (document.querySelector('.saucer-mission-live')?.textContent || '').startsWith('Passed.')"
+    )
     # the canvas: its description, and keys that move the playback
     label = pg.get_attribute(".saucer-mission-canvas", "aria-label")
     assert "buoy 1 at" in label and "Your route takes 38 s" in label
@@ -132,12 +133,17 @@ def test_a_link_opens_the_level_and_its_route(page_factory, url):
     pg.assert_no_console_errors()
 
 
-@pytest.mark.parametrize("query, words", [("mission=9", "level 9 does not exist"),
-                                          ("mission=1/n5,znan", "'nan'"),
-                                          ("mission=1,x0.2,y0", "inside the hull")])
+@pytest.mark.parametrize(
+    "query, words",
+    [
+        ("mission=9", "level 9 does not exist"),
+        ("mission=1/n5,znan", "'nan'"),
+        ("mission=1,x0.2,y0", "inside the hull"),
+    ],
+)
 def test_a_bad_link_shows_a_message(page_factory, url, query, words):
     pg = open_page(page_factory, url, query)
-    pg.wait_for_selector(f".saucer-mission-message :text(\"{words}\")")
+    pg.wait_for_selector(f'.saucer-mission-message :text("{words}")')
     assert "Mission link not applied" in pg.inner_text(".saucer-mission-message")
     pg.click("button.saucer-mission-level-1")  # and the panel keeps working
     pg.wait_for_selector(".saucer-mission-goal h2:has-text('Level 1')")
@@ -145,8 +151,14 @@ def test_a_bad_link_shows_a_message(page_factory, url, query, words):
 
 
 def test_phone_screen_and_axe(page_factory, url, axe_source, output_dir):  # noqa: F811
-    pg = open_page(page_factory, url, "mission=3/n12,z0.54", viewport={"width": 390, "height": 844},
-                   is_mobile=True, has_touch=True)
+    pg = open_page(
+        page_factory,
+        url,
+        "mission=3/n12,z0.54",
+        viewport={"width": 390, "height": 844},
+        is_mobile=True,
+        has_touch=True,
+    )
     pg.wait_for_selector(".saucer-mission-result")
     pg.wait_for_function(VIEW_DONE, arg=0)
     sw = pg.evaluate("() => [document.documentElement.scrollWidth, window.innerWidth]")
@@ -171,21 +183,32 @@ def test_reduced_motion_shows_the_end_and_plays_nothing_by_itself(page_factory, 
     pg = open_page(page_factory, url, "mission=1/n5,z0.54", reduced_motion="reduce")
     pg.wait_for_selector(".saucer-mission-result[data-passed='true']")
     pg.wait_for_function(VIEW_DONE, arg=0)
-    pg.wait_for_function("() => { const v = document.querySelector('.saucer-mission-view');"
-                         " return v.dataset.progress === '1' && v.dataset.playing === 'false'; }")
+    pg.wait_for_function(
+        "() => { const v = document.querySelector('.saucer-mission-view');"
+        " return v.dataset.progress === '1' && v.dataset.playing === 'false'; }"
+    )
     pg.click("button.saucer-mission-play")  # the student may still play it
-    pg.wait_for_function("() => document.querySelector('.saucer-mission-view').dataset.playing === 'true'"
-                         " || document.querySelector('.saucer-mission-view').dataset.progress !== '1'")
+    pg.wait_for_function(
+        "() => document.querySelector('.saucer-mission-view').dataset.playing === 'true'"
+        " || document.querySelector('.saucer-mission-view').dataset.progress !== '1'"
+    )
     pg.assert_no_console_errors()
 
 
-def test_in_the_app_a_link_opens_mission_mode_and_axe_finds_nothing(page_factory, voila_server,
-                                                                    axe_source, output_dir):  # noqa: F811
+def test_in_the_app_a_link_opens_mission_mode_and_axe_finds_nothing(
+    page_factory, voila_server, axe_source, output_dir
+):  # noqa: F811
     from test_app import APP, open_app
 
     legs = ms.planned_legs(ms.planner_route(ms.level(2)))
-    pg = open_app(page_factory, voila_server(APP), "mission=" + ms.to_link(2, legs),
-                  viewport={"width": 390, "height": 844}, is_mobile=True, has_touch=True)
+    pg = open_app(
+        page_factory,
+        voila_server(APP),
+        "mission=" + ms.to_link(2, legs),
+        viewport={"width": 390, "height": 844},
+        is_mobile=True,
+        has_touch=True,
+    )
     pg.wait_for_selector(".saucer-app .saucer-mission-goal h2:has-text('Level 2')")
     pg.wait_for_selector(".saucer-mission-result[data-passed='true']")
     pg.wait_for_function(VIEW_DONE, arg=0)

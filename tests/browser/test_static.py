@@ -45,8 +45,13 @@ def site(tmp_path_factory) -> Path:
     if not (REPO / "node_modules" / "esbuild").is_dir():
         pytest.fail("esbuild is missing: run `npm ci` in the repository root")
     out = tmp_path_factory.mktemp("static")
-    r = subprocess.run([node, "js/build_static.mjs", "--outdir", str(out)], cwd=REPO,
-                       capture_output=True, text=True, timeout=300)
+    r = subprocess.run(
+        [node, "js/build_static.mjs", "--outdir", str(out)],
+        cwd=REPO,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert r.returncode == 0, r.stderr
     assert sorted(p.name for p in out.iterdir()) == sorted(FILES)
     return out
@@ -99,9 +104,12 @@ def wait_shown(pg, state: st.AppState, timeout: float = 30_000) -> None:
 
 
 def assert_readouts(pg, texts: dict[str, str]) -> None:
-    shown = pg.evaluate("""(keys) => Object.fromEntries(keys.map((k) => {
+    shown = pg.evaluate(
+        """(keys) => Object.fromEntries(keys.map((k) => {
         const e = document.querySelector('.saucer-readouts .saucer-' + k);
-        return [k, e ? e.textContent : null]; }))""", list(texts))
+        return [k, e ? e.textContent : null]; }))""",
+        list(texts),
+    )
     for key, want in texts.items():
         if key == "agreement":  # round-off in both (tests/test_engine.py)
             assert float(shown[key]) < 1e-9 and float(want) < 1e-9
@@ -118,14 +126,25 @@ def test_loads_from_file_and_asks_nothing_outside(open_static, site):
     assert pg.locator(".saucer-shape-space").count() == 1
     for name in st.preset_names():
         assert pg.locator(f".saucer-preset-{name}").inner_text().strip() == st.preset_label(name)
-    for hook in ("saucer-view", "saucer-shape-space", "saucer-plots", "saucer-plots-toggle",
-                 "saucer-most-efficient", "saucer-phi_hat", "saucer-mean-speed",
-                 "saucer-mean-velocity", "saucer-energy-ratio", "saucer-Lambda",
-                 "saucer-displacement", "saucer-cost-of-transport"):
+    for hook in (
+        "saucer-view",
+        "saucer-shape-space",
+        "saucer-plots",
+        "saucer-plots-toggle",
+        "saucer-most-efficient",
+        "saucer-phi_hat",
+        "saucer-mean-speed",
+        "saucer-mean-velocity",
+        "saucer-energy-ratio",
+        "saucer-Lambda",
+        "saucer-displacement",
+        "saucer-cost-of-transport",
+    ):
         assert pg.locator(f".{hook}").count() >= 1, hook
     pg.click(".saucer-plots-toggle")
-    pg.wait_for_function("() => (document.querySelector('.saucer-charts')?.dataset.charts || '')"
-                         ".split(' ').length >= 4")
+    pg.wait_for_function(
+        "() => (document.querySelector('.saucer-charts')?.dataset.charts || '').split(' ').length >= 4"
+    )
     pg.click(".saucer-drawing-toggle")  # the robot's drawing, carried in app.js
     pg.wait_for_function("() => document.querySelector('.saucer-drawing img')?.complete")
     assert pg.outside == [] and pg.errors == [], (pg.outside, pg.errors)
@@ -134,13 +153,19 @@ def test_loads_from_file_and_asks_nothing_outside(open_static, site):
     assert "http://" not in (site / "app.css").read_text(encoding="utf8")
 
 
-@pytest.mark.parametrize("query", [
-    "", "preset=ex2-simplest", "preset=ex3-smooth&k=7", "preset=ex6-engineering",
-    "gait=tumbling&xi0=-1.2&eta0=0.3&omega=3.5",
-    "gait=zigzag&robot=physical&M=2&m=0.7&mu1=1.5&j=0.02&a2=0.6&b1=-0.4&b3=0.9&phi_hat=-2.2",
-    "gait=smooth&robot=ellipse&mass_ratio=1.7&aspect=0.5&alpha=2.5&units=SI&zeta_hat=-0.8",
-    "lambda1=0.7&lambda2=0.6",  # λ1 + λ2 >= 1: a heavier body, with the app's note
-])
+@pytest.mark.parametrize(
+    "query",
+    [
+        "",
+        "preset=ex2-simplest",
+        "preset=ex3-smooth&k=7",
+        "preset=ex6-engineering",
+        "gait=tumbling&xi0=-1.2&eta0=0.3&omega=3.5",
+        "gait=zigzag&robot=physical&M=2&m=0.7&mu1=1.5&j=0.02&a2=0.6&b1=-0.4&b3=0.9&phi_hat=-2.2",
+        "gait=smooth&robot=ellipse&mass_ratio=1.7&aspect=0.5&alpha=2.5&units=SI&zeta_hat=-0.8",
+        "lambda1=0.7&lambda2=0.6",  # λ1 + λ2 >= 1: a heavier body, with the app's note
+    ],
+)
 def test_readouts_equal_the_core(open_static, query):
     pg = open_static(query)
     state, texts = expected(query)
@@ -157,11 +182,9 @@ def test_links_open_the_same_state_in_both_editions(open_static):
     """A link the Voila app writes opens that state here; the link this page writes, read by
     Python, is the same state."""
     made_by_python = [
-        st.AppState().replace(gait="smooth", k=9, psi=-1.1, phi_hat=2.4, zeta_hat=0.3,
-                              omega=2.5, units="SI"),
+        st.AppState().replace(gait="smooth", k=9, psi=-1.1, phi_hat=2.4, zeta_hat=0.3, omega=2.5, units="SI"),
         st.preset_state("ex1-cosine").replace(lambda1=0.35, b5=0.25),
-        st.AppState().replace(gait="tumbling", robot="physical", M=3.0, mu2=4.5, xi0=0.9,
-                              projector=True),
+        st.AppState().replace(gait="tumbling", robot="physical", M=3.0, mu2=4.5, xi0=0.9, projector=True),
     ]
     for made in made_by_python:
         q = made.to_query()
@@ -172,8 +195,7 @@ def test_links_open_the_same_state_in_both_editions(open_static):
         link = pg.get_attribute(".saucer-share-link", "href")
         assert link == f"?{q}"
         assert st.AppState.from_query(link) == s
-        pg.wait_for_function("(q) => document.querySelector('.saucer-app').dataset.url === q",
-                             arg=f"?{q}")
+        pg.wait_for_function("(q) => document.querySelector('.saucer-app').dataset.url === q", arg=f"?{q}")
         assert pg.evaluate("() => location.search") == f"?{q}"
         assert pg.locator(".saucer-projector").count() == (2 if s.projector else 0)
         pg.context.close()
@@ -196,10 +218,8 @@ def test_controls_drive_the_engine_as_the_kernel(open_static):
     assert "Example 1: sine terms only" in pg.inner_text(".saucer-caption")
     pg.click(".saucer-most-efficient")
     best = st.most_efficient_state(s)
-    pg.wait_for_function("(q) => document.querySelector('.saucer-app').dataset.query !== q",
-                         arg=s.to_query())
-    shown = st.AppState.from_query(pg.evaluate("() => document.querySelector('.saucer-app')"
-                                               ".dataset.query"))
+    pg.wait_for_function("(q) => document.querySelector('.saucer-app').dataset.query !== q", arg=s.to_query())
+    shown = st.AppState.from_query(pg.evaluate("() => document.querySelector('.saucer-app').dataset.query"))
     assert all(math.isclose(shown[k], best[k], rel_tol=1e-12, abs_tol=1e-15) for k in st.PARAMS)
     assert_readouts(pg, st.readout_texts(st.evaluate(shown)))
     assert pg.inner_text(".saucer-caption").strip() == ""  # no longer the preset
@@ -211,10 +231,10 @@ def test_controls_drive_the_engine_as_the_kernel(open_static):
         st.AppState().replace(psi="abc")
     except ValueError as e:
         want = f"⚠ {e}"
-    pg.wait_for_function("(t) => document.querySelector('.saucer-message').textContent === t",
-                         arg=want)
-    pg.wait_for_function("(t) => document.querySelector('.saucer-psi-text input').value === t",
-                         arg=format(shown.psi, ".6g"))
+    pg.wait_for_function("(t) => document.querySelector('.saucer-message').textContent === t", arg=want)
+    pg.wait_for_function(
+        "(t) => document.querySelector('.saucer-psi-text input').value === t", arg=format(shown.psi, ".6g")
+    )
     # switching the gait and the robot: toggle buttons
     pg.click(".saucer-gait button[data-value=tumbling]")
     pg.click(".saucer-robot button[data-value=ellipse]")
@@ -247,8 +267,9 @@ def test_axe_finds_no_violation(open_static):
           nodes: v.nodes.slice(0, 5).map(n => n.target.join(' '))})); }"""
     assert pg.evaluate(run, WCAG) == []
     pg.click(".saucer-plots-toggle")
-    pg.wait_for_function("() => (document.querySelector('.saucer-charts')?.dataset.charts || '')"
-                         ".split(' ').length >= 4")
+    pg.wait_for_function(
+        "() => (document.querySelector('.saucer-charts')?.dataset.charts || '').split(' ').length >= 4"
+    )
     pg.click(".saucer-fourier [role=tab] >> nth=1")
     pg.wait_for_selector(".saucer-b1")
     pg.click(".saucer-drawing-toggle")
@@ -262,8 +283,9 @@ def test_axe_finds_no_violation(open_static):
 
 
 def test_phone_layout(open_static, output_dir):
-    pg = open_static(viewport={"width": 390, "height": 844}, has_touch=True, is_mobile=True,
-                     device_scale_factor=2)
+    pg = open_static(
+        viewport={"width": 390, "height": 844}, has_touch=True, is_mobile=True, device_scale_factor=2
+    )
     wait_shown(pg, st.AppState())
     pg.screenshot(path=str(output_dir / "static_390x844.png"))
     tops = pg.evaluate("""() => { const top = (s) => document.querySelector(s)
@@ -271,10 +293,8 @@ def test_phone_layout(open_static, output_dir):
         return {view: top('.saucer-stage'), strip: top('.saucer-readout-strip'),
                 slider: top('.saucer-phi_hat'), presets: top('.saucer-presets'),
                 readouts: top('.saucer-readouts')}; }""")
-    assert max(tops["view"], tops["strip"]) < min(tops["slider"], tops["presets"],
-                                                  tops["readouts"]), tops
-    assert pg.evaluate("() => document.querySelector('.saucer-stage')"
-                       ".getBoundingClientRect().bottom") <= 844
+    assert max(tops["view"], tops["strip"]) < min(tops["slider"], tops["presets"], tops["readouts"]), tops
+    assert pg.evaluate("() => document.querySelector('.saucer-stage').getBoundingClientRect().bottom") <= 844
     assert pg.is_visible(".saucer-readout-strip")
     assert pg.inner_text(".saucer-mean-speed") in pg.inner_text(".saucer-readout-strip")
     sw = pg.evaluate("() => [document.documentElement.scrollWidth, window.innerWidth]")
@@ -287,8 +307,9 @@ def test_projector_mode(open_static):
     wait_shown(pg, st.AppState().replace(projector=True))
     assert "saucer-projector" in pg.get_attribute(".saucer-app", "class")
     assert "saucer-projector" in pg.get_attribute(".saucer-view", "class")
-    size = pg.evaluate("() => parseFloat(getComputedStyle(document.querySelector("
-                       "'.saucer-readouts td')).fontSize)")
+    size = pg.evaluate(
+        "() => parseFloat(getComputedStyle(document.querySelector('.saucer-readouts td')).fontSize)"
+    )
     assert size >= 18
     assert pg.errors == []
 
@@ -308,8 +329,7 @@ def test_csv_export_is_the_apps_file(open_static, tmp_path):
     dl.value.save_as(path)
     assert dl.value.suggested_filename == "saucer_trajectory.csv"
     lines = path.read_text(encoding="utf8").splitlines()
-    cols = ["t", "tau", "X", "Y", "phi", "xi", "eta", "sigma", "spin", "X0", "Y0", "U_star",
-            "V_star"]
+    cols = ["t", "tau", "X", "Y", "phi", "xi", "eta", "sigma", "spin", "X0", "Y0", "U_star", "V_star"]
     assert lines[0] == f"# saucer_edu trajectory; state: {s.to_query()}"
     assert lines[1] == ",".join(cols)
     got = np.array([[float(x) for x in ln.split(",")] for ln in lines[2:]])

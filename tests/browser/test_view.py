@@ -231,8 +231,11 @@ def test_no_kernel_messages_during_playback(page, view):
     n_before = len(page.ws_frames_sent)
     f0, d0 = frame(view), int(data(view, "draws"))
     # a hundred animation frames of playback
-    page.wait_for_function("(d) => Number(document.querySelector('.saucer-view').dataset.draws)"
-                           " >= d", arg=d0 + 100, timeout=60_000)
+    page.wait_for_function(
+        "(d) => Number(document.querySelector('.saucer-view').dataset.draws) >= d",
+        arg=d0 + 100,
+        timeout=60_000,
+    )
     sent = page.ws_frames_sent[n_before:]
     assert frame(view) != f0
     assert data(view, "kernel-msgs") == "0"
@@ -293,8 +296,11 @@ def test_new_frames_redraw_keeping_time_fraction(page, view):
     button = page.get_by_role("button", name="New data")
     button.click()
     button.click()
-    page.wait_for_function("(v) => Number(document.querySelector('.saucer-view')"
-                           ".dataset.dataVersion) >= v", arg=v0 + 2, timeout=15_000)
+    page.wait_for_function(
+        "(v) => Number(document.querySelector('.saucer-view').dataset.dataVersion) >= v",
+        arg=v0 + 2,
+        timeout=15_000,
+    )
     wait_view_idle(page)
     assert data(view, "n-samples") == "1500"
     page.assert_no_console_errors()
@@ -361,8 +367,9 @@ def test_whole_path_and_projector_views(page, view, output_dir):
     orbit = page.locator(".saucer-view").nth(1)
     orbit.scroll_into_view_if_needed()
     orbit.locator(".saucer-play").click()
-    page.wait_for_function("() => Number(document.querySelectorAll('.saucer-view')[1]"
-                           ".dataset.simTime) > 3")  # half a period of the orbit
+    page.wait_for_function(
+        "() => Number(document.querySelectorAll('.saucer-view')[1].dataset.simTime) > 3"
+    )  # half a period of the orbit
     orbit.locator(".saucer-play").click()
     wait_view_idle(page, 1)
     orbit.screenshot(path=str(output_dir / "view_orbit.png"))

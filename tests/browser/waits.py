@@ -27,11 +27,15 @@ def wait_frame_changes(pg, frame: int, index: int = 0, timeout: float = 30_000) 
     """Wait until view ``index`` shows a frame other than ``frame``."""
     pg.wait_for_function(
         "([f, i]) => Number(document.querySelectorAll('.saucer-view')[i].dataset.frame) !== f",
-        arg=[frame, index], timeout=timeout)
+        arg=[frame, index],
+        timeout=timeout,
+    )
 
 
 def wait_playing(pg, playing: bool, index: int = 0, timeout: float = 30_000) -> None:
     """Wait until view ``index`` says it is playing (or paused)."""
     pg.wait_for_function(
         "([p, i]) => document.querySelectorAll('.saucer-view')[i].dataset.playing === p",
-        arg=["true" if playing else "false", index], timeout=timeout)
+        arg=["true" if playing else "false", index],
+        timeout=timeout,
+    )

@@ -29,8 +29,7 @@ def test_controls_reproduce_exact_gait_without_derivatives():
 def test_scalar_only_functions_work():
     import math
 
-    c = se.Controls(xi=lambda t: 0.3 * math.cos(t), eta=lambda t: 0.2 * math.sin(2 * t),
-                    sigma=lambda t: 0.0)
+    c = se.Controls(xi=lambda t: 0.3 * math.cos(t), eta=lambda t: 0.2 * math.sin(2 * t), sigma=lambda t: 0.0)
     tr = se.simulate(R, c, periods=1, samples=51)
     assert np.all(np.isfinite(tr.X))
 
@@ -38,9 +37,11 @@ def test_scalar_only_functions_work():
 @pytest.mark.slow  # two integrators
 def test_arbitrary_controls_two_integrators_agree():
     """No closed form: the Chebyshev integrator and scipy's DOP853 agree, and momenta vanish."""
-    c = se.Controls(xi=lambda t: 0.4 * np.cos(t) + 0.1 * np.sin(3 * t),
-                    eta=lambda t: 0.3 * np.sin(t) ** 2,
-                    sigma=lambda t: 2.0 + 3.0 * np.cos(2 * t))
+    c = se.Controls(
+        xi=lambda t: 0.4 * np.cos(t) + 0.1 * np.sin(3 * t),
+        eta=lambda t: 0.3 * np.sin(t) ** 2,
+        sigma=lambda t: 2.0 + 3.0 * np.cos(2 * t),
+    )
     a = se.simulate(R, c, omega=1.3, periods=2, samples=101)
     b = se.simulate(R, c, omega=1.3, periods=2, samples=101, method="ivp")
     np.testing.assert_allclose(a.phi, b.phi, atol=1e-9)

@@ -28,10 +28,15 @@ def _cum(f: np.ndarray, t: np.ndarray) -> np.ndarray:
 
 
 # ---- the drag object ------------------------------------------------------------------
-@pytest.mark.parametrize(("kwargs", "name"), [
-    ({"xi": -0.1, "eta": 0.1}, "xi"), ({"xi": 0.1, "eta": math.nan}, "eta"),
-    ({"xi": 0.1, "eta": 0.1, "turn": -1.0}, "turn"), ({"xi": "a", "eta": 0.1}, "xi"),
-])
+@pytest.mark.parametrize(
+    ("kwargs", "name"),
+    [
+        ({"xi": -0.1, "eta": 0.1}, "xi"),
+        ({"xi": 0.1, "eta": math.nan}, "eta"),
+        ({"xi": 0.1, "eta": 0.1, "turn": -1.0}, "turn"),
+        ({"xi": "a", "eta": 0.1}, "xi"),
+    ],
+)
 def test_linear_drag_rejects_bad_coefficients_by_name(kwargs, name):
     with pytest.raises(ValueError, match=name):
         se.LinearDrag(**kwargs)
@@ -61,8 +66,7 @@ def test_no_drag_is_exactly_the_ideal_simulation():
 @pytest.mark.parametrize("steer", ["angle", "spin"])
 def test_zero_drag_reproduces_the_ideal_fluid(steer):
     ideal = se.simulate(ROBOT, GAIT, periods=2, samples=201)
-    zero = se.simulate(ROBOT, GAIT, periods=2, samples=201, drag=se.LinearDrag(0, 0), steer=steer,
-                       rtol=1e-11)
+    zero = se.simulate(ROBOT, GAIT, periods=2, samples=201, drag=se.LinearDrag(0, 0), steer=steer, rtol=1e-11)
     for name in ("X", "Y", "phi", "sigma", "U", "V", "Omega"):
         assert np.allclose(getattr(zero, name), getattr(ideal, name), rtol=0, atol=1e-8), name
     assert np.max(np.abs(zero.info["P"])) < 1e-9
@@ -89,8 +93,7 @@ def test_bad_drag_and_steer_are_refused_by_name():
 @pytest.fixture(scope="module", params=["angle", "spin"])
 def dragged(request):
     drag = se.LinearDrag(xi=0.3, eta=0.08, turn=0.05)
-    return se.simulate(ROBOT, GAIT, periods=3, samples=6001, drag=drag, steer=request.param,
-                       rtol=1e-11)
+    return se.simulate(ROBOT, GAIT, periods=3, samples=6001, drag=drag, steer=request.param, rtol=1e-11)
 
 
 def test_momentum_rebuilt_from_velocities_is_the_impulse_of_the_drag(dragged):
@@ -126,10 +129,13 @@ def _kinetic_energy(tr) -> np.ndarray:
     r = tr.robot
     u, w = kin.rotate(-tr.phi, tr.U, tr.V)
     dx, dy = kin._actuator_rel_velocity(tr.phi, tr.xi, tr.eta, tr.xi_t, tr.eta_t, tr.Omega)
-    return (0.5 * r.M * (u * u + w * w) + 0.5 * (r.mu1 * u * u + r.mu2 * w * w)
-            + 0.5 * (r.J_body + r.J_fluid) * tr.Omega**2
-            + 0.5 * r.m * ((tr.U + dx) ** 2 + (tr.V + dy) ** 2)
-            + 0.5 * r.j * (tr.Omega + tr.sigma) ** 2)
+    return (
+        0.5 * r.M * (u * u + w * w)
+        + 0.5 * (r.mu1 * u * u + r.mu2 * w * w)
+        + 0.5 * (r.J_body + r.J_fluid) * tr.Omega**2
+        + 0.5 * r.m * ((tr.U + dx) ** 2 + (tr.V + dy) ** 2)
+        + 0.5 * r.j * (tr.Omega + tr.sigma) ** 2
+    )
 
 
 def _actuator_power(tr) -> np.ndarray:
@@ -173,13 +179,13 @@ def test_isotropic_drag_conserves_P_plus_cX_so_the_saucer_cannot_escape():
     tr = se.simulate(ROBOT, GAIT, periods=4, samples=801, drag=se.LinearDrag(c, c), rtol=1e-10)
     Px, Py = tr.info["P"]
     assert np.max(np.abs(Px + c * tr.X)) < 1e-8 and np.max(np.abs(Py + c * tr.Y)) < 1e-8
-    assert np.allclose(se.steady_mean_velocity(ROBOT, GAIT, 1.0, se.LinearDrag(c, c)), 0.0,
-                       atol=1e-12)
+    assert np.allclose(se.steady_mean_velocity(ROBOT, GAIT, 1.0, se.LinearDrag(c, c)), 0.0, atol=1e-12)
 
 
 # ---- per period and steady state (heading held) ------------------------------------------
-@pytest.mark.parametrize("drag", [se.LinearDrag(0.05, 0.2), se.LinearDrag(0.3, 0.3),
-                                  se.LinearDrag(0.6, 0.1, turn=0.2)])
+@pytest.mark.parametrize(
+    "drag", [se.LinearDrag(0.05, 0.2), se.LinearDrag(0.3, 0.3), se.LinearDrag(0.6, 0.1, turn=0.2)]
+)
 def test_speed_per_period_from_the_period_maps_is_the_simulation(drag):
     n = 6
     per = se.mean_velocity_per_period(ROBOT, GAIT, 1.0, drag, n)
@@ -188,8 +194,9 @@ def test_speed_per_period_from_the_period_maps_is_the_simulation(drag):
     assert np.allclose(per, sim, rtol=0, atol=1e-8)
 
 
-@pytest.mark.parametrize("gait", [se.Tumbling(xi0=0.4, eta0=-0.25),
-                                  se.SmoothStart(psi=0.3, phi_hat=1.2, zeta_hat=0.5, k=3)])
+@pytest.mark.parametrize(
+    "gait", [se.Tumbling(xi0=0.4, eta0=-0.25), se.SmoothStart(psi=0.3, phi_hat=1.2, zeta_hat=0.5, k=3)]
+)
 def test_period_maps_hold_for_the_other_exact_gaits(gait):
     drag = se.LinearDrag(0.4, 0.1, turn=0.3)
     n = 4
@@ -197,11 +204,13 @@ def test_period_maps_hold_for_the_other_exact_gaits(gait):
     tr = se.simulate(ROBOT, gait, omega=1.3, periods=n, samples=n * 8 + 1, drag=drag, rtol=1e-11)
     sim = np.diff(np.array([tr.X[::8], tr.Y[::8]]), axis=1).T / (2 * math.pi / 1.3)
     assert np.allclose(per, sim, rtol=0, atol=1e-8)
-    assert np.allclose(tr.phi, gait.phi(tr.tau), rtol=0, atol=1e-12)   # the heading is held
+    assert np.allclose(tr.phi, gait.phi(tr.tau), rtol=0, atol=1e-12)  # the heading is held
 
 
-@pytest.mark.parametrize(("omega", "drag"), [(1.0, se.LinearDrag(0.05, 0.2)), (20.0, se.LinearDrag(3.0, 0.0)),
-                                           (0.1, se.LinearDrag(100.0, 100.0))])
+@pytest.mark.parametrize(
+    ("omega", "drag"),
+    [(1.0, se.LinearDrag(0.05, 0.2)), (20.0, se.LinearDrag(3.0, 0.0)), (0.1, se.LinearDrag(100.0, 100.0))],
+)
 def test_spectral_period_maps_equal_the_step_by_step_integration(omega, drag):
     gait = se.Zigzag(psi=0.3, phi_hat=2.5, a={2: 0.5}, b={1: 1.0, 3: -0.4})
     fast = se.period_maps(ROBOT, gait, omega, drag)
@@ -251,17 +260,17 @@ def test_small_drag_limit_is_the_mean_force_balance_not_the_ideal_speed(ratio):
 
 
 def test_steady_speed_hardly_depends_on_the_size_of_the_drag():
-    speeds = [np.linalg.norm(se.steady_mean_velocity(ROBOT, GAIT, 1.0, se.LinearDrag(c, 4 * c)))
-              for c in (1e-4, 1e-2, 0.05)]
+    speeds = [
+        np.linalg.norm(se.steady_mean_velocity(ROBOT, GAIT, 1.0, se.LinearDrag(c, 4 * c)))
+        for c in (1e-4, 1e-2, 0.05)
+    ]
     assert max(speeds) - min(speeds) < 1e-3 * max(speeds)
 
 
 def test_isotropic_drag_stops_it_and_anisotropic_drag_settles():
-    iso = np.linalg.norm(se.mean_velocity_per_period(ROBOT, GAIT, 1.0, se.LinearDrag(0.05, 0.05),
-                                                     60), axis=1)
+    iso = np.linalg.norm(se.mean_velocity_per_period(ROBOT, GAIT, 1.0, se.LinearDrag(0.05, 0.05), 60), axis=1)
     assert iso[0] > 0.04 and iso[-1] < 1e-5 and np.all(np.diff(iso[10:]) < 0)
-    ani = np.linalg.norm(se.mean_velocity_per_period(ROBOT, GAIT, 1.0, se.LinearDrag(0.05, 0.2),
-                                                     60), axis=1)
+    ani = np.linalg.norm(se.mean_velocity_per_period(ROBOT, GAIT, 1.0, se.LinearDrag(0.05, 0.2), 60), axis=1)
     assert abs(ani[-1] - ani[-2]) < 1e-7 and ani[-1] > 3 * np.linalg.norm(GAIT.mean_velocity(ROBOT))
 
 
@@ -269,21 +278,22 @@ def test_isotropic_drag_stops_it_and_anisotropic_drag_settles():
 def test_the_independent_figures_are_reproduced():
     ideal = np.linalg.norm(GAIT.mean_velocity(ROBOT))
     assert ideal == pytest.approx(0.0539, abs=5e-5)
-    iso = np.linalg.norm(se.mean_velocity_per_period(ROBOT, GAIT, 1.0, se.LinearDrag(0.05, 0.05),
-                                                     60), axis=1)
-    assert iso[59] == pytest.approx(6.0e-6, abs=5e-8)   # the 60th period (index 59)
-    assert np.linalg.norm(se.steady_mean_velocity(ROBOT, GAIT, 1.0, se.LinearDrag(0.05, 0.2))) \
-        == pytest.approx(0.2103, abs=5e-5)   # the issue printed 0.2104 (0.21028 here)
-    assert np.linalg.norm(se.steady_mean_velocity(ROBOT, GAIT, 1.0, se.LinearDrag(0.2, 0.05))) \
-        == pytest.approx(0.1178, abs=5e-5)   # the issue printed 0.1179 (the c -> 0 limit)
+    iso = np.linalg.norm(se.mean_velocity_per_period(ROBOT, GAIT, 1.0, se.LinearDrag(0.05, 0.05), 60), axis=1)
+    assert iso[59] == pytest.approx(6.0e-6, abs=5e-8)  # the 60th period (index 59)
+    assert np.linalg.norm(
+        se.steady_mean_velocity(ROBOT, GAIT, 1.0, se.LinearDrag(0.05, 0.2))
+    ) == pytest.approx(0.2103, abs=5e-5)  # the issue printed 0.2104 (0.21028 here)
+    assert np.linalg.norm(
+        se.steady_mean_velocity(ROBOT, GAIT, 1.0, se.LinearDrag(0.2, 0.05))
+    ) == pytest.approx(0.1178, abs=5e-5)  # the issue printed 0.1179 (the c -> 0 limit)
 
 
 def test_quadratic_isotropic_drag_does_not_stop_it():
     from drag_support import quadratic_drag_speeds, quadratic_small_drag_speed
 
     speeds = quadratic_drag_speeds(ROBOT, GAIT, k=1.0, periods=20)
-    assert abs(speeds[-1] - speeds[-2]) < 1e-7            # settled
+    assert abs(speeds[-1] - speeds[-2]) < 1e-7  # settled
     assert speeds[-1] == pytest.approx(0.0330, abs=5e-5)
     limit = quadratic_small_drag_speed(ROBOT, GAIT)
     assert limit == pytest.approx(0.0332, abs=5e-5)
-    assert abs(speeds[-1] - limit) < 0.01 * limit         # k = 1 is already close to the limit
+    assert abs(speeds[-1] - limit) < 0.01 * limit  # k = 1 is already close to the limit

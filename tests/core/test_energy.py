@@ -13,23 +13,32 @@ from support import GAITS, ROBOTS, derivative_of_samples
 pytestmark = pytest.mark.slow  # energy budgets by quadrature, checked against simulations
 
 CONTROLS = {
-    "controls-tumbles": se.Controls(xi=lambda t: 0.3 * np.cos(t) + 0.1 * np.sin(2 * t),
-                                    eta=lambda t: 0.2 * np.sin(t),
-                                    sigma=lambda t: 0.5 * np.cos(t) + 0.2, phi0=0.3),
-    "controls-rail-like": se.Controls(xi=lambda t: 0.4 * np.sin(t), eta=lambda t: 0.1 * np.cos(2 * t),
-                                      sigma=lambda t: -0.8 * np.sin(t) + 0.3 * np.cos(3 * t)),
+    "controls-tumbles": se.Controls(
+        xi=lambda t: 0.3 * np.cos(t) + 0.1 * np.sin(2 * t),
+        eta=lambda t: 0.2 * np.sin(t),
+        sigma=lambda t: 0.5 * np.cos(t) + 0.2,
+        phi0=0.3,
+    ),
+    "controls-rail-like": se.Controls(
+        xi=lambda t: 0.4 * np.sin(t),
+        eta=lambda t: 0.1 * np.cos(2 * t),
+        sigma=lambda t: -0.8 * np.sin(t) + 0.3 * np.cos(3 * t),
+    ),
 }
-ALL_GAITS = GAITS | CONTROLS | {
-    "most-efficient": se.Zigzag.most_efficient(psi=0.4, phi_hat=1.9158, terms=6)}
+ALL_GAITS = GAITS | CONTROLS | {"most-efficient": se.Zigzag.most_efficient(psi=0.4, phi_hat=1.9158, terms=6)}
 
 
 def _lab_energy(tr, robot, U, V, Om, xdot, ydot):
     """T from lab-frame velocities: the body's, the fluid's (in body axes), the actuator's."""
     c, s = np.cos(tr.phi), np.sin(tr.phi)
     u, w = c * U + s * V, -s * U + c * V
-    return (0.5 * robot.M * (U**2 + V**2) + 0.5 * (robot.mu1 * u**2 + robot.mu2 * w**2)
-            + 0.5 * (robot.J_body + robot.J_fluid) * Om**2
-            + 0.5 * robot.m * (xdot**2 + ydot**2) + 0.5 * robot.j * (Om + tr.sigma) ** 2)
+    return (
+        0.5 * robot.M * (U**2 + V**2)
+        + 0.5 * (robot.mu1 * u**2 + robot.mu2 * w**2)
+        + 0.5 * (robot.J_body + robot.J_fluid) * Om**2
+        + 0.5 * robot.m * (xdot**2 + ydot**2)
+        + 0.5 * robot.j * (Om + tr.sigma) ** 2
+    )
 
 
 def _mean(y, t):
@@ -47,11 +56,11 @@ def test_parts_add_up_to_the_kinetic_energy_along_a_simulation(robot, gait):
     ya = tr.Y + np.sin(tr.phi) * tr.xi + np.cos(tr.phi) * tr.eta
     U, V = derivative_of_samples(tr.t, tr.X), derivative_of_samples(tr.t, tr.Y)
     Om = derivative_of_samples(tr.t, tr.phi)
-    T_spline = _lab_energy(tr, robot, U, V, Om, derivative_of_samples(tr.t, xa),
-                           derivative_of_samples(tr.t, ya))
+    T_spline = _lab_energy(
+        tr, robot, U, V, Om, derivative_of_samples(tr.t, xa), derivative_of_samples(tr.t, ya)
+    )
     # the same with the velocities the integrator stored (eqs. uv, dotphi, matrix3)
-    xd, yd = se.kinematics._actuator_rel_velocity(tr.phi, tr.xi, tr.eta, tr.xi_t, tr.eta_t,
-                                                  tr.Omega)
+    xd, yd = se.kinematics._actuator_rel_velocity(tr.phi, tr.xi, tr.eta, tr.xi_t, tr.eta_t, tr.Omega)
     T_stored = _lab_energy(tr, robot, tr.U, tr.V, tr.Omega, tr.U + xd, tr.V + yd)
     assert sum(b.parts().values()) == pytest.approx(b.total, rel=1e-15)
     assert b.total == pytest.approx(_mean(T_stored, tr.t), rel=1e-10)
@@ -59,8 +68,7 @@ def test_parts_add_up_to_the_kinetic_energy_along_a_simulation(robot, gait):
     # the split of the body translation, from the simulated centroid
     Vbar = tr.mean_velocity()
     np.testing.assert_allclose(b.mean_velocity, Vbar, atol=1e-10 * (1 + np.hypot(*Vbar)))
-    assert b.body_translation_mean == pytest.approx(0.5 * robot.M * (Vbar @ Vbar), rel=1e-8,
-                                                    abs=1e-16)
+    assert b.body_translation_mean == pytest.approx(0.5 * robot.M * (Vbar @ Vbar), rel=1e-8, abs=1e-16)
     osc = 0.5 * robot.M * _mean((tr.U - Vbar[0]) ** 2 + (tr.V - Vbar[1]) ** 2, tr.t)
     assert b.body_translation_oscillating == pytest.approx(osc, rel=1e-9, abs=1e-14)
     # each part from the simulation's own velocities
@@ -81,8 +89,9 @@ def test_exact_gaits_mean_velocity_and_kinetic_energy_ratio(name):
     robot, gait = ROBOTS["lambdas"], ALL_GAITS[name]
     b = se.energy_budget(robot, gait, omega=2.0)
     np.testing.assert_allclose(b.mean_velocity, gait.mean_velocity(robot, 2.0), atol=1e-14)
-    assert b.kinetic_energy_ratio == pytest.approx(b.total / (0.5 * robot.total_mass * b.mean_speed**2),
-                                                rel=1e-15)
+    assert b.kinetic_energy_ratio == pytest.approx(
+        b.total / (0.5 * robot.total_mass * b.mean_speed**2), rel=1e-15
+    )
     assert b.kinetic_energy_ratio >= 1.0
     # the masses alone: at least the kinetic energy of their centre moving at the mean speed
     masses = b.body_translation_mean + b.body_translation_oscillating + b.actuator_translation
@@ -113,8 +122,7 @@ def test_tumbling_budget_in_closed_form():
     robot, g, w = ROBOTS["ellipse-SI"], GAITS["tumbling"], 0.7
     b = se.energy_budget(robot, g, omega=w)
     r2 = g.xi0**2 + g.eta0**2
-    assert b.body_translation_mean == pytest.approx(0.5 * robot.M * (w * robot.Lambda) ** 2 * r2,
-                                                    rel=1e-13)
+    assert b.body_translation_mean == pytest.approx(0.5 * robot.M * (w * robot.Lambda) ** 2 * r2, rel=1e-13)
     assert b.body_rotation == pytest.approx(0.5 * robot.J_body * w**2, rel=1e-13)
     assert b.fluid_added_inertia == pytest.approx(0.5 * robot.J_fluid * w**2, rel=1e-13)
     tau = np.linspace(0, 2 * np.pi, 4097)
@@ -127,8 +135,15 @@ def test_kinetic_energy_series_for_charts():
     robot, g = ROBOTS["lambdas"], GAITS["smooth-k3"]
     tau = np.linspace(0, 2 * np.pi, 129)
     k = se.kinetic_energy(robot, g, tau, omega=1.0)
-    assert set(k) == {"body_translation", "body_rotation", "fluid_added_mass",
-                      "fluid_added_inertia", "actuator_translation", "actuator_spin", "total"}
+    assert set(k) == {
+        "body_translation",
+        "body_rotation",
+        "fluid_added_mass",
+        "fluid_added_inertia",
+        "actuator_translation",
+        "actuator_spin",
+        "total",
+    }
     assert all(v.shape == tau.shape and np.all(v >= 0) for v in k.values())
     np.testing.assert_allclose(k["total"], sum(v for n, v in k.items() if n != "total"))
     # a smooth start starts from rest (eq. rest)
@@ -154,9 +169,10 @@ def test_L_total_changes_only_the_spin_energy(name):
     gait = {"tumbling-default": se.Tumbling(xi0=0.4, eta0=-0.25)} | CONTROLS
     g = gait[name]
     tr = se.simulate(robot, g, periods=1, samples=4001)
-    c = -float(_mean(tr.sigma, tr.t))                      # removes the mean self-rotation
-    L = se.kinematics.total_angular_momentum(robot, tr.X, tr.Y, tr.phi, tr.U, tr.V, tr.xi, tr.eta,
-                                             tr.xi_t, tr.eta_t, tr.Omega, tr.sigma + c)
+    c = -float(_mean(tr.sigma, tr.t))  # removes the mean self-rotation
+    L = se.kinematics.total_angular_momentum(
+        robot, tr.X, tr.Y, tr.phi, tr.U, tr.V, tr.xi, tr.eta, tr.xi_t, tr.eta_t, tr.Omega, tr.sigma + c
+    )
     np.testing.assert_allclose(L, robot.j * c, atol=1e-12 * (1 + abs(robot.j * c)))
     b0 = se.energy_budget(robot, g)
     bl = se.energy_budget(robot, g, L_total=robot.j * c)
@@ -188,12 +204,15 @@ def test_L_total_must_be_finite():
         se.energy_budget(ROBOTS["lambdas"], se.Tumbling(xi0=0.4, eta0=-0.25), L_total=float("nan"))
 
 
-@pytest.mark.parametrize("kwargs, match", [
-    ({"omega": 0.0}, "omega must be positive, got 0.0"),
-    ({"omega": float("inf")}, "omega must be finite, got inf"),
-    ({"periods": 0.5}, "periods must be between 1 and 1000, got 0.5"),
-    ({"periods": "x"}, "periods must be a real number, got 'x'"),
-])
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        ({"omega": 0.0}, "omega must be positive, got 0.0"),
+        ({"omega": float("inf")}, "omega must be finite, got inf"),
+        ({"periods": 0.5}, "periods must be between 1 and 1000, got 0.5"),
+        ({"periods": "x"}, "periods must be a real number, got 'x'"),
+    ],
+)
 def test_bad_input(kwargs, match):
     with pytest.raises(ValueError, match=match):
         se.energy_budget(ROBOTS["lambdas"], GAITS["tumbling"], **kwargs)
@@ -247,8 +266,7 @@ def test_the_energy_is_the_one_whose_momenta_give_the_equations_of_motion():
         dV = (T(U, V + h, Om) - T(U, V - h, Om)) / (2 * h)
         dO = (T(U, V, Om + h) - T(U, V, Om - h)) / (2 * h)
         P = se.kinematics.total_momentum(robot, phi, U, V, xi, eta, xi_t, eta_t, Om)
-        L = se.kinematics.total_angular_momentum(robot, 0.0, 0.0, phi, U, V, xi, eta, xi_t,
-                                                 eta_t, Om, sigma)
+        L = se.kinematics.total_angular_momentum(robot, 0.0, 0.0, phi, U, V, xi, eta, xi_t, eta_t, Om, sigma)
         np.testing.assert_allclose([dU, dV, dO], [P[0], P[1], L], rtol=1e-9, atol=1e-11)
 
 
@@ -260,12 +278,20 @@ def test_rough_controls_are_refused_in_plain_words():
     rng = np.random.default_rng(0)
     with pytest.raises(ValueError, match="controls must be smooth, slowly varying functions of tau"):
         energy._mean(lambda t: rng.random((1, t.size)), 2 * np.pi)
-    jump = se.Controls(xi=lambda t: 0.3 * np.sin(t), eta=lambda t: 0.1 + 0 * t,
-                       sigma=lambda t: 0.5 + np.sign(np.sin(t - 1)))
+    jump = se.Controls(
+        xi=lambda t: 0.3 * np.sin(t), eta=lambda t: 0.1 + 0 * t, sigma=lambda t: 0.5 + np.sign(np.sin(t - 1))
+    )
     b = se.energy_budget(ROBOTS["lambdas"], jump)
     tr = se.simulate(ROBOTS["lambdas"], jump, omega=1.0, periods=1, samples=400_001)
-    T = _lab_energy(tr, ROBOTS["lambdas"], tr.U, tr.V, tr.Omega,
-                    *(np.array(se.kinematics._actuator_rel_velocity(
-                        tr.phi, tr.xi, tr.eta, tr.xi_t, tr.eta_t, tr.Omega))
-                      + np.array([tr.U, tr.V])))
+    T = _lab_energy(
+        tr,
+        ROBOTS["lambdas"],
+        tr.U,
+        tr.V,
+        tr.Omega,
+        *(
+            np.array(se.kinematics._actuator_rel_velocity(tr.phi, tr.xi, tr.eta, tr.xi_t, tr.eta_t, tr.Omega))
+            + np.array([tr.U, tr.V])
+        ),
+    )
     assert b.total == pytest.approx(np.trapezoid(T, tr.t) / tr.duration, rel=1e-8)

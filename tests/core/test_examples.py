@@ -33,14 +33,16 @@ def test_example1_rail_along_axis_swims_perpendicular():
 def test_example2_velocity_and_optimum():
     opt = ex.simplest_optimum()
     phs = np.linspace(0.1, 3.5, 35)
-    speeds = [np.hypot(*se.simulate(R, ex.simplest_zigzag(0.3, p, 1.0), periods=1)
-                       .mean_velocity()) for p in phs]
+    speeds = [
+        np.hypot(*se.simulate(R, ex.simplest_zigzag(0.3, p, 1.0), periods=1).mean_velocity()) for p in phs
+    ]
     assert phs[int(np.argmax(speeds))] == pytest.approx(opt.phi_hat, abs=0.1)
     v = se.simulate(R, ex.simplest_zigzag(0.3, opt.phi_hat, 1.0), periods=1).mean_velocity()
     assert np.hypot(*v) == pytest.approx(0.5819 * abs(R.Lambda), rel=1e-4)
     # eq. V-sin direction (sin psi, cos psi)
-    np.testing.assert_allclose(v / np.hypot(*v) * np.sign(R.Lambda),
-                               [math.sin(0.3), math.cos(0.3)], atol=1e-12)
+    np.testing.assert_allclose(
+        v / np.hypot(*v) * np.sign(R.Lambda), [math.sin(0.3), math.cos(0.3)], atol=1e-12
+    )
 
 
 def test_example2_sigma_has_three_harmonics():
@@ -49,8 +51,9 @@ def test_example2_sigma_has_three_harmonics():
     c = np.fft.rfft(ex.simplest_sigma(R, tau, 1.0, 0.4, 1.2, 0.8)) / 64
     assert np.all(np.abs(c[4:]) < 1e-12) and abs(c[0]) < 1e-12
     assert np.all(np.abs(c[1:4]) > 1e-6)
-    np.testing.assert_allclose(ex.simplest_sigma(R, tau, 1.0, 0.4, 1.2, 0.8),
-                               g.sigma(R, tau, 1.0), rtol=1e-12)
+    np.testing.assert_allclose(
+        ex.simplest_sigma(R, tau, 1.0, 0.4, 1.2, 0.8), g.sigma(R, tau, 1.0), rtol=1e-12
+    )
 
 
 def test_example2_energy_ratio_formula():
@@ -69,8 +72,7 @@ def test_example3_smooth_vs_impulsive_same_mean_velocity():
     v = s.mean_velocity(R)
     np.testing.assert_allclose(i.mean_velocity(R), v, atol=1e-15)
     assert v[0] / v[1] == pytest.approx(math.tan(0.3))
-    assert np.hypot(*v) == pytest.approx(abs(R.Lambda) * 0.5 * (special.j1(1.2)
-                                                                 + special.jv(3, 1.2)))
+    assert np.hypot(*v) == pytest.approx(abs(R.Lambda) * 0.5 * (special.j1(1.2) + special.jv(3, 1.2)))
 
 
 def test_example4_linearisation_error_is_quadratic():
@@ -102,8 +104,12 @@ def test_example5_linear_spin_reproduces_linear_speed():
     ph, b1 = 0.01, 0.01
     g = ex.simplest_zigzag(0.3, ph, b1)
     tau = np.linspace(0, 2 * np.pi, 50)
-    np.testing.assert_allclose(ex.linear_sigma(R, tau, 1.0, ph), g.sigma(R, tau, 1.0),
-                               rtol=2e-4, atol=1e-4 * abs(ex.linear_sigma_amplitude(R, 1, ph)))
+    np.testing.assert_allclose(
+        ex.linear_sigma(R, tau, 1.0, ph),
+        g.sigma(R, tau, 1.0),
+        rtol=2e-4,
+        atol=1e-4 * abs(ex.linear_sigma_amplitude(R, 1, ph)),
+    )
 
 
 def test_example6_si_numbers():
@@ -112,8 +118,7 @@ def test_example6_si_numbers():
     assert est.robot.semi_axes == (3.0, 1.5)
     assert est.robot.total_mass == pytest.approx(1000 * math.pi * 3.0 * 1.5)
     assert min(est.robot.semi_axes) > est.amplitude  # a 1 m orbit fits inside the hull
-    tr = se.simulate(est.robot, se.Zigzag(psi=0.0, phi_hat=1.8412, b={1: 1.0}),
-                     omega=est.omega, periods=1)
+    tr = se.simulate(est.robot, se.Zigzag(psi=0.0, phi_hat=1.8412, b={1: 1.0}), omega=est.omega, periods=1)
     assert np.hypot(*tr.mean_velocity()) == pytest.approx(est.speed_zigzag_max, rel=1e-6)
 
 
@@ -122,8 +127,9 @@ def test_presets_are_consistent():
     assert {"ex1-rail-xi", "ex2-simplest", "ex3-smooth", "ex6-engineering", "tumbling"} <= set(ps)
     for p in ps.values():
         tr = se.exact_trajectory(p.robot, p.gait, p.omega, periods=1, samples=257)
-        np.testing.assert_allclose(tr.mean_velocity(), p.gait.mean_velocity(p.robot, p.omega),
-                                   atol=1e-12 * max(1.0, p.omega))
+        np.testing.assert_allclose(
+            tr.mean_velocity(), p.gait.mean_velocity(p.robot, p.omega), atol=1e-12 * max(1.0, p.omega)
+        )
 
 
 def test_example2_optimum_is_the_first_zero_of_J1_prime_to_round_off():
@@ -134,7 +140,8 @@ def test_example2_optimum_is_the_first_zero_of_J1_prime_to_round_off():
     opt = ex.simplest_optimum()
     assert opt.phi_hat == pytest.approx(float(special.jnp_zeros(1, 1)[0]), rel=1e-15)
     assert opt.phi_hat == pytest.approx(
-        optimize.brentq(lambda z: special.jvp(1, z), 1.0, 3.0, xtol=1e-15), rel=1e-15)
+        optimize.brentq(lambda z: special.jvp(1, z), 1.0, 3.0, xtol=1e-15), rel=1e-15
+    )
     assert abs(special.jvp(1, opt.phi_hat)) < 1e-15
     assert opt.J1 == pytest.approx(0.5818652, abs=1e-7)
 
@@ -176,8 +183,10 @@ def test_actuator_clearance_against_a_dense_boundary():
     for g in (se.Zigzag(psi=0.7, phi_hat=1.2, b={1: 0.2, 3: 0.05}), se.Tumbling(xi0=0.1, eta0=-0.2)):
         tau = 2 * np.pi * np.arange(256) / 256
         x, y = g.xi(tau), g.eta(tau)
-        brute = min(float(np.min(np.hypot(a * np.cos(t) - xi, b * np.sin(t) - yi)))
-                    for xi, yi in zip(x, y, strict=True))
+        brute = min(
+            float(np.min(np.hypot(a * np.cos(t) - xi, b * np.sin(t) - yi)))
+            for xi, yi in zip(x, y, strict=True)
+        )
         r = math.sqrt(2 * robot.j / robot.m)
         gap = se.examples.actuator_clearance(robot, g, samples=256)
         assert gap == pytest.approx(brute - r, abs=1e-9)

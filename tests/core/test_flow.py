@@ -17,19 +17,31 @@ from support import GAITS, ROBOTS
 pytestmark = pytest.mark.slow  # flow fields and tracer paths at tight tolerances
 
 #: Hulls (semi-axes along xi, eta) from the circle to slender ellipses both ways.
-AXES = [(1.0, 1.0), (1.0, 0.5), (0.5, 1.0), (3.0, 1.5), (2.0, 0.2), (1.0, 0.02), (0.03, 1.5),
-        (1.0, 0.999)]
+AXES = [(1.0, 1.0), (1.0, 0.5), (0.5, 1.0), (3.0, 1.5), (2.0, 0.2), (1.0, 0.02), (0.03, 1.5), (1.0, 0.999)]
 #: Body velocities (U, V, Omega) in body axes.
-MOTIONS = [(1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (0.3, -0.7, 1.3),
-           (-2.5, 0.4, -0.6), (1e-3, 5.0, 20.0)]
+MOTIONS = [
+    (1.0, 0.0, 0.0),
+    (0.0, 1.0, 0.0),
+    (0.0, 0.0, 1.0),
+    (0.3, -0.7, 1.3),
+    (-2.5, 0.4, -0.6),
+    (1e-3, 5.0, 20.0),
+]
 
 
 def _robot(a: float, b: float, rho: float = 1000.0) -> se.Robot:
     """A robot carrying the added masses of the ellipse (a, b) in a fluid of density rho."""
     rp = rho * math.pi
-    return se.Robot(M=rp * a * b * 0.6, m=rp * a * b * 0.4, mu1=rp * b * b, mu2=rp * a * a,
-                    J_body=1.0, J_fluid=rp * (a * a - b * b) ** 2 / 8.0, j=0.1,
-                    semi_axes=(a, b))
+    return se.Robot(
+        M=rp * a * b * 0.6,
+        m=rp * a * b * 0.4,
+        mu1=rp * b * b,
+        mu2=rp * a * a,
+        J_body=1.0,
+        J_fluid=rp * (a * a - b * b) ** 2 / 8.0,
+        j=0.1,
+        semi_axes=(a, b),
+    )
 
 
 def _scale(flow) -> float:
@@ -68,10 +80,15 @@ def test_energy_and_impulse_from_the_flow_are_the_robots_added_masses(axes, moti
     T = 0.5 * (robot.mu1 * U**2 + robot.mu2 * V**2 + robot.J_fluid * Om**2)
     tol = 1e-10 * (robot.mu1 + robot.mu2 + robot.J_fluid / max(axes) ** 2) * _scale(flow) ** 2
     assert abs(flow.kinetic_energy() - T) <= tol
-    np.testing.assert_allclose(flow.impulse(), [robot.mu1 * U, robot.mu2 * V], rtol=0,
-                               atol=1e-10 * (robot.mu1 + robot.mu2) * _scale(flow))
+    np.testing.assert_allclose(
+        flow.impulse(),
+        [robot.mu1 * U, robot.mu2 * V],
+        rtol=0,
+        atol=1e-10 * (robot.mu1 + robot.mu2) * _scale(flow),
+    )
     assert abs(flow.angular_impulse() - robot.J_fluid * Om) <= (
-        1e-10 * (robot.mu2 + robot.mu1) * max(axes) * _scale(flow))
+        1e-10 * (robot.mu2 + robot.mu1) * max(axes) * _scale(flow)
+    )
 
 
 @pytest.mark.parametrize("name", list(ROBOTS))
@@ -82,8 +99,12 @@ def test_the_library_robots_energy_and_impulse(name):
         flow = se.hull_flow(robot, U, V, Om)
         T = 0.5 * (robot.mu1 * U**2 + robot.mu2 * V**2 + robot.J_fluid * Om**2)
         assert flow.kinetic_energy() == pytest.approx(T, rel=1e-10, abs=1e-12)
-        np.testing.assert_allclose(flow.impulse(), [robot.mu1 * U, robot.mu2 * V], rtol=1e-10,
-                                   atol=1e-12 * (robot.mu1 + robot.mu2) * _scale(flow))
+        np.testing.assert_allclose(
+            flow.impulse(),
+            [robot.mu1 * U, robot.mu2 * V],
+            rtol=1e-10,
+            atol=1e-12 * (robot.mu1 + robot.mu2) * _scale(flow),
+        )
         assert flow.angular_impulse() == pytest.approx(robot.J_fluid * Om, rel=1e-10, abs=1e-12)
 
 
@@ -156,8 +177,13 @@ def test_fluid_velocity_is_plus_the_gradient_of_the_potential_and_the_stream_fun
     np.testing.assert_allclose(-dpsi_xi, v, atol=1e-8)
     # harmonic: the five-point Laplacian of phi vanishes
     h = 1e-3
-    lap = (flow.potential(xi + h, eta) + flow.potential(xi - h, eta) + flow.potential(xi, eta + h)
-           + flow.potential(xi, eta - h) - 4 * flow.potential(xi, eta)) / h**2
+    lap = (
+        flow.potential(xi + h, eta)
+        + flow.potential(xi - h, eta)
+        + flow.potential(xi, eta + h)
+        + flow.potential(xi, eta - h)
+        - 4 * flow.potential(xi, eta)
+    ) / h**2
     np.testing.assert_allclose(lap, 0.0, atol=1e-5)
 
 
@@ -166,7 +192,8 @@ def test_a_translating_circle_has_the_textbook_flow_and_a_turning_circle_moves_n
     flow = se.hull_flow(robot, 2.0, 0.0, 0.0)
     r, th = 1.7, 0.4
     assert float(flow.potential(r * math.cos(th), r * math.sin(th))) == pytest.approx(
-        -2.0 * math.cos(th) / r, rel=1e-13)
+        -2.0 * math.cos(th) / r, rel=1e-13
+    )
     spin = se.hull_flow(robot, 0.0, 0.0, 5.0)
     X, Y = np.meshgrid(np.linspace(-3, 3, 31), np.linspace(-3, 3, 31))
     u, v = spin.velocity(X, Y)
@@ -220,13 +247,16 @@ def test_a_robot_given_by_masses_gets_the_ellipse_whose_added_masses_they_are():
     assert heavy.semi_axes[0] < heavy.semi_axes[1]
 
 
-@pytest.mark.parametrize(("changes", "words"), [
-    ({"mu1": 0.5, "mu2": 0.5, "J_fluid": 0.1}, "circle"),
-    ({"mu1": 0.5, "mu2": 0.5, "J_fluid": 0.0}, "radius"),
-    ({"mu1": 0.3, "mu2": 1.2, "J_fluid": 0.0}, "J_fluid=0"),
-    ({"mu1": 0.0}, "mu1=0.0"),
-    ({"semi_axes": (1.0, 0.4)}, "semi_axes"),
-])
+@pytest.mark.parametrize(
+    ("changes", "words"),
+    [
+        ({"mu1": 0.5, "mu2": 0.5, "J_fluid": 0.1}, "circle"),
+        ({"mu1": 0.5, "mu2": 0.5, "J_fluid": 0.0}, "radius"),
+        ({"mu1": 0.3, "mu2": 1.2, "J_fluid": 0.0}, "J_fluid=0"),
+        ({"mu1": 0.0}, "mu1=0.0"),
+        ({"semi_axes": (1.0, 0.4)}, "semi_axes"),
+    ],
+)
 def test_no_flow_when_no_ellipse_has_the_added_masses(changes, words):
     base = ROBOTS["design-doc"].set(**{"semi_axes": None, **changes})
     with pytest.raises(ValueError, match="no flow is drawn") as err:
@@ -268,8 +298,9 @@ def test_fluid_impulse_along_the_motion_is_minus_the_solid_centre_of_mass_moment
     want = -np.stack([Mt * tr.U + robot.m * xd, Mt * tr.V + robot.m * yd], axis=1)
     np.testing.assert_allclose(fs.impulse, want, atol=1e-9 * np.max(np.abs(want)))
     mean = np.mean(fs.impulse[:-1], axis=0)  # periodic samples: the trapezoidal rule
-    np.testing.assert_allclose(mean, -Mt * g.mean_velocity(robot, omega=2.0),
-                               atol=1e-9 * np.max(np.abs(want)))
+    np.testing.assert_allclose(
+        mean, -Mt * g.mean_velocity(robot, omega=2.0), atol=1e-9 * np.max(np.abs(want))
+    )
     u, w = kin.rotate(-tr.phi, tr.U, tr.V)
     T = 0.5 * (robot.mu1 * u**2 + robot.mu2 * w**2 + robot.J_fluid * tr.Omega**2)
     np.testing.assert_allclose(fs.energy, T, rtol=1e-10)
@@ -302,10 +333,17 @@ def _ends(steps, seeds, gait=ZIG, periods=1):
     return tp, np.stack([tp.X[-1], tp.Y[-1]], axis=1)
 
 
-@pytest.mark.parametrize("gait", [ZIG, GAITS["tumbling"],
-                                  se.Controls(xi=lambda t: 0.6 * np.cos(t), eta=lambda t: 0.3 * np.sin(2 * t),
-                                              sigma=lambda t: 0.4 * np.cos(t))],
-                         ids=["zigzag", "tumbling", "controls"])
+@pytest.mark.parametrize(
+    "gait",
+    [
+        ZIG,
+        GAITS["tumbling"],
+        se.Controls(
+            xi=lambda t: 0.6 * np.cos(t), eta=lambda t: 0.3 * np.sin(2 * t), sigma=lambda t: 0.4 * np.cos(t)
+        ),
+    ],
+    ids=["zigzag", "tumbling", "controls"],
+)
 def test_tracers_converge_in_the_step(gait):
     a, b = se.hull_of(ROBOT).semi_axes
     seeds = [[1.4 * a, 0.0], [0.0, 1.3 * b], [-1.2 * a, 1.0 * b], [2 * a, -2 * b]]
@@ -355,8 +393,7 @@ def test_tracer_seeds_are_checked():
 # ---- for the view's fluid layer ----------------------------------------------------------
 def test_body_velocity_is_the_lab_velocity_turned_into_body_axes():
     robot = se.Robot.from_ellipse(aspect=2.5)
-    tr = se.simulate(robot, se.Zigzag(psi=0.3, phi_hat=1.2, b={1: 0.5}), omega=1.3, periods=1,
-                     samples=101)
+    tr = se.simulate(robot, se.Zigzag(psi=0.3, phi_hat=1.2, b={1: 0.5}), omega=1.3, periods=1, samples=101)
     U, V, Om = se.flow.body_velocity(tr)
     back = kin.rotate(tr.phi, U, V)
     np.testing.assert_allclose(back[0], tr.U, rtol=0, atol=1e-14)

@@ -18,8 +18,7 @@ def test_XYdot1_two_forms(robot):
     np.testing.assert_allclose(X0, -r.Lambda * xi * np.cos(phi) - r.lambda1 * x, atol=1e-14)
     np.testing.assert_allclose(Y0, -r.Lambda * xi * np.sin(phi) - r.lambda1 * y, atol=1e-14)
     # eq. inertial
-    np.testing.assert_allclose(X0**2 + Y0**2, (r.lambda2 * xi) ** 2 + (r.lambda1 * eta) ** 2,
-                               rtol=1e-13)
+    np.testing.assert_allclose(X0**2 + Y0**2, (r.lambda2 * xi) ** 2 + (r.lambda1 * eta) ** 2, rtol=1e-13)
     assert np.all(X0**2 + Y0**2 < xi**2 + eta**2)
 
 

@@ -38,7 +38,8 @@ def test_level_1_is_straight_ahead_and_level_2_at_a_right_angle():
     b1, b2 = ms.level(1).course.buoys[0], ms.level(2).course.buoys[0]
     assert math.remainder(math.atan2(b1.y, b1.x) - heading, 2 * math.pi) == pytest.approx(0, abs=1e-9)
     assert math.remainder(math.atan2(b2.y, b2.x) - heading, 2 * math.pi) == pytest.approx(
-        math.pi / 2, abs=1e-9)
+        math.pi / 2, abs=1e-9
+    )
 
 
 def test_every_level_is_solved_by_the_planners_route(planned):
@@ -74,15 +75,18 @@ def test_a_turn_at_rest_turns_the_body_on_the_spot():
     assert np.max(np.hypot(tr.X, tr.Y)) < 1e-12
 
 
-@pytest.mark.parametrize("number, legs, failing", [
-    (1, [MissionLeg(periods=2, zeta_hat=0.5)], "buoy 1"),                 # too short
-    (2, [MissionLeg(periods=5, zeta_hat=0.54)], "buoy 1"),                # forgot to turn
-    (3, [MissionLeg(periods=12, zeta_hat=0.54)], "gate 2"),               # gate 1 only
-    (3, [MissionLeg(periods=12, zeta_hat=-0.54)], "gate 1"),              # backwards
-    (3, [MissionLeg(turn=45.0, periods=11, zeta_hat=0.54)], "posts"),     # into a post
-    (4, [MissionLeg(turn=33.69006752597978, periods=7, zeta_hat=0.5556075400962601)], "heading"),
-    (5, [MissionLeg(periods=6, zeta_hat=0.54)], "energy"),                # the default gait
-])
+@pytest.mark.parametrize(
+    "number, legs, failing",
+    [
+        (1, [MissionLeg(periods=2, zeta_hat=0.5)], "buoy 1"),  # too short
+        (2, [MissionLeg(periods=5, zeta_hat=0.54)], "buoy 1"),  # forgot to turn
+        (3, [MissionLeg(periods=12, zeta_hat=0.54)], "gate 2"),  # gate 1 only
+        (3, [MissionLeg(periods=12, zeta_hat=-0.54)], "gate 1"),  # backwards
+        (3, [MissionLeg(turn=45.0, periods=11, zeta_hat=0.54)], "posts"),  # into a post
+        (4, [MissionLeg(turn=33.69006752597978, periods=7, zeta_hat=0.5556075400962601)], "heading"),
+        (5, [MissionLeg(periods=6, zeta_hat=0.54)], "energy"),  # the default gait
+    ],
+)
 def test_a_route_that_misses_fails(number, legs, failing):
     v = ms.sail(ms.level(number), legs)
     assert not v.passed
@@ -108,8 +112,10 @@ def test_gates_count_only_crossings_the_way_the_arrow_points():
 def test_score_energy_is_the_rise_of_the_kinetic_energy_rebuilt_from_the_simulation():
     """T rebuilt part by part from the simulated velocities (zero momentum), not from
     kinetic_energy: its rises sum to the score's energy; finer sampling barely changes it."""
-    legs = [MissionLeg(turn=45.0, periods=2, zeta_hat=0.4), MissionLeg(periods=1, zeta_hat=-0.3,
-                                                                     phi_hat=0.6, k=5)]
+    legs = [
+        MissionLeg(turn=45.0, periods=2, zeta_hat=0.4),
+        MissionLeg(periods=1, zeta_hat=-0.3, phi_hat=0.6, k=5),
+    ]
     controls, periods = ms.route_controls(legs)
     robot = ms.mission_robot()
     n = ms.ENERGY_SAMPLES * periods + 1
@@ -118,9 +124,14 @@ def test_score_energy_is_the_rise_of_the_kinetic_energy_rebuilt_from_the_simulat
     u, w = c * tr.U + s * tr.V, -s * tr.U + c * tr.V  # body axes
     rel_x, rel_y = tr.xi_t - tr.eta * tr.Omega, tr.eta_t + tr.xi * tr.Omega
     ax, ay = tr.U + c * rel_x - s * rel_y, tr.V + s * rel_x + c * rel_y  # actuator, lab
-    T = (0.5 * robot.M * (tr.U**2 + tr.V**2) + 0.5 * robot.J_body * tr.Omega**2
-         + 0.5 * (robot.mu1 * u**2 + robot.mu2 * w**2) + 0.5 * robot.J_fluid * tr.Omega**2
-         + 0.5 * robot.m * (ax**2 + ay**2) + 0.5 * robot.j * (tr.Omega + tr.sigma) ** 2)
+    T = (
+        0.5 * robot.M * (tr.U**2 + tr.V**2)
+        + 0.5 * robot.J_body * tr.Omega**2
+        + 0.5 * (robot.mu1 * u**2 + robot.mu2 * w**2)
+        + 0.5 * robot.J_fluid * tr.Omega**2
+        + 0.5 * robot.m * (ax**2 + ay**2)
+        + 0.5 * robot.j * (tr.Omega + tr.sigma) ** 2
+    )
     d = np.diff(T)
     sc = ms.score(controls, periods)
     assert float(np.sum(d[d > 0])) == pytest.approx(sc.energy, rel=1e-9)
@@ -174,10 +185,15 @@ def test_links_round_trip_random_routes():
         for _ in range(int(rng.integers(1, 6))):
             k = int(rng.choice([3, 5, 7, 9]))
             n = int(rng.integers(0, 8))
-            legs.append(MissionLeg(turn=float(rng.uniform(-180, 180)) if n == 0 or rng.random() < .5
-                                   else 0.0, periods=n,
-                                   zeta_hat=float(rng.uniform(-1, 1) * ms.stroke_limit(k)),
-                                   phi_hat=float(rng.uniform(-3, 3)), k=k))
+            legs.append(
+                MissionLeg(
+                    turn=float(rng.uniform(-180, 180)) if n == 0 or rng.random() < 0.5 else 0.0,
+                    periods=n,
+                    zeta_hat=float(rng.uniform(-1, 1) * ms.stroke_limit(k)),
+                    phi_hat=float(rng.uniform(-3, 3)),
+                    k=k,
+                )
+            )
         number = int(rng.integers(1, 6))
         buoy = (float(rng.uniform(1.5, 3)), float(rng.uniform(-3, 3))) if number in (1, 2, 5) else None
         text = ms.to_link(number, legs, buoy)
@@ -192,31 +208,34 @@ def test_a_link_can_move_the_buoy_of_a_one_buoy_level():
     assert link.buoy == (0.0, -2.5)
 
 
-@pytest.mark.parametrize("text, words", [
-    ("6", "level 6 does not exist"),
-    ("0", "level 0 does not exist"),
-    ("two", "'two'"),
-    ("", "''"),
-    ("1/tnan", "'nan'"),
-    ("1/n5,znan", "'nan'"),
-    ("1/n5,zinf", "'inf'"),
-    ("1/n5,z1e999", "'1e999'"),
-    ("1/n5,z0.9", "outside the hull"),
-    ("1/n5,z0.5,n3", "repeated"),
-    ("1/q3", "unknown field 'q3'"),
-    ("1/", "unknown field ''"),
-    ("1/t200", "200"),
-    ("1/n2.5,z0.5", "'2.5'"),
-    ("1/n5,z0.5,k4", "k must be an odd integer"),
-    ("1/t0", "do nothing"),
-    ("1,x0.3,y0.1", "inside the hull"),
-    ("1,x100,y0", "farther than"),
-    ("1,x2", "needs both x and y"),
-    ("3,x2,y2", "no single buoy"),
-    ("1/" + "/".join(["n100,z0.5"] * 4), "400 periods"),
-    ("1/" + "/".join(["t10"] * 21), "21 legs"),
-    ("1/t1" + "0" * 1200, "characters long"),
-])
+@pytest.mark.parametrize(
+    "text, words",
+    [
+        ("6", "level 6 does not exist"),
+        ("0", "level 0 does not exist"),
+        ("two", "'two'"),
+        ("", "''"),
+        ("1/tnan", "'nan'"),
+        ("1/n5,znan", "'nan'"),
+        ("1/n5,zinf", "'inf'"),
+        ("1/n5,z1e999", "'1e999'"),
+        ("1/n5,z0.9", "outside the hull"),
+        ("1/n5,z0.5,n3", "repeated"),
+        ("1/q3", "unknown field 'q3'"),
+        ("1/", "unknown field ''"),
+        ("1/t200", "200"),
+        ("1/n2.5,z0.5", "'2.5'"),
+        ("1/n5,z0.5,k4", "k must be an odd integer"),
+        ("1/t0", "do nothing"),
+        ("1,x0.3,y0.1", "inside the hull"),
+        ("1,x100,y0", "farther than"),
+        ("1,x2", "needs both x and y"),
+        ("3,x2,y2", "no single buoy"),
+        ("1/" + "/".join(["n100,z0.5"] * 4), "400 periods"),
+        ("1/" + "/".join(["t10"] * 21), "21 legs"),
+        ("1/t1" + "0" * 1200, "characters long"),
+    ],
+)
 def test_bad_links_are_refused_with_the_parameter_and_the_value(text, words):
     with pytest.raises(ValueError) as e:
         ms.parse_link(text)
@@ -226,10 +245,14 @@ def test_bad_links_are_refused_with_the_parameter_and_the_value(text, words):
 
 
 def test_bad_legs_name_the_field():
-    for kw, name in ((dict(turn=math.nan), "turn"), (dict(periods=-1), "periods"),
-                     (dict(periods=3, zeta_hat=0.0), "zeta_hat"), (dict(periods=1, phi_hat=4.0),
-                                                                     "phi_hat"),
-                     (dict(periods=1, k=11), "k"), (dict(periods=True), "periods")):
+    for kw, name in (
+        (dict(turn=math.nan), "turn"),
+        (dict(periods=-1), "periods"),
+        (dict(periods=3, zeta_hat=0.0), "zeta_hat"),
+        (dict(periods=1, phi_hat=4.0), "phi_hat"),
+        (dict(periods=1, k=11), "k"),
+        (dict(periods=True), "periods"),
+    ):
         with pytest.raises(ValueError, match=name):
             MissionLeg(**kw)
     with pytest.raises(ValueError, match="legs"):
@@ -250,7 +273,7 @@ def test_the_homework_mission_is_judged_by_sailing_it():
         good = list(ms.planned_legs(ms.planner_route(ms.level(4))))
         assert len(good) <= 3 and homework.check("hw3.q10", good).correct
         assert homework.check("hw3.q10", ms.to_link(4, good)).correct
-        assert homework.check("hw3.q10", good[:-1]).status == "direction"   # no last turn
+        assert homework.check("hw3.q10", good[:-1]).status == "direction"  # no last turn
         assert homework.check("hw3.q10", [MissionLeg(periods=3, zeta_hat=0.5)]).status == "wrong"
         assert homework.check("hw3.q10", [MissionLeg(turn=10.0)] * 4).status == "constraint"
         for bad in ("1/n5,z0.5", "4/n5,znan", 3.0, [1, 2], []):

@@ -29,8 +29,9 @@ def _numerical_optimum(phi_hat, terms, starts=6, seed=1):
     best = None
     for _ in range(starts):
         c0 = rng.normal(size=2 * terms)
-        res = optimize.minimize(_ratio_of, c0, args=(phi_hat, terms), method="BFGS",
-                                options={"gtol": 1e-12, "maxiter": 5000})
+        res = optimize.minimize(
+            _ratio_of, c0, args=(phi_hat, terms), method="BFGS", options={"gtol": 1e-12, "maxiter": 5000}
+        )
         if best is None or res.fun < best.fun:
             best = res
     return best
@@ -44,8 +45,9 @@ def test_closed_form_matches_numerical_optimiser(phi_hat, terms):
     assert g.energy_ratio() == pytest.approx(res.fun, rel=1e-8, abs=1e-10)
     assert g.energy_ratio() <= res.fun * (1 + 1e-12)  # nothing found is better
     c = res.x / np.linalg.norm(res.x)
-    mine = np.array([g.a.get(n, 0.0) for n in range(1, terms + 1)]
-                    + [g.b.get(n, 0.0) for n in range(1, terms + 1)])
+    mine = np.array(
+        [g.a.get(n, 0.0) for n in range(1, terms + 1)] + [g.b.get(n, 0.0) for n in range(1, terms + 1)]
+    )
     sign = np.sign(c @ mine)
     np.testing.assert_allclose(sign * c, mine, atol=1e-4)
 
@@ -138,8 +140,9 @@ def test_most_efficient_against_simulation():
     g = se.Zigzag.most_efficient(psi=0.3, phi_hat=optimal.best_phi_hat(6)[0], terms=6)
     tr = se.simulate(robot, g, omega=2.0, periods=1, samples=2049)
     assert tr.energy_ratio() == pytest.approx(g.energy_ratio(), rel=1e-8)
-    np.testing.assert_allclose(tr.mean_velocity(), g.mean_velocity(robot, 2.0),
-                               atol=1e-10 * abs(robot.Lambda) * 2.0)
+    np.testing.assert_allclose(
+        tr.mean_velocity(), g.mean_velocity(robot, 2.0), atol=1e-10 * abs(robot.Lambda) * 2.0
+    )
 
 
 def test_one_term_is_the_simplest_gait():
@@ -149,14 +152,17 @@ def test_one_term_is_the_simplest_gait():
     assert g.b == {1: -1.0}
 
 
-@pytest.mark.parametrize("kwargs, match", [
-    ({"phi_hat": 0.0}, "phi_hat must be non-zero"),
-    ({"phi_hat": float("nan")}, "phi_hat must be finite, got nan"),
-    ({"phi_hat": 1.0, "terms": 0}, "terms must be a positive integer, got 0"),
-    ({"phi_hat": 1.0, "terms": 65}, "terms must be at most 64, got 65"),
-    ({"phi_hat": 1.0, "terms": 2.5}, "terms must be a positive integer, got 2.5"),
-    ({"phi_hat": float(special.jn_zeros(1, 1)[0]), "terms": 1}, "no zigzag with harmonics"),
-])
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        ({"phi_hat": 0.0}, "phi_hat must be non-zero"),
+        ({"phi_hat": float("nan")}, "phi_hat must be finite, got nan"),
+        ({"phi_hat": 1.0, "terms": 0}, "terms must be a positive integer, got 0"),
+        ({"phi_hat": 1.0, "terms": 65}, "terms must be at most 64, got 65"),
+        ({"phi_hat": 1.0, "terms": 2.5}, "terms must be a positive integer, got 2.5"),
+        ({"phi_hat": float(special.jn_zeros(1, 1)[0]), "terms": 1}, "no zigzag with harmonics"),
+    ],
+)
 def test_bad_input(kwargs, match):
     with pytest.raises(ValueError, match=match):
         se.Zigzag.most_efficient(psi=0.0, **kwargs)

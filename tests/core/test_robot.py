@@ -14,8 +14,7 @@ def test_derived_quantities_match_definitions(robot):
     assert r.lambda1 == pytest.approx(r.m / (r.m + M1), rel=1e-15)
     assert r.lambda2 == pytest.approx(r.m / (r.m + M2), rel=1e-15)
     # eq. Lambda, second form
-    assert r.Lambda == pytest.approx(r.m * (r.mu1 - r.mu2) / ((r.m + M1) * (r.m + M2)),
-                                     rel=1e-13, abs=1e-16)
+    assert r.Lambda == pytest.approx(r.m * (r.mu1 - r.mu2) / ((r.m + M1) * (r.m + M2)), rel=1e-13, abs=1e-16)
     # eq. Lambda: delta_i = m M_i / (m + M_i)
     assert r.delta1 == pytest.approx(r.m * M1 / (r.m + M1), rel=1e-15)
     assert r.delta2 == pytest.approx(r.m * M2 / (r.m + M2), rel=1e-15)

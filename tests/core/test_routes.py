@@ -30,8 +30,9 @@ def _random_case(seed: int):
     rng = np.random.default_rng(seed)
     if seed % 2:
         aspect = rng.choice([rng.uniform(0.4, 0.85), rng.uniform(1.2, 3.0)])
-        robot = se.Robot.from_ellipse(mass_ratio=rng.uniform(0.2, 2.0), aspect=aspect,
-                                      alpha=rng.uniform(0.5, 2.0))
+        robot = se.Robot.from_ellipse(
+            mass_ratio=rng.uniform(0.2, 2.0), aspect=aspect, alpha=rng.uniform(0.5, 2.0)
+        )
     else:
         l1, l2 = rng.uniform(0.05, 0.45, size=2)
         if abs(l1 - l2) < 0.03:
@@ -39,9 +40,13 @@ def _random_case(seed: int):
         robot = se.Robot.from_lambdas(l1, l2)
     size = min(robot.semi_axes)
     pts = rng.uniform(-4 * size, 4 * size, size=(int(rng.integers(1, 5)), 2))
-    kwargs = dict(omega=float(rng.choice([1.0, 2 * np.pi, 0.37])), tolerance=1e-3 * size,
-                  psi=float(rng.uniform(-np.pi, np.pi)), phi_hat=float(rng.uniform(0.5, 2.2)),
-                  k=int(rng.choice([3, 5, 7])))
+    kwargs = dict(
+        omega=float(rng.choice([1.0, 2 * np.pi, 0.37])),
+        tolerance=1e-3 * size,
+        psi=float(rng.uniform(-np.pi, np.pi)),
+        phi_hat=float(rng.uniform(0.5, 2.2)),
+        k=int(rng.choice([3, 5, 7])),
+    )
     return robot, pts, kwargs
 
 
@@ -52,8 +57,9 @@ CASES = list(range(8))
 def case(request):
     robot, pts, kw = _random_case(request.param)
     route = se.plan_route(robot, pts, **kw)
-    tr = se.simulate(robot, route.controls, route.omega, periods=route.periods,
-                     samples=SAMPLES * route.periods + 1)
+    tr = se.simulate(
+        robot, route.controls, route.omega, periods=route.periods, samples=SAMPLES * route.periods + 1
+    )
     return robot, pts, kw, route, tr
 
 
@@ -67,7 +73,8 @@ def test_the_route_is_one_controls_gait_that_simulate_integrates(case):
     assert route.controls.phi0 == 0.0 and tr.X[0] == 0.0 and tr.Y[0] == 0.0
     assert route.periods == sum(leg.periods for leg in route.legs)
     assert [leg.start_period for leg in route.legs] == list(
-        np.cumsum([0] + [leg.periods for leg in route.legs])[:-1])
+        np.cumsum([0] + [leg.periods for leg in route.legs])[:-1]
+    )
     assert tr.duration == pytest.approx(route.time, rel=1e-14)
     same = route.trajectory(samples=tr.t.size)
     assert np.array_equal(same.X, tr.X) and np.array_equal(same.phi, tr.phi)
@@ -122,8 +129,11 @@ def test_momentum_and_angular_momentum_are_zero_along_every_route(case):
     p_scale = robot.m * np.max(np.hypot(tr.xi_t, tr.eta_t))
     # as in test_conservation, plus the moment of that momentum about the lab origin
     # (L is taken about the origin; the saucer travels several body lengths from it)
-    l_scale = (robot.J * np.max(np.abs(tr.Omega)) + robot.j * np.max(np.abs(tr.sigma))
-               + np.max(np.hypot(tr.X, tr.Y)) * p_scale)
+    l_scale = (
+        robot.J * np.max(np.abs(tr.Omega))
+        + robot.j * np.max(np.abs(tr.sigma))
+        + np.max(np.hypot(tr.X, tr.Y)) * p_scale
+    )
     for leg in route.legs:
         sl = _leg_slice(leg)
         t = tr.t[sl]
@@ -132,8 +142,7 @@ def test_momentum_and_angular_momentum_are_zero_along_every_route(case):
         Om = derivative_of_samples(t, tr.phi[sl])
         args = (tr.xi[sl], tr.eta[sl], tr.xi_t[sl], tr.eta_t[sl], Om)
         P = kin.total_momentum(robot, tr.phi[sl], U, V, *args)
-        L = kin.total_angular_momentum(robot, tr.X[sl], tr.Y[sl], tr.phi[sl], U, V, *args,
-                                       tr.sigma[sl])
+        L = kin.total_angular_momentum(robot, tr.X[sl], tr.Y[sl], tr.phi[sl], U, V, *args, tr.sigma[sl])
         assert np.max(np.hypot(*P)) / p_scale < 1e-10, leg.kind
         assert np.max(np.abs(L)) / l_scale < 1e-10, leg.kind
 
@@ -142,14 +151,16 @@ def test_the_check_sees_a_broken_route():
     """The conservation check can fail: a body angle off by 1e-6 rad breaks momentum."""
     robot, pts, kw = _random_case(0)
     route = se.plan_route(robot, pts, **kw)
-    tr = se.simulate(robot, route.controls, route.omega, periods=route.periods,
-                     samples=SAMPLES * route.periods + 1)
+    tr = se.simulate(
+        robot, route.controls, route.omega, periods=route.periods, samples=SAMPLES * route.periods + 1
+    )
     leg = next(leg for leg in route.legs if leg.kind == "straight")
     sl = _leg_slice(leg)
     U = derivative_of_samples(tr.t[sl], tr.X[sl])
     V = derivative_of_samples(tr.t[sl], tr.Y[sl])
-    P = kin.total_momentum(robot, tr.phi[sl] + 1e-6, U, V, tr.xi[sl], tr.eta[sl], tr.xi_t[sl],
-                           tr.eta_t[sl], tr.Omega[sl])
+    P = kin.total_momentum(
+        robot, tr.phi[sl] + 1e-6, U, V, tr.xi[sl], tr.eta[sl], tr.xi_t[sl], tr.eta_t[sl], tr.Omega[sl]
+    )
     assert np.max(np.hypot(*P)) / (robot.m * np.max(np.hypot(tr.xi_t, tr.eta_t))) > 1e-8
 
 
@@ -248,16 +259,22 @@ def test_the_routes_time_and_energy_are_what_the_simulation_gives(case):
     E = route.energy
     total = sum(integrals.values()) / route.time
     assert E.total == pytest.approx(total, rel=1e-7)
-    for name in ("body_rotation", "fluid_added_mass", "fluid_added_inertia",
-                 "actuator_translation", "actuator_spin"):
-        assert getattr(E, name) == pytest.approx(integrals[name] / route.time, rel=1e-7,
-                                                 abs=1e-9 * E.total)
+    for name in (
+        "body_rotation",
+        "fluid_added_mass",
+        "fluid_added_inertia",
+        "actuator_translation",
+        "actuator_spin",
+    ):
+        assert getattr(E, name) == pytest.approx(integrals[name] / route.time, rel=1e-7, abs=1e-9 * E.total)
     Vbar = np.array([tr.X[-1], tr.Y[-1]]) / route.time
     assert np.allclose(E.mean_velocity, Vbar, atol=1e-10 * np.hypot(*pts[-1]) / route.time + 1e-300)
-    assert E.body_translation_mean == pytest.approx(0.5 * robot.M * float(Vbar @ Vbar), rel=1e-8,
-                                                    abs=1e-12 * E.total)
+    assert E.body_translation_mean == pytest.approx(
+        0.5 * robot.M * float(Vbar @ Vbar), rel=1e-8, abs=1e-12 * E.total
+    )
     assert E.body_translation_mean + E.body_translation_oscillating == pytest.approx(
-        integrals["body_translation"] / route.time, rel=1e-7, abs=1e-9 * E.total)
+        integrals["body_translation"] / route.time, rel=1e-7, abs=1e-9 * E.total
+    )
 
 
 def test_a_route_run_backwards_returns_to_the_origin(case):
@@ -292,8 +309,11 @@ def test_joins_fall_on_panel_boundaries_whatever_the_round_off():
     put the join inside one and cost the integrator thousands of panels and digits."""
     robot = se.examples.default_robot()
     r = math.sqrt(2 * robot.j / robot.m)
-    per_period = (routes.hull_stroke_limit(robot.semi_axes, 0.0, r) / routes._stroke_shape(3)
-                  * float(np.hypot(*routes._unit_displacement(robot, 0.0, 1.2, 3))))
+    per_period = (
+        routes.hull_stroke_limit(robot.semi_axes, 0.0, r)
+        / routes._stroke_shape(3)
+        * float(np.hypot(*routes._unit_displacement(robot, 0.0, 1.2, 3)))
+    )
     D = 11.5 * per_period
     route = se.plan_route(robot, [(D * math.cos(0.3), D * math.sin(0.3))])
     assert route.periods == 13 and [leg.periods for leg in route.legs] == [1, 12]
@@ -334,23 +354,28 @@ def test_more_stroke_means_fewer_periods_and_the_limit_is_the_hull():
     assert half.periods > full.periods
 
 
-@pytest.mark.parametrize(("kwargs", "match"), [
-    ({"waypoints": []}, r"waypoints must hold at least one"),
-    ({"waypoints": [(1.0, float("nan"))]}, r"waypoints\[0\] must be finite, got \(1\.0, nan\)"),
-    ({"waypoints": [(1.0, 2.0), (float("inf"), 0.0)]}, r"waypoints\[1\] must be finite"),
-    ({"waypoints": [(1.0, 2.0, 3.0)]}, r"waypoints must be a list of \(X, Y\) points"),
-    ({"waypoints": "north"}, r"waypoints must be a list of \(X, Y\) points, got 'north'"),
-    ({"tolerance": 0.0}, r"tolerance must be positive, got 0\.0"),
-    ({"tolerance": -1}, r"tolerance must be positive, got -1"),
-    ({"tolerance": float("nan")}, r"tolerance must be finite, got nan"),
-    ({"omega": 0}, r"omega must be positive, got 0"),
-    ({"k": 4}, r"k must be an odd integer >= 3, got 4"),
-    ({"heading": float("nan")}, r"heading must be finite"),
-    ({"phi_hat": 0.0}, r"phi_hat = 0\.0 gives the smooth start no mean velocity"),
-    ({"max_stroke": 5.0}, r"max_stroke = 5\.0 takes the actuator's disc .* outside the hull"),
-    ({"waypoints": [(1e6, 0.0)]},
-     r"waypoints\[0\] = \(1e\+06, 0\) cannot be reached within 10000 periods"),
-])
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"waypoints": []}, r"waypoints must hold at least one"),
+        ({"waypoints": [(1.0, float("nan"))]}, r"waypoints\[0\] must be finite, got \(1\.0, nan\)"),
+        ({"waypoints": [(1.0, 2.0), (float("inf"), 0.0)]}, r"waypoints\[1\] must be finite"),
+        ({"waypoints": [(1.0, 2.0, 3.0)]}, r"waypoints must be a list of \(X, Y\) points"),
+        ({"waypoints": "north"}, r"waypoints must be a list of \(X, Y\) points, got 'north'"),
+        ({"tolerance": 0.0}, r"tolerance must be positive, got 0\.0"),
+        ({"tolerance": -1}, r"tolerance must be positive, got -1"),
+        ({"tolerance": float("nan")}, r"tolerance must be finite, got nan"),
+        ({"omega": 0}, r"omega must be positive, got 0"),
+        ({"k": 4}, r"k must be an odd integer >= 3, got 4"),
+        ({"heading": float("nan")}, r"heading must be finite"),
+        ({"phi_hat": 0.0}, r"phi_hat = 0\.0 gives the smooth start no mean velocity"),
+        ({"max_stroke": 5.0}, r"max_stroke = 5\.0 takes the actuator's disc .* outside the hull"),
+        (
+            {"waypoints": [(1e6, 0.0)]},
+            r"waypoints\[0\] = \(1e\+06, 0\) cannot be reached within 10000 periods",
+        ),
+    ],
+)
 def test_bad_input_is_named(kwargs, match):
     robot = se.Robot.from_ellipse(mass_ratio=0.5, aspect=2.0)
     args = {"waypoints": [(2.0, -1.0)], **kwargs}

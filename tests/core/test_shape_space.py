@@ -18,8 +18,9 @@ pytestmark = pytest.mark.slow  # loop integrals checked against simulations
 
 RAIL_GAITS = {k: g for k, g in GAITS.items() if not isinstance(g, se.Tumbling)}
 RAIL_GAITS |= {
-    "zigzag-six-terms": se.Zigzag(psi=2.2, phi_hat=1.9, a={2: 0.3, 4: -0.2, 6: 0.05},
-                                  b={1: 0.8, 3: 0.3, 5: -0.1}),
+    "zigzag-six-terms": se.Zigzag(
+        psi=2.2, phi_hat=1.9, a={2: 0.3, 4: -0.2, 6: 0.05}, b={1: 0.8, 3: 0.3, 5: -0.1}
+    ),
     "zigzag-big-angle": se.Zigzag(psi=0.1, phi_hat=5.5, a={2: 0.2, 3: 0.1}, b={1: 0.3, 7: 0.2}),
 }
 TOL = 1e-10
@@ -49,8 +50,9 @@ def test_line_area_closed_form_and_simulation_agree(robot, gait):
 def test_displacement_per_period_does_not_depend_on_omega(omega):
     robot, gait = ROBOTS["design-doc"], RAIL_GAITS["zigzag-rich"]
     tr = se.simulate(robot, gait, omega=omega, periods=1, samples=33)
-    np.testing.assert_allclose([tr.X[-1], tr.Y[-1]], se.displacement_line_integral(robot, gait),
-                               rtol=0, atol=1e-12)
+    np.testing.assert_allclose(
+        [tr.X[-1], tr.Y[-1]], se.displacement_line_integral(robot, gait), rtol=0, atol=1e-12
+    )
 
 
 @pytest.mark.parametrize("base", [(0.0, 0.0), (0.7, -0.3), (-2.0, 1.5)])
@@ -95,7 +97,8 @@ def test_winding_number_signs_and_the_area_sign():
     assert se.winding_number(loop.phi, loop.zeta, 1.5, 0.0) == 0
     assert se.enclosed_area(g) == pytest.approx(math.pi, rel=1e-14)
     assert se.enclosed_area(se.Zigzag(psi=0.0, phi_hat=1.0, b={1: -1.0})) == pytest.approx(
-        -math.pi, rel=1e-14)
+        -math.pi, rel=1e-14
+    )
     # figure eight: two lobes of opposite orientation
     tau = np.linspace(0, 2 * np.pi, 801)[:-1]
     w = se.winding_number(np.sin(tau), np.sin(2 * tau), [0.5, -0.5], [0.2, 0.2])
@@ -131,8 +134,12 @@ def test_shear_terms_add_no_area_and_no_displacement():
     which keeps every integral of a function of phi over the region."""
     robot = ROBOTS["heavy-actuator"]
     base = se.Zigzag(psi=0.9, phi_hat=1.6, a={2: 0.3, 4: 0.1}, b={1: 0.7, 3: -0.2})
-    sheared = se.Zigzag(psi=0.9, phi_hat=1.6, a={1: 0.4, 2: 0.3, 3: -0.3, 4: 0.1, 5: 0.2},
-                        b={1: 0.7, 2: 0.25, 3: -0.2, 4: -0.15})
+    sheared = se.Zigzag(
+        psi=0.9,
+        phi_hat=1.6,
+        a={1: 0.4, 2: 0.3, 3: -0.3, 4: 0.1, 5: 0.2},
+        b={1: 0.7, 2: 0.25, 3: -0.2, 4: -0.15},
+    )
     lb, ls = se.shape_loop(base), se.shape_loop(sheared)
     assert np.max(np.abs(lb.zeta - ls.zeta)) > 0.1  # a different loop...
     assert se.enclosed_area(sheared) == pytest.approx(se.enclosed_area(base), rel=1e-13)
@@ -148,9 +155,12 @@ def test_shear_terms_add_no_area_and_no_displacement():
 
 
 def _scaled(gait, eps):
-    return se.Zigzag(psi=gait.psi, phi_hat=eps * gait.phi_hat,
-                     a={n: eps * c for n, c in gait.a.items()},
-                     b={n: eps * c for n, c in gait.b.items()})
+    return se.Zigzag(
+        psi=gait.psi,
+        phi_hat=eps * gait.phi_hat,
+        a={n: eps * c for n, c in gait.a.items()},
+        b={n: eps * c for n, c in gait.b.items()},
+    )
 
 
 @pytest.mark.parametrize("with_even_cosines", [False, True])
@@ -195,8 +205,7 @@ def test_printed_UV_sign_gives_a_loop_integral_that_disagrees_with_simulation():
     tau = 2 * np.pi * np.arange(256) / 256
     zt = g.zeta_tau(tau)
     d = g.psi - g.phi(tau)
-    printed = 2 * np.pi * robot.Lambda * np.array([np.mean(np.cos(d) * zt),
-                                                   np.mean(np.sin(d) * zt)])
+    printed = 2 * np.pi * robot.Lambda * np.array([np.mean(np.cos(d) * zt), np.mean(np.sin(d) * zt)])
     tr = se.simulate(robot, g, omega=1.0, periods=1, samples=17)
     sim = np.array([tr.X[-1], tr.Y[-1]])
     assert np.max(np.abs(printed - sim)) > 1e-2
@@ -222,20 +231,27 @@ def test_tumbling_and_controls_have_no_loop(fn):
 
 
 def test_tumbling_refused_by_displacement_functions():
-    for fn in (se.displacement_line_integral, se.displacement_area_integral,
-               se.area_law_displacement, se.shape_space_field):
+    for fn in (
+        se.displacement_line_integral,
+        se.displacement_area_integral,
+        se.area_law_displacement,
+        se.shape_space_field,
+    ):
         with pytest.raises(ValueError, match="phi = -tau winds"):
             fn(ROBOTS["lambdas"], GAITS["tumbling"])
 
 
-@pytest.mark.parametrize("kwargs, match", [
-    ({"n_phi": 1}, "n_phi must be between 2 and 1024, got 1"),
-    ({"n_zeta": 5000}, "n_zeta must be between 2 and 1024, got 5000"),
-    ({"n_phi": 2.5}, "n_phi must be a positive integer, got 2.5"),
-    ({"margin": -0.1}, "margin must be non-negative, got -0.1"),
-    ({"margin": 3}, "margin must be at most 1, got 3"),
-    ({"samples": 2}, "samples must be between 3 and 100000, got 2"),
-])
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        ({"n_phi": 1}, "n_phi must be between 2 and 1024, got 1"),
+        ({"n_zeta": 5000}, "n_zeta must be between 2 and 1024, got 5000"),
+        ({"n_phi": 2.5}, "n_phi must be a positive integer, got 2.5"),
+        ({"margin": -0.1}, "margin must be non-negative, got -0.1"),
+        ({"margin": 3}, "margin must be at most 1, got 3"),
+        ({"samples": 2}, "samples must be between 3 and 100000, got 2"),
+    ],
+)
 def test_bad_field_arguments(kwargs, match):
     with pytest.raises(ValueError, match=match):
         se.shape_space_field(ROBOTS["lambdas"], RAIL_GAITS["zigzag-design"], **kwargs)
@@ -282,15 +298,19 @@ def test_winding_numbers_grid_points_and_angle_sum_agree(seed):
 @pytest.mark.parametrize("name", ["zigzag-design", "smooth-k3", "tumbling", "controls"])
 def test_displacement_per_period_for_every_gait_family(name):
     robot, omega = ROBOTS["design-doc"], 1.4
-    gait = (se.Controls(xi=lambda t: 0.3 * np.cos(t), eta=lambda t: 0.2 * np.sin(2 * t),
-                        sigma=lambda t: 0.4 * np.cos(t)) if name == "controls" else GAITS[name])
+    gait = (
+        se.Controls(
+            xi=lambda t: 0.3 * np.cos(t), eta=lambda t: 0.2 * np.sin(2 * t), sigma=lambda t: 0.4 * np.cos(t)
+        )
+        if name == "controls"
+        else GAITS[name]
+    )
     d = se.displacement_per_period(robot, gait, omega)
     tr = se.simulate(robot, gait, omega=omega, periods=1, samples=33, method="ivp")
     np.testing.assert_allclose(d, [tr.X[-1], tr.Y[-1]], rtol=0, atol=1e-9)
     assert np.hypot(*d) > 1e-4
     if name == "tumbling":
-        np.testing.assert_allclose(d, 2 * np.pi * robot.Lambda * np.array([gait.eta0, gait.xi0]),
-                                   atol=1e-15)
+        np.testing.assert_allclose(d, 2 * np.pi * robot.Lambda * np.array([gait.eta0, gait.xi0]), atol=1e-15)
     with pytest.raises(ValueError, match="omega must be positive"):
         se.displacement_per_period(robot, gait, 0.0)
 

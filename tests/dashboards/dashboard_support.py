@@ -30,8 +30,7 @@ def check_against_core(d: Dashboard) -> None:
     gait = s.build_gait()
     v = gait.mean_velocity(robot, s.omega)
     assert float(readout(d, "saucer-mean-speed")) == pytest.approx(np.hypot(*v), rel=1e-5)
-    np.testing.assert_allclose(numbers(readout(d, "saucer-mean-velocity")), v, rtol=1e-5,
-                               atol=1e-12)
+    np.testing.assert_allclose(numbers(readout(d, "saucer-mean-velocity")), v, rtol=1e-5, atol=1e-12)
     er = gait.energy_ratio(robot)
     shown = readout(d, "saucer-energy-ratio")
     if math.isfinite(er):

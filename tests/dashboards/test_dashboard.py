@@ -18,15 +18,27 @@ def test_defaults(dash):
     assert dash.message.value == ""
 
 
-@pytest.mark.parametrize("name,value", [("phi_hat", 1.2), ("psi", -0.7), ("lambda1", 0.4),
-                                        ("lambda2", 0.05), ("omega", 3.0), ("b1", 0.4),
-                                        ("a2", 0.8), ("b3", -0.5)])
+@pytest.mark.parametrize(
+    "name,value",
+    [
+        ("phi_hat", 1.2),
+        ("psi", -0.7),
+        ("lambda1", 0.4),
+        ("lambda2", 0.05),
+        ("omega", 3.0),
+        ("b1", 0.4),
+        ("a2", 0.8),
+        ("b3", -0.5),
+    ],
+)
 def test_slider_changes_readouts(dash, name, value):
     dash.controls[name].slider.value = value
-    assert getattr(dash.state, name[0])[int(name[1]) - 1] == value if len(name) == 2 else \
-        getattr(dash.state, name) == value
+    assert (
+        getattr(dash.state, name[0])[int(name[1]) - 1] == value
+        if len(name) == 2
+        else getattr(dash.state, name) == value
+    )
     check_against_core(dash)
-
 
 
 def test_all_zero_fourier_coefficients_message(dash):
@@ -43,8 +55,9 @@ def test_each_preset(dash, name):
     assert dash.state.preset == name
     check_against_core(dash)
     p = se.examples.presets()[name]
-    np.testing.assert_allclose(dash.summary.mean_velocity, p.gait.mean_velocity(p.robot, p.omega),
-                               rtol=1e-9, atol=1e-15)
+    np.testing.assert_allclose(
+        dash.summary.mean_velocity, p.gait.mean_velocity(p.robot, p.omega), rtol=1e-9, atol=1e-15
+    )
     assert p.title.split(":")[0] in dash.caption.value
 
 
@@ -78,7 +91,6 @@ def test_bad_query_shows_message():
     check_against_core(d)
 
 
-
 def test_plots_panel_opens_on_request():
     d = Dashboard()
     assert d.charts_box.children == (d.charts_toggle,) and not d.charts_view.packed()[1]
@@ -102,18 +114,20 @@ def test_a_session_with_every_panel_open_imports_neither_matplotlib_nor_scipy_so
     import subprocess
     import sys
 
-    code = ("import sys\n"
-            "from saucer_edu.dashboards import Dashboard\n"
-            "d = Dashboard()\n"
-            "d.charts_toggle.value = True  # every panel open: drawn in the browser\n"
-            "d.apply_most_efficient()\n"
-            "for p in ('ex1-sine', 'ex3-smooth', 'tumbling', 'ex6-engineering'):\n"
-            "    d.apply_preset(p)\n"
-            "d.set(phi_hat=1.2, psi=0.4)\n"
-            "heavy = sorted({'.'.join(m.split('.')[:2]) for m in sys.modules\n"
-            "                if m.split('.')[0] == 'matplotlib'\n"
-            "                or m.startswith(('scipy.integrate', 'scipy.optimize'))})\n"
-            "print(heavy)\n")
+    code = (
+        "import sys\n"
+        "from saucer_edu.dashboards import Dashboard\n"
+        "d = Dashboard()\n"
+        "d.charts_toggle.value = True  # every panel open: drawn in the browser\n"
+        "d.apply_most_efficient()\n"
+        "for p in ('ex1-sine', 'ex3-smooth', 'tumbling', 'ex6-engineering'):\n"
+        "    d.apply_preset(p)\n"
+        "d.set(phi_hat=1.2, psi=0.4)\n"
+        "heavy = sorted({'.'.join(m.split('.')[:2]) for m in sys.modules\n"
+        "                if m.split('.')[0] == 'matplotlib'\n"
+        "                or m.startswith(('scipy.integrate', 'scipy.optimize'))})\n"
+        "print(heavy)\n"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "[]", out.stdout
@@ -125,9 +139,16 @@ def test_projector_mode(dash):
     check_against_core(dash)
 
 
-@pytest.mark.parametrize("widget,msg", [("gait_mode", {"index": 99}), ("robot_mode", {"index": -5}),
-                                        ("units", {"index": "SI"}), ("k", {"index": 1.5}),
-                                        ("projector", {"value": [1]})])
+@pytest.mark.parametrize(
+    "widget,msg",
+    [
+        ("gait_mode", {"index": 99}),
+        ("robot_mode", {"index": -5}),
+        ("units", {"index": "SI"}),
+        ("k", {"index": 1.5}),
+        ("projector", {"value": [1]}),
+    ],
+)
 def test_forged_choices_are_refused(dash, widget, msg):
     before = dash.state
     w = getattr(dash, widget)
@@ -136,8 +157,6 @@ def test_forged_choices_are_refused(dash, widget, msg):
     assert dash.state == before
     dash.controls["phi_hat"].slider.value = 1.3  # keeps working
     assert dash.state.phi_hat == 1.3
-
-
 
 
 def test_updates_are_synchronous_outside_a_kernel_even_with_a_running_loop():
@@ -186,8 +205,9 @@ def test_query_string_of_a_preheated_kernel_comes_over_voilas_query_socket(monke
 
     async def handler(ws):
         seen.append(ws.request.path)
-        await ws.send(json.dumps({"QUERY_STRING": "preset=ex3-smooth&phi_hat=1.2",
-                                  "SERVER_NAME": "localhost"}))
+        await ws.send(
+            json.dumps({"QUERY_STRING": "preset=ex3-smooth&phi_hat=1.2", "SERVER_NAME": "localhost"})
+        )
 
     async def main():
         async with serve(handler, "127.0.0.1", 0) as server:
@@ -200,12 +220,19 @@ def test_query_string_of_a_preheated_kernel_comes_over_voilas_query_socket(monke
     t = threading.Thread(target=asyncio.run, args=(main(),), daemon=True)
     t.start()
     assert ready.wait(10)
-    env = {"VOILA_PREHEAT": "True", "VOILA_APP_IP": "127.0.0.1", "VOILA_APP_PORT": str(port[0]),
-           "VOILA_SERVER_URL": "/base/", "VOILA_KERNEL_ID": "abc-123"}
+    env = {
+        "VOILA_PREHEAT": "True",
+        "VOILA_APP_IP": "127.0.0.1",
+        "VOILA_APP_PORT": str(port[0]),
+        "VOILA_SERVER_URL": "/base/",
+        "VOILA_KERNEL_ID": "abc-123",
+    }
     for k, v in env.items():
         monkeypatch.setenv(k, v)
-    code = ("import sys, os; from saucer_edu.serving.kernel import page_query_string as query_string; "
-            "print(query_string(), os.environ['SERVER_NAME'], 'voila' in sys.modules)")
+    code = (
+        "import sys, os; from saucer_edu.serving.kernel import page_query_string as query_string; "
+        "print(query_string(), os.environ['SERVER_NAME'], 'voila' in sys.modules)"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     t.join(10)
     assert out.returncode == 0, out.stderr
@@ -260,7 +287,6 @@ def test_readouts_are_sent_to_the_live_region_and_the_strip(dash):
     assert any(x.startswith("energy ratio") for x in labels)
 
 
-
 def test_drag_control_is_off_by_default_and_shows_the_speed_per_period(dash):
     """Beyond the paper: the drag sliders (0 = ideal fluid) and the readout they bring."""
     assert dash.controls["drag_xi"].slider.value == 0.0 and dash.controls["drag_eta"].value == 0.0
@@ -271,7 +297,7 @@ def test_drag_control_is_off_by_default_and_shows_the_speed_per_period(dash):
     dash.controls["drag_xi"].slider.value = 0.05
     dash.controls["drag_eta"].slider.value = 0.2
     assert (dash.state.drag_xi, dash.state.drag_eta) == (0.05, 0.2)
-    check_against_core(dash)                           # the ideal-fluid readouts are unchanged
+    check_against_core(dash)  # the ideal-fluid readouts are unchanged
     s = dash.state
     robot, gait = s.build_robot()[0], s.build_gait()
     drag = se.LinearDrag(0.05, 0.2)
@@ -282,7 +308,7 @@ def test_drag_control_is_off_by_default_and_shows_the_speed_per_period(dash):
     assert "drag_xi=0.05" in dash.readouts.value and "drag_eta=0.2" in dash.readouts.value  # link
     dash.charts_toggle.value = True
     assert "drag" in dash.charts_view.charts()
-    typed(dash.controls["drag_eta"], "-1")             # refused with a message, app still working
+    typed(dash.controls["drag_eta"], "-1")  # refused with a message, app still working
     assert "drag c_η" in dash.message.value and dash.state.drag_eta == 0.2
     dash.set(drag_xi=0.0, drag_eta=0.0)
     assert "saucer-drag-speed" not in dash.readouts.value
@@ -311,6 +337,8 @@ def test_no_ellipse_no_flow_and_a_sentence_saying_why():
     assert d.view.fields == list(FIELDS)
     text = d.view.flow_hull["text"]
     assert "semi_axes" not in d.view.flow_hull
-    assert text == ("No flow is drawn: mu1=0.3 and mu2=1.2 differ, so the hull is not a circle, "
-                    "but J_fluid=0 belongs to a circle: no ellipse has these added masses.")
+    assert text == (
+        "No flow is drawn: mu1=0.3 and mu2=1.2 differ, so the hull is not a circle, "
+        "but J_fluid=0 belongs to a circle: no ellipse has these added masses."
+    )
     assert d.view.n_samples > 0  # the app keeps working

@@ -105,8 +105,7 @@ def test_path_png_says_and_shows_the_same_number_of_periods():
     s = d.summary
     fig = ex.path_figure(s)
     X = fig.axes[0].lines[0].get_xdata()
-    path = se.core.exact_trajectory(s.robot, s.gait, s.state.omega, periods=ex.PNG_PERIODS,
-                                    samples=len(X))
+    path = se.core.exact_trajectory(s.robot, s.gait, s.state.omega, periods=ex.PNG_PERIODS, samples=len(X))
     np.testing.assert_allclose(X, path.X)
     dx = X[-1] - X[0]
     one = shape_space.displacement_per_period(s.robot, s.gait, s.state.omega)[0]

@@ -14,8 +14,14 @@ from saucer_edu import state as st
 from saucer_edu.core import energy, shape_space
 from saucer_edu.dashboards import Dashboard
 
-QUERIES = ["", "psi=0.7&phi_hat=2.4&b1=0.6&a2=0.3&b3=0.2", "preset=ex3-smooth",
-           "preset=ex6-engineering", "gait=tumbling&xi0=0.3&eta0=-0.2", "preset=ex4-small-angle"]
+QUERIES = [
+    "",
+    "psi=0.7&phi_hat=2.4&b1=0.6&a2=0.3&b3=0.2",
+    "preset=ex3-smooth",
+    "preset=ex6-engineering",
+    "gait=tumbling&xi0=0.3&eta0=-0.2",
+    "preset=ex4-small-angle",
+]
 
 
 def readout(d: Dashboard, cls: str) -> str:
@@ -46,8 +52,9 @@ def test_readouts_equal_the_library(query):
     cot = energy.energy_budget(robot, gait, s.omega).kinetic_energy_ratio
     assert float(readout(d, "cost-of-transport")) == pytest.approx(cot, rel=1e-4)
     # one period's displacement is the mean velocity times the period (the view's arrow)
-    np.testing.assert_allclose(disp, gait.mean_velocity(robot, s.omega) * 2 * np.pi / s.omega,
-                               rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(
+        disp, gait.mean_velocity(robot, s.omega) * 2 * np.pi / s.omega, rtol=1e-9, atol=1e-12
+    )
 
 
 def test_readout_without_mean_motion_says_infinite():
@@ -73,11 +80,11 @@ def test_shape_panel_sends_the_library_loop_and_region(query):
     assert arr.size == 2 * n + nx * ny + 2 * nx
     loop = shape_space.shape_loop(gait, n)
     np.testing.assert_array_equal(arr[:n], loop.phi)
-    np.testing.assert_array_equal(arr[n:2 * n], loop.zeta)
+    np.testing.assert_array_equal(arr[n : 2 * n], loop.zeta)
     region = shape_space.shape_space_field(robot, gait, n_phi=nx, n_zeta=ny, samples=n)
-    w = arr[2 * n:2 * n + nx * ny].reshape(ny, nx)
+    w = arr[2 * n : 2 * n + nx * ny].reshape(ny, nx)
     np.testing.assert_array_equal(w, region.winding)
-    np.testing.assert_array_equal(arr[2 * n + nx * ny:].reshape(2, nx), region.field)
+    np.testing.assert_array_equal(arr[2 * n + nx * ny :].reshape(2, nx), region.field)
     # what the shaded region integrates to is the displacement, to the grid's resolution
     approx = (w[None] * region.field[:, None, :]).sum(axis=(1, 2)) * region.cell_area
     assert np.hypot(*(approx - disp)) < 0.06 * np.hypot(*disp)
@@ -100,15 +107,15 @@ def test_charts_are_the_library_numbers(query):
         np.testing.assert_allclose(c["path"]["series"][0]["x"], path.X, rtol=1e-12, atol=1e-14)
         assert c["path"]["title"].endswith(f"over {st.PATH_PERIODS} periods")
     tau = c["sigma"]["series"][0]["x"]
-    np.testing.assert_allclose(c["sigma"]["series"][0]["y"], gait.sigma(robot, tau, s.omega),
-                               rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(
+        c["sigma"]["series"][0]["y"], gait.sigma(robot, tau, s.omega), rtol=1e-12, atol=1e-12
+    )
     v = gait.mean_velocity(robot, s.omega)
     mean2, osc2 = c["energy-split"]["series"][0]["y"]
     assert mean2 == pytest.approx(float(v @ v), rel=1e-6)
     assert osc2 / mean2 == pytest.approx(gait.energy_ratio(robot), rel=1e-6)
     b = energy.energy_budget(robot, gait, s.omega)
-    np.testing.assert_allclose(c["energy-budget"]["series"][0]["y"], list(b.parts().values()),
-                               rtol=1e-12)
+    np.testing.assert_allclose(c["energy-budget"]["series"][0]["y"], list(b.parts().values()), rtol=1e-12)
     assert c["energy-budget"]["categories"] == list(energy.ENERGY_PARTS.values())
     for chart in c.values():  # every axis says what it is, with a unit or "(dimensionless)"
         for label in (chart["xlabel"], chart["ylabel"]):
@@ -153,6 +160,7 @@ def test_a_chart_that_cannot_be_drawn_leaves_the_rest_of_the_app_working(monkeyp
     speed = f"{d.summary.speed:.6g}"
     assert speed in d.view.announce and speed in d.readouts.value  # the view and readouts moved on
     assert d.charts_view.data == before  # the last good charts stay
+
     def crash(charts):
         raise ZeroDivisionError("float division by zero")
 
@@ -172,8 +180,6 @@ def test_most_efficient_for_phi_hat_zero_is_a_message():
     assert "phi_hat must be non-zero" in d.message.value and d.state == before
 
 
-
-
 def test_the_browser_can_change_nothing_in_the_panels():
     """The guard's allow-list: the charts and the view's shape-space data are the kernel's."""
     from widget_support import from_browser
@@ -188,7 +194,6 @@ def test_the_browser_can_change_nothing_in_the_panels():
     assert "not allowed" in d.message.value or "may not" in d.message.value, d.message.value
 
 
-
 def test_every_picture_of_a_change_travels_in_one_message_of_its_widget(monkeypatch):
     """With every panel open, a slider move sends the trajectory and the shape-space panel in
     the view's one message, then the charts in the charts widget's one message (each widget
@@ -200,8 +205,11 @@ def test_every_picture_of_a_change_travels_in_one_message_of_its_widget(monkeypa
     d = Dashboard(plots=True)
     sent: list[tuple[W.Widget, dict]] = []
     orig = W.Widget._send
-    monkeypatch.setattr(W.Widget, "_send", lambda self, msg, buffers=None: (
-        sent.append((self, msg)), orig(self, msg, buffers))[1])
+    monkeypatch.setattr(
+        W.Widget,
+        "_send",
+        lambda self, msg, buffers=None: (sent.append((self, msg)), orig(self, msg, buffers))[1],
+    )
     from_browser(d.controls["phi_hat"].slider, {"value": 1.3})
     assert d.state.phi_hat == 1.3
 
@@ -221,5 +229,3 @@ def test_every_picture_of_a_change_travels_in_one_message_of_its_widget(monkeypa
     from_browser(d.controls["phi_hat"].slider, {"value": 1.4})
     assert [m for w, m in sent if w is d.view]
     assert not [m for w, m in sent if w is d.charts_view]
-
-

@@ -30,8 +30,14 @@ def test_a_slider_move_costs_no_message_for_its_box_and_typing_is_answered(dash,
     c = dash.controls["phi_hat"]
     sent: list[dict] = []
     orig = W.Widget._send
-    monkeypatch.setattr(W.Widget, "_send", lambda self, msg, buffers=None: (
-        sent.append(msg) if self is c.slider else None, orig(self, msg, buffers))[1])
+    monkeypatch.setattr(
+        W.Widget,
+        "_send",
+        lambda self, msg, buffers=None: (
+            sent.append(msg) if self is c.slider else None,
+            orig(self, msg, buffers),
+        )[1],
+    )
     from_browser(c.slider, {"value": 1.3, "text": "1.3"})  # as the browser sends a move
     assert dash.state.phi_hat == 1.3 and c.text == "1.3" and sent == []
     from_browser(c.slider, {"value": 1.35})  # a client that sends no text: none is needed
@@ -65,9 +71,16 @@ def test_a_slider_move_costs_no_message_for_its_box_and_typing_is_answered(dash,
     assert d.state.M == 100 and m.slider.value == m.slider.max < 100 and m.text == "100"
 
 
-@pytest.mark.parametrize("text,needle", [("abc", "not a number"), ("nan", "finite"),
-                                         ("1e400", "finite"), ("99", "between"),
-                                         ("x" * 10_000, "too long")])
+@pytest.mark.parametrize(
+    "text,needle",
+    [
+        ("abc", "not a number"),
+        ("nan", "finite"),
+        ("1e400", "finite"),
+        ("99", "between"),
+        ("x" * 10_000, "too long"),
+    ],
+)
 def test_bad_text_shows_message_and_keeps_state(dash, text, needle):
     before = dash.state
     typed(dash.controls["phi_hat"], text)

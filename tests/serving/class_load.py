@@ -49,8 +49,9 @@ def phi_hat_values(n: int, seed: int) -> list[float]:
     return out
 
 
-async def one_change(s: WidgetSession, slider: str, readouts: str, value: float,
-                     want: dict[str, str], timeout: float) -> tuple[float, str]:
+async def one_change(
+    s: WidgetSession, slider: str, readouts: str, value: float, want: dict[str, str], timeout: float
+) -> tuple[float, str]:
     """Move the slider ``slider`` of session ``s`` to ``value`` and wait for the readouts
     (model ``readouts``) it causes.
 
@@ -62,11 +63,20 @@ async def one_change(s: WidgetSession, slider: str, readouts: str, value: float,
     t = time.monotonic()
     await s.update(slider, {"value": value})
     m = await s.wait_for(
-        lambda m: m.msg_type == "comm_msg" and m.content.get("comm_id") == readouts
-        and "value" in m.content.get("data", {}).get("state", {}), timeout, since=n)
+        lambda m: (
+            m.msg_type == "comm_msg"
+            and m.content.get("comm_id") == readouts
+            and "value" in m.content.get("data", {}).get("state", {})
+        ),
+        timeout,
+        since=n,
+    )
     got = parse_readouts(m.content["data"]["state"]["value"])
-    bad = [f"{k}: {got.get(k)!r} != {want.get(k)!r}" for k in CHECKED
-           if got.get(k) != want.get(k)] if want else []  # {}: nothing to compare with
+    bad = (
+        [f"{k}: {got.get(k)!r} != {want.get(k)!r}" for k in CHECKED if got.get(k) != want.get(k)]
+        if want
+        else []
+    )  # {}: nothing to compare with
     return 1000 * (m.t - t), (f"φ̂={value}: " + "; ".join(bad)) if bad else ""
 
 
@@ -103,22 +113,36 @@ class LoadResult:
         lat = self.latencies_ms
         starts = [s.start_s for s in self.sessions if s.kernel_id]
         return {
-            "sessions": len(self.sessions), "started": self.started,
-            "changes": len(lat), "wrong": sum(len(s.wrong) for s in self.sessions),
+            "sessions": len(self.sessions),
+            "started": self.started,
+            "changes": len(lat),
+            "wrong": sum(len(s.wrong) for s in self.sessions),
             "errors": sum(len(s.errors) for s in self.sessions),
             "tracebacks": sum(len(s.tracebacks) for s in self.sessions),
-            "p50_ms": percentile(lat, 50), "p90_ms": percentile(lat, 90),
-            "p99_ms": percentile(lat, 99), "max_ms": max(lat) if lat else float("nan"),
+            "p50_ms": percentile(lat, 50),
+            "p90_ms": percentile(lat, 90),
+            "p99_ms": percentile(lat, 99),
+            "max_ms": max(lat) if lat else float("nan"),
             "mean_ms": statistics.fmean(lat) if lat else float("nan"),
-            "start_p50_s": percentile(starts, 50), "start_max_s": max(starts) if starts else float("nan"),
+            "start_p50_s": percentile(starts, 50),
+            "start_max_s": max(starts) if starts else float("nan"),
             "start_rate_per_s": self.started / self.start_wall_s if self.start_wall_s > 0 else float("nan"),
             "wall_s": self.wall_s,
         }
 
 
-async def _session(i: int, url: str, values: list[float], expected: dict[float, dict[str, str]],
-                   pause_s: float, ready: asyncio.Event | None, t_ready: list[float],
-                   timeout: float, close: bool, keep: list[WidgetSession] | None) -> SessionResult:
+async def _session(
+    i: int,
+    url: str,
+    values: list[float],
+    expected: dict[float, dict[str, str]],
+    pause_s: float,
+    ready: asyncio.Event | None,
+    t_ready: list[float],
+    timeout: float,
+    close: bool,
+    keep: list[WidgetSession] | None,
+) -> SessionResult:
     r = SessionResult(i)
     rng = random.Random(1000 + i)
     t0 = time.monotonic()
@@ -157,10 +181,19 @@ async def _session(i: int, url: str, values: list[float], expected: dict[float, 
     return r
 
 
-async def run_load(url: str, sessions: int = 20, changes: int = 50, pause_s: float = 0.0,
-                   together: bool = True, timeout: float = 60.0, close: bool = True,
-                   keep: list[WidgetSession] | None = None, seed: int = 0, check: bool = True,
-                   on_ready: Callable[[], None] | None = None) -> LoadResult:
+async def run_load(
+    url: str,
+    sessions: int = 20,
+    changes: int = 50,
+    pause_s: float = 0.0,
+    together: bool = True,
+    timeout: float = 60.0,
+    close: bool = True,
+    keep: list[WidgetSession] | None = None,
+    seed: int = 0,
+    check: bool = True,
+    on_ready: Callable[[], None] | None = None,
+) -> LoadResult:
     """Open ``sessions`` app sessions at once, each making ``changes`` φ̂ changes.
 
     ``pause_s`` is the mean pause between a readout and the next change (0: drag without
@@ -175,8 +208,12 @@ async def run_load(url: str, sessions: int = 20, changes: int = 50, pause_s: flo
     ready = asyncio.Event() if together else None
     t_ready: list[float] = []
     t0 = time.monotonic()
-    tasks = [asyncio.ensure_future(_session(i, url, plans[i], expected, pause_s, ready, t_ready,
-                                            timeout, close, keep)) for i in range(sessions)]
+    tasks = [
+        asyncio.ensure_future(
+            _session(i, url, plans[i], expected, pause_s, ready, t_ready, timeout, close, keep)
+        )
+        for i in range(sessions)
+    ]
     if ready is not None:
         while len(t_ready) + sum(t.done() for t in tasks) < sessions:
             await asyncio.sleep(0.05)

@@ -74,7 +74,7 @@ class Server:
                 for arg in p.cmdline():
                     name = os.path.basename(arg)
                     if name.startswith("kernel-") and name.endswith(".json"):
-                        out[name[len("kernel-"):-len(".json")]] = p
+                        out[name[len("kernel-") : -len(".json")]] = p
         return out
 
     def wait_kernels(self, pred, timeout: float = 30.0) -> int:
@@ -161,8 +161,9 @@ def type_phi_hat(page, value: float) -> str:
     box.fill(str(value))
     box.press("Enter")
     want = expected_readouts(phi_hat=value)["mean-speed"]
-    page.wait_for_function(f"document.querySelector('.saucer-mean-speed').textContent === '{want}'",
-                           timeout=30_000)
+    page.wait_for_function(
+        f"document.querySelector('.saucer-mean-speed').textContent === '{want}'", timeout=30_000
+    )
     return want
 
 
@@ -186,7 +187,6 @@ def faulty_server():
         yield server
 
 
-
 @pytest.fixture
 def context(browser):
     """A fresh browser context whose requests to anything but 127.0.0.1 fail.
@@ -196,9 +196,10 @@ def context(browser):
     No request interception (``route``): an intercepted request waits for this process to
     let it through, and the page's unload beacon (which gives a closed tab's kernel back)
     was lost when its page closed before that, on a loaded machine."""
-    ctx = browser.new_context(viewport={"width": 1200, "height": 900},
-                              proxy={"server": f"http://127.0.0.1:{free_port()}",
-                                     "bypass": "127.0.0.1"})
+    ctx = browser.new_context(
+        viewport={"width": 1200, "height": 900},
+        proxy={"server": f"http://127.0.0.1:{free_port()}", "bypass": "127.0.0.1"},
+    )
     ctx.set_default_timeout(60_000)
     yield ctx
     ctx.close()

@@ -30,8 +30,12 @@ from conftest import run, serve
 @pytest.fixture(scope="module")
 def server():
     """A server of its own: an attack that works must not break the other modules' server."""
-    with serve("apps/saucer.ipynb", "--CappedKernelManager.unconnected_timeout=20",
-               "--SaucerVoila.header_timeout=5", name="exposure") as s:
+    with serve(
+        "apps/saucer.ipynb",
+        "--CappedKernelManager.unconnected_timeout=20",
+        "--SaucerVoila.header_timeout=5",
+        name="exposure",
+    ) as s:
         yield s
 
 
@@ -62,8 +66,15 @@ async def _good_session(server, timeout: float = 90.0) -> None:
         want = expected_readouts(phi_hat=1.3)
         n = s.count
         await s.update(s.find("saucer-phi_hat"), {"value": 1.3})
-        await s.wait_for(lambda m: m.msg_type == "comm_msg" and m.content.get("comm_id") == readouts
-                         and "value" in m.content["data"].get("state", {}), 30, since=n)
+        await s.wait_for(
+            lambda m: (
+                m.msg_type == "comm_msg"
+                and m.content.get("comm_id") == readouts
+                and "value" in m.content["data"].get("state", {})
+            ),
+            30,
+            since=n,
+        )
         assert s.readouts()["mean-speed"] == want["mean-speed"]
         assert not s.tracebacks()
     finally:
@@ -75,8 +86,10 @@ def _pool_kernel_waiting(server) -> bool:
     preheated kernel waiting at ``voila/query/<its id>`` for a page)."""
     for p in server.kernels().values():
         with contextlib.suppress(psutil.Error):
-            if any(c.raddr and c.raddr.port == server.port and c.status == psutil.CONN_ESTABLISHED
-                   for c in p.net_connections("tcp")):
+            if any(
+                c.raddr and c.raddr.port == server.port and c.status == psutil.CONN_ESTABLISHED
+                for c in p.net_connections("tcp")
+            ):
                 return True
     return False
 
@@ -118,6 +131,7 @@ def test_two_sockets_to_a_made_up_query_id_do_not_hang_the_next_page(server):
 def test_query_route_accepts_no_second_waiter_for_a_pool_kernel(server):
     """Only the pool kernel itself waits at its id: a second socket to a live kernel's id
     (a student's kernel, whose info is delivered) is refused."""
+
     async def go():
         s = await WidgetSession.open(server.url)
         try:
@@ -142,6 +156,7 @@ def test_many_websockets_to_ones_own_kernel_close_the_oldest(server):
     """Each kernel websocket holds four ZMQ sockets: 260 of them (100 under systemd's soft
     limit) exhausted the server's file descriptors and every new student's websocket got 500.
     Opening more than two to one kernel closes the oldest."""
+
     async def go():
         s = await WidgetSession.open(server.url)
         extra = []
@@ -166,22 +181,35 @@ def test_many_websockets_to_ones_own_kernel_close_the_oldest(server):
 
 
 # ------------------------------------------------------------------ 3. comm_open from the page
-WIDGET_STATE = {"_model_name": "IntSliderModel", "_model_module": "@jupyter-widgets/controls",
-                "_model_module_version": "2.0.0", "_view_name": "IntSliderView",
-                "_view_module": "@jupyter-widgets/controls", "_view_module_version": "2.0.0",
-                "_dom_classes": ["made-by-the-page"], "value": 3}
+WIDGET_STATE = {
+    "_model_name": "IntSliderModel",
+    "_model_module": "@jupyter-widgets/controls",
+    "_model_module_version": "2.0.0",
+    "_view_name": "IntSliderView",
+    "_view_module": "@jupyter-widgets/controls",
+    "_view_module_version": "2.0.0",
+    "_dom_classes": ["made-by-the-page"],
+    "value": 3,
+}
 
 
 def test_the_page_cannot_create_widget_models_or_close_the_apps(server):
     """``comm_open`` of ``jupyter.widget`` from the page made the kernel build any widget asked
     for (100k sliders: +448 MiB); ``comm_close`` of an app model switched that control off."""
+
     async def go():
         s = await WidgetSession.open(server.url)
         try:
             for _ in range(3):
-                await s.send("comm_open", {"comm_id": uuid.uuid4().hex, "target_name": "jupyter.widget",
-                                           "data": {"state": WIDGET_STATE, "buffer_paths": []}},
-                             metadata={"version": "2.1.0"})
+                await s.send(
+                    "comm_open",
+                    {
+                        "comm_id": uuid.uuid4().hex,
+                        "target_name": "jupyter.widget",
+                        "data": {"state": WIDGET_STATE, "buffer_paths": []},
+                    },
+                    metadata={"version": "2.1.0"},
+                )
             await s.send("comm_close", {"comm_id": s.find("saucer-phi_hat"), "data": {}})
             await s.ping()
             await s.request_states()
@@ -191,8 +219,15 @@ def test_the_page_cannot_create_widget_models_or_close_the_apps(server):
             n = s.count
             await s.update(s.find("saucer-phi_hat"), {"value": 1.7})
             try:
-                await s.wait_for(lambda m: m.msg_type == "comm_msg" and m.content.get("comm_id") == readouts
-                                 and "value" in m.content["data"].get("state", {}), 20, since=n)
+                await s.wait_for(
+                    lambda m: (
+                        m.msg_type == "comm_msg"
+                        and m.content.get("comm_id") == readouts
+                        and "value" in m.content["data"].get("state", {})
+                    ),
+                    20,
+                    since=n,
+                )
             except TimeoutError:
                 pass
             return len(made), s.readouts()["mean-speed"] == want, s.tracebacks()
@@ -208,6 +243,7 @@ def test_the_page_cannot_create_widget_models_or_close_the_apps(server):
 def test_each_kernel_has_a_memory_limit(server):
     """A kernel's address space is limited (``LeanKernelManager.memory_limit``): whatever a page
     makes it allocate, it cannot take the server's memory."""
+
     def limits() -> list[str]:
         out = []
         for p in server.kernels().values():
@@ -216,8 +252,11 @@ def test_each_kernel_has_a_memory_limit(server):
         return out
 
     # the limit is set once the kernel's imports are done, before it runs anything
-    _wait(lambda: limits() and all(x.isdigit() for x in limits()), 120,
-          f"a kernel without an address-space limit: {limits()}")
+    _wait(
+        lambda: limits() and all(x.isdigit() for x in limits()),
+        120,
+        f"a kernel without an address-space limit: {limits()}",
+    )
     assert all(int(x) == 1024 * 2**20 for x in limits()), limits()
 
 
@@ -225,6 +264,7 @@ def test_each_kernel_has_a_memory_limit(server):
 def test_a_foreign_pages_img_tag_gets_no_kernel(server):
     """``<img src=app>`` on a page of another origin started a kernel per tag, each held until
     the unconnected timeout: forty tags filled the cap for every student."""
+
     def get(headers):
         req = urllib.request.Request(server.url, headers=headers)
         try:
@@ -235,15 +275,19 @@ def test_a_foreign_pages_img_tag_gets_no_kernel(server):
 
     before = server.log_text().count("Using pre-heated kernel")
     foreign = {"Sec-Fetch-Dest": "image", "Sec-Fetch-Mode": "no-cors", "Sec-Fetch-Site": "cross-site"}
-    results = [get(foreign), get({**foreign, "Sec-Fetch-Dest": "script"}),
-               get({**foreign, "Sec-Fetch-Dest": "empty", "Sec-Fetch-Mode": "cors"})]
+    results = [
+        get(foreign),
+        get({**foreign, "Sec-Fetch-Dest": "script"}),
+        get({**foreign, "Sec-Fetch-Dest": "empty", "Sec-Fetch-Mode": "cors"}),
+    ]
     taken = server.log_text().count("Using pre-heated kernel") - before
     assert [code for code, _ in results] == [403, 403, 403], [(c, b[:80]) for c, b in results]
     assert not any(kernel_id_from_page(body) for _, body in results)
     assert taken == 0, f"{taken} kernels were taken for a foreign page's sub-resources"
     # a link from another site (a course page) still opens the app
-    code, body = get({"Sec-Fetch-Dest": "document", "Sec-Fetch-Mode": "navigate",
-                      "Sec-Fetch-Site": "cross-site"})
+    code, body = get(
+        {"Sec-Fetch-Dest": "document", "Sec-Fetch-Mode": "navigate", "Sec-Fetch-Site": "cross-site"}
+    )
     assert code == 200 and kernel_id_from_page(body)
 
 
@@ -293,14 +337,16 @@ def test_a_connection_that_sends_its_headers_slowly_is_closed(server):
 def test_what_a_page_sends_cannot_flood_the_server_log(server):
     """10k bad ``comm_open`` added 6.9 MB to the server log: what a browser can make the server
     (or a kernel) log is rate-limited."""
+
     async def go():
         s = await WidgetSession.open(server.url)
         try:
             size0 = server.log.stat().st_size
             for i in range(3000):
-                await s.send("comm_open", {"comm_id": uuid.uuid4().hex,
-                                           "target_name": f"no.such.target{i % 7}",
-                                           "data": {}})
+                await s.send(
+                    "comm_open",
+                    {"comm_id": uuid.uuid4().hex, "target_name": f"no.such.target{i % 7}", "data": {}},
+                )
                 if i % 3 == 0:
                     await s.send_raw(struct.pack("<Q", 2**40) + b"\0" * 32)
             await s.ping(60)
@@ -318,15 +364,19 @@ def test_what_a_page_sends_cannot_flood_the_server_log(server):
 #: a well-formed XSRF token (Tornado's version 2: mask, masked token, time) nobody was given
 MADE_UP_XSRF = f"2|00000000|{'ab' * 16}|{int(time.time())}"
 
+
 def test_a_kernel_id_alone_does_not_reach_the_kernel(server):
     """The kernel id worked like a password: no cookie was needed for the websocket or
     ``GET api/kernels/<id>``, and a shutdown with a made-up ``_xsrf`` cookie equal to the form
     field returned 204. Each kernel is tied to its page's session cookie."""
+
     async def fetch(url, method="GET", headers=None, body=None):
         client = AsyncHTTPClient(force_instance=True)
         try:
-            r = await client.fetch(HTTPRequest(url, method=method, headers=headers or {}, body=body,
-                                               request_timeout=30), raise_error=False)
+            r = await client.fetch(
+                HTTPRequest(url, method=method, headers=headers or {}, body=body, request_timeout=30),
+                raise_error=False,
+            )
             return r.code
         finally:
             client.close()
@@ -337,19 +387,25 @@ def test_a_kernel_id_alone_does_not_reach_the_kernel(server):
         try:
             out = {
                 "ws, no cookie": await _handshake_status(_channels_url(server, a.kernel_id)),
-                "ws, another page's cookie": await _handshake_status(_channels_url(server, a.kernel_id),
-                                                                     b.headers),
-                "ws, its page's cookie": await _handshake_status(_channels_url(server, a.kernel_id),
-                                                                 a.headers),
+                "ws, another page's cookie": await _handshake_status(
+                    _channels_url(server, a.kernel_id), b.headers
+                ),
+                "ws, its page's cookie": await _handshake_status(
+                    _channels_url(server, a.kernel_id), a.headers
+                ),
                 "GET, no cookie": await fetch(f"{server.url}api/kernels/{a.kernel_id}"),
-                "GET, its page's cookie": await fetch(f"{server.url}api/kernels/{a.kernel_id}",
-                                                      headers=a.headers),
+                "GET, its page's cookie": await fetch(
+                    f"{server.url}api/kernels/{a.kernel_id}", headers=a.headers
+                ),
                 "shutdown, made-up xsrf": await fetch(
-                    f"{server.url}voila/api/shutdown/{a.kernel_id}", "POST",
+                    f"{server.url}voila/api/shutdown/{a.kernel_id}",
+                    "POST",
                     {"Cookie": f"_xsrf={MADE_UP_XSRF}", "Content-Type": "application/x-www-form-urlencoded"},
-                    urllib.parse.urlencode({"_xsrf": MADE_UP_XSRF})),
+                    urllib.parse.urlencode({"_xsrf": MADE_UP_XSRF}),
+                ),
                 "DELETE, another page's cookie": await fetch(
-                    f"{server.url}api/kernels/{a.kernel_id}", "DELETE", b.headers),
+                    f"{server.url}api/kernels/{a.kernel_id}", "DELETE", b.headers
+                ),
             }
             alive = a.kernel_id in server.kernels()
             await a.ping()
@@ -359,9 +415,15 @@ def test_a_kernel_id_alone_does_not_reach_the_kernel(server):
             await b.close()
 
     out, alive = run(go(), 180)
-    want = {"ws, no cookie": 404, "ws, another page's cookie": 404, "ws, its page's cookie": 101,
-            "GET, no cookie": 404, "GET, its page's cookie": 200, "shutdown, made-up xsrf": 404,
-            "DELETE, another page's cookie": 404}
+    want = {
+        "ws, no cookie": 404,
+        "ws, another page's cookie": 404,
+        "ws, its page's cookie": 101,
+        "GET, no cookie": 404,
+        "GET, its page's cookie": 200,
+        "shutdown, made-up xsrf": 404,
+        "DELETE, another page's cookie": 404,
+    }
     assert out == want
     assert alive
 

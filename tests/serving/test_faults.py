@@ -32,7 +32,6 @@ def _open_app(context, url):
     return page
 
 
-
 # --------------------------------------------------------------------------- killed kernel
 @pytest.mark.browser
 def test_killed_kernel_gives_a_clear_message_and_a_reload_gives_a_working_app(app_server, context):
@@ -59,6 +58,7 @@ def test_killed_kernel_gives_a_clear_message_and_a_reload_gives_a_working_app(ap
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL], ids=["SIGTERM", "SIGKILL"])
 def test_stopping_voila_leaves_no_kernel_processes(sig):
     with serve("apps/saucer.ipynb", name=f"restart-{sig.name}") as server:
+
         async def open_two():
             return [await WidgetSession.open(server.url), await WidgetSession.open(server.url)]
 
@@ -73,6 +73,7 @@ def test_stopping_voila_leaves_no_kernel_processes(sig):
         assert not alive(kernels), f"kernels left after {sig.name}: {alive(kernels)}"
     # and a new server works
     with serve("apps/saucer.ipynb", name=f"restarted-{sig.name}") as server:
+
         async def works():
             s = await WidgetSession.open(server.url)
             try:
@@ -102,10 +103,15 @@ def test_a_raising_callback_shows_a_short_message_and_the_session_goes_on(faulty
                 await send()
                 # the message is shown on the kernel loop's next turn: wait for the message
                 # area's next text (not for a time; a change may clear it first)
-                await s.wait_for(lambda m: m.msg_type == "comm_msg"
-                                 and m.content.get("comm_id") == box  # noqa: B023 - awaited here
-                                 and bool(m.content.get("data", {}).get("state", {}).get("value")),
-                                 30, since=n)
+                await s.wait_for(
+                    lambda m: (
+                        m.msg_type == "comm_msg"
+                        and m.content.get("comm_id") == box  # noqa: B023 - awaited here
+                        and bool(m.content.get("data", {}).get("state", {}).get("value"))
+                    ),
+                    30,
+                    since=n,
+                )
                 seen.append((what, s.message()))
             want = expected_readouts(phi_hat=0.9)["mean-speed"]
             await s.update(s.find("saucer-phi_hat"), {"value": 0.9})
@@ -129,6 +135,7 @@ def test_a_session_that_asks_for_too_much_memory_is_told_so_and_nobody_else_noti
     4 GiB asked for here): the allocation fails in that kernel alone, whose page says the
     session ran out of memory and which goes on answering; its memory did not grow; another
     student's session on the same server works throughout."""
+
     async def go():
         s = await WidgetSession.open(faulty_server.url)
         other = await WidgetSession.open(faulty_server.url)
@@ -137,8 +144,15 @@ def test_a_session_that_asks_for_too_much_memory_is_told_so_and_nobody_else_noti
             before = kernel.memory_info().rss
             n, box = s.count, s.find("saucer-message")
             await s.custom(s.find("saucer-test-hog"), {"event": "click"})
-            await s.wait_for(lambda m: m.msg_type == "comm_msg" and m.content.get("comm_id") == box
-                             and bool(m.content.get("data", {}).get("state", {}).get("value")), 60, since=n)
+            await s.wait_for(
+                lambda m: (
+                    m.msg_type == "comm_msg"
+                    and m.content.get("comm_id") == box
+                    and bool(m.content.get("data", {}).get("state", {}).get("value"))
+                ),
+                60,
+                since=n,
+            )
             message = s.message()
             grown = kernel.memory_info().rss - before
             want = {}
@@ -146,8 +160,9 @@ def test_a_session_that_asks_for_too_much_memory_is_told_so_and_nobody_else_noti
                 want[session.kernel_id] = expected_readouts(phi_hat=value)["mean-speed"]
                 await session.update(session.find("saucer-phi_hat"), {"value": value})
             for session in (s, other):
-                await session.wait_for(lambda m, x=session: x.readouts().get("mean-speed")
-                                       == want[x.kernel_id], 60)
+                await session.wait_for(
+                    lambda m, x=session: x.readouts().get("mean-speed") == want[x.kernel_id], 60
+                )
             return message, grown, s.tracebacks() + other.tracebacks(), kernel.is_running()
         finally:
             await s.close()
@@ -171,8 +186,13 @@ def test_a_failing_cell_shows_no_traceback_in_the_page():
 
 # --------------------------------------------------------------------------- cap
 def test_a_full_server_answers_with_a_server_full_page_and_frees_places():
-    with serve("apps/saucer.ipynb", "--CappedKernelManager.max_kernels=2",
-               "--CappedKernelManager.full_wait=1", name="full") as server:
+    with serve(
+        "apps/saucer.ipynb",
+        "--CappedKernelManager.max_kernels=2",
+        "--CappedKernelManager.full_wait=1",
+        name="full",
+    ) as server:
+
         async def go():
             a = await WidgetSession.open(server.url)  # the pool's kernel; the pool refills (2)
             assert server.wait_pool(lambda n: n == 1) == 1, "the pool did not refill"
@@ -194,8 +214,14 @@ def test_a_full_server_answers_with_a_server_full_page_and_frees_places():
 
 
 def test_server_full_page_is_shown_to_a_browser(context):
-    with serve("apps/saucer.ipynb", "--CappedKernelManager.max_kernels=1",
-               "--CappedKernelManager.full_wait=0", "--pool_size=0", name="full-browser", pool=False) as s:
+    with serve(
+        "apps/saucer.ipynb",
+        "--CappedKernelManager.max_kernels=1",
+        "--CappedKernelManager.full_wait=0",
+        "--pool_size=0",
+        name="full-browser",
+        pool=False,
+    ) as s:
         first = _open_app(context, s.url)
         page = context.new_page()
         response = page.goto(s.url)
@@ -223,8 +249,10 @@ def test_closed_tabs_give_their_kernels_back(app_server, context):
         p.close(run_before_unload=True)
     t0 = time.monotonic()
     left = app_server.wait_kernels(lambda n: n == base, 60)
-    print(f"\n10 tabs: {len(kids)} kernels, {open_now} running with the pool; "
-          f"{left} left {time.monotonic() - t0:.1f} s after closing them (pool {base})")
+    print(
+        f"\n10 tabs: {len(kids)} kernels, {open_now} running with the pool; "
+        f"{left} left {time.monotonic() - t0:.1f} s after closing them (pool {base})"
+    )
     assert len(kids) == 10 and open_now >= 10
     assert left == base
     assert not kids & set(app_server.kernels())
@@ -232,8 +260,12 @@ def test_closed_tabs_give_their_kernels_back(app_server, context):
 
 @pytest.mark.browser
 def test_an_idle_kernel_is_culled_and_the_page_says_so(context):
-    with serve("apps/saucer.ipynb", "--MappingKernelManager.cull_idle_timeout=4",
-               "--MappingKernelManager.cull_interval=1", name="cull") as server:
+    with serve(
+        "apps/saucer.ipynb",
+        "--MappingKernelManager.cull_idle_timeout=4",
+        "--MappingKernelManager.cull_interval=1",
+        name="cull",
+    ) as server:
         page = _open_app(context, server.url)
         kid = page.evaluate(KERNEL_ID_JS)
         page.locator(".saucer-connection-lost").wait_for(state="visible", timeout=60_000)
@@ -245,8 +277,12 @@ def test_an_idle_kernel_is_culled_and_the_page_says_so(context):
 def test_a_kernel_no_page_connects_to_is_shut_down():
     """A page load without JavaScript (a script, a link preview) starts a kernel no websocket
     ever joins; it is shut down after ``CappedKernelManager.unconnected_timeout``."""
-    with serve("apps/saucer.ipynb", "--CappedKernelManager.unconnected_timeout=3",
-               "--MappingKernelManager.cull_interval=1", name="unconnected") as server:
+    with serve(
+        "apps/saucer.ipynb",
+        "--CappedKernelManager.unconnected_timeout=3",
+        "--MappingKernelManager.cull_interval=1",
+        name="unconnected",
+    ) as server:
         for _ in range(2):
             with urllib.request.urlopen(server.url, timeout=90) as r:
                 assert r.status == 200

@@ -66,17 +66,50 @@ FIXED_BY_MODEL = {
     "DropdownModel": ("_options_labels",),
 }
 #: trait names tried on every model (besides the model's own and random ones)
-TRAITS = ["value", "index", "selected_index", "min", "max", "step", "_esm", "_css", "layout",
-          "style", "description", "disabled", "options", "_options_labels", "children",
-          "n_samples", "fields", "source", "_dom_classes", "comm_id", "tabbable", "tooltip"]
+TRAITS = [
+    "value",
+    "index",
+    "selected_index",
+    "min",
+    "max",
+    "step",
+    "_esm",
+    "_css",
+    "layout",
+    "style",
+    "description",
+    "disabled",
+    "options",
+    "_options_labels",
+    "children",
+    "n_samples",
+    "fields",
+    "source",
+    "_dom_classes",
+    "comm_id",
+    "tabbable",
+    "tooltip",
+]
 #: what a control sends (issue 13: the browser may change only that, as the control sends it)
-WRITABLE = {"FloatSliderModel": "value", "ParamSlider": ("value", "text"), "TextModel": "value",
-            "ToggleButtonsModel": "index",
-            "DropdownModel": "index", "CheckboxModel": "value", "ToggleButtonModel": "value",
-            "TabModel": "selected_index"}
+WRITABLE = {
+    "FloatSliderModel": "value",
+    "ParamSlider": ("value", "text"),
+    "TextModel": "value",
+    "ToggleButtonsModel": "index",
+    "DropdownModel": "index",
+    "CheckboxModel": "value",
+    "ToggleButtonModel": "value",
+    "TabModel": "selected_index",
+}
 #: the app's outputs (whose every trait is the kernel's to set)
-OUTPUTS = {"saucer-readouts", "saucer-message", "saucer-view-widget",
-           "saucer-exports", "saucer-caption", "saucer-plots"}
+OUTPUTS = {
+    "saucer-readouts",
+    "saucer-message",
+    "saucer-view-widget",
+    "saucer-exports",
+    "saucer-caption",
+    "saucer-plots",
+}
 #: traits the app itself changes after any message (not part of "the last good state")
 VOLATILE = {"_msg_id"}
 SHARE_RE = re.compile(r'href="\?([^"]*)"')
@@ -97,9 +130,14 @@ class Big:
 
     def build(self) -> object:
         n = self.size
-        return {"numeric string": "0." + "1" * n, "digits": "9" * n, "letters": "x" * n,
-                "markup": "<img src=x onerror=alert(1)>" * (n // 28 + 1),
-                "list of numbers": [0.5] * (n // 4), "long key": {"k" * (n // 2): 1}}[self.kind]
+        return {
+            "numeric string": "0." + "1" * n,
+            "digits": "9" * n,
+            "letters": "x" * n,
+            "markup": "<img src=x onerror=alert(1)>" * (n // 28 + 1),
+            "list of numbers": [0.5] * (n // 4),
+            "long key": {"k" * (n // 2): 1},
+        }[self.kind]
 
 
 def built(x: object) -> object:
@@ -113,13 +151,39 @@ def built(x: object) -> object:
     return x
 
 
-SCALARS = (hs.none() | hs.booleans() | hs.integers(-2**70, 2**70)
-           | hs.floats(allow_nan=True, allow_infinity=True)
-           | hs.sampled_from([0, 1, -1, 0.5, 1e308, -1e308, 5e-324, 2**53 + 1, "NaN", "inf", "1e400",
-                              "", "0.1", " 2 ", "1,5", "__import__('os')", "IPY_MODEL_x"])
-           | hs.text(max_size=40))
-JSON = hs.recursive(SCALARS, lambda inner: hs.lists(inner, max_size=5)
-                    | hs.dictionaries(hs.text(max_size=12), inner, max_size=5), max_leaves=12)
+SCALARS = (
+    hs.none()
+    | hs.booleans()
+    | hs.integers(-(2**70), 2**70)
+    | hs.floats(allow_nan=True, allow_infinity=True)
+    | hs.sampled_from(
+        [
+            0,
+            1,
+            -1,
+            0.5,
+            1e308,
+            -1e308,
+            5e-324,
+            2**53 + 1,
+            "NaN",
+            "inf",
+            "1e400",
+            "",
+            "0.1",
+            " 2 ",
+            "1,5",
+            "__import__('os')",
+            "IPY_MODEL_x",
+        ]
+    )
+    | hs.text(max_size=40)
+)
+JSON = hs.recursive(
+    SCALARS,
+    lambda inner: hs.lists(inner, max_size=5) | hs.dictionaries(hs.text(max_size=12), inner, max_size=5),
+    max_leaves=12,
+)
 VALUES = JSON | hs.builds(Big, hs.sampled_from(BIG_KINDS), hs.sampled_from([1000, 100_000, 2**20]))
 
 
@@ -178,16 +242,21 @@ def plausible(data, model: dict | None) -> object:
     u = data.draw(hs.floats(-0.25, 1.25), label="where")
     lo, hi = (model or {}).get("min"), (model or {}).get("max")
     x = lo + u * (hi - lo) if _is_number(lo) and _is_number(hi) else 10 * u
-    return data.draw(hs.sampled_from([x, str(x), hi if _is_number(hi) else x, round(10 * u), u > 0.5,
-                                      x + 1e-9]), label="plausible")
+    return data.draw(
+        hs.sampled_from([x, str(x), hi if _is_number(hi) else x, round(10 * u), u > 0.5, x + 1e-9]),
+        label="plausible",
+    )
 
 
 async def kernel_states(s: WidgetSession, timeout: float = TIMEOUT) -> dict[str, dict]:
     """The kernel's state of every model now (``request_states``), as sent: ``{id: state}``."""
     n = s.count
     await s.request_states(timeout)
-    m = await s.wait_for(lambda m: m.msg_type == "comm_msg"
-                         and m.content.get("data", {}).get("method") == "update_states", timeout, since=n)
+    m = await s.wait_for(
+        lambda m: m.msg_type == "comm_msg" and m.content.get("data", {}).get("method") == "update_states",
+        timeout,
+        since=n,
+    )
     return {mid: dict(v.get("state", {})) for mid, v in m.content["data"]["states"].items()}
 
 
@@ -268,8 +337,9 @@ class AppSession:
         """The state each model was built with, recorded when the kernel first sends it."""
         for mid, state in list(self.s.models.items()):
             if mid not in self.initial:
-                self.initial[mid] = {k: state.get(k) for k in FIXED + FIXED_BY_MODEL.get(
-                    kind_of(state), ()) if k in state}
+                self.initial[mid] = {
+                    k: state.get(k) for k in FIXED + FIXED_BY_MODEL.get(kind_of(state), ()) if k in state
+                }
 
     def _ids(self) -> list[str]:
         return list(self.s.models)  # in the order the kernel created them: the same in every session
@@ -293,24 +363,39 @@ class AppSession:
             self._run(self.s.wait_for(lambda m: False, TIMEOUT))
         assert self.s.closed and self.s.ws.close_code == 1009, (
             f"a frame of {self.s.last_frame_size} B (limit {MAX_MESSAGE}) did not close the "
-            f"websocket with 1009: {self.s.close_reason or 'still open'}")
+            f"websocket with 1009: {self.s.close_reason or 'still open'}"
+        )
         self.oversized += 1
         self._run(self.s.connect())
         return False
 
     def _send_update(self, mid: str, state: object, buffer_paths=None, buffers=None) -> bool:
-        self.sent.append(f"update {mid[:8]} {repr(state)[:120]}"
-                         + (f" buffers={len(buffers)}" if buffers else ""))
-        return self._send("comm_msg", {"comm_id": mid, "data": {
-            "method": "update", "state": built(state), "buffer_paths": built(buffer_paths or [])}},
-            buffers=buffers)
+        self.sent.append(
+            f"update {mid[:8]} {repr(state)[:120]}" + (f" buffers={len(buffers)}" if buffers else "")
+        )
+        return self._send(
+            "comm_msg",
+            {
+                "comm_id": mid,
+                "data": {
+                    "method": "update",
+                    "state": built(state),
+                    "buffer_paths": built(buffer_paths or []),
+                },
+            },
+            buffers=buffers,
+        )
 
     # ---- rules: what the browser (or anyone with the page's kernel id) may send --------------
     def _model(self, data) -> str:
         """Any model id: one of the app's controls or outputs, any of its models, or none."""
         ids = self._ids()
-        special = [m for m in ids if kind_of(self.s.models[m]) in WRITABLE
-                   or set(self.s.models[m].get("_dom_classes") or ()) & OUTPUTS]
+        special = [
+            m
+            for m in ids
+            if kind_of(self.s.models[m]) in WRITABLE
+            or set(self.s.models[m].get("_dom_classes") or ()) & OUTPUTS
+        ]
         where = data.draw(hs.sampled_from(["control or output", "any model", "no model"]), label="which")
         if where == "no model":
             return data.draw(hs.uuids().map(lambda u: u.hex), label="model")
@@ -324,19 +409,27 @@ class AppSession:
         state = {}
         for _ in range(data.draw(hs.integers(1, 3), label="traits")):
             how = data.draw(hs.sampled_from(["control", "known", "own", "random"]), label="trait from")
-            trait = {"control": lambda: pick(data, ["value", "index", "selected_index"], "trait"),
-                     "known": lambda: pick(data, TRAITS, "trait"),
-                     "own": lambda: pick(data, own or TRAITS, "trait"),
-                     "random": lambda: data.draw(hs.text(max_size=20), label="trait")}[how]()
+            trait = {
+                "control": lambda: pick(data, ["value", "index", "selected_index"], "trait"),
+                "known": lambda: pick(data, TRAITS, "trait"),
+                "own": lambda: pick(data, own or TRAITS, "trait"),
+                "random": lambda: data.draw(hs.text(max_size=20), label="trait"),
+            }[how]()
             near = data.draw(hs.booleans(), label="plausible?")
             state[trait] = plausible(data, before) if near else data.draw(VALUES, label="value")
         buffers = data.draw(hs.lists(hs.binary(max_size=2048), max_size=2), label="buffers")
         paths = []
         if buffers:
             keys = list(state)
-            paths = [[pick(data, keys, "path") if data.draw(hs.booleans(), label="trait?") else
-                      data.draw(hs.integers(0, 3) | hs.text(max_size=5), label="path")
-                      for _ in range(data.draw(hs.integers(1, 3), label="depth"))] for _ in buffers]
+            paths = [
+                [
+                    pick(data, keys, "path")
+                    if data.draw(hs.booleans(), label="trait?")
+                    else data.draw(hs.integers(0, 3) | hs.text(max_size=5), label="path")
+                    for _ in range(data.draw(hs.integers(1, 3), label="depth"))
+                ]
+                for _ in buffers
+            ]
         delivered = self._send_update(mid, state, paths, buffers)
         if before is None or not delivered:
             return
@@ -354,16 +447,18 @@ class AppSession:
                 continue  # the kernel records a move's box text without sending it back
             if k in after and k in before and after[k] != before[k] and k not in VOLATILE:
                 problems.append(f"{k} became {repr(after[k])[:80]} (was {repr(before[k])[:80]})")
-        assert not problems, (f"{before.get('_model_name')} {before.get('_dom_classes')}: an update "
-                              f"that must be refused ({why}) was not: " + "; ".join(problems)
-                              + "\nsent: " + self.sent[-1])
+        assert not problems, (
+            f"{before.get('_model_name')} {before.get('_dom_classes')}: an update "
+            f"that must be refused ({why}) was not: " + "; ".join(problems) + "\nsent: " + self.sent[-1]
+        )
         self.s.models[mid] = after or self.s.models[mid]
 
     def other_message(self, data) -> None:
         self._remember()
         mid = self._model(data)
-        kind = data.draw(hs.sampled_from(["custom", "click", "request_state", "method", "data",
-                                          "state"]), label="kind")
+        kind = data.draw(
+            hs.sampled_from(["custom", "click", "request_state", "method", "data", "state"]), label="kind"
+        )
         if kind == "custom":
             body = {"method": "custom", "content": data.draw(VALUES, label="content")}
         elif kind == "click":
@@ -371,9 +466,13 @@ class AppSession:
         elif kind == "request_state":
             body = {"method": "request_state"}
         elif kind == "method":
-            body = {"method": data.draw(hs.sampled_from(["echo_update", "update_states", "display",
-                                                         "close", ""]) | hs.text(max_size=20)),
-                    "state": {"value": 1.0}}
+            body = {
+                "method": data.draw(
+                    hs.sampled_from(["echo_update", "update_states", "display", "close", ""])
+                    | hs.text(max_size=20)
+                ),
+                "state": {"value": 1.0},
+            }
         elif kind == "data":
             body = data.draw(JSON, label="data")
         else:  # an update whose state is not a dict
@@ -387,26 +486,45 @@ class AppSession:
         missing target; the close of an app model, of a comm the page opened, or of none. The
         kernel must create no model for the page and keep every model of the app."""
         self._remember()
-        kind = data.draw(hs.sampled_from(["open widget", "open control", "open other", "close app",
-                                          "close own", "close none"]), label="comm")
+        kind = data.draw(
+            hs.sampled_from(
+                ["open widget", "open control", "open other", "close app", "close own", "close none"]
+            ),
+            label="comm",
+        )
         if kind.startswith("open"):
             cid = data.draw(hs.uuids().map(lambda u: u.hex), label="comm id")
             target = {"open widget": "jupyter.widget", "open control": "jupyter.widget.control"}.get(
-                kind) or data.draw(hs.sampled_from(["", "jupyter.widget.version", "x" * 300])
-                                   | hs.text(max_size=30), label="target")
-            state = {"_model_name": data.draw(hs.sampled_from(["IntSliderModel", "TextModel", "BoxModel",
-                                                                "LayoutModel", "NoSuchModel"])),
-                     "_model_module": "@jupyter-widgets/controls", "_model_module_version": "2.0.0",
-                     "_dom_classes": ["opened-by-the-page"],
-                     "value": data.draw(VALUES, label="value")}
-            buffers = [b"\0" * data.draw(hs.integers(0, 2**16), label="buffer")] \
-                if data.draw(hs.booleans(), label="with buffer") else None
-            content = {"comm_id": cid, "target_name": target,
-                       "data": {"state": built(state), "buffer_paths": [["value"]] if buffers else []}}
+                kind
+            ) or data.draw(
+                hs.sampled_from(["", "jupyter.widget.version", "x" * 300]) | hs.text(max_size=30),
+                label="target",
+            )
+            state = {
+                "_model_name": data.draw(
+                    hs.sampled_from(["IntSliderModel", "TextModel", "BoxModel", "LayoutModel", "NoSuchModel"])
+                ),
+                "_model_module": "@jupyter-widgets/controls",
+                "_model_module_version": "2.0.0",
+                "_dom_classes": ["opened-by-the-page"],
+                "value": data.draw(VALUES, label="value"),
+            }
+            buffers = (
+                [b"\0" * data.draw(hs.integers(0, 2**16), label="buffer")]
+                if data.draw(hs.booleans(), label="with buffer")
+                else None
+            )
+            content = {
+                "comm_id": cid,
+                "target_name": target,
+                "data": {"state": built(state), "buffer_paths": [["value"]] if buffers else []},
+            }
             if kind == "open widget":
                 self.page_comms.add(cid)
-            self.sent.append(f"comm_open {cid[:8]} {target[:30]!r} {repr(state)[:80]}"
-                             + (f" buffer {len(buffers[0])} B" if buffers else ""))
+            self.sent.append(
+                f"comm_open {cid[:8]} {target[:30]!r} {repr(state)[:80]}"
+                + (f" buffer {len(buffers[0])} B" if buffers else "")
+            )
             self._send("comm_open", content, metadata={"version": "2.1.0"}, buffers=buffers)
             return
         if kind == "close app":
@@ -425,10 +543,22 @@ class AppSession:
         texts = [m for m in self._by_model("ParamSlider") if self.s.models[m].get("box_label")]
         choices = self._by_model("ToggleButtonsModel", "DropdownModel")
         tabs = self._by_model("TabModel")
-        buttons = [m for m in self._by_model("ButtonModel")
-                   if not any("export" in c for c in self.s.models[m].get("_dom_classes") or ())]
-        kinds = [k for k, xs in (("slider", sliders), ("text", texts), ("choice", choices),
-                                 ("tab", tabs), ("button", buttons)) if xs]
+        buttons = [
+            m
+            for m in self._by_model("ButtonModel")
+            if not any("export" in c for c in self.s.models[m].get("_dom_classes") or ())
+        ]
+        kinds = [
+            k
+            for k, xs in (
+                ("slider", sliders),
+                ("text", texts),
+                ("choice", choices),
+                ("tab", tabs),
+                ("button", buttons),
+            )
+            if xs
+        ]
         kind = pick(data, kinds, "control")
         k = data.draw(hs.integers(0, 10_000), label="k")
         if kind == "slider":
@@ -437,8 +567,14 @@ class AppSession:
             self._send_update(mid, {"value": _grid(init["min"], init["max"], init["step"], k)})
         elif kind == "text":  # typed into a slider's number box
             mid = pick(data, texts, "text box")
-            self._send_update(mid, {"text": data.draw(hs.sampled_from(
-                [f"{(k % 400) / 100 - 2:g}", f"{k / 1000:g}", "0", "1e-3", "-0.25"]))})
+            self._send_update(
+                mid,
+                {
+                    "text": data.draw(
+                        hs.sampled_from([f"{(k % 400) / 100 - 2:g}", f"{k / 1000:g}", "0", "1e-3", "-0.25"])
+                    )
+                },
+            )
         elif kind == "choice":
             mid = pick(data, choices, "choice")
             n = len(self.initial[mid].get("_options_labels") or [None])
@@ -466,8 +602,11 @@ class AppSession:
             self.s.models[mid] = state
         problems = []
         made = sorted(self.page_comms & set(fresh))
-        made += [m for m, v in fresh.items() if "opened-by-the-page" in (v.get("_dom_classes") or ())
-                 and m not in made]
+        made += [
+            m
+            for m, v in fresh.items()
+            if "opened-by-the-page" in (v.get("_dom_classes") or ()) and m not in made
+        ]
         if made:
             problems.append(f"the kernel built {len(made)} models the page opened: {made[:3]}")
         lost = sorted(self.app_models - set(fresh))
@@ -479,19 +618,24 @@ class AppSession:
                 continue
             for k, v in init.items():
                 if state.get(k) != v:
-                    problems.append(f"{state.get('_model_name')} {mid[:8]}: {k} is "
-                                    f"{repr(state.get(k))[:60]}, was {repr(v)[:60]}")
+                    problems.append(
+                        f"{state.get('_model_name')} {mid[:8]}: {k} is "
+                        f"{repr(state.get(k))[:60]}, was {repr(v)[:60]}"
+                    )
             name = kind_of(state)
-            if name == "ParamSlider" and not (isinstance(state.get("text"), str)
-                                              and len(state["text"]) <= 4 * st.MAX_TEXT):
-                problems.append(f"number box {state.get('box_class')}: text "
-                                f"{repr(state.get('text'))[:60]}")
+            if name == "ParamSlider" and not (
+                isinstance(state.get("text"), str) and len(state["text"]) <= 4 * st.MAX_TEXT
+            ):
+                problems.append(f"number box {state.get('box_class')}: text {repr(state.get('text'))[:60]}")
             if name in ("FloatSliderModel", "ParamSlider"):
                 x = state.get("value")
-                if not (isinstance(x, float | int) and not isinstance(x, bool)
-                        and init["min"] <= x <= init["max"]):
-                    problems.append(f"slider {state.get('_dom_classes')}: value {repr(x)[:60]} outside "
-                                    f"[{init['min']}, {init['max']}]")
+                if not (
+                    isinstance(x, float | int) and not isinstance(x, bool) and init["min"] <= x <= init["max"]
+                ):
+                    problems.append(
+                        f"slider {state.get('_dom_classes')}: value {repr(x)[:60]} outside "
+                        f"[{init['min']}, {init['max']}]"
+                    )
             elif name in ("ToggleButtonsModel", "DropdownModel"):
                 i, n = state.get("index"), len(init.get("_options_labels") or ())
                 if not (isinstance(i, int) and not isinstance(i, bool) and 0 <= i < n):
@@ -503,8 +647,10 @@ class AppSession:
             elif name == "TextModel":
                 x = state.get("value")
                 if not isinstance(x, str) or len(x) > 4 * st.MAX_TEXT:
-                    problems.append(f"text box {state.get('_dom_classes')}: value {repr(x)[:60]} "
-                                    f"({len(x) if isinstance(x, str) else '?'} characters)")
+                    problems.append(
+                        f"text box {state.get('_dom_classes')}: value {repr(x)[:60]} "
+                        f"({len(x) if isinstance(x, str) else '?'} characters)"
+                    )
         msg = self.s.message()
         if len(msg) > 400 or any(x in msg for x in LEAKS):
             problems.append(f"message not a short plain sentence: {msg[:200]!r}")
@@ -544,15 +690,27 @@ def runner():
     r.close()
 
 
-RULES = ("forged_update", "forged_update", "other_message", "comm_message", "student_move",
-         "student_move", "check")
+RULES = (
+    "forged_update",
+    "forged_update",
+    "other_message",
+    "comm_message",
+    "student_move",
+    "student_move",
+    "check",
+)
 
 
 PHASES = [Phase.explicit, Phase.reuse, Phase.generate] + ([Phase.shrink] if SHRINK else [])
 
 
-@settings(max_examples=SESSIONS, deadline=None, suppress_health_check=list(HealthCheck), print_blob=True,
-          phases=PHASES)
+@settings(
+    max_examples=SESSIONS,
+    deadline=None,
+    suppress_health_check=list(HealthCheck),
+    print_blob=True,
+    phases=PHASES,
+)
 @given(data=hs.data())
 def test_random_widget_messages_leave_a_live_kernel_in_bounds_with_true_readouts(app_server, runner, data):
     app = AppSession(app_server.url, runner)

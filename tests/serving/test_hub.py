@@ -30,8 +30,11 @@ APP = "voila/render/apps/saucer.ipynb"
 
 
 def _chp() -> str | None:
-    for cand in (os.environ.get("SAUCER_CHP"), shutil.which("configurable-http-proxy"),
-                 str(ROOT / "node_modules" / ".bin" / "configurable-http-proxy")):
+    for cand in (
+        os.environ.get("SAUCER_CHP"),
+        shutil.which("configurable-http-proxy"),
+        str(ROOT / "node_modules" / ".bin" / "configurable-http-proxy"),
+    ):
         if cand and Path(cand).exists():
             return cand
     return None
@@ -48,14 +51,29 @@ def hub(tmp_path_factory):
         unavailable("Node.js is not installed (configurable-http-proxy needs it)")
     state = tmp_path_factory.mktemp("hub")
     port = free_port()
-    env = dict(os.environ, SAUCER_HUB_PORT=str(port), SAUCER_HUB_INTERNAL_PORT=str(free_port()),
-               SAUCER_PROXY_API_PORT=str(free_port()), SAUCER_HUB_STATE=str(state),
-               SAUCER_HUB_PASSWORD=PASSWORD, SAUCER_CHP=chp)
+    env = dict(
+        os.environ,
+        SAUCER_HUB_PORT=str(port),
+        SAUCER_HUB_INTERNAL_PORT=str(free_port()),
+        SAUCER_PROXY_API_PORT=str(free_port()),
+        SAUCER_HUB_STATE=str(state),
+        SAUCER_HUB_PASSWORD=PASSWORD,
+        SAUCER_CHP=chp,
+    )
     OUTPUT.mkdir(exist_ok=True)
     log = open(OUTPUT / "hub.log", "w")  # noqa: SIM115 - closed below
-    proc = subprocess.Popen([str(Path(sys.executable).parent / "jupyterhub"), "-f",
-                             str(ROOT / "deploy" / "jupyterhub_config.py")],
-                            cwd=state, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+    proc = subprocess.Popen(
+        [
+            str(Path(sys.executable).parent / "jupyterhub"),
+            "-f",
+            str(ROOT / "deploy" / "jupyterhub_config.py"),
+        ],
+        cwd=state,
+        env=env,
+        stdout=log,
+        stderr=subprocess.STDOUT,
+        start_new_session=True,
+    )
     url = f"http://127.0.0.1:{port}/"
     try:
         end = time.monotonic() + 90
@@ -76,8 +94,9 @@ def hub(tmp_path_factory):
             time.sleep(0.5)
         yield url, proc
     finally:
-        family = [p.pid for p in psutil.Process(proc.pid).children(recursive=True)] \
-            if proc.poll() is None else []
+        family = (
+            [p.pid for p in psutil.Process(proc.pid).children(recursive=True)] if proc.poll() is None else []
+        )
         with contextlib.suppress(ProcessLookupError):
             os.killpg(proc.pid, signal.SIGTERM)  # the hub stops the users' servers
         try:
@@ -120,7 +139,6 @@ def _kernels(hub_proc) -> list[psutil.Process]:
     return descendants(hub_proc.pid, "/kernel-")
 
 
-
 @pytest.mark.browser
 def test_two_students_get_independent_working_apps_through_jupyterhub(hub, browser):
     url, proc = hub
@@ -128,8 +146,10 @@ def test_two_students_get_independent_working_apps_through_jupyterhub(hub, brows
     try:
         opened = {u: _login_and_open(ctx, url, u) for u, ctx in zip(USERS, contexts, strict=True)}
         pages = {u: page for u, (_, page) in opened.items()}
-        kernel = {u: p.evaluate("JSON.parse(document.getElementById('jupyter-config-data')"
-                                ".textContent).kernelId") for u, p in pages.items()}
+        kernel = {
+            u: p.evaluate("JSON.parse(document.getElementById('jupyter-config-data').textContent).kernelId")
+            for u, p in pages.items()
+        }
         assert kernel["alice"] != kernel["bob"]
         want_a = type_phi_hat(pages["alice"], 1.5)
         want_b = type_phi_hat(pages["bob"], 2.5)
@@ -145,10 +165,13 @@ def test_two_students_get_independent_working_apps_through_jupyterhub(hub, brows
         assert len(singles) == 2, singles
         with contextlib.suppress(psutil.Error):
             server_uss = [c.memory_full_info().uss / 2**20 for c in singles]
-            kernel_uss = [k.memory_full_info().uss / 2**20 for c in singles
-                          for k in descendants(c, "/kernel-")]
-            print(f"\nper student: single-user server USS {[round(x) for x in server_uss]} MiB, "
-                  f"kernel USS {[round(x) for x in kernel_uss]} MiB")
+            kernel_uss = [
+                k.memory_full_info().uss / 2**20 for c in singles for k in descendants(c, "/kernel-")
+            ]
+            print(
+                f"\nper student: single-user server USS {[round(x) for x in server_uss]} MiB, "
+                f"kernel USS {[round(x) for x in kernel_uss]} MiB"
+            )
         # the single-user servers run with deploy/jupyter_server_config.py
         log = (OUTPUT / "hub.log").read_text(errors="replace")
         assert "Culling kernels with idle durations > 1800 seconds" in log

@@ -54,10 +54,29 @@ def proxied(tmp_path_factory):
     d = tmp_path_factory.mktemp("nginx")
     d.chmod(0o755)  # nginx's workers (another user when started as root) use its temp folders
     cert, key = d / "cert.pem", d / "key.pem"
-    subprocess.run([openssl, "req", "-x509", "-newkey", "rsa:2048", "-nodes", "-days", "2",
-                    "-keyout", str(key), "-out", str(cert), "-subj", "/CN=localhost",
-                    "-addext", "subjectAltName=DNS:localhost,IP:127.0.0.1"],
-                   check=True, capture_output=True, timeout=60)
+    subprocess.run(
+        [
+            openssl,
+            "req",
+            "-x509",
+            "-newkey",
+            "rsa:2048",
+            "-nodes",
+            "-days",
+            "2",
+            "-keyout",
+            str(key),
+            "-out",
+            str(cert),
+            "-subj",
+            "/CN=localhost",
+            "-addext",
+            "subjectAltName=DNS:localhost,IP:127.0.0.1",
+        ],
+        check=True,
+        capture_output=True,
+        timeout=60,
+    )
     key.chmod(0o644)
     with serve(name="voila-behind-nginx") as server:
         http_port, https_port = free_port(), free_port()
@@ -69,17 +88,20 @@ def proxied(tmp_path_factory):
         site = _replace(site, "/etc/letsencrypt/live/saucer.example.edu/privkey.pem", str(key), 1)
         site = _replace(site, "http://127.0.0.1:8866", f"http://127.0.0.1:{server.port}", 3)
         (d / "site.conf").write_text(site)
-        temp = "".join(f"    {k}_temp_path {d / k};\n" for k in ("client_body", "proxy", "fastcgi",
-                                                              "uwsgi", "scgi"))
+        temp = "".join(
+            f"    {k}_temp_path {d / k};\n" for k in ("client_body", "proxy", "fastcgi", "uwsgi", "scgi")
+        )
         (d / "nginx.conf").write_text(
             ("user root;\n" if os.geteuid() == 0 else "")
             + f"daemon off;\nworker_processes 1;\npid {d / 'nginx.pid'};\n"
             f"error_log {d / 'error.log'} info;\nevents {{ worker_connections 512; }}\n"
-            f"http {{\n    access_log {d / 'access.log'};\n{temp}    include {d / 'site.conf'};\n}}\n")
+            f"http {{\n    access_log {d / 'access.log'};\n{temp}    include {d / 'site.conf'};\n}}\n"
+        )
         OUTPUT.mkdir(exist_ok=True)
         log = open(OUTPUT / "nginx.log", "w")  # noqa: SIM115 - closed below
-        proc = subprocess.Popen([nginx, "-p", str(d), "-c", str(d / "nginx.conf")],
-                                stdout=log, stderr=subprocess.STDOUT)
+        proc = subprocess.Popen(
+            [nginx, "-p", str(d), "-c", str(d / "nginx.conf")], stdout=log, stderr=subprocess.STDOUT
+        )
         try:
             end = time.monotonic() + 20
             while True:
@@ -89,8 +111,13 @@ def proxied(tmp_path_factory):
                     err = (d / "error.log").read_text() if (d / "error.log").exists() else ""
                     pytest.fail(f"nginx did not start: {(OUTPUT / 'nginx.log').read_text()}\n{err}")
                 time.sleep(0.1)
-            yield {"https": https_port, "http": http_port, "cert": str(cert), "server": server,
-                   "url": f"https://localhost:{https_port}/"}
+            yield {
+                "https": https_port,
+                "http": http_port,
+                "cert": str(cert),
+                "server": server,
+                "url": f"https://localhost:{https_port}/",
+            }
         finally:
             proc.terminate()
             try:
@@ -153,9 +180,12 @@ def test_a_session_works_through_the_proxy_over_the_widget_protocol(proxied):
 @pytest.mark.browser
 def test_a_student_uses_the_app_through_the_proxy_in_chromium(proxied, browser):
     ctx = browser.new_context(ignore_https_errors=True, viewport={"width": 1200, "height": 900})
-    ctx.route(lambda url: not url.startswith((proxied["url"], f"wss://localhost:{proxied['https']}/",
-                                              "data:", "blob:")),
-              lambda route: route.abort())
+    ctx.route(
+        lambda url: (
+            not url.startswith((proxied["url"], f"wss://localhost:{proxied['https']}/", "data:", "blob:"))
+        ),
+        lambda route: route.abort(),
+    )
     try:
         page = ctx.new_page()
         errors: list[str] = []
@@ -163,7 +193,8 @@ def test_a_student_uses_the_app_through_the_proxy_in_chromium(proxied, browser):
         page.goto(proxied["url"] + "?phi_hat=1.1")
         want = expected_readouts(phi_hat=1.1)["mean-speed"]
         page.wait_for_function(
-            f"document.querySelector('.saucer-mean-speed')?.textContent === '{want}'", timeout=90_000)
+            f"document.querySelector('.saucer-mean-speed')?.textContent === '{want}'", timeout=90_000
+        )
         type_phi_hat(page, 2.2)
         page.screenshot(path=str(OUTPUT / "behind_nginx.png"))
         assert not errors, errors
@@ -194,7 +225,10 @@ def test_over_tls_the_cookies_are_secure_and_strict_transport_security_is_sent(p
 def test_the_voila_query_route_is_closed_at_the_proxy(proxied):
     """Issue 19, finding 1: nginx answers ``voila/query/`` itself (only the server's own
     kernels use it, on 127.0.0.1)."""
-    r = _https(proxied, "/voila/query/00000000-0000-0000-0000-000000000000",
-               {"Upgrade": "websocket", "Connection": "Upgrade"})
+    r = _https(
+        proxied,
+        "/voila/query/00000000-0000-0000-0000-000000000000",
+        {"Upgrade": "websocket", "Connection": "Upgrade"},
+    )
     r.read()
     assert r.status == 404

@@ -37,12 +37,17 @@ def test_voila_json_holds_the_hardened_settings():
     assert vc["allow_template_override"] == "NO" and vc["allow_theme_override"] == "NO"
     # only the JupyterLab extensions the app needs load in the page (not whatever else the
     # environment has installed, e.g. nbgrader's)
-    assert vc["extension_allowlist"] == ["@voila-dashboards/widgets-manager8",
-                                         "@jupyter-widgets/jupyterlab-manager", "anywidget"]
+    assert vc["extension_allowlist"] == [
+        "@voila-dashboards/widgets-manager8",
+        "@jupyter-widgets/jupyterlab-manager",
+        "anywidget",
+    ]
     assert vc["multi_kernel_manager_class"] == "saucer_edu.serving.server.CappedKernelManager"
     assert cfg["Voila"]["ip"] == "127.0.0.1"
-    assert cfg["Voila"]["kernel_websocket_connection_class"] == \
-        "saucer_edu.serving.server.GuardedWebsocketConnection"
+    assert (
+        cfg["Voila"]["kernel_websocket_connection_class"]
+        == "saucer_edu.serving.server.GuardedWebsocketConnection"
+    )
     # XSRF checking on: no switch turns it off, and the pages get the cookie the beacon needs
     assert "disable_check_xsrf" not in json.dumps(cfg)
     assert cfg["Voila"]["identity_provider_class"] == "saucer_edu.serving.server.XsrfCookieIdentityProvider"
@@ -74,10 +79,16 @@ def test_the_app_command_serves_the_packaged_settings_and_template():
 
 def test_single_user_settings_for_jupyterhub():
     text = (ROOT / "deploy" / "jupyter_server_config.py").read_text()
-    for needle in ("GuardedWebsocketConnection", "CappedKernelManager", "LeanKernelManager",
-                   "allow_tracebacks = False",
-                   "cull_idle_timeout", 'template = "saucer"', "show_tracebacks = False",
-                   "/voila/render/apps/saucer.ipynb"):
+    for needle in (
+        "GuardedWebsocketConnection",
+        "CappedKernelManager",
+        "LeanKernelManager",
+        "allow_tracebacks = False",
+        "cull_idle_timeout",
+        'template = "saucer"',
+        "show_tracebacks = False",
+        "/voila/render/apps/saucer.ipynb",
+    ):
         assert needle in text, needle
     assert "disable_check_xsrf" not in text and "xsrf" not in text.lower()  # XSRF checking on
 
@@ -125,16 +136,24 @@ def test_lean_kernels_run_code_without_the_debugger_and_use_less_memory():
     import psutil
 
     start = _start_kernel
+
     def run(kc, code: str) -> str:
         out: list[str] = []
-        kc.execute_interactive(code, timeout=60, output_hook=lambda m: out.append(
-            m["content"].get("text", "")) if m["msg_type"] == "stream" else None)
+        kc.execute_interactive(
+            code,
+            timeout=60,
+            output_hook=lambda m: (
+                out.append(m["content"].get("text", "")) if m["msg_type"] == "stream" else None
+            ),
+        )
         return "".join(out).strip()
 
-    probe = ("import sys, saucer_edu.state as s; "
-             "print('debugpy' in sys.modules and sys.modules['debugpy'] is not None, "
-             "get_ipython().history_manager.enabled, round(s.evaluate(s.AppState()).speed, 12)); "
-             "sys.stdout.write('tail')")  # the lean kernel skips only empty flushes: all arrives
+    probe = (
+        "import sys, saucer_edu.state as s; "
+        "print('debugpy' in sys.modules and sys.modules['debugpy'] is not None, "
+        "get_ipython().history_manager.enabled, round(s.evaluate(s.AppState()).speed, 12)); "
+        "sys.stdout.write('tail')"
+    )  # the lean kernel skips only empty flushes: all arrives
     got, uss = {}, {}
     for lean in (True, False):
         km, kc = start(lean)
@@ -180,14 +199,21 @@ def test_comm_messages_are_recognised_in_both_protocols(v1):
     from saucer_edu.serving.server import client_comm_message
 
     def frame(msg_type, content):
-        msg = {"header": {"msg_type": msg_type}, "parent_header": {}, "metadata": {},
-               "content": content, "channel": "shell"}
+        msg = {
+            "header": {"msg_type": msg_type},
+            "parent_header": {},
+            "metadata": {},
+            "content": content,
+            "channel": "shell",
+        }
         if v1:
             return _encode_v1(msg)
         return json.dumps(msg)
 
-    assert client_comm_message(frame("comm_open", {"comm_id": "a", "target_name": "jupyter.widget"}), v1) \
-        == ("comm_open", {"comm_id": "a", "target_name": "jupyter.widget"})
+    assert client_comm_message(frame("comm_open", {"comm_id": "a", "target_name": "jupyter.widget"}), v1) == (
+        "comm_open",
+        {"comm_id": "a", "target_name": "jupyter.widget"},
+    )
     assert client_comm_message(frame("comm_close", {"comm_id": "a"}), v1) == ("comm_close", {"comm_id": "a"})
     # a widget update whose text mentions comm_open is not one
     assert client_comm_message(frame("comm_msg", {"comm_id": "a", "data": {"text": "comm_open"}}), v1) is None

@@ -33,8 +33,15 @@ async def _message_after(s: WidgetSession, send, timeout: float = 5.0) -> str:
     n = s.count
     await send()
     try:
-        await s.wait_for(lambda m: m.msg_type == "comm_msg" and m.content.get("comm_id") == mid
-                         and m.content["data"].get("state", {}).get("value"), timeout, since=n)
+        await s.wait_for(
+            lambda m: (
+                m.msg_type == "comm_msg"
+                and m.content.get("comm_id") == mid
+                and m.content["data"].get("state", {}).get("value")
+            ),
+            timeout,
+            since=n,
+        )
     except TimeoutError:
         pass
     await s.ping()
@@ -46,8 +53,15 @@ async def _good(s: WidgetSession, value: float) -> dict[str, str]:
     readouts = s.find("saucer-readouts")
     n = s.count
     await s.update(s.find("saucer-phi_hat"), {"value": value})
-    await s.wait_for(lambda m: m.msg_type == "comm_msg" and m.content.get("comm_id") == readouts
-                     and "value" in m.content["data"].get("state", {}), 15, since=n)
+    await s.wait_for(
+        lambda m: (
+            m.msg_type == "comm_msg"
+            and m.content.get("comm_id") == readouts
+            and "value" in m.content["data"].get("state", {})
+        ),
+        15,
+        since=n,
+    )
     await s.ping()
     assert s.message() == "", s.message()
     got = s.readouts()
@@ -75,8 +89,10 @@ def test_bad_values_are_refused_with_a_message_and_the_last_good_state_kept(app_
             cases += [("Fourier b1", s.find("saucer-b1"), {"text": v}) for v in ("1e9", "nan", MB)]
             cases += [("box", slider, {"box_class": "x"}), ("box", slider, {"box_label": "x"})]
             cases += [("state not a dict", slider, "value"), ("state a list", slider, [1, 2])]
-            cases += [("view", s.find("saucer-view-widget"), {"speed": "NaN"}),
-                      ("view", s.find("saucer-view-widget"), {"semi_axes": [-1, 1e400]})]
+            cases += [
+                ("view", s.find("saucer-view-widget"), {"speed": "NaN"}),
+                ("view", s.find("saucer-view-widget"), {"semi_axes": [-1, 1e400]}),
+            ]
             for i, (what, model, state) in enumerate(cases):
                 good_value = 1.0 + 0.1 * (i % 2)
                 before = await _good(s, good_value)
@@ -127,8 +143,9 @@ def test_a_flood_of_updates_leaves_a_working_kernel_with_the_final_state(app_ser
             assert s.readouts() == before
             assert float(s.value("saucer-phi_hat")) == 2.5
             assert not s.tracebacks()
-            print(f"\n500 updates: kernel answered {settled:.2f} s after the first "
-                  f"(ping {ping * 1000:.0f} ms)")
+            print(
+                f"\n500 updates: kernel answered {settled:.2f} s after the first (ping {ping * 1000:.0f} ms)"
+            )
         finally:
             await s.close()
 
@@ -152,23 +169,40 @@ def test_protocol_abuse_does_not_run_code_or_stall_the_server(app_server, tmp_pa
             # code execution is not among the allowed message types: ignored
             code = f"open({str(marker)!r}, 'w').write('x')"
             for mt in ("execute_request", "inspect_request", "complete_request", "history_request"):
-                await s.send(mt, {"code": code, "silent": False, "store_history": False,
-                                  "user_expressions": {}, "allow_stdin": False, "cursor_pos": 0,
-                                  "hist_access_type": "tail", "n": 1})
+                await s.send(
+                    mt,
+                    {
+                        "code": code,
+                        "silent": False,
+                        "store_history": False,
+                        "user_expressions": {},
+                        "allow_stdin": False,
+                        "cursor_pos": 0,
+                        "hist_access_type": "tail",
+                        "n": 1,
+                    },
+                )
             # unknown comms, bad buffer paths, custom messages to non-buttons
             await s.update("no-such-model", {"value": 1})
             await s.update(s.find("saucer-phi_hat"), {"value": 1.5}, buffer_paths=[["value", 7, "x"]])
             await s.custom(s.find("saucer-readouts"), {"event": "click"})
             # malformed binary frames: absurd offset tables, offsets outside the frame, noise
-            for frame in (struct.pack("<Q", 2**60) + b"\0" * 64, struct.pack("<QQQQ", 3, 32, 999, 9999),
-                          bytes(range(256)) * 64, b"\xff" * 7):
+            for frame in (
+                struct.pack("<Q", 2**60) + b"\0" * 64,
+                struct.pack("<QQQQ", 3, 32, 999, 9999),
+                bytes(range(256)) * 64,
+                b"\xff" * 7,
+            ):
                 await s.send_raw(frame)
             for _ in range(3):
                 assert await asyncio.to_thread(_server_answers, app_server.url), "server stalled"
             await s.ping(15)  # the kernel has handled everything sent before (one shell queue)
             assert not marker.exists(), "code sent by a client was executed"
-            assert not any(m.msg_type in ("execute_reply", "execute_input", "inspect_reply",
-                                          "complete_reply", "history_reply") for m in s.received)
+            assert not any(
+                m.msg_type
+                in ("execute_reply", "execute_input", "inspect_reply", "complete_reply", "history_reply")
+                for m in s.received
+            )
             await _good(s, 1.3)
             assert not s.tracebacks()
         finally:
@@ -189,8 +223,13 @@ def test_legacy_protocol_client_gets_binary_messages_without_stalling_the_server
             assert any(m.msg["buffers"] for m in s.received), "no binary message arrived"
             assert await asyncio.to_thread(_server_answers, app_server.url)
             # malformed legacy binary frames and text frames
-            for frame in (struct.pack("!I", 2**31) + b"\0" * 16, b"\0\0\0\x02\0\0\0\x0c\xff\xff\xff\xff",
-                          "not json", json.dumps([1, 2]), json.dumps({"channel": "nope"})):
+            for frame in (
+                struct.pack("!I", 2**31) + b"\0" * 16,
+                b"\0\0\0\x02\0\0\0\x0c\xff\xff\xff\xff",
+                "not json",
+                json.dumps([1, 2]),
+                json.dumps({"channel": "nope"}),
+            ):
                 await s.send_raw(frame)
             assert await asyncio.to_thread(_server_answers, app_server.url), "server stalled"
         finally:
@@ -201,9 +240,15 @@ def test_legacy_protocol_client_gets_binary_messages_without_stalling_the_server
 
 # ---- issue 13: only what a control can send ---------------------------------------------------
 #: what each control of the app sends (``_model_name`` -> trait); every other trait is refused
-CONTROL_SENDS = {"FloatSliderModel": "value", "TextModel": "value", "ToggleButtonsModel": "index",
-                 "DropdownModel": "index", "CheckboxModel": "value", "ToggleButtonModel": "value",
-                 "TabModel": "selected_index"}
+CONTROL_SENDS = {
+    "FloatSliderModel": "value",
+    "TextModel": "value",
+    "ToggleButtonsModel": "index",
+    "DropdownModel": "index",
+    "CheckboxModel": "value",
+    "ToggleButtonModel": "value",
+    "TabModel": "selected_index",
+}
 
 
 def _forged(value: object) -> object:
@@ -219,8 +264,10 @@ def _forged(value: object) -> object:
 
 
 def _comparable(models: dict) -> dict:
-    return {mid: {k: (bytes(v) if isinstance(v, bytes | memoryview) else v) for k, v in st.items()}
-            for mid, st in models.items()}
+    return {
+        mid: {k: (bytes(v) if isinstance(v, bytes | memoryview) else v) for k, v in st.items()}
+        for mid, st in models.items()
+    }
 
 
 def test_the_seven_findings_of_issue_13_are_refused_in_the_served_app(app_server):
@@ -231,16 +278,22 @@ def test_the_seven_findings_of_issue_13_are_refused_in_the_served_app(app_server
         s = await WidgetSession.open(app_server.url)
         problems: list[str] = []
         try:
-            slider, view, readouts = (s.find("saucer-phi_hat"), s.find("saucer-view-widget"),
-                                      s.find("saucer-readouts"))
+            slider, view, readouts = (
+                s.find("saucer-phi_hat"),
+                s.find("saucer-view-widget"),
+                s.find("saucer-readouts"),
+            )
             before = await _good(s, 1.1)
             kept = _comparable({m: s.models[m] for m in (slider, view, readouts)})
-            cases = [("1 numeric string", slider, {"value": "0." + "1" * 2**20}),
-                     ("2 view _esm", view, {"_esm": "export default {render(){alert(1)}}"}),
-                     ("3 readouts", readouts, {"value": "<img src=x onerror=alert(1)>"}),
-                     ("4 view data", view, {"n_samples": 3, "fields": ["t"]}),
-                     ("5 slider min", slider, {"min": -1e308}), ("5 slider max", slider, {"max": 1e308}),
-                     ("6 slider step", slider, {"step": 1e6})]
+            cases = [
+                ("1 numeric string", slider, {"value": "0." + "1" * 2**20}),
+                ("2 view _esm", view, {"_esm": "export default {render(){alert(1)}}"}),
+                ("3 readouts", readouts, {"value": "<img src=x onerror=alert(1)>"}),
+                ("4 view data", view, {"n_samples": 3, "fields": ["t"]}),
+                ("5 slider min", slider, {"min": -1e308}),
+                ("5 slider max", slider, {"max": 1e308}),
+                ("6 slider step", slider, {"step": 1e6}),
+            ]
             for what, model, state in cases:
                 msg = await _message_after(s, lambda m=model, st=state: s.update(m, st))
                 if not msg.startswith("⚠"):
@@ -289,12 +342,15 @@ def test_every_model_and_trait_of_the_served_app_is_refused_but_what_its_control
                         if sent % 200 == 0:  # let the kernel keep up (a page would be slower)
                             await s.ping(120)
             await s.ping(120)
-            print(f"\n{sent} forged changes to {len(before)} models handled in "
-                  f"{time.monotonic() - t0:.1f} s")
+            print(f"\n{sent} forged changes to {len(before)} models handled in {time.monotonic() - t0:.1f} s")
             await s.request_states()
             after = _comparable(s.models)
-            changed = [f"{before[m].get('_model_name')}.{k}" for m in before for k in before[m]
-                       if after.get(m, {}).get(k) != before[m][k] and m != message]
+            changed = [
+                f"{before[m].get('_model_name')}.{k}"
+                for m in before
+                for k in before[m]
+                if after.get(m, {}).get(k) != before[m][k] and m != message
+            ]
             return sent, changed, s.readouts() == shown, s.message(), s.tracebacks(), len(before)
         finally:
             await s.close()
@@ -318,6 +374,7 @@ def _busy_neighbour(url: str, stop: asyncio.Event, answered: list[int]):
                     answered.append(i)  # its kernel has answered 20 more changes
         finally:
             await s.close()
+
     return go()
 
 
@@ -326,8 +383,9 @@ def test_ten_gif_clicks_in_a_fifth_of_a_second_with_busy_neighbours_make_at_most
         stop = asyncio.Event()
         s = await WidgetSession.open(app_server.url)
         answered: list[int] = []
-        neighbours = [asyncio.ensure_future(_busy_neighbour(app_server.url, stop, answered))
-                      for _ in range(3)]
+        neighbours = [
+            asyncio.ensure_future(_busy_neighbour(app_server.url, stop, answered)) for _ in range(3)
+        ]
         try:
             end = time.monotonic() + 180
             while len(answered) < 3 and time.monotonic() < end:  # the neighbours are busy now
@@ -344,7 +402,7 @@ def test_ten_gif_clicks_in_a_fifth_of_a_second_with_busy_neighbours_make_at_most
             end = time.monotonic() + 90
             while time.monotonic() < end:  # every link that arrives, until none is in flight
                 await asyncio.sleep(1.0)
-                for m in s.received[max(0, n - s.dropped):]:
+                for m in s.received[max(0, n - s.dropped) :]:
                     if m.msg_type == "comm_msg" and m.content.get("comm_id") == exports:
                         v = m.content["data"].get("state", {}).get("value", "")
                         if "saucer-download-gif" in v:

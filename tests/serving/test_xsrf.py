@@ -37,13 +37,19 @@ def _opener() -> tuple[urllib.request.OpenerDirector, http.cookiejar.CookieJar]:
 def _multipart(fields: dict[str, str]) -> tuple[bytes, str]:
     """A ``multipart/form-data`` body, as a browser's ``FormData`` beacon sends it."""
     boundary = uuid.uuid4().hex
-    body = "".join(f'--{boundary}\r\nContent-Disposition: form-data; name="{k}"\r\n\r\n{v}\r\n'
-                   for k, v in fields.items()) + f"--{boundary}--\r\n"
+    body = (
+        "".join(
+            f'--{boundary}\r\nContent-Disposition: form-data; name="{k}"\r\n\r\n{v}\r\n'
+            for k, v in fields.items()
+        )
+        + f"--{boundary}--\r\n"
+    )
     return body.encode(), f"multipart/form-data; boundary={boundary}"
 
 
-def _status(opener, url: str, method: str, body: bytes | None = None,
-            headers: dict[str, str] | None = None) -> int:
+def _status(
+    opener, url: str, method: str, body: bytes | None = None, headers: dict[str, str] | None = None
+) -> int:
     req = urllib.request.Request(url, data=body, method=method, headers=headers or {})
     try:
         with opener.open(req, timeout=60) as r:
@@ -69,8 +75,13 @@ def test_the_page_sets_a_readable_xsrf_cookie_and_the_beacon_form_shuts_the_kern
     app_server.wait_kernels(lambda n: kid in app_server.kernels(), 30)
     assert kid in app_server.kernels()
     body, ctype = _multipart({"_xsrf": xsrf.value})
-    code = _status(opener, f"{app_server.url}voila/api/shutdown/{kid}", "POST", body,
-                   {"Content-Type": ctype, "Origin": app_server.url.rstrip("/")})
+    code = _status(
+        opener,
+        f"{app_server.url}voila/api/shutdown/{kid}",
+        "POST",
+        body,
+        {"Content-Type": ctype, "Origin": app_server.url.rstrip("/")},
+    )
     assert code == 204
     app_server.wait_kernels(lambda n: kid not in app_server.kernels(), 30)
     assert kid not in app_server.kernels()
@@ -80,9 +91,20 @@ def test_requests_without_the_right_token_or_from_another_origin_are_refused(app
     opener, cookies, kid = _load_page(app_server.url)
     good = cookies["_xsrf"].value
     stranger, _ = _opener()  # a client with none of the student's cookies
-    paths = [f"voila/api/shutdown/{kid}", f"api/kernels/{kid}", f"api/kernels/{kid}/channels",
-             f"voila/query/{kid}", "", "login", "logout", "voila/static/voila.js",
-             "voila/api/themes/light", "api/kernels", "api/sessions", "api/contents"]
+    paths = [
+        f"voila/api/shutdown/{kid}",
+        f"api/kernels/{kid}",
+        f"api/kernels/{kid}/channels",
+        f"voila/query/{kid}",
+        "",
+        "login",
+        "logout",
+        "voila/static/voila.js",
+        "voila/api/themes/light",
+        "api/kernels",
+        "api/sessions",
+        "api/contents",
+    ]
     own = app_server.url.rstrip("/")
     cases = {  # name: (opener, form fields, headers)
         "no cookie, no token": (stranger, {}, {}),
@@ -123,8 +145,16 @@ def test_requests_without_the_right_token_or_from_another_origin_are_refused(app
     run(still_works(), 120)
     # and the page's own kernel is shut down by a proper beacon
     body, ctype = _multipart({"_xsrf": good})
-    assert _status(opener, f"{app_server.url}voila/api/shutdown/{kid}", "POST", body,
-                   {"Content-Type": ctype, "Origin": own}) == 204
+    assert (
+        _status(
+            opener,
+            f"{app_server.url}voila/api/shutdown/{kid}",
+            "POST",
+            body,
+            {"Content-Type": ctype, "Origin": own},
+        )
+        == 204
+    )
 
 
 @pytest.mark.browser

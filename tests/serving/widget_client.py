@@ -59,23 +59,26 @@ def _decode(frame: bytes | str, v1: bool) -> dict:
         return msg
     if v1:
         n = int.from_bytes(frame[:8], "little")
-        offs = [int.from_bytes(frame[8 * (i + 1):8 * (i + 2)], "little") for i in range(n)]
+        offs = [int.from_bytes(frame[8 * (i + 1) : 8 * (i + 2)], "little") for i in range(n)]
         parts = [frame[a:b] for a, b in zip(offs[:-1], offs[1:], strict=True)]
-        msg = {k: json.loads(p) for k, p in zip(("header", "parent_header", "metadata", "content"),
-                                                 parts[1:5], strict=True)}
+        msg = {
+            k: json.loads(p)
+            for k, p in zip(("header", "parent_header", "metadata", "content"), parts[1:5], strict=True)
+        }
         msg["channel"] = parts[0].decode()
         msg["buffers"] = parts[5:]
         return msg
     nbufs = struct.unpack("!I", frame[:4])[0]
-    offsets = list(struct.unpack("!" + "I" * nbufs, frame[4:4 * (nbufs + 1)])) + [len(frame)]
-    msg = json.loads(frame[offsets[0]:offsets[1]].decode("utf8"))
+    offsets = list(struct.unpack("!" + "I" * nbufs, frame[4 : 4 * (nbufs + 1)])) + [len(frame)]
+    msg = json.loads(frame[offsets[0] : offsets[1]].decode("utf8"))
     msg["buffers"] = [frame[a:b] for a, b in zip(offsets[1:-1], offsets[2:], strict=True)]
     return msg
 
 
 def _encode_v1(msg: dict, buffers: list[bytes] | None = None) -> bytes:
-    parts = [msg["channel"].encode()] + [json.dumps(msg[k]).encode() for k in
-                                         ("header", "parent_header", "metadata", "content")]
+    parts = [msg["channel"].encode()] + [
+        json.dumps(msg[k]).encode() for k in ("header", "parent_header", "metadata", "content")
+    ]
     parts += list(buffers or [])
     offsets = [8 * (len(parts) + 2)]
     for p in parts:
@@ -133,9 +136,16 @@ class WidgetSession:
 
     # ------------------------------------------------------------------ opening
     @classmethod
-    async def open(cls, url: str, *, headers: dict[str, str] | None = None, timeout: float = 90.0,
-                   request_states: bool = True, protocol: str = V1,
-                   ca_certs: str | None = None) -> WidgetSession:
+    async def open(
+        cls,
+        url: str,
+        *,
+        headers: dict[str, str] | None = None,
+        timeout: float = 90.0,
+        request_states: bool = True,
+        protocol: str = V1,
+        ca_certs: str | None = None,
+    ) -> WidgetSession:
         """Load the app page at ``url``, connect to its kernel and fetch every widget model.
 
         ``ca_certs``: a PEM file of the certificate authority of an ``https`` server whose
@@ -146,10 +156,17 @@ class WidgetSession:
         headers = dict(headers or {})
         client = AsyncHTTPClient(force_instance=True)  # the shared one queues beyond 10 requests
         try:
-            resp = await client.fetch(HTTPRequest(url, headers=headers, request_timeout=timeout,
-                                                  connect_timeout=min(timeout, 20.0),
-                                                  follow_redirects=True, ca_certs=ca_certs),
-                                      raise_error=False)
+            resp = await client.fetch(
+                HTTPRequest(
+                    url,
+                    headers=headers,
+                    request_timeout=timeout,
+                    connect_timeout=min(timeout, 20.0),
+                    follow_redirects=True,
+                    ca_certs=ca_certs,
+                ),
+                raise_error=False,
+            )
         finally:
             client.close()
         body = resp.body.decode("utf8", "replace") if resp.body else ""
@@ -167,8 +184,9 @@ class WidgetSession:
             if "_xsrf" in cookies:
                 headers["X-XSRFToken"] = cookies["_xsrf"].value
         base = _base_url(resp.effective_url or url, body)
-        self = cls(base_url=base, kernel_id=kid, headers=headers, page=body, protocol=protocol,
-                   ca_certs=ca_certs)
+        self = cls(
+            base_url=base, kernel_id=kid, headers=headers, page=body, protocol=protocol, ca_certs=ca_certs
+        )
         await self.connect(timeout=min(timeout, 30.0))
         if request_states:
             await self.request_states(timeout=timeout)
@@ -181,13 +199,22 @@ class WidgetSession:
 
         parts = urlsplit(self.base_url)
         scheme = "wss" if parts.scheme == "https" else "ws"
-        ws_url = (f"{scheme}://{parts.netloc}{parts.path}api/kernels/{self.kernel_id}/channels?"
-                  + urlencode({"session_id": self.session_id}))
-        req = HTTPRequest(ws_url, headers=self.headers, connect_timeout=timeout, request_timeout=timeout,
-                          ca_certs=self.ca_certs)
+        ws_url = f"{scheme}://{parts.netloc}{parts.path}api/kernels/{self.kernel_id}/channels?" + urlencode(
+            {"session_id": self.session_id}
+        )
+        req = HTTPRequest(
+            ws_url,
+            headers=self.headers,
+            connect_timeout=timeout,
+            request_timeout=timeout,
+            ca_certs=self.ca_certs,
+        )
         self.ws = await asyncio.wait_for(
-            websocket_connect(req, max_message_size=256 * 2**20,
-                              subprotocols=[self.protocol] if self.protocol else None), timeout)
+            websocket_connect(
+                req, max_message_size=256 * 2**20, subprotocols=[self.protocol] if self.protocol else None
+            ),
+            timeout,
+        )
         self.closed = False
         self._reader = asyncio.ensure_future(self._read())
 
@@ -237,17 +264,33 @@ class WidgetSession:
         return self.ws is not None and self.ws.selected_subprotocol == V1
 
     # ------------------------------------------------------------------ sending
-    def _msg(self, msg_type: str, content: dict, channel: str = "shell",
-             metadata: dict | None = None) -> dict:
+    def _msg(
+        self, msg_type: str, content: dict, channel: str = "shell", metadata: dict | None = None
+    ) -> dict:
         mid = uuid.uuid4().hex
         return {
-            "header": {"msg_id": mid, "msg_type": msg_type, "username": "widget_client",
-                       "session": self.session_id, "date": "", "version": PROTOCOL_VERSION},
-            "parent_header": {}, "metadata": metadata or {}, "content": content, "channel": channel,
+            "header": {
+                "msg_id": mid,
+                "msg_type": msg_type,
+                "username": "widget_client",
+                "session": self.session_id,
+                "date": "",
+                "version": PROTOCOL_VERSION,
+            },
+            "parent_header": {},
+            "metadata": metadata or {},
+            "content": content,
+            "channel": channel,
         }
 
-    async def send(self, msg_type: str, content: dict, channel: str = "shell",
-                   metadata: dict | None = None, buffers: list[bytes] | None = None) -> str:
+    async def send(
+        self,
+        msg_type: str,
+        content: dict,
+        channel: str = "shell",
+        metadata: dict | None = None,
+        buffers: list[bytes] | None = None,
+    ) -> str:
         """Send one message; returns its ``msg_id``."""
         msg = self._msg(msg_type, content, channel, metadata)
         if self.v1:
@@ -267,29 +310,46 @@ class WidgetSession:
     async def request_states(self, timeout: float = 60.0) -> None:
         """Ask the kernel for the state of every widget model (what a page does on load)."""
         comm_id = uuid.uuid4().hex
-        await self.send("comm_open", {"comm_id": comm_id, "target_name": "jupyter.widget.control",
-                                      "data": {}}, metadata={"version": CONTROL_PROTOCOL})
+        await self.send(
+            "comm_open",
+            {"comm_id": comm_id, "target_name": "jupyter.widget.control", "data": {}},
+            metadata={"version": CONTROL_PROTOCOL},
+        )
         mid = await self.send("comm_msg", {"comm_id": comm_id, "data": {"method": "request_states"}})
         del mid  # the kernel may parent its answer to the comm_open: match the comm instead
-        await self.wait_for(lambda m: m.msg_type == "comm_msg" and m.content.get("comm_id") == comm_id
-                            and m.content.get("data", {}).get("method") == "update_states", timeout)
+        await self.wait_for(
+            lambda m: (
+                m.msg_type == "comm_msg"
+                and m.content.get("comm_id") == comm_id
+                and m.content.get("data", {}).get("method") == "update_states"
+            ),
+            timeout,
+        )
 
-    async def update(self, model_id: str, state: dict, buffer_paths: list | None = None,
-                     buffers: list[bytes] | None = None) -> str:
+    async def update(
+        self, model_id: str, state: dict, buffer_paths: list | None = None, buffers: list[bytes] | None = None
+    ) -> str:
         """Send a widget state update to the kernel, as the browser does when a control moves.
 
         Like the browser's widget model, the local copy takes the new state at once (the
         kernel need not echo it; what it refuses, it sends back corrected)."""
-        mid = await self.send("comm_msg", {"comm_id": model_id, "data": {
-            "method": "update", "state": state, "buffer_paths": buffer_paths or []}}, buffers=buffers)
+        mid = await self.send(
+            "comm_msg",
+            {
+                "comm_id": model_id,
+                "data": {"method": "update", "state": state, "buffer_paths": buffer_paths or []},
+            },
+            buffers=buffers,
+        )
         if isinstance(state, dict) and model_id in self.models and not buffer_paths:
             self.models[model_id].update(state)
         return mid
 
     async def custom(self, model_id: str, content: dict) -> str:
         """Send a custom widget message, e.g. ``{"event": "click"}`` to a button."""
-        return await self.send("comm_msg", {"comm_id": model_id, "data": {"method": "custom",
-                                                                            "content": content}})
+        return await self.send(
+            "comm_msg", {"comm_id": model_id, "data": {"method": "custom", "content": content}}
+        )
 
     # ------------------------------------------------------------------ waiting
     @property
@@ -297,8 +357,9 @@ class WidgetSession:
         """Number of messages received so far (``since`` of :meth:`wait_for`)."""
         return self.dropped + len(self.received)
 
-    async def wait_for(self, pred: Callable[[Message], bool], timeout: float = 10.0,
-                       since: int = 0) -> Message:
+    async def wait_for(
+        self, pred: Callable[[Message], bool], timeout: float = 10.0, since: int = 0
+    ) -> Message:
         """The first message received as number ``since`` or later (see :attr:`count`) with
         ``pred(message)``; waits for it."""
         end = time.monotonic() + timeout
@@ -322,8 +383,14 @@ class WidgetSession:
 
     async def wait_idle(self, parent_id: str, timeout: float = 10.0) -> Message:
         """Wait until the kernel reports idle after handling message ``parent_id``."""
-        return await self.wait_for(lambda m: m.parent_id == parent_id and m.msg_type == "status"
-                                   and m.content.get("execution_state") == "idle", timeout)
+        return await self.wait_for(
+            lambda m: (
+                m.parent_id == parent_id
+                and m.msg_type == "status"
+                and m.content.get("execution_state") == "idle"
+            ),
+            timeout,
+        )
 
     async def ping(self, timeout: float = 10.0) -> float:
         """Round trip of a ``kernel_info_request`` [s]: the kernel still answers, and every
@@ -331,11 +398,17 @@ class WidgetSession:
         t0 = time.monotonic()
         n = self.count
         mid = await self.send("kernel_info_request", {})
-        await self.wait_for(lambda m: m.parent_id == mid and m.msg_type == "kernel_info_reply", timeout,
-                            since=n)
+        await self.wait_for(
+            lambda m: m.parent_id == mid and m.msg_type == "kernel_info_reply", timeout, since=n
+        )
         t = time.monotonic() - t0
-        await self.wait_for(lambda m: m.parent_id == mid and m.msg_type == "status"
-                            and m.content.get("execution_state") == "idle", max(1.0, timeout - t), since=n)
+        await self.wait_for(
+            lambda m: (
+                m.parent_id == mid and m.msg_type == "status" and m.content.get("execution_state") == "idle"
+            ),
+            max(1.0, timeout - t),
+            since=n,
+        )
         return t
 
     # ------------------------------------------------------------------ models
@@ -374,10 +447,16 @@ class WidgetSession:
             client = AsyncHTTPClient(force_instance=True)
             try:
                 await client.fetch(
-                    HTTPRequest(f"{self.base_url}voila/api/shutdown/{self.kernel_id}", method="POST",
-                                headers=h, body=urlencode({"_xsrf": xsrf}), request_timeout=timeout,
-                                ca_certs=self.ca_certs),
-                    raise_error=False)
+                    HTTPRequest(
+                        f"{self.base_url}voila/api/shutdown/{self.kernel_id}",
+                        method="POST",
+                        headers=h,
+                        body=urlencode({"_xsrf": xsrf}),
+                        request_timeout=timeout,
+                        ca_certs=self.ca_certs,
+                    ),
+                    raise_error=False,
+                )
             finally:
                 client.close()
         if self.ws is not None:
@@ -458,8 +537,10 @@ async def _check(url: str, value: float, ca_certs: str | None = None) -> int:
         n = s.count
         await s.update(slider, {"value": value})
         await s.wait_for(lambda m: s.readouts().get("mean-speed") == want, 30, since=n)
-        print(f"kernel {s.kernel_id}: φ̂ = {value} gives mean speed {want} "
-              f"(as saucer_edu.state.evaluate) in {1000 * (time.monotonic() - t0):.0f} ms")
+        print(
+            f"kernel {s.kernel_id}: φ̂ = {value} gives mean speed {want} "
+            f"(as saucer_edu.state.evaluate) in {1000 * (time.monotonic() - t0):.0f} ms"
+        )
         return 0
     finally:
         await s.close()

@@ -67,9 +67,7 @@ def test_states_are_values():
         s.replace(nope=1)
 
 
-
 # ---- adding a parameter touches one place ------------------------------------------------
-
 
 
 def test_every_preset_has_a_plain_name_and_a_one_line_tooltip():
@@ -91,7 +89,7 @@ def test_drag_is_off_by_default_and_old_links_still_mean_the_ideal_fluid():
     assert s.drag is None and s.drag_speeds is None and s.drag_steady is None
     assert "drag-speed" not in st.readout_texts(s)
     assert "drag" not in [c.key for c in st.charts(s)]
-    old = "gait=zigzag&psi=0.3&phi_hat=1.84&b1=1&omega=1"      # a link from before the control
+    old = "gait=zigzag&psi=0.3&phi_hat=1.84&b1=1&omega=1"  # a link from before the control
     assert st.AppState.from_query(old).drag_xi == 0.0
     assert st.AppState.from_query(old).to_query() == st.AppState.from_query(old + "&drag_xi=0").to_query()
 
@@ -103,5 +101,3 @@ def test_drag_state_round_trips_and_is_validated():
     for bad in (-0.1, "x", math.inf):
         with pytest.raises(ValueError, match="drag c_ξ"):
             s.replace(drag_xi=bad)
-
-

@@ -97,9 +97,15 @@ def test_a_registered_parameter_is_validated_linked_controlled_and_read_out(new_
 def test_one_value_is_parsed_by_its_parameter():
     p = st.PARAMS["phi_hat"]
     assert p.parse("1.5") == 1.5 and p.parse(" −0.25 ") == -0.25 and p.parse(np.float32(2)) == 2.0
-    for bad, why in (("abc", "not a number"), (True, "not a number"), (None, "not a number"),
-                     ("1" * 65, "too long"), (math.inf, "finite"), (9.0, "between -5 and 5"),
-                     ([1.0], "list is not a number")):
+    for bad, why in (
+        ("abc", "not a number"),
+        (True, "not a number"),
+        (None, "not a number"),
+        ("1" * 65, "too long"),
+        (math.inf, "finite"),
+        (9.0, "between -5 and 5"),
+        ([1.0], "list is not a number"),
+    ):
         with pytest.raises(ValueError, match=f"φ̂.*{why}|{why}"):
             p.parse(bad)
     assert st.AppState().replace(phi_hat="1.5").phi_hat == p.parse("1.5")

@@ -284,8 +284,14 @@ def test_a_move_that_crossed_a_preset_is_confirmed_to_the_browser(dash, monkeypa
     slider = find(dash, "saucer-phi_hat")
     sent: list[dict] = []
     orig = type(slider)._send
-    monkeypatch.setattr(type(slider), "_send", lambda self, msg, buffers=None: (
-        sent.append(msg) if self is slider else None, orig(self, msg, buffers))[1])
+    monkeypatch.setattr(
+        type(slider),
+        "_send",
+        lambda self, msg, buffers=None: (
+            sent.append(msg) if self is slider else None,
+            orig(self, msg, buffers),
+        )[1],
+    )
     from_browser(slider, {"value": 1.1})
     assert dash.state.phi_hat == 1.1
     assert not [m for m in sent if "value" in m.get("state", {})]  # no echo of a plain move
@@ -296,8 +302,9 @@ def test_a_move_that_crossed_a_preset_is_confirmed_to_the_browser(dash, monkeypa
     from_browser(slider, {"value": 0.7})  # the move the browser had sent before P arrived
     assert dash.state.phi_hat == 0.7
     # an echo of that move (a browser that has moved on since ignores it), not an update
-    assert [(m["method"], m["state"]["value"]) for m in sent
-            if "value" in m.get("state", {})] == [("echo_update", 0.7)]
+    assert [(m["method"], m["state"]["value"]) for m in sent if "value" in m.get("state", {})] == [
+        ("echo_update", 0.7)
+    ]
     sent.clear()
     from_browser(slider, {"value": 0.8})  # later moves: no echo again
     assert dash.state.phi_hat == 0.8 and not [m for m in sent if "value" in m.get("state", {})]

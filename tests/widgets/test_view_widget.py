@@ -116,8 +116,7 @@ def test_bad_shape_data_is_refused_by_pack_shape():
     with pytest.raises(ValueError, match="inconsistent sizes"):
         pack_shape([0, 1, 2], [0, 1], [0, 1], [0, 1], np.zeros((2, 2)), np.zeros((2, 2)), [0, 0])
     with pytest.raises(ValueError, match="NaN"):
-        pack_shape([0, np.nan, 2], [0, 1, 0], [0, 1], [0, 1], np.zeros((2, 2)), np.zeros((2, 2)),
-                   [0, 0])
+        pack_shape([0, np.nan, 2], [0, 1, 0], [0, 1], [0, 1], np.zeros((2, 2)), np.zeros((2, 2)), [0, 0])
 
 
 # ---- the fluid layer's rows (issue 21): the body's velocity in body axes ------------------
@@ -129,8 +128,12 @@ def test_the_fluid_layers_rows_and_hull_come_in_the_one_message():
     t = np.linspace(0, 1, n)
     rows = [t] + [np.sin(k * t) for k in range(1, len(FIELDS))]
     vel = (np.cos(t), np.sin(t), 0.5 + t)
-    view.set_trajectory(*rows, period=1.0, body_velocity=vel,
-                        flow_hull={"semi_axes": [1.0, 0.5], "text": "The flow is round it."})
+    view.set_trajectory(
+        *rows,
+        period=1.0,
+        body_velocity=vel,
+        flow_hull={"semi_axes": [1.0, 0.5], "text": "The flow is round it."},
+    )
     assert len(messages) == 1 and "flow_hull" in messages[0][0]["state"]
     assert view.fields == [*FIELDS, *FLOW_FIELDS]
     back = view.trajectory()

@@ -45,9 +45,18 @@ from collections import deque
 from collections.abc import Callable
 from importlib import metadata
 
-__all__ = ["NEEDS", "apply", "batch_iopub_wakeups", "disable_debugger", "installed_version",
-           "missing", "no_busy_for_widget_messages", "original_fd", "parent_msg_type",
-           "skip_empty_flushes"]
+__all__ = [
+    "NEEDS",
+    "apply",
+    "batch_iopub_wakeups",
+    "disable_debugger",
+    "installed_version",
+    "missing",
+    "no_busy_for_widget_messages",
+    "original_fd",
+    "parent_msg_type",
+    "skip_empty_flushes",
+]
 
 #: What each patch needs: ``{patch: {"module.Class": (attribute, ...)}}``; a method given as
 #: ``"name(a, b)"`` must take these parameters (after ``self``) in this order.
@@ -56,12 +65,16 @@ NEEDS: dict[str, dict[str, tuple[str, ...]]] = {
         "ipykernel.iostream.OutStream": ("flush()", "_flush()", "__init__"),
     },
     "batch_iopub_wakeups": {
-        "ipykernel.iostream.IOPubThread": ("send_multipart", "_handle_event(msg)",
-                                           "_really_send(msg)", "_event_pipe", "schedule(f)"),
+        "ipykernel.iostream.IOPubThread": (
+            "send_multipart",
+            "_handle_event(msg)",
+            "_really_send(msg)",
+            "_event_pipe",
+            "schedule(f)",
+        ),
     },
     "no_busy_for_widget_messages": {
-        "ipykernel.kernelbase.Kernel": ("_publish_status(status, channel, parent)",
-                                        "get_parent(channel)"),
+        "ipykernel.kernelbase.Kernel": ("_publish_status(status, channel, parent)", "get_parent(channel)"),
     },
     "original_fd": {
         "ipykernel.iostream.OutStream": ("_setup_stream_redirects(name)",),
@@ -71,8 +84,10 @@ NEEDS: dict[str, dict[str, tuple[str, ...]]] = {
 #: instances by the adapter test; at run time a missing one makes the patch fall back to
 #: ipykernel's own code).
 INSTANCE_ATTRIBUTES = {
-    "skip_empty_flushes": ("OutStream", ("_flush_pending", "_subprocess_flush_pending", "echo",
-                                         "pub_thread")),
+    "skip_empty_flushes": (
+        "OutStream",
+        ("_flush_pending", "_subprocess_flush_pending", "echo", "pub_thread"),
+    ),
     "batch_iopub_wakeups": ("IOPubThread", ("_events", "thread", "io_loop")),
     "original_fd": ("OutStream", ("_original_stdstream_copy",)),
 }
@@ -112,7 +127,7 @@ def _check_member(owner, spec: str) -> str:
         got = [p for p in inspect.signature(getattr(owner, name)).parameters if p != "self"]
     except (TypeError, ValueError):
         return f"{name}: signature not readable"
-    return "" if got[:len(want)] == want else f"{name} takes ({', '.join(got)}), not ({', '.join(want)})"
+    return "" if got[: len(want)] == want else f"{name} takes ({', '.join(got)}), not ({', '.join(want)})"
 
 
 def missing(patch: str | None = None) -> list[str]:
@@ -160,8 +175,11 @@ def skip_empty_flushes() -> bool:
 
     def lean_flush(self: OutStream) -> None:
         # an attribute that is not there counts as pending: ipykernel's own flush then runs
-        if (getattr(self, "_flush_pending", True) or getattr(self, "_subprocess_flush_pending", True)
-                or getattr(self, "echo", True) is not None):
+        if (
+            getattr(self, "_flush_pending", True)
+            or getattr(self, "_subprocess_flush_pending", True)
+            or getattr(self, "echo", True) is not None
+        ):
             flush(self)
 
     OutStream.flush = lean_flush  # type: ignore[method-assign]
@@ -213,8 +231,12 @@ def batch_iopub_wakeups(max_hold: float = MAX_HOLD_S) -> bool:
 
     def lean_send_multipart(self: IOPubThread, *args, **kwargs) -> None:
         events, thread = getattr(self, "_events", None), getattr(self, "thread", None)
-        if (not isinstance(events, deque) or thread is None or not thread.is_alive()
-                or threading.current_thread() is not main_thread):
+        if (
+            not isinstance(events, deque)
+            or thread is None
+            or not thread.is_alive()
+            or threading.current_thread() is not main_thread
+        ):
             return send_multipart(self, *args, **kwargs)
         try:
             loop = asyncio.get_running_loop()

@@ -25,8 +25,12 @@ from typing import Any
 import ipywidgets as W
 
 __all__ = [
-    "construction_callback", "handle_custom_message", "send_echo", "set_as_shown",
-    "set_by_browser", "version",
+    "construction_callback",
+    "handle_custom_message",
+    "send_echo",
+    "set_as_shown",
+    "set_by_browser",
+    "version",
 ]
 
 

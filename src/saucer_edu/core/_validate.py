@@ -102,9 +102,7 @@ def fourier(name: str, coeffs: Mapping[int, float] | None) -> dict[int, float]:
         if n < 1:
             raise ValueError(f"{name}: Fourier index must be a positive integer, got {key!r}")
         if n > MAX_FOURIER_INDEX:
-            raise ValueError(
-                f"{name}: Fourier index must be at most {MAX_FOURIER_INDEX}, got {key!r}"
-            )
+            raise ValueError(f"{name}: Fourier index must be at most {MAX_FOURIER_INDEX}, got {key!r}")
         c = finite(f"{name}[{n}]", val)
         if c != 0.0:
             out[n] = c

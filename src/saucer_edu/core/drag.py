@@ -155,8 +155,10 @@ def check_steer(gait: Gait, steer: str | None) -> str:
     if steer not in STEERS:
         raise ValueError(f"steer must be 'angle' or 'spin', got {steer!r}")
     if steer == "angle" and not isinstance(gait, ExactGait):
-        raise ValueError(f"steer='angle' needs a gait that prescribes the body angle (Zigzag,"
-                         f" SmoothStart, Tumbling), got {gait!r}; use steer='spin'")
+        raise ValueError(
+            f"steer='angle' needs a gait that prescribes the body angle (Zigzag,"
+            f" SmoothStart, Tumbling), got {gait!r}; use steer='spin'"
+        )
     return steer
 
 
@@ -176,8 +178,7 @@ def _ell_terms(robot: Robot, xi, eta, xi_t, eta_t, Pxi, Peta):
     r"""The part of :math:`\ell` without :math:`\dot\varphi` and :math:`j\sigma`, and the
     coefficient of :math:`\dot\varphi`."""
     d1, d2 = robot.delta1, robot.delta2
-    rest = (-d1 * eta * xi_t + d2 * xi * eta_t + robot.lambda2 * xi * Peta
-            - robot.lambda1 * eta * Pxi)
+    rest = -d1 * eta * xi_t + d2 * xi * eta_t + robot.lambda2 * xi * Peta - robot.lambda1 * eta * Pxi
     return rest, robot.J + d1 * eta**2 + d2 * xi**2
 
 
@@ -206,7 +207,12 @@ def _rhs(robot: Robot, gait: Gait, omega: float, drag: LinearDrag, steer: str):
 
 
 def simulate_drag(
-    robot: Robot, gait: Gait, omega: float, t_out: Array, drag: LinearDrag, steer: str,
+    robot: Robot,
+    gait: Gait,
+    omega: float,
+    t_out: Array,
+    drag: LinearDrag,
+    steer: str,
     rtol: float,
 ) -> Trajectory:
     r"""Integrate the equations of motion with drag (called by :func:`~saucer_edu.simulate`).
@@ -221,10 +227,21 @@ def simulate_drag(
     xi_t, eta_t = omega * gait.xi_tau(tau), omega * gait.eta_tau(tau)
     scale = 1.0 + float(np.max(np.abs(xi))) + float(np.max(np.abs(eta)))
     y0 = [gait.phi0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    atol = rtol * 1e-2 * scale * np.array([1.0, 1.0, 1.0, robot.total_mass, robot.total_mass,
-                                           robot.J, 1.0 / robot.j])
-    sol = solve_ivp(_rhs(robot, gait, omega, drag, steer), (0.0, float(t_out[-1])), y0,
-                    method="DOP853", t_eval=t_out, rtol=rtol, atol=atol)
+    atol = (
+        rtol
+        * 1e-2
+        * scale
+        * np.array([1.0, 1.0, 1.0, robot.total_mass, robot.total_mass, robot.J, 1.0 / robot.j])
+    )
+    sol = solve_ivp(
+        _rhs(robot, gait, omega, drag, steer),
+        (0.0, float(t_out[-1])),
+        y0,
+        method="DOP853",
+        t_eval=t_out,
+        rtol=rtol,
+        atol=atol,
+    )
     if not sol.success:  # pragma: no cover - DOP853 on smooth controls does not fail
         raise RuntimeError(f"integration failed: {sol.message}")
     phi, X, Y, Px, Py, ell, spin = sol.y
@@ -243,10 +260,34 @@ def simulate_drag(
     X0, Y0 = kin.inertial_displacement(robot, phi, xi, eta)
     Us, Vs = kin.active_velocity(robot, phi, xi_t, eta_t)
     return Trajectory(
-        t=t_out, tau=tau, X=X, Y=Y, phi=phi, xi=xi, eta=eta, sigma=sigma, spin=spin, X0=X0,
-        Y0=Y0, U_star=Us, V_star=Vs, U=U, V=V, Omega=Om, xi_t=xi_t, eta_t=eta_t, omega=omega,
-        robot=robot, info={"method": "ivp", "evaluations": sol.nfev, "drag": drag,
-                           "steer": steer, "P": np.array([Px, Py]), "ell": ell},
+        t=t_out,
+        tau=tau,
+        X=X,
+        Y=Y,
+        phi=phi,
+        xi=xi,
+        eta=eta,
+        sigma=sigma,
+        spin=spin,
+        X0=X0,
+        Y0=Y0,
+        U_star=Us,
+        V_star=Vs,
+        U=U,
+        V=V,
+        Omega=Om,
+        xi_t=xi_t,
+        eta_t=eta_t,
+        omega=omega,
+        robot=robot,
+        info={
+            "method": "ivp",
+            "evaluations": sol.nfev,
+            "drag": drag,
+            "steer": steer,
+            "P": np.array([Px, Py]),
+            "ell": ell,
+        },
     )
 
 
@@ -256,8 +297,7 @@ def simulate_drag(
 def _check(robot: Robot, gait: Gait, omega: float, drag: LinearDrag) -> float:
     v.instance("robot", robot, Robot, v.ROBOT)
     if not isinstance(gait, ExactGait):
-        raise ValueError(f"gait must prescribe the body angle (Zigzag, SmoothStart, Tumbling), "
-                         f"got {gait!r}")
+        raise ValueError(f"gait must prescribe the body angle (Zigzag, SmoothStart, Tumbling), got {gait!r}")
     if not isinstance(drag, LinearDrag):
         raise ValueError(f"drag must be a saucer_edu.LinearDrag, got {drag!r}")
     return v.positive("omega", omega)
@@ -271,8 +311,7 @@ def _lobatto(p: int) -> tuple[Array, Array]:
 
     x = -np.cos(np.pi * np.arange(p + 1) / p)
     Vinv = np.linalg.inv(C.chebvander(x, p))
-    Iv = np.stack([C.chebval(x, C.chebint(np.eye(p + 1)[k], lbnd=-1.0)) for k in range(p + 1)],
-                  axis=1)
+    Iv = np.stack([C.chebval(x, C.chebint(np.eye(p + 1)[k], lbnd=-1.0)) for k in range(p + 1)], axis=1)
     return x, Iv @ Vinv
 
 
@@ -283,13 +322,13 @@ def _coefficients(robot: Robot, gait: ExactGait, omega: float, drag: LinearDrag,
     xi, eta = gait.xi(tau), gait.eta(tau)
     xi_t, eta_t = omega * gait.xi_tau(tau), omega * gait.eta_tau(tau)
     c, s = np.cos(phi), np.sin(phi)
-    A = np.array([[c, -s], [s, c]])                                    # (2, 2, ...)
+    A = np.array([[c, -s], [s, c]])  # (2, 2, ...)
     k1, k2 = 1.0 / (robot.m + robot.M1), 1.0 / (robot.m + robot.M2)
-    AK = np.array([[c * k1, -s * k2], [s * k1, c * k2]])               # A K^-1
-    H = np.einsum("ij...,kj...->ik...", AK, A)                         # A K^-1 A^T
+    AK = np.array([[c * k1, -s * k2], [s * k1, c * k2]])  # A K^-1
+    H = np.einsum("ij...,kj...->ik...", AK, A)  # A K^-1 A^T
     D = np.array([drag.xi, drag.eta]).reshape((1, 2) + (1,) * np.ndim(t))
-    B = np.einsum("ij...,kj...->ik...", AK * D, A)                     # A D K^-1 A^T
-    w = robot.m * np.array([xi_t - eta * phi_t, eta_t + xi * phi_t])   # m x_rel, body axes
+    B = np.einsum("ij...,kj...->ik...", AK * D, A)  # A D K^-1 A^T
+    w = robot.m * np.array([xi_t - eta * phi_t, eta_t + xi * phi_t])  # m x_rel, body axes
     g = -np.einsum("ij...,j...->i...", AK, w)
     f = np.einsum("ij...,j...->i...", AK * D, w)
     return B, f, H, g
@@ -300,25 +339,24 @@ def _period_maps_spectral(robot, gait, omega, drag, panels: int = 32, degree: in
     x, Q = _lobatto(degree)
     T = 2.0 * math.pi / omega
     h = T / panels
-    t = (np.arange(panels)[:, None] + (x[None, :] + 1.0) / 2.0) * h     # (panels, nodes)
+    t = (np.arange(panels)[:, None] + (x[None, :] + 1.0) / 2.0) * h  # (panels, nodes)
     B, f, H, g = _coefficients(robot, gait, omega, drag, t)
     n = degree + 1
     eye = np.eye(2 * n)
     Phi, p, G, q = np.eye(2), np.zeros(2), np.zeros((2, 2)), np.zeros(2)
-    wts = Q[-1] * (h / 2.0)                                            # Clenshaw-Curtis
+    wts = Q[-1] * (h / 2.0)  # Clenshaw-Curtis
     for k in range(panels):
         # P_j = P0 + (h/2) sum_l Q_jl (-B_l P_l + f_l): one linear solve, three right sides
-        M = eye + (h / 2.0) * np.block([[Q * B[0, 0, k], Q * B[0, 1, k]],
-                                        [Q * B[1, 0, k], Q * B[1, 1, k]]])
+        M = eye + (h / 2.0) * np.block([[Q * B[0, 0, k], Q * B[0, 1, k]], [Q * B[1, 0, k], Q * B[1, 1, k]]])
         rhs = np.zeros((2 * n, 3))
         rhs[:n, 0] = 1.0
         rhs[n:, 1] = 1.0
         rhs[:, 2] = (h / 2.0) * np.concatenate([Q @ f[0, k], Q @ f[1, k]])
         Y = np.linalg.solve(M, rhs)
-        Px, Py = Y[:n], Y[n:]                                          # (nodes, 3)
+        Px, Py = Y[:n], Y[n:]  # (nodes, 3)
         phi_k = np.array([[Px[-1, 0], Px[-1, 1]], [Py[-1, 0], Py[-1, 1]]])
         p_k = np.array([Px[-1, 2], Py[-1, 2]])
-        Xd = H[:, 0, k][:, :, None] * Px[None] + H[:, 1, k][:, :, None] * Py[None]   # (2, n, 3)
+        Xd = H[:, 0, k][:, :, None] * Px[None] + H[:, 1, k][:, :, None] * Py[None]  # (2, n, 3)
         dX = np.einsum("n,inc->ic", wts, Xd)
         gam, kap = dX[:, :2], dX[:, 2] + np.array([wts @ g[0, k], wts @ g[1, k]])
         G = G + gam @ Phi
@@ -328,8 +366,13 @@ def _period_maps_spectral(robot, gait, omega, drag, panels: int = 32, degree: in
 
 
 def period_maps(
-    robot: Robot, gait: ExactGait, omega: float, drag: LinearDrag, *,
-    method: str = "spectral", rtol: float = 1e-11,
+    robot: Robot,
+    gait: ExactGait,
+    omega: float,
+    drag: LinearDrag,
+    *,
+    method: str = "spectral",
+    rtol: float = 1e-11,
 ) -> tuple[Array, Array, Array, Array]:
     r"""One period of the heading-held experiment as affine maps.
 
@@ -373,16 +416,14 @@ def period_maps(
         xi_t, eta_t = w * float(gait.xi_tau(tau)), w * float(gait.eta_tau(tau))
         phi, phi_t = float(gait.phi(tau)), w * float(gait.phi_tau(tau))
         Y = y.reshape(3, 4)
-        _, _, U, V, Fx, Fy = _state(robot, drag, phi, phi_t, xi, eta, xi_t, eta_t,
-                                    Y[:, 0], Y[:, 1])
+        _, _, U, V, Fx, Fy = _state(robot, drag, phi, phi_t, xi, eta, xi_t, eta_t, Y[:, 0], Y[:, 1])
         return np.stack([Fx, Fy, U, V], axis=1).ravel()
 
     y0 = np.zeros((3, 4))
     y0[1, 0] = 1.0
     y0[2, 1] = 1.0
     T = 2.0 * math.pi / w
-    sol = solve_ivp(rhs, (0.0, T), y0.ravel(), method="DOP853", rtol=rtol,
-                    atol=rtol * 1e-3)
+    sol = solve_ivp(rhs, (0.0, T), y0.ravel(), method="DOP853", rtol=rtol, atol=rtol * 1e-3)
     end = sol.y[:, -1].reshape(3, 4)
     p, q = end[0, :2], end[0, 2:]
     Phi = (end[1:, :2] - p).T
@@ -426,9 +467,7 @@ def mean_velocity_per_period(
     return out
 
 
-def steady_mean_velocity(
-    robot: Robot, gait: ExactGait, omega: float, drag: LinearDrag
-) -> Array:
+def steady_mean_velocity(robot: Robot, gait: ExactGait, omega: float, drag: LinearDrag) -> Array:
     r"""Mean velocity of the periodic state reached after long times with drag [m/s].
 
     The body angle is held to the gait's :math:`\varphi(\tau)` (``steer="angle"``, see the
@@ -465,7 +504,9 @@ def steady_mean_velocity(
         raise ValueError(f"drag must have c_xi + c_eta > 0 for a steady state, got {drag!r}")
     Phi, p, G, q = period_maps(robot, gait, w, drag)
     if float(np.max(np.abs(np.linalg.eigvals(Phi)))) > 1.0 - 1e-9:
-        raise ValueError(f"drag={drag!r} does not damp the momentum in every direction along "
-                         "this gait, so there is no unique steady state")
+        raise ValueError(
+            f"drag={drag!r} does not damp the momentum in every direction along "
+            "this gait, so there is no unique steady state"
+        )
     P = np.linalg.solve(np.eye(2) - Phi, p)
     return (G @ P + q) / (2.0 * math.pi / w)

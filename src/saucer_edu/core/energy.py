@@ -254,7 +254,10 @@ _GL_X, _GL_W = np.polynomial.legendre.leggauss(24)
 
 
 def _mean(
-    f: Callable[[Array], ArrayLike], t_end: float, rel: float = 1e-13, n0: int = 8,
+    f: Callable[[Array], ArrayLike],
+    t_end: float,
+    rel: float = 1e-13,
+    n0: int = 8,
     n_max: int = 1 << 14,
 ) -> Array:
     """Mean over [0, t_end] of f(t) (shape (k, N)) by composite 24-point Gauss--Legendre,
@@ -331,11 +334,14 @@ def energy_budget(
 
     means = dict(zip(names, _mean(parts_at, 2.0 * np.pi * P), strict=True))
     if isinstance(gait, ExactGait):
+
         def lab_velocity(t: Array) -> Array:
             Om = w * gait.phi_tau(t)
-            return np.stack(kin.lab_velocity(
-                robot, gait.phi(t), gait.xi(t), gait.eta(t), w * gait.xi_tau(t),
-                w * gait.eta_tau(t), Om))
+            return np.stack(
+                kin.lab_velocity(
+                    robot, gait.phi(t), gait.xi(t), gait.eta(t), w * gait.xi_tau(t), w * gait.eta_tau(t), Om
+                )
+            )
 
         Vbar = _mean(lab_velocity, 2.0 * np.pi * P, rel=1e-14)
     else:

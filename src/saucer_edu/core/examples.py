@@ -57,8 +57,7 @@ def example1_mean_velocity(
     raise ValueError(f"case must be one of {EXAMPLE1_CASES}, got {case!r}")
 
 
-def example1_gait(case: str, phi_hat: float, coefficients: dict[int, float],
-                  psi: float = 0.0) -> Zigzag:
+def example1_gait(case: str, phi_hat: float, coefficients: dict[int, float], psi: float = 0.0) -> Zigzag:
     r"""A zigzag gait of one of Example 1's classes.
 
     For "psi=0"/"psi=pi/2" ``coefficients`` are the :math:`b_n` (sine terms; add cosine
@@ -84,8 +83,9 @@ def simplest_zigzag(psi: float, phi_hat: float, b1: float) -> Zigzag:
     return Zigzag(psi=psi, phi_hat=phi_hat, b={1: b1})
 
 
-def simplest_sigma(robot: Robot, tau: ArrayLike, omega: float, psi: float, phi_hat: float,
-                   b1: float) -> Array:
+def simplest_sigma(
+    robot: Robot, tau: ArrayLike, omega: float, psi: float, phi_hat: float, b1: float
+) -> Array:
     r"""Actuator spin of Example 2 in closed form (eq. ``sigma-sin``, corrected) [rad/s].
 
     With :math:`\zeta_\tau = b_1\sin\tau` and the corrected :math:`\kappa_{1,2}` of
@@ -151,8 +151,9 @@ def smooth_start(psi: float, phi_hat: float, zeta_hat: float, k: int = 3) -> Smo
     return SmoothStart(psi=psi, phi_hat=phi_hat, zeta_hat=zeta_hat, k=k)
 
 
-def smooth_start_speed_as_printed(Lambda: float, omega: float, phi_hat: float, zeta_hat: float,
-                                  k: int) -> float:
+def smooth_start_speed_as_printed(
+    Lambda: float, omega: float, phi_hat: float, zeta_hat: float, k: int
+) -> float:
     r"""Eq. ``WJ`` as the paper prints it (a misprint: erratum E11, ``docs/errata.md``).
 
     .. math:: \omega\Lambda\hat\zeta\,(J_1(\hat\varphi) - J_k(\hat\varphi))
@@ -202,8 +203,9 @@ def impulsive_start(psi: float, phi_hat: float, zeta_hat: float, k: int = 3) -> 
 # ---------------------------------------------------------------------------------------
 # Examples 4 and 5: small amplitudes (eqs. linear-phi, Gener-linear)
 # ---------------------------------------------------------------------------------------
-def linear_mean_velocity(Lambda: float, omega: float, psi: ArrayLike, phi_hat: ArrayLike,
-                         b1: ArrayLike) -> Array:
+def linear_mean_velocity(
+    Lambda: float, omega: float, psi: ArrayLike, phi_hat: ArrayLike, b1: ArrayLike
+) -> Array:
     r"""Linearised mean velocity (eq. ``linear-phi``) [m/s].
 
     .. math::
@@ -258,8 +260,9 @@ class Estimate:
     speed_zigzag_max: float  #: J1(1.8412) omega |Lambda| amplitude, C = 0.58 [m/s]
 
 
-def actuator_clearance(robot: Robot, gait: ExactGait, samples: int = 1024,
-                       radius: float | None = None) -> float:
+def actuator_clearance(
+    robot: Robot, gait: ExactGait, samples: int = 1024, radius: float | None = None
+) -> float:
     r"""Least gap between the actuator's disc and the hull along a period [m].
 
     The hull is the ellipse of ``robot.semi_axes``; the disc of radius :math:`r` is centred at
@@ -333,8 +336,14 @@ def example6(frequency_hz: float = 1.0, amplitude: float = 1.0, alpha: float = 3
     robot = Robot.from_ellipse(mass_ratio=0.5, aspect=2.0, alpha=alpha, density=1000.0)
     w = 2 * math.pi * f
     base = w * abs(robot.Lambda) * A
-    return Estimate(robot=robot, omega=w, amplitude=A, Lambda=robot.Lambda,
-                    speed_tumbling=base, speed_zigzag_max=simplest_optimum().J1 * base)
+    return Estimate(
+        robot=robot,
+        omega=w,
+        amplitude=A,
+        Lambda=robot.Lambda,
+        speed_tumbling=base,
+        speed_zigzag_max=simplest_optimum().J1 * base,
+    )
 
 
 # ---------------------------------------------------------------------------------------
@@ -369,39 +378,91 @@ def _presets() -> dict[str, Preset]:
     opt = simplest_optimum().phi_hat
     est = example6()
     items = [
-        Preset("ex1-rail-xi", "Example 1: rail along ξ (ψ = 0)",
-               "Oscillating along the ξ axis, the robot swims along the other axis: "
-               "V = ωΛ(W1, W2) with W2 = b1 J1.", r,
-               Zigzag(psi=0.0, phi_hat=1.2, b={1: 1.0}), 1.0),
-        Preset("ex1-rail-eta", "Example 1: rail along η (ψ = π/2)",
-               "Rail along η: V = ωΛ(W2, −W1), perpendicular to the rail again.", r,
-               Zigzag(psi=math.pi / 2, phi_hat=1.2, b={1: 1.0}), 1.0),
-        Preset("ex1-sine", "Example 1: sine terms only (W1 = 0)",
-               "All a_n = 0: V = ωΛ W2 (sin ψ, cos ψ), direction set by the rail.", r,
-               Zigzag(psi=0.6, phi_hat=1.2, b={1: 1.0, 3: 0.3}), 1.0),
-        Preset("ex1-cosine", "Example 1: cosine terms only (W2 = 0)",
-               "All b_n = 0: V = ωΛ W1 (cos ψ, −sin ψ); only even a_n propel.", r,
-               Zigzag(psi=0.6, phi_hat=2.0, a={2: 1.0}), 1.0),
-        Preset("ex2-simplest", "Example 2: the simplest zigzag at its optimum",
-               f"ζ_τ = b1 sin τ, φ̂ = {opt:.4f}: the fastest single-harmonic gait, "
-               "|V| = 0.582 ω|Λ| b1.", r, simplest_zigzag(0.3, opt, 1.0), 1.0),
-        Preset("ex3-smooth", "Example 3: smooth start from rest",
-               "φ = φ̂ cos τ, ζ_τ = ζ̂ (cos τ − cos 3τ): body, actuator and fluid all start "
-               "at rest.", r, smooth_start(0.3, 1.2, 0.5, 3), 1.0),
-        Preset("ex4-small-angle", "Example 4: small body angle",
-               "φ̂ ≪ 1: V ≈ ½ ωΛ b1 φ̂ (sin ψ, cos ψ), linear in φ̂.", r,
-               simplest_zigzag(0.3, 0.2, 1.0), 1.0),
-        Preset("ex5-small-all", "Example 5: small angle and small amplitude",
-               "φ̂, b1 ≪ 1: speed ∝ ε², spin σ ≈ σ̂ cos τ.", r,
-               simplest_zigzag(0.3, 0.2, 0.2), 1.0),
-        Preset("ex6-engineering", "Example 6: a robot in water, 1 Hz, 1 m",
-               "Ellipse 6 m × 3 m, g = 1/2, tumbling with the paper's 1 m actuator orbit at 1 Hz "
-               "(the smallest such ellipse whose actuator disc stays inside the hull; the paper's "
-               "'robot of size 1 m' cannot carry this orbit): "
-               f"{est.speed_tumbling:.2f} m/s.", est.robot, Tumbling(xi0=0.0, eta0=1.0),
-               est.omega, "SI"),
-        Preset("tumbling", "Tumbling locomotion",
-               "φ = −τ: the actuator orbits and the robot swims at a constant "
-               "V* = ωΛ(η0, ξ0) with no oscillation.", r, Tumbling(xi0=0.4, eta0=-0.25), 1.0),
+        Preset(
+            "ex1-rail-xi",
+            "Example 1: rail along ξ (ψ = 0)",
+            "Oscillating along the ξ axis, the robot swims along the other axis: "
+            "V = ωΛ(W1, W2) with W2 = b1 J1.",
+            r,
+            Zigzag(psi=0.0, phi_hat=1.2, b={1: 1.0}),
+            1.0,
+        ),
+        Preset(
+            "ex1-rail-eta",
+            "Example 1: rail along η (ψ = π/2)",
+            "Rail along η: V = ωΛ(W2, −W1), perpendicular to the rail again.",
+            r,
+            Zigzag(psi=math.pi / 2, phi_hat=1.2, b={1: 1.0}),
+            1.0,
+        ),
+        Preset(
+            "ex1-sine",
+            "Example 1: sine terms only (W1 = 0)",
+            "All a_n = 0: V = ωΛ W2 (sin ψ, cos ψ), direction set by the rail.",
+            r,
+            Zigzag(psi=0.6, phi_hat=1.2, b={1: 1.0, 3: 0.3}),
+            1.0,
+        ),
+        Preset(
+            "ex1-cosine",
+            "Example 1: cosine terms only (W2 = 0)",
+            "All b_n = 0: V = ωΛ W1 (cos ψ, −sin ψ); only even a_n propel.",
+            r,
+            Zigzag(psi=0.6, phi_hat=2.0, a={2: 1.0}),
+            1.0,
+        ),
+        Preset(
+            "ex2-simplest",
+            "Example 2: the simplest zigzag at its optimum",
+            f"ζ_τ = b1 sin τ, φ̂ = {opt:.4f}: the fastest single-harmonic gait, |V| = 0.582 ω|Λ| b1.",
+            r,
+            simplest_zigzag(0.3, opt, 1.0),
+            1.0,
+        ),
+        Preset(
+            "ex3-smooth",
+            "Example 3: smooth start from rest",
+            "φ = φ̂ cos τ, ζ_τ = ζ̂ (cos τ − cos 3τ): body, actuator and fluid all start at rest.",
+            r,
+            smooth_start(0.3, 1.2, 0.5, 3),
+            1.0,
+        ),
+        Preset(
+            "ex4-small-angle",
+            "Example 4: small body angle",
+            "φ̂ ≪ 1: V ≈ ½ ωΛ b1 φ̂ (sin ψ, cos ψ), linear in φ̂.",
+            r,
+            simplest_zigzag(0.3, 0.2, 1.0),
+            1.0,
+        ),
+        Preset(
+            "ex5-small-all",
+            "Example 5: small angle and small amplitude",
+            "φ̂, b1 ≪ 1: speed ∝ ε², spin σ ≈ σ̂ cos τ.",
+            r,
+            simplest_zigzag(0.3, 0.2, 0.2),
+            1.0,
+        ),
+        Preset(
+            "ex6-engineering",
+            "Example 6: a robot in water, 1 Hz, 1 m",
+            "Ellipse 6 m × 3 m, g = 1/2, tumbling with the paper's 1 m actuator orbit at 1 Hz "
+            "(the smallest such ellipse whose actuator disc stays inside the hull; the paper's "
+            "'robot of size 1 m' cannot carry this orbit): "
+            f"{est.speed_tumbling:.2f} m/s.",
+            est.robot,
+            Tumbling(xi0=0.0, eta0=1.0),
+            est.omega,
+            "SI",
+        ),
+        Preset(
+            "tumbling",
+            "Tumbling locomotion",
+            "φ = −τ: the actuator orbits and the robot swims at a constant "
+            "V* = ωΛ(η0, ξ0) with no oscillation.",
+            r,
+            Tumbling(xi0=0.4, eta0=-0.25),
+            1.0,
+        ),
     ]
     return {p.name: p for p in items}

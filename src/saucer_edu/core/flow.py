@@ -128,36 +128,48 @@ def hull_of(robot: Robot) -> Hull:
     if mu1 == 0.0 or mu2 == 0.0:
         raise ValueError(
             f"no elliptic hull has these added masses: mu1={mu1!r}, mu2={mu2!r} (a vanishing "
-            "added mass is a flat plate or no fluid at all); no flow is drawn")
+            "added mass is a flat plate or no fluid at all); no flow is drawn"
+        )
     if robot.semi_axes is not None:
         a, b = robot.semi_axes
         rho = mu2 / (math.pi * a * a)
         want = (rho * math.pi * b * b, rho * math.pi * (a * a - b * b) ** 2 / 8.0)
         if _close(mu1, want[0]) and _close(Jf, want[1]):
-            return Hull((a, b), rho, f"the robot's own ellipse, semi-axes {a:.4g} along ξ and "
-                        f"{b:.4g} along η, in a fluid of density {rho:.4g}")
+            return Hull(
+                (a, b),
+                rho,
+                f"the robot's own ellipse, semi-axes {a:.4g} along ξ and "
+                f"{b:.4g} along η, in a fluid of density {rho:.4g}",
+            )
         raise ValueError(
             f"the robot's semi_axes {robot.semi_axes!r} do not carry its added masses "
             f"(mu1={mu1!r}, mu2={mu2!r}, J_fluid={Jf!r}; this ellipse would need "
-            f"mu1={want[0]:.6g}, J_fluid={want[1]:.6g}); no flow is drawn")
+            f"mu1={want[0]:.6g}, J_fluid={want[1]:.6g}); no flow is drawn"
+        )
     if mu1 == mu2:
         if Jf != 0.0:
             raise ValueError(
                 f"mu1 = mu2 = {mu1!r} is a circle, which turns without moving fluid, but "
-                f"J_fluid={Jf!r} is not 0: no ellipse has these added masses; no flow is drawn")
+                f"J_fluid={Jf!r} is not 0: no ellipse has these added masses; no flow is drawn"
+            )
         raise ValueError(
             f"mu1 = mu2 = {mu1!r} with J_fluid = 0 is a circle, but the added masses do not fix "
-            "its radius: give the robot semi_axes; no flow is drawn")
+            "its radius: give the robot semi_axes; no flow is drawn"
+        )
     if Jf == 0.0:
         raise ValueError(
             f"mu1={mu1!r} and mu2={mu2!r} differ, so the hull is not a circle, but J_fluid=0 "
-            "belongs to a circle: no ellipse has these added masses; no flow is drawn")
+            "belongs to a circle: no ellipse has these added masses; no flow is drawn"
+        )
     rho_pi = (mu2 - mu1) ** 2 / (8.0 * Jf)
     a, b = math.sqrt(mu2 / rho_pi), math.sqrt(mu1 / rho_pi)
-    return Hull((a, b), rho_pi / math.pi,
-                f"the ellipse whose added masses these are: semi-axes {a:.4g} along ξ and "
-                f"{b:.4g} along η (aspect √(μ₂/μ₁) = {a / b:.4g}), fluid density "
-                f"{rho_pi / math.pi:.4g}")
+    return Hull(
+        (a, b),
+        rho_pi / math.pi,
+        f"the ellipse whose added masses these are: semi-axes {a:.4g} along ξ and "
+        f"{b:.4g} along η (aspect √(μ₂/μ₁) = {a / b:.4g}), fluid density "
+        f"{rho_pi / math.pi:.4g}",
+    )
 
 
 # ---------------------------------------------------------------------------------------
@@ -175,18 +187,19 @@ def _inside(a: float, b: float, xi: Array, eta: Array) -> NDArray[np.bool_]:
     return (xi / a) ** 2 + (eta / b) ** 2 < 1.0 - INSIDE_TOL
 
 
-def _fields(a: float, b: float, U: ArrayLike, V: ArrayLike, Om: ArrayLike, xi: ArrayLike,
-            eta: ArrayLike) -> tuple[Array, Array, Array, Array]:
+def _fields(
+    a: float, b: float, U: ArrayLike, V: ArrayLike, Om: ArrayLike, xi: ArrayLike, eta: ArrayLike
+) -> tuple[Array, Array, Array, Array]:
     """phi, psi (lab), u, v (lab velocity, body components); NaN inside; all broadcast."""
-    U, V, Om, xi, eta = np.broadcast_arrays(*(np.asarray(x, dtype=float)
-                                              for x in (U, V, Om, xi, eta)))
+    U, V, Om, xi, eta = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (U, V, Om, xi, eta)))
     z = xi + 1j * eta
     with np.errstate(divide="ignore", invalid="ignore"):  # t = 0 only inside the hull
         return _fields_at(a, b, U, V, Om, xi, eta, _t_of(a, b, z))
 
 
-def _fields_at(a: float, b: float, U: Array, V: Array, Om: Array, xi: Array, eta: Array,
-               t: NDArray[np.complex128]) -> tuple[Array, Array, Array, Array]:
+def _fields_at(
+    a: float, b: float, U: Array, V: Array, Om: Array, xi: Array, eta: Array, t: NDArray[np.complex128]
+) -> tuple[Array, Array, Array, Array]:
     """The complex potential w(t) and dw/dz = (dw/dt)/(dz/dt) of the module's notes."""
     A = U * b + 1j * V * a
     B = Om * (a * a - b * b)
@@ -292,8 +305,9 @@ class HullFlow:
             u, w = u - (self.U - self.Omega * eta), w - (self.V + self.Omega * xi)
         return u, w
 
-    def lab_velocity(self, X: ArrayLike, Y: ArrayLike, centre: tuple[float, float] = (0.0, 0.0),
-                     angle: float = 0.0) -> tuple[Array, Array]:
+    def lab_velocity(
+        self, X: ArrayLike, Y: ArrayLike, centre: tuple[float, float] = (0.0, 0.0), angle: float = 0.0
+    ) -> tuple[Array, Array]:
         r"""Fluid velocity relative to the lab at lab points, in lab components [m/s].
 
         Parameters
@@ -349,17 +363,20 @@ class HullFlow:
         return float(-self.density * np.sum(phi * (xi * ny - eta * nx)))
 
 
-def to_body(X: ArrayLike, Y: ArrayLike, centre: tuple[ArrayLike, ArrayLike] = (0.0, 0.0),
-            angle: ArrayLike = 0.0) -> tuple[Array, Array]:
+def to_body(
+    X: ArrayLike, Y: ArrayLike, centre: tuple[ArrayLike, ArrayLike] = (0.0, 0.0), angle: ArrayLike = 0.0
+) -> tuple[Array, Array]:
     r"""Body-axis coordinates :math:`\mathbb A(\varphi)^{-1}(\mathbf X - \mathbf X_c)` of lab
     points [m]."""
     X, Y = np.asarray(X, float), np.asarray(Y, float)
-    return kin.rotate(-np.asarray(angle, float), X - np.asarray(centre[0], float),
-                      Y - np.asarray(centre[1], float))
+    return kin.rotate(
+        -np.asarray(angle, float), X - np.asarray(centre[0], float), Y - np.asarray(centre[1], float)
+    )
 
 
-def to_lab(xi: ArrayLike, eta: ArrayLike, centre: tuple[ArrayLike, ArrayLike] = (0.0, 0.0),
-           angle: ArrayLike = 0.0) -> tuple[Array, Array]:
+def to_lab(
+    xi: ArrayLike, eta: ArrayLike, centre: tuple[ArrayLike, ArrayLike] = (0.0, 0.0), angle: ArrayLike = 0.0
+) -> tuple[Array, Array]:
     r"""Lab coordinates :math:`\mathbf X_c + \mathbb A(\varphi)\boldsymbol\xi` of body-axis
     points [m]."""
     x, y = kin.rotate(angle, xi, eta)
@@ -397,8 +414,7 @@ def hull_flow(robot: Robot, U: float, V: float, Omega: float) -> HullFlow:
     >>> round(flow.kinetic_energy() / (0.5 * flow.robot.mu1), 12)
     1.0
     """
-    return HullFlow(v.finite("U", U), v.finite("V", V), v.finite("Omega", Omega),
-                    hull_of(robot), robot)
+    return HullFlow(v.finite("U", U), v.finite("V", V), v.finite("Omega", Omega), hull_of(robot), robot)
 
 
 # ---------------------------------------------------------------------------------------
@@ -456,8 +472,9 @@ class FlowSeries:
     hull: Hull = field(repr=False)
 
 
-def flow_along(trajectory: Trajectory, x: ArrayLike, y: ArrayLike, *, frame: str = "body",
-               every: int = 1) -> FlowSeries:
+def flow_along(
+    trajectory: Trajectory, x: ArrayLike, y: ArrayLike, *, frame: str = "body", every: int = 1
+) -> FlowSeries:
     r"""The flow round the hull at samples of a trajectory, at fixed points.
 
     Parameters
@@ -506,10 +523,24 @@ def flow_along(trajectory: Trajectory, x: ArrayLike, y: ArrayLike, *, frame: str
         f = HullFlow(float(Ub1[j]), float(Vb1[j]), float(Om1[j]), hull, trajectory.robot)
         energy[j] = f.kinetic_energy()
         impulse[j] = kin.rotate(phi1[j], *f.impulse())
-    return FlowSeries(t=trajectory.t[idx], index=idx, xi=np.array(xi), eta=np.array(eta),
-                      X=np.array(X), Y=np.array(Y), potential=pot, stream=psi,
-                      stream_body=psi_body, u=u, v=w, u_body=ub, v_body=vb, energy=energy,
-                      impulse=impulse, hull=hull)
+    return FlowSeries(
+        t=trajectory.t[idx],
+        index=idx,
+        xi=np.array(xi),
+        eta=np.array(eta),
+        X=np.array(X),
+        Y=np.array(Y),
+        potential=pot,
+        stream=psi,
+        stream_body=psi_body,
+        u=u,
+        v=w,
+        u_body=ub,
+        v_body=vb,
+        energy=energy,
+        impulse=impulse,
+        hull=hull,
+    )
 
 
 # ---------------------------------------------------------------------------------------
@@ -545,16 +576,22 @@ class TracerPaths:
     hull: Hull = field(repr=False)
 
 
-def _project_out(a: float, b: float, xi: Array, eta: Array
-                 ) -> tuple[Array, Array, NDArray[np.bool_]]:
+def _project_out(a: float, b: float, xi: Array, eta: Array) -> tuple[Array, Array, NDArray[np.bool_]]:
     q = np.sqrt((xi / a) ** 2 + (eta / b) ** 2)
     bad = q < 1.0
     s = np.where(bad, (1.0 + 4.0 * INSIDE_TOL) / np.where(bad, q, 1.0), 1.0)
     return xi * s, eta * s, bad
 
 
-def tracer_paths(robot: Robot, gait: Gait, omega: float, seeds: ArrayLike, periods: float = 1,
-                 *, steps_per_period: int = 400) -> TracerPaths:
+def tracer_paths(
+    robot: Robot,
+    gait: Gait,
+    omega: float,
+    seeds: ArrayLike,
+    periods: float = 1,
+    *,
+    steps_per_period: int = 400,
+) -> TracerPaths:
     r"""Fluid particles carried by the ideal flow round the swimming robot, in the lab.
 
     Each tracer obeys :math:`\dot{\mathbf X}_p = \mathbf u(\mathbf X_p, t)`, the fluid's lab
@@ -607,8 +644,10 @@ def tracer_paths(robot: Robot, gait: Gait, omega: float, seeds: ArrayLike, perio
         tr = simulate(robot, gait, w, periods=P, samples=samples)
     xi0, eta0 = to_body(S[:, 0], S[:, 1], (tr.X[0], tr.Y[0]), tr.phi[0])
     if np.any(_inside(a, b, xi0, eta0)):
-        raise ValueError(f"seeds must lie outside the hull at t = 0; {int(np.sum(_inside(a, b, xi0, eta0)))}"
-                         " of them are inside it")
+        raise ValueError(
+            f"seeds must lie outside the hull at t = 0; {int(np.sum(_inside(a, b, xi0, eta0)))}"
+            " of them are inside it"
+        )
     Ub, Vb = kin.rotate(-tr.phi, tr.U, tr.V)
     corrections = 0
 
@@ -637,12 +676,14 @@ def tracer_paths(robot: Robot, gait: Gait, omega: float, seeds: ArrayLike, perio
             corrections += int(np.sum(bad))
             X, Y = to_lab(xi, eta, (tr.X[i + 2], tr.Y[i + 2]), tr.phi[i + 2])
         Xs[n + 1], Ys[n + 1] = X, Y
-    arrays = {f.name: getattr(tr, f.name)[::2] for f in dataclasses.fields(tr)
-              if isinstance(getattr(tr, f.name), np.ndarray)}
+    arrays = {
+        f.name: getattr(tr, f.name)[::2]
+        for f in dataclasses.fields(tr)
+        if isinstance(getattr(tr, f.name), np.ndarray)
+    }
     body = dataclasses.replace(tr, **arrays)
     drift = np.stack([Xs[-1] - Xs[0], Ys[-1] - Ys[0]], axis=1) / P
-    return TracerPaths(t=body.t, X=Xs, Y=Ys, drift=drift, trajectory=body,
-                       corrections=corrections, hull=hull)
+    return TracerPaths(t=body.t, X=Xs, Y=Ys, drift=drift, trajectory=body, corrections=corrections, hull=hull)
 
 
 # ---------------------------------------------------------------------------------------

@@ -152,7 +152,12 @@ class ExactGait(Gait):
         """Spin from the general inverse-method formula :func:`inverse_sigma` [rad/s]."""
         t = _tau(tau)
         return inverse_sigma(
-            robot, omega, self.xi(t), self.eta(t), self.xi_tau(t), self.eta_tau(t),
+            robot,
+            omega,
+            self.xi(t),
+            self.eta(t),
+            self.xi_tau(t),
+            self.eta_tau(t),
             self.phi_tau(t),
         )
 
@@ -165,9 +170,7 @@ class ExactGait(Gait):
         r"""Active velocity :math:`\mathbf V_*(\tau)` (eq. ``XYdot2``), shape (2, ...) [m/s]."""
         t = _tau(tau)
         w = v.positive("omega", omega)
-        return np.array(
-            kin.active_velocity(robot, self.phi(t), w * self.xi_tau(t), w * self.eta_tau(t))
-        )
+        return np.array(kin.active_velocity(robot, self.phi(t), w * self.xi_tau(t), w * self.eta_tau(t)))
 
 
 # ---------------------------------------------------------------------------------------
@@ -194,7 +197,7 @@ def _W(phi_hat: ArrayLike, a: Mapping[int, float], b: Mapping[int, float]) -> tu
     c1 = np.array([c for _, c in even]).reshape((-1,) + (1,) * ph.ndim)
     c2 = np.array([c for _, c in odd]).reshape((-1,) + (1,) * ph.ndim)
     W1 = np.sum(c1 * Jn[: len(even)], axis=0) if even else np.zeros_like(ph)
-    W2 = np.sum(c2 * Jn[len(even):], axis=0) if odd else np.zeros_like(ph)
+    W2 = np.sum(c2 * Jn[len(even) :], axis=0) if odd else np.zeros_like(ph)
     return W1, W2
 
 
@@ -267,8 +270,7 @@ class Zigzag(ExactGait):
         b = v.fourier("b", self.b)
         if not a and not b:
             raise ValueError(
-                f"Zigzag needs at least one non-zero Fourier coefficient, got a={self.a!r}, "
-                f"b={self.b!r}"
+                f"Zigzag needs at least one non-zero Fourier coefficient, got a={self.a!r}, b={self.b!r}"
             )
         object.__setattr__(self, "a", a)
         object.__setattr__(self, "b", b)
@@ -456,9 +458,7 @@ class SmoothStart(Zigzag):
     def S(self) -> float:
         r""":math:`\langle\zeta_\tau\sin\varphi\rangle = \hat\zeta(J_1 - (-1)^{(k-1)/2}J_k)` [m]."""
         sign = -1.0 if (self.k - 1) // 2 % 2 else 1.0
-        return self.zeta_hat * float(
-            special.j1(self.phi_hat) - sign * special.jv(self.k, self.phi_hat)
-        )
+        return self.zeta_hat * float(special.j1(self.phi_hat) - sign * special.jv(self.k, self.phi_hat))
 
     def W(self) -> tuple[float, float]:
         r"""For :math:`\varphi = \hat\varphi\cos\tau` the sums become :math:`(0, S)`."""
@@ -548,8 +548,8 @@ class Tumbling(ExactGait):
         dp = robot.delta2 + robot.delta1
         dm = robot.delta2 - robot.delta1
         x, y = self.xi0, self.eta0
-        return (x * x + y * y) * dp / 2 + (x * x - y * y) * dm / 2 * np.cos(2 * t) + (
-            x * y * dm * np.sin(2 * t)
+        return (
+            (x * x + y * y) * dp / 2 + (x * x - y * y) * dm / 2 * np.cos(2 * t) + (x * y * dm * np.sin(2 * t))
         )
 
     def sigma(self, robot: Robot, tau: ArrayLike, omega: float = 1.0) -> Array:

@@ -48,9 +48,7 @@ def body_rate(
     """
     xi, eta, xi_t, eta_t, sigma = map(np.asarray, (xi, eta, xi_t, eta_t, sigma))
     d1, d2 = robot.delta1, robot.delta2
-    return (d1 * xi_t * eta - d2 * xi * eta_t - robot.j * sigma) / (
-        robot.J + d1 * eta**2 + d2 * xi**2
-    )
+    return (d1 * xi_t * eta - d2 * xi * eta_t - robot.j * sigma) / (robot.J + d1 * eta**2 + d2 * xi**2)
 
 
 def body_velocity(
@@ -97,9 +95,7 @@ def lab_velocity(
     return rotate(phi, u, w)
 
 
-def inertial_displacement(
-    robot: Robot, phi: ArrayLike, xi: ArrayLike, eta: ArrayLike
-) -> tuple[Array, Array]:
+def inertial_displacement(robot: Robot, phi: ArrayLike, xi: ArrayLike, eta: ArrayLike) -> tuple[Array, Array]:
     r"""Inertial displacement :math:`\mathbf X_0` (eq. ``XYdot1``) [m].
 
     .. math::
@@ -110,9 +106,7 @@ def inertial_displacement(
     return -x0, -y0
 
 
-def active_velocity(
-    robot: Robot, phi: ArrayLike, xi_t: ArrayLike, eta_t: ArrayLike
-) -> tuple[Array, Array]:
+def active_velocity(robot: Robot, phi: ArrayLike, xi_t: ArrayLike, eta_t: ArrayLike) -> tuple[Array, Array]:
     r"""Velocity of active motion :math:`\mathbf V_*` (eq. ``XYdot2``) [m/s].
 
     .. math::
@@ -176,18 +170,15 @@ def total_angular_momentum(
     pdx, pdy = robot.m * (U + xdx), robot.m * (V + xdy)
     x, y = rotate(phi, xi, eta)
     J_bf = robot.J_body + robot.J_fluid
-    return (
-        X * pby
-        - Y * pbx
-        + (X + x) * pdy
-        - (Y + y) * pdx
-        + J_bf * phi_t
-        + robot.j * (sigma + phi_t)
-    )
+    return X * pby - Y * pbx + (X + x) * pdy - (Y + y) * pdx + J_bf * phi_t + robot.j * (sigma + phi_t)
 
 
 def _actuator_rel_velocity(
-    phi: ArrayLike, xi: ArrayLike, eta: ArrayLike, xi_t: ArrayLike, eta_t: ArrayLike,
+    phi: ArrayLike,
+    xi: ArrayLike,
+    eta: ArrayLike,
+    xi_t: ArrayLike,
+    eta_t: ArrayLike,
     phi_t: ArrayLike,
 ) -> tuple[Array, Array]:
     r"""Actuator velocity relative to the centroid, lab axes (eq. ``matrix3``) [m/s].

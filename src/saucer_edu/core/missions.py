@@ -137,8 +137,7 @@ def _stroke(k: int) -> tuple[float, float]:
     """(largest |zeta| along the rail [m], max|sin t - sin kt / k|) for the mission robot."""
     robot = mission_robot()
     assert robot.semi_axes is not None
-    return (rt.hull_stroke_limit(robot.semi_axes, PSI, _actuator_radius(robot)),
-            rt._stroke_shape(k))
+    return (rt.hull_stroke_limit(robot.semi_axes, PSI, _actuator_radius(robot)), rt._stroke_shape(k))
 
 
 def stroke_limit(k: int = 3) -> float:
@@ -289,8 +288,7 @@ def route_controls(legs: Sequence[MissionLeg]) -> tuple[Controls, int]:
             sched.append((p, leg.periods, leg.gait))
             p += leg.periods
     s = rt._Schedule(robot, OMEGA, sched)
-    return Controls(xi=s.xi, eta=s.eta, sigma=s.sigma, xi_tau=s.xi_tau, eta_tau=s.eta_tau,
-                    phi0=0.0), p
+    return Controls(xi=s.xi, eta=s.eta, sigma=s.sigma, xi_tau=s.xi_tau, eta_tau=s.eta_tau, phi0=0.0), p
 
 
 # ---------------------------------------------------------------------------------------
@@ -392,21 +390,24 @@ class Level:
         """
         c = self.course
         if len(c.buoys) != 1 or c.gates or c.dock:
-            raise ValueError(f"level {self.number} has no single buoy to move (x, y apply to "
-                             "levels 1, 2 and 5)")
+            raise ValueError(
+                f"level {self.number} has no single buoy to move (x, y apply to levels 1, 2 and 5)"
+            )
         px, py = v.finite("x", x), v.finite("y", y)
         a, b = mission_robot().semi_axes or (1.0, 1.0)
         if (px / a) ** 2 + (py / b) ** 2 <= 1.0:
-            raise ValueError(f"the buoy at (x, y) = ({x!r}, {y!r}) lies inside the hull at the "
-                             "start: put it outside the saucer")
+            raise ValueError(
+                f"the buoy at (x, y) = ({x!r}, {y!r}) lies inside the hull at the "
+                "start: put it outside the saucer"
+            )
         if math.hypot(px, py) > MAX_BUOY_DISTANCE:
-            raise ValueError(f"the buoy at (x, y) = ({x!r}, {y!r}) is farther than "
-                             f"{MAX_BUOY_DISTANCE:g} m from the start")
+            raise ValueError(
+                f"the buoy at (x, y) = ({x!r}, {y!r}) is farther than {MAX_BUOY_DISTANCE:g} m from the start"
+            )
         if self.least_energy:
             least_energy_gait(math.hypot(px, py))  # reachable within the periods allowed
         buoy = Buoy(px, py, c.buoys[0].radius)
-        return Level(self.number, self.title, self.goal, self.task, Course(buoys=(buoy,)),
-                     self.least_energy)
+        return Level(self.number, self.title, self.goal, self.task, Course(buoys=(buoy,)), self.least_energy)
 
 
 def ahead() -> float:
@@ -431,31 +432,47 @@ def _levels() -> tuple[Level, ...]:
     g1 = _frame(1.6, 0.0)
     g2 = _frame(3.4, 1.8)
     return (
-        Level(1, "Straight ahead",
-              "Each period of a smooth start moves the saucer by the same step, in proportion "
-              "to its amplitude ζ̂: the distance sets the periods and the amplitude.",
-              "Reach the buoy straight ahead.",
-              Course(buoys=(Buoy(*_frame(1.0, 0.0)),))),
-        Level(2, "A right angle",
-              "The direction of travel turns with the body's heading: to go at a right angle, "
-              "first turn the body at rest by spinning the actuator's disc.",
-              "Reach the buoy at 90° to your left. What must change in the gait?",
-              Course(buoys=(Buoy(*_frame(0.0, 1.0)),))),
-        Level(3, "Two gates",
-              "Legs joined at rest reach any point: plan where each leg must end.",
-              "Pass through gate 1, then gate 2, without touching a post.",
-              Course(gates=(Gate(*g1, th), Gate(*g2, th + math.pi / 2)))),
-        Level(4, "Docking",
-              "Position and heading are set apart: a turn at rest changes the heading and "
-              "leaves the centroid where it is.",
-              "End in the dock, facing the way its outline shows (within 10°).",
-              Course(dock=Dock(*_frame(1.2, 0.8), heading=math.pi / 2))),
-        Level(5, "Least energy",
-              "Every period costs energy to swing the body and a larger stroke costs more: "
-              "the cheapest route balances the gait's swing, its amplitude and the periods.",
-              "Reach the buoy with as little energy as you can: within 10 % of the least any "
-              "gait of the list needs.",
-              Course(buoys=(Buoy(*_frame(1.2, 0.0)),)), least_energy=True),
+        Level(
+            1,
+            "Straight ahead",
+            "Each period of a smooth start moves the saucer by the same step, in proportion "
+            "to its amplitude ζ̂: the distance sets the periods and the amplitude.",
+            "Reach the buoy straight ahead.",
+            Course(buoys=(Buoy(*_frame(1.0, 0.0)),)),
+        ),
+        Level(
+            2,
+            "A right angle",
+            "The direction of travel turns with the body's heading: to go at a right angle, "
+            "first turn the body at rest by spinning the actuator's disc.",
+            "Reach the buoy at 90° to your left. What must change in the gait?",
+            Course(buoys=(Buoy(*_frame(0.0, 1.0)),)),
+        ),
+        Level(
+            3,
+            "Two gates",
+            "Legs joined at rest reach any point: plan where each leg must end.",
+            "Pass through gate 1, then gate 2, without touching a post.",
+            Course(gates=(Gate(*g1, th), Gate(*g2, th + math.pi / 2))),
+        ),
+        Level(
+            4,
+            "Docking",
+            "Position and heading are set apart: a turn at rest changes the heading and "
+            "leaves the centroid where it is.",
+            "End in the dock, facing the way its outline shows (within 10°).",
+            Course(dock=Dock(*_frame(1.2, 0.8), heading=math.pi / 2)),
+        ),
+        Level(
+            5,
+            "Least energy",
+            "Every period costs energy to swing the body and a larger stroke costs more: "
+            "the cheapest route balances the gait's swing, its amplitude and the periods.",
+            "Reach the buoy with as little energy as you can: within 10 % of the least any "
+            "gait of the list needs.",
+            Course(buoys=(Buoy(*_frame(1.2, 0.0)),)),
+            least_energy=True,
+        ),
     )
 
 
@@ -528,8 +545,11 @@ def score(controls: Gait, periods: int) -> Score:
     tau = np.linspace(0.0, _TWO_PI * P, ENERGY_SAMPLES * P + 1)
     T = kinetic_energy(mission_robot(), controls, tau, OMEGA)["total"]
     rises = np.diff(T)
-    return Score(time=_TWO_PI * P / OMEGA, energy=float(np.sum(rises[rises > 0.0])),
-                 peak_kinetic_energy=float(np.max(T)))
+    return Score(
+        time=_TWO_PI * P / OMEGA,
+        energy=float(np.sum(rises[rises > 0.0])),
+        peak_kinetic_energy=float(np.max(T)),
+    )
 
 
 @cache
@@ -538,8 +558,9 @@ def _period_energy(phi_hat: float, k: int, zeta_hat: float) -> float:
 
 
 @cache
-def least_energy_periods(distance: float, phi_hat: float = GAITS[0][1],
-                         k: int = GAITS[0][2]) -> tuple[int, float]:
+def least_energy_periods(
+    distance: float, phi_hat: float = GAITS[0][1], k: int = GAITS[0][2]
+) -> tuple[int, float]:
     r"""The number of periods of one straight leg that covers ``distance`` for the least
     energy, and that energy [J/m].
 
@@ -591,8 +612,7 @@ def least_energy_gait(distance: float) -> tuple[float, int, int, float]:
         if best is None or e < best[3]:
             best = (ph, k, n, e)
     if best is None:
-        raise ValueError(f"distance = {distance!r} takes more than {MAX_LEG_PERIODS} periods "
-                         "with every gait")
+        raise ValueError(f"distance = {distance!r} takes more than {MAX_LEG_PERIODS} periods with every gait")
     return best
 
 
@@ -677,43 +697,71 @@ def judge(lvl: Level, tr: Trajectory, sc: Score) -> tuple[Check, ...]:
             t = float(tr.t[min(after + 1, tr.t.size - 1)])
             checks.append(Check(f"buoy {i}", True, f"Buoy {i} reached after {t:.0f} s."))
         else:
-            checks.append(Check(f"buoy {i}", False, f"Buoy {i} missed: the closest the centroid "
-                                f"came was {float(d.min()):.2f} m (it must come within "
-                                f"{b.radius:.2f} m)."))
+            checks.append(
+                Check(
+                    f"buoy {i}",
+                    False,
+                    f"Buoy {i} missed: the closest the centroid "
+                    f"came was {float(d.min()):.2f} m (it must come within "
+                    f"{b.radius:.2f} m).",
+                )
+            )
             after = P.shape[0] - 1
     for i, g in enumerate(c.gates, start=1):
         cross = _crossings(P, g)
         cross = cross[cross >= after]
         if cross.size:
             after = int(cross[0])
-            checks.append(Check(f"gate {i}", True, f"Gate {i} passed after "
-                                f"{float(tr.t[after + 1]):.0f} s."))
+            checks.append(Check(f"gate {i}", True, f"Gate {i} passed after {float(tr.t[after + 1]):.0f} s."))
         else:
-            checks.append(Check(f"gate {i}", False, f"Gate {i} not passed"
-                                + (" after the one before" if i > 1 else "")
-                                + ": the path must cross the line between its posts, going "
-                                "the way its arrow points."))
+            checks.append(
+                Check(
+                    f"gate {i}",
+                    False,
+                    f"Gate {i} not passed"
+                    + (" after the one before" if i > 1 else "")
+                    + ": the path must cross the line between its posts, going "
+                    "the way its arrow points.",
+                )
+            )
             after = P.shape[0] - 1
     if c.gates:
         posts = np.vstack([g.posts for g in c.gates])
         touched = _post_hits(tr, posts)
-        checks.append(Check("posts", not touched, "A post touched the hull." if touched else
-                            "No post touched."))
+        checks.append(
+            Check("posts", not touched, "A post touched the hull." if touched else "No post touched.")
+        )
     if c.dock is not None:
         dk = c.dock
         dist = math.hypot(tr.X[-1] - dk.x, tr.Y[-1] - dk.y)
         off = abs(math.remainder(float(tr.phi[-1]) - dk.heading, _TWO_PI))
-        checks.append(Check("dock", dist <= dk.radius,
-                            f"The route ends {dist:.2f} m from the dock (within "
-                            f"{dk.radius:.2f} m passes)."))
-        checks.append(Check("heading", off <= dk.tolerance,
-                            f"The body ends {math.degrees(off):.0f}° off the dock's heading "
-                            f"(within {math.degrees(dk.tolerance):.0f}° passes)."))
+        checks.append(
+            Check(
+                "dock",
+                dist <= dk.radius,
+                f"The route ends {dist:.2f} m from the dock (within {dk.radius:.2f} m passes).",
+            )
+        )
+        checks.append(
+            Check(
+                "heading",
+                off <= dk.tolerance,
+                f"The body ends {math.degrees(off):.0f}° off the dock's heading "
+                f"(within {math.degrees(dk.tolerance):.0f}° passes).",
+            )
+        )
     target = lvl.energy_target
     if target is not None:
         ok = sc.energy <= target
-        checks.append(Check("energy", ok, f"Energy {sc.energy:.4g} J/m "
-                            + ("is" if ok else "is more than") + f" the target {target:.4g} J/m."))
+        checks.append(
+            Check(
+                "energy",
+                ok,
+                f"Energy {sc.energy:.4g} J/m "
+                + ("is" if ok else "is more than")
+                + f" the target {target:.4g} J/m.",
+            )
+        )
     return tuple(checks)
 
 
@@ -754,11 +802,17 @@ class Voyage:
 
 def sail_route(lvl: Level, legs: Sequence[MissionLeg], controls: Gait, periods: int) -> Voyage:
     """Integrate ``controls`` for ``periods`` periods, score and judge them on ``lvl``."""
-    tr = simulate(mission_robot(), controls, OMEGA, periods=periods,
-                  samples=SAMPLES_PER_PERIOD * periods + 1)
+    tr = simulate(mission_robot(), controls, OMEGA, periods=periods, samples=SAMPLES_PER_PERIOD * periods + 1)
     sc = score(controls, periods)
-    return Voyage(level=lvl, legs=tuple(legs), controls=controls,  # type: ignore[arg-type]
-                  periods=periods, trajectory=tr, score=sc, checks=judge(lvl, tr, sc))
+    return Voyage(
+        level=lvl,
+        legs=tuple(legs),
+        controls=controls,  # type: ignore[arg-type]
+        periods=periods,
+        trajectory=tr,
+        score=sc,
+        checks=judge(lvl, tr, sc),
+    )
 
 
 def sail(lvl: Level, legs: Sequence[MissionLeg]) -> Voyage:
@@ -802,8 +856,9 @@ def planner_route(lvl: Level) -> Route:
     the stroke that make its leg the cheapest (:func:`least_energy_gait`)."""
     pts, heading, stroke, ph, k = _planner_waypoints(lvl)
     robot = mission_robot()
-    return plan_route(robot, pts, omega=OMEGA, tolerance=1e-3, psi=PSI, phi_hat=ph, k=k,
-                      heading=heading, max_stroke=stroke)
+    return plan_route(
+        robot, pts, omega=OMEGA, tolerance=1e-3, psi=PSI, phi_hat=ph, k=k, heading=heading, max_stroke=stroke
+    )
 
 
 def planned_legs(route: Route) -> tuple[MissionLeg, ...]:
@@ -819,8 +874,9 @@ def planned_legs(route: Route) -> tuple[MissionLeg, ...]:
         elif leg.kind == "straight":
             g = leg.gait
             assert isinstance(g, SmoothStart)
-            out.append(MissionLeg(turn=turn, periods=leg.periods, zeta_hat=g.zeta_hat,
-                                  phi_hat=g.phi_hat, k=g.k))
+            out.append(
+                MissionLeg(turn=turn, periods=leg.periods, zeta_hat=g.zeta_hat, phi_hat=g.phi_hat, k=g.k)
+            )
             turn = 0.0
     if turn != 0.0:
         out.append(MissionLeg(turn=turn, periods=0))
@@ -909,16 +965,16 @@ def parse_link(text: object) -> MissionLink:
         raise ValueError(f"mission holds {len(parts) - 1} legs; at most {MAX_LEGS} are allowed")
     head = parts[0].split(",")
     if not re.fullmatch(r"\d{1,3}", head[0]):
-        raise ValueError(f"mission level must be a whole number from 1 to {len(LEVELS)}, "
-                         f"got {head[0]!r}")
+        raise ValueError(f"mission level must be a whole number from 1 to {len(LEVELS)}, got {head[0]!r}")
     lvl = level(int(head[0]))
     buoy = None
     if len(head) > 1:
         fields = {}
         for tok in head[1:]:
             if not tok or tok[0] not in "xy" or tok[0] in fields:
-                raise ValueError(f"mission level field {tok!r} is unknown or repeated (x and y "
-                                 "place the buoy)")
+                raise ValueError(
+                    f"mission level field {tok!r} is unknown or repeated (x and y place the buoy)"
+                )
             fields[tok[0]] = _num(f"mission buoy {tok[0]}", tok[1:])
         if set(fields) != {"x", "y"}:
             raise ValueError(f"mission buoy needs both x and y, got {parts[0]!r}")

@@ -62,9 +62,7 @@ def _terms(terms: int | None) -> int | None:
     return n
 
 
-def bessel_sums(
-    phi_hat: float | np.ndarray, terms: int | None = 6
-) -> tuple[np.ndarray, np.ndarray]:
+def bessel_sums(phi_hat: float | np.ndarray, terms: int | None = 6) -> tuple[np.ndarray, np.ndarray]:
     r"""The Bessel sums :math:`S_o` (odd orders up to :math:`N`) and :math:`S_e` (even, 2 to N).
 
     :math:`S_o = J_1^2 + J_3^2 + \dots`, :math:`S_e = J_2^2 + J_4^2 + \dots` at
@@ -93,9 +91,7 @@ def bessel_sums(
     return np.sum(J2[0::2], axis=0), np.sum(J2[1::2], axis=0)
 
 
-def most_efficient_coefficients(
-    phi_hat: float, terms: int = 6
-) -> tuple[dict[int, float], dict[int, float]]:
+def most_efficient_coefficients(phi_hat: float, terms: int = 6) -> tuple[dict[int, float], dict[int, float]]:
     r"""Fourier coefficients of the most efficient zigzag for :math:`\varphi = \hat\varphi\sin\tau`.
 
     Parameters

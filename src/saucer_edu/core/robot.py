@@ -179,9 +179,7 @@ class Robot:
         a = v.positive("alpha", alpha)
         rho = v.positive("density", density)
         b = a / h
-        r = min(a, b) / 3.0 if actuator_radius is None else v.positive(
-            "actuator_radius", actuator_radius
-        )
+        r = min(a, b) / 3.0 if actuator_radius is None else v.positive("actuator_radius", actuator_radius)
         total = rho * math.pi * a * b
         M = total / (1.0 + g)
         m = total - M

@@ -127,9 +127,7 @@ def _distance_to_ellipse(px: float, py: float, a: float, b: float) -> float:
     return min(float(d[i]), math.hypot(a * math.cos(t) - px, b * math.sin(t) - py))
 
 
-def hull_stroke_limit(
-    semi_axes: tuple[float, float], psi: float, actuator_radius: float
-) -> float:
+def hull_stroke_limit(semi_axes: tuple[float, float], psi: float, actuator_radius: float) -> float:
     r"""Largest :math:`|\zeta|` along a rail at slope :math:`\psi` that keeps the disc inside.
 
     The actuator is a disc of radius :math:`r` centred at :math:`\zeta(\cos\psi, \sin\psi)` in
@@ -291,8 +289,9 @@ class Route:
     def trajectory(self, samples: int | None = None, method: str = "chebyshev") -> Trajectory:
         """Integrate the route's controls: :func:`~saucer_edu.simulate` with the route's
         robot, frequency and duration (``samples`` as there)."""
-        return simulate(self.robot, self.controls, self.omega, periods=self.periods,
-                        samples=samples, method=method)
+        return simulate(
+            self.robot, self.controls, self.omega, periods=self.periods, samples=samples, method=method
+        )
 
     def reversed(self) -> Controls:
         r"""The route run backwards in time: controls that bring the saucer back.
@@ -320,9 +319,14 @@ class Route:
             return lambda tau: sign * np.asarray(f(te - np.asarray(tau, dtype=float)), dtype=float)
 
         assert c.xi_tau_fn is not None and c.eta_tau_fn is not None
-        return Controls(xi=back(c.xi_fn, 1.0), eta=back(c.eta_fn, 1.0),
-                        sigma=back(c.sigma_fn, -1.0), xi_tau=back(c.xi_tau_fn, -1.0),
-                        eta_tau=back(c.eta_tau_fn, -1.0), phi0=self.end[2])
+        return Controls(
+            xi=back(c.xi_fn, 1.0),
+            eta=back(c.eta_fn, 1.0),
+            sigma=back(c.sigma_fn, -1.0),
+            xi_tau=back(c.xi_tau_fn, -1.0),
+            eta_tau=back(c.eta_tau_fn, -1.0),
+            phi0=self.end[2],
+        )
 
 
 class _Schedule:
@@ -343,7 +347,7 @@ class _Schedule:
         order = np.argsort(i, kind="stable")  # group the phases by leg: O(N log N), not O(N legs)
         bounds = np.searchsorted(i[order], np.arange(len(self.gaits) + 1))
         for k, g in enumerate(self.gaits):
-            sel = order[bounds[k]:bounds[k + 1]]
+            sel = order[bounds[k] : bounds[k + 1]]
             if sel.size == 0:
                 continue
             local = flat[sel] - self.starts[k]
@@ -380,8 +384,9 @@ def _turn_controls(robot: Robot, omega: float, dphi: float, phi0: float) -> Cont
     def zero(tau: Array) -> Array:
         return np.zeros_like(np.asarray(tau, dtype=float))
 
-    return Controls(xi=zero, eta=zero, sigma=lambda tau: s_hat * (1.0 - np.cos(tau)),
-                    xi_tau=zero, eta_tau=zero, phi0=phi0)
+    return Controls(
+        xi=zero, eta=zero, sigma=lambda tau: s_hat * (1.0 - np.cos(tau)), xi_tau=zero, eta_tau=zero, phi0=phi0
+    )
 
 
 def _unit_displacement(robot: Robot, psi: float, phi_hat: float, k: int) -> Array:
@@ -406,26 +411,39 @@ def _unit_displacement(robot: Robot, psi: float, phi_hat: float, k: int) -> Arra
 def _combine(robot: Robot, omega: float, legs: Sequence[Leg], displacement: Array) -> EnergyBudget:
     """The route's energy budget: the legs' means weighted by their durations [J/m]."""
     total = sum(leg.periods for leg in legs)
-    names = ("body_rotation", "fluid_added_mass", "fluid_added_inertia", "actuator_translation",
-             "actuator_spin")
+    names = (
+        "body_rotation",
+        "fluid_added_mass",
+        "fluid_added_inertia",
+        "actuator_translation",
+        "actuator_spin",
+    )
     means = {n: sum(getattr(leg.energy, n) * leg.periods for leg in legs) / total for n in names}
-    body = sum((leg.energy.body_translation_mean + leg.energy.body_translation_oscillating)
-               * leg.periods for leg in legs) / total
+    body = (
+        sum(
+            (leg.energy.body_translation_mean + leg.energy.body_translation_oscillating) * leg.periods
+            for leg in legs
+        )
+        / total
+    )
     Vbar = displacement / (total * _TWO_PI / omega)
     mean_part = 0.5 * robot.M * float(Vbar @ Vbar)
-    return EnergyBudget(body_translation_mean=mean_part,
-                        body_translation_oscillating=max(body - mean_part, 0.0),
-                        mean_velocity=Vbar, total_mass=robot.total_mass, omega=omega,
-                        periods=float(total), **means)
+    return EnergyBudget(
+        body_translation_mean=mean_part,
+        body_translation_oscillating=max(body - mean_part, 0.0),
+        mean_velocity=Vbar,
+        total_mass=robot.total_mass,
+        omega=omega,
+        periods=float(total),
+        **means,
+    )
 
 
 def _waypoints(waypoints: object) -> Array:
     try:
         w = np.array(waypoints, dtype=float)
     except (TypeError, ValueError):
-        raise ValueError(
-            f"waypoints must be a list of (X, Y) points, got {waypoints!r}"
-        ) from None
+        raise ValueError(f"waypoints must be a list of (X, Y) points, got {waypoints!r}") from None
     if w.size == 0:
         raise ValueError("waypoints must hold at least one (X, Y) point, got an empty list")
     if w.ndim == 1 and w.size == 2:
@@ -621,22 +639,43 @@ def plan_route(
             # every kinetic energy of a turn is quadratic in the spin, hence in dphi
             if unit_turn is None:
                 unit_turn = energy_budget(robot, _turn_controls(robot, w, 1.0, 0.0), w, 1)
-            scaled: dict[str, Any] = {
-                name: value * dphi * dphi for name, value in unit_turn.parts().items()}
+            scaled: dict[str, Any] = {name: value * dphi * dphi for name, value in unit_turn.parts().items()}
             budget = dataclasses.replace(unit_turn, **scaled)
         else:
             budget = energy_budget(robot, leg_gait, omega=w, periods=1)
         disp = np.array(poses[j + 1][:2]) - np.array(poses[j][:2])
-        budget = dataclasses.replace(budget, mean_velocity=disp / (n * _TWO_PI / w),
-                                     periods=float(n))
-        legs.append(Leg(kind=kind, gait=leg_gait, start_period=start, periods=n, start=poses[j],
-                        end=poses[j + 1], turn=dphi, energy=budget))
+        budget = dataclasses.replace(budget, mean_velocity=disp / (n * _TWO_PI / w), periods=float(n))
+        legs.append(
+            Leg(
+                kind=kind,
+                gait=leg_gait,
+                start_period=start,
+                periods=n,
+                start=poses[j],
+                end=poses[j + 1],
+                turn=dphi,
+                energy=budget,
+            )
+        )
         sched.append((start, n, leg_gait))
         start += n
     schedule = _Schedule(robot, w, sched)
-    controls = Controls(xi=schedule.xi, eta=schedule.eta, sigma=schedule.sigma,
-                        xi_tau=schedule.xi_tau, eta_tau=schedule.eta_tau, phi0=0.0)
-    return Route(robot=robot, omega=w, waypoints=pts, tolerance=tol, legs=tuple(legs),
-                 controls=controls, periods=start,
-                 arrivals=np.array(arrive_period, dtype=float) * _TWO_PI / w,
-                 energy=_combine(robot, w, legs, np.array([X, Y])))
+    controls = Controls(
+        xi=schedule.xi,
+        eta=schedule.eta,
+        sigma=schedule.sigma,
+        xi_tau=schedule.xi_tau,
+        eta_tau=schedule.eta_tau,
+        phi0=0.0,
+    )
+    return Route(
+        robot=robot,
+        omega=w,
+        waypoints=pts,
+        tolerance=tol,
+        legs=tuple(legs),
+        controls=controls,
+        periods=start,
+        arrivals=np.array(arrive_period, dtype=float) * _TWO_PI / w,
+        energy=_combine(robot, w, legs, np.array([X, Y])),
+    )

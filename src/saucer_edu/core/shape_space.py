@@ -129,8 +129,7 @@ def _rail_gait(gait: Gait) -> Zigzag:
         )
     if not isinstance(gait, Zigzag):
         raise ValueError(
-            f"gait must be a rail gait (Zigzag or SmoothStart) with a closed-form body angle, "
-            f"got {gait!r}"
+            f"gait must be a rail gait (Zigzag or SmoothStart) with a closed-form body angle, got {gait!r}"
         )
     if abs(gait.phi_hat) > MAX_PHI_HAT:
         raise ValueError(
@@ -233,9 +232,7 @@ def _gauss(n: int) -> tuple[Array, Array]:
     return 0.5 * (x + 1.0), 0.5 * w
 
 
-def displacement_area_integral(
-    robot: Robot, gait: Gait, base: tuple[float, float] | None = None
-) -> Array:
+def displacement_area_integral(robot: Robot, gait: Gait, base: tuple[float, float] | None = None) -> Array:
     r"""Displacement over one period as the integral over the region the loop encloses [m].
 
     .. math::
@@ -436,10 +433,10 @@ def winding_number(
     rows, inverse = np.unique(py, return_inverse=True)
     step = max(1, 2_000_000 // x.size)
     for r0 in range(0, rows.size, step):
-        r_idx, cut, sign = _edge_cuts(x, y, rows[r0:r0 + step])
+        r_idx, cut, sign = _edge_cuts(x, y, rows[r0 : r0 + step])
         bounds = np.searchsorted(r_idx, np.arange(min(step, rows.size - r0) + 1))
         for r in range(bounds.size - 1):
-            c, sg = cut[bounds[r]:bounds[r + 1]], sign[bounds[r]:bounds[r + 1]]
+            c, sg = cut[bounds[r] : bounds[r + 1]], sign[bounds[r] : bounds[r + 1]]
             if c.size:
                 order = np.argsort(c)
                 right = np.concatenate([np.cumsum(sg[order][::-1])[::-1], [0]])
@@ -448,9 +445,7 @@ def winding_number(
     return out.reshape(shape)
 
 
-def _edge_cuts(
-    x: Array, y: Array, rows: Array
-) -> tuple[NDArray[np.int64], Array, NDArray[np.int64]]:
+def _edge_cuts(x: Array, y: Array, rows: Array) -> tuple[NDArray[np.int64], Array, NDArray[np.int64]]:
     """Edges of the closed polygon (x, y) crossing the lines zeta = rows (half-open rule).
 
     Returns the row of each crossing (ascending), the abscissa below which a point on that
@@ -480,7 +475,11 @@ def _winding_grid(x: Array, y: Array, phi: Array, zeta: Array) -> NDArray[np.int
 
 
 def shape_space_field(
-    robot: Robot, gait: Gait, n_phi: int = 96, n_zeta: int = 96, samples: int = 1025,
+    robot: Robot,
+    gait: Gait,
+    n_phi: int = 96,
+    n_zeta: int = 96,
+    samples: int = 1025,
     margin: float = 0.08,
 ) -> ShapeField:
     r"""The enclosed region on a grid and the field over it, for drawing (and for checks).
@@ -515,6 +514,7 @@ def shape_space_field(
     if mg > 1.0:
         raise ValueError(f"margin must be at most 1, got {margin!r}")
     loop = shape_loop(g, samples)
+
     def _span(a: Array) -> tuple[float, float]:
         lo, hi = float(np.min(a)), float(np.max(a))
         pad = mg * (hi - lo) if hi > lo else max(abs(lo), 1.0) * 0.1

@@ -103,8 +103,14 @@ def _controls(gait: Gait, robot: Robot, tau: Array, omega: float) -> tuple[Array
 
 
 def _simulate_chebyshev(
-    robot: Robot, gait: Gait, omega: float, t_end: float, t_out: Array, rtol: float,
-    degree: int = 32, max_panels: int = 8192,
+    robot: Robot,
+    gait: Gait,
+    omega: float,
+    t_end: float,
+    t_out: Array,
+    rtol: float,
+    degree: int = 32,
+    max_panels: int = 8192,
 ) -> dict[str, Any]:
     x, Vinv, Q, w = _cheb(degree)
     T = 2.0 * np.pi / omega
@@ -119,11 +125,16 @@ def _simulate_chebyshev(
         phi = _cumint(Om, Q, h, gait.phi0)
         U, V = kin.lab_velocity(robot, phi, xi, eta, xi_t, eta_t, Om)
         d1, d2 = robot.delta1, robot.delta2
-        om_ref = float(np.max((np.abs(d1 * xi_t * eta) + np.abs(d2 * xi * eta_t)
-                               + robot.j * np.abs(sigma)) / robot.J))
+        om_ref = float(
+            np.max((np.abs(d1 * xi_t * eta) + np.abs(d2 * xi * eta_t) + robot.j * np.abs(sigma)) / robot.J)
+        )
         uv_ref = float(np.max(np.abs(xi_t) + np.abs(eta_t) + np.abs(Om) * (np.abs(xi) + np.abs(eta))))
-        tail = max(_tail(Om, Vinv, 1e-3 * om_ref), _tail(U, Vinv, 1e-3 * uv_ref),
-                   _tail(V, Vinv, 1e-3 * uv_ref), _tail(sigma, Vinv))
+        tail = max(
+            _tail(Om, Vinv, 1e-3 * om_ref),
+            _tail(U, Vinv, 1e-3 * uv_ref),
+            _tail(V, Vinv, 1e-3 * uv_ref),
+            _tail(sigma, Vinv),
+        )
         if tail <= rtol or 2 * n > max_panels:
             break
         n *= 2
@@ -132,10 +143,16 @@ def _simulate_chebyshev(
     spin = _cumint(sigma, Q, h)
     panel = np.minimum((t_out / h).astype(int), n - 1)
     s = 2.0 * (t_out - panel * h) / h - 1.0
-    out: dict[str, Any] = {name: _interp(F, x, w, panel, s) for name, F in (
-        ("X", X), ("Y", Y), ("phi", phi), ("spin", spin))}
-    out["info"] = {"method": "chebyshev", "panels": n, "degree": degree, "tail": tail,
-                   "evaluations": n * (degree + 1)}
+    out: dict[str, Any] = {
+        name: _interp(F, x, w, panel, s) for name, F in (("X", X), ("Y", Y), ("phi", phi), ("spin", spin))
+    }
+    out["info"] = {
+        "method": "chebyshev",
+        "panels": n,
+        "degree": degree,
+        "tail": tail,
+        "evaluations": n * (degree + 1),
+    }
     return out
 
 
@@ -151,14 +168,27 @@ def _simulate_ivp(
 
     from scipy.integrate import solve_ivp  # here: a served app never needs it (~8 MiB)
 
-    scale = 1.0 + max(float(np.max(np.abs(gait.xi(omega * t_out)))),
-                      float(np.max(np.abs(gait.eta(omega * t_out)))))
-    sol = solve_ivp(rhs, (0.0, t_end), [gait.phi0, 0.0, 0.0, 0.0], method="DOP853",
-                    t_eval=t_out, rtol=rtol, atol=rtol * 1e-2 * scale)
+    scale = 1.0 + max(
+        float(np.max(np.abs(gait.xi(omega * t_out)))), float(np.max(np.abs(gait.eta(omega * t_out))))
+    )
+    sol = solve_ivp(
+        rhs,
+        (0.0, t_end),
+        [gait.phi0, 0.0, 0.0, 0.0],
+        method="DOP853",
+        t_eval=t_out,
+        rtol=rtol,
+        atol=rtol * 1e-2 * scale,
+    )
     if not sol.success:  # pragma: no cover - DOP853 on smooth controls does not fail
         raise RuntimeError(f"integration failed: {sol.message}")
-    return {"phi": sol.y[0], "X": sol.y[1], "Y": sol.y[2], "spin": sol.y[3],
-            "info": {"method": "ivp", "evaluations": sol.nfev}}
+    return {
+        "phi": sol.y[0],
+        "X": sol.y[1],
+        "Y": sol.y[2],
+        "spin": sol.y[3],
+        "info": {"method": "ivp", "evaluations": sol.nfev},
+    }
 
 
 def simulate(
@@ -239,8 +269,7 @@ def simulate(
     if drag is not None:
         if not isinstance(drag, LinearDrag):
             raise ValueError(f"drag must be a saucer_edu.LinearDrag or None, got {drag!r}")
-        return simulate_drag(robot, gait, w, t, drag, check_steer(gait, steer),
-                             max(tol, 1e-13))
+        return simulate_drag(robot, gait, w, t, drag, check_steer(gait, steer), max(tol, 1e-13))
     if steer is not None:
         raise ValueError(f"steer is for simulations with drag, got steer={steer!r} and no drag")
     if method == "chebyshev":
@@ -255,7 +284,25 @@ def simulate(
     X0, Y0 = kin.inertial_displacement(robot, phi, xi, eta)
     Us, Vs = kin.active_velocity(robot, phi, xi_t, eta_t)
     return Trajectory(
-        t=t, tau=tau, X=res["X"], Y=res["Y"], phi=phi, xi=xi, eta=eta, sigma=sigma,
-        spin=res["spin"], X0=X0, Y0=Y0, U_star=Us, V_star=Vs, U=U, V=V, Omega=Om,
-        xi_t=xi_t, eta_t=eta_t, omega=w, robot=robot, info=res["info"],
+        t=t,
+        tau=tau,
+        X=res["X"],
+        Y=res["Y"],
+        phi=phi,
+        xi=xi,
+        eta=eta,
+        sigma=sigma,
+        spin=res["spin"],
+        X0=X0,
+        Y0=Y0,
+        U_star=Us,
+        V_star=Vs,
+        U=U,
+        V=V,
+        Omega=Om,
+        xi_t=xi_t,
+        eta_t=eta_t,
+        omega=w,
+        robot=robot,
+        info=res["info"],
     )

@@ -114,15 +114,32 @@ class Trajectory:
     def momentum(self) -> tuple[Array, Array]:
         """Total momentum rebuilt from the stored velocities (eq. ``momentum``) [kg/s]."""
         return kin.total_momentum(
-            self.robot, self.phi, self.U, self.V, self.xi, self.eta, self.xi_t, self.eta_t,
+            self.robot,
+            self.phi,
+            self.U,
+            self.V,
+            self.xi,
+            self.eta,
+            self.xi_t,
+            self.eta_t,
             self.Omega,
         )
 
     def angular_momentum(self) -> Array:
         """Total angular momentum rebuilt from the stored state (eq. ``L1``) [kg m/s]."""
         return kin.total_angular_momentum(
-            self.robot, self.X, self.Y, self.phi, self.U, self.V, self.xi, self.eta,
-            self.xi_t, self.eta_t, self.Omega, self.sigma,
+            self.robot,
+            self.X,
+            self.Y,
+            self.phi,
+            self.U,
+            self.V,
+            self.xi,
+            self.eta,
+            self.xi_t,
+            self.eta_t,
+            self.Omega,
+            self.sigma,
         )
 
 
@@ -161,7 +178,7 @@ def periodic_integral(
         F = np.atleast_2d(f(grid))
         c = np.fft.rfft(F, axis=-1) / n
         scale = max(float(np.max(np.abs(c))), 1e-300)
-        tail = float(np.max(np.abs(c[:, 3 * (n // 8):]))) / scale
+        tail = float(np.max(np.abs(c[:, 3 * (n // 8) :]))) / scale
         if tail <= tol or n >= n_max:
             break
         n *= 2
@@ -262,7 +279,25 @@ def exact_trajectory(
     Om = w * phi_tau
     U, V = kin.lab_velocity(robot, phi, xi, eta, xi_t, eta_t, Om)
     return Trajectory(
-        t=t, tau=tau, X=X, Y=Y, phi=phi, xi=xi, eta=eta, sigma=sigma, spin=spin, X0=X0, Y0=Y0,
-        U_star=Us, V_star=Vs, U=U, V=V, Omega=Om, xi_t=xi_t, eta_t=eta_t, omega=w, robot=robot,
+        t=t,
+        tau=tau,
+        X=X,
+        Y=Y,
+        phi=phi,
+        xi=xi,
+        eta=eta,
+        sigma=sigma,
+        spin=spin,
+        X0=X0,
+        Y0=Y0,
+        U_star=Us,
+        V_star=Vs,
+        U=U,
+        V=V,
+        Omega=Om,
+        xi_t=xi_t,
+        eta_t=eta_t,
+        omega=w,
+        robot=robot,
         info={"method": "exact", **info},
     )

@@ -135,19 +135,25 @@ class Dashboard(W.VBox):
         self.gait_box = box(W.VBox)
         self._fourier_title = html_widget("Fourier coefficients of ζ_τ = Σ aₙ cos nτ + bₙ sin nτ")
         self._fourier_box: W.Tab | None = None
-        left = layout.left_column(c, self.robot_box, self.gait_box,
-                                  [self.controls[n] for n in st.params_in("common")],
-                                  layout.drag_box(self.controls))
+        left = layout.left_column(
+            c,
+            self.robot_box,
+            self.gait_box,
+            [self.controls[n] for n in st.params_in("common")],
+            layout.drag_box(self.controls),
+        )
         right = layout.right_column(c, self.readouts, buttons, self.exports)
         #: mission mode (saucer_edu.mission): its toggle under the app, its screens once opened
         self.mission = MissionMode(current_state=lambda: self._state)
-        super().__init__([
-            layout.title(),
-            layout.header(self.preset_buttons, self.caption, self.drawing_box),
-            layout.body(left, layout.centre(self.view, self.message), right),
-            self.mission,
-            self.charts_box,
-        ])
+        super().__init__(
+            [
+                layout.title(),
+                layout.header(self.preset_buttons, self.caption, self.drawing_box),
+                layout.body(left, layout.centre(self.view, self.message), right),
+                self.mission,
+                self.charts_box,
+            ]
+        )
         self.add_class("saucer-app")
         self._wire(buttons)
         self._relayout()
@@ -342,8 +348,11 @@ class Dashboard(W.VBox):
             units=s.length_unit,
             message="",
             announce=markup.spoken(rows),
-            strip=[[label, f"{text}{markup.after(unit)}"] for key, label, text, unit in rows
-                   if key in _STRIP_KEYS],
+            strip=[
+                [label, f"{text}{markup.after(unit)}"]
+                for key, label, text, unit in rows
+                if key in _STRIP_KEYS
+            ],
             **self._shape_traits(s),
         )
 

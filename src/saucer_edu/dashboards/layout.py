@@ -18,9 +18,24 @@ from . import markup
 from .parts import app_css, box, button, html, shared
 
 __all__ = [
-    "Choices", "ExportButtons", "Toggled", "best_button", "body", "centre", "charts_panel",
-    "choices", "drag_box", "drawing_panel", "export_buttons", "fourier_tabs", "header",
-    "left_column", "preset_buttons", "right_column", "title", "view",
+    "Choices",
+    "ExportButtons",
+    "Toggled",
+    "best_button",
+    "body",
+    "centre",
+    "charts_panel",
+    "choices",
+    "drag_box",
+    "drawing_panel",
+    "export_buttons",
+    "fourier_tabs",
+    "header",
+    "left_column",
+    "preset_buttons",
+    "right_column",
+    "title",
+    "view",
 ]
 
 
@@ -59,8 +74,13 @@ def choices(s: st.AppState) -> Choices:
     )
     units.add_class("saucer-units")
     projector = W.Checkbox(value=s.projector, description="projector mode", indent=False)
-    for w, text in ((robot_mode, "robot"), (gait_mode, "gait"), (k, "k"), (units, "units"),
-                    (projector, "projector mode")):
+    for w, text in (
+        (robot_mode, "robot"),
+        (gait_mode, "gait"),
+        (k, "k"),
+        (units, "units"),
+        (projector, "projector mode"),
+    ):
         name_for_messages(w, text)
     projector.add_class("saucer-projector-toggle")
     return Choices(robot_mode, gait_mode, k, units, projector)
@@ -68,8 +88,15 @@ def choices(s: st.AppState) -> Choices:
 
 def preset_buttons() -> list[W.Button]:
     """One button per preset of the paper, in lecture order (``saucer-preset-<name>``)."""
-    return [button(f"saucer-preset-{name}", "auto", description=st.preset_label(name),
-                   tooltip=st.preset_tooltip(name)) for name in st.preset_names()]
+    return [
+        button(
+            f"saucer-preset-{name}",
+            "auto",
+            description=st.preset_label(name),
+            tooltip=st.preset_tooltip(name),
+        )
+        for name in st.preset_names()
+    ]
 
 
 def view() -> SaucerView:
@@ -92,10 +119,16 @@ def export_buttons(png_periods: int) -> ExportButtons:
     """The export buttons; the PNG's tooltip says over how many periods it draws the path."""
     return ExportButtons(
         button("saucer-export-csv", "auto", description="CSV", icon="table", tooltip="trajectory as CSV"),
-        button("saucer-export-gif", "auto", description="GIF", icon="film",
-               tooltip="animated GIF of one period"),
-        button("saucer-export-png", "auto", description="path PNG", icon="image",
-               tooltip=f"figure of the path over {png_periods} periods"),
+        button(
+            "saucer-export-gif", "auto", description="GIF", icon="film", tooltip="animated GIF of one period"
+        ),
+        button(
+            "saucer-export-png",
+            "auto",
+            description="path PNG",
+            icon="image",
+            tooltip=f"figure of the path over {png_periods} periods",
+        ),
     )
 
 
@@ -169,8 +202,9 @@ def fourier_tabs(controls: Mapping[str, W.Widget]) -> W.Tab:
     selected (``controls`` builds them on demand)."""
     pages = [box(W.VBox), box(W.VBox)]
     tab = name_for_messages(
-        W.Tab(children=pages, titles=("aₙ  (cos nτ)", "bₙ  (sin nτ)"), selected_index=0,
-              layout=shared("plain")),
+        W.Tab(
+            children=pages, titles=("aₙ  (cos nτ)", "bₙ  (sin nτ)"), selected_index=0, layout=shared("plain")
+        ),
         "Fourier tabs",
     )
     tab.add_class("saucer-fourier")
@@ -187,25 +221,39 @@ def fourier_tabs(controls: Mapping[str, W.Widget]) -> W.Tab:
 
 def drag_box(controls: Mapping[str, W.Widget]) -> W.VBox:
     """Beyond the paper: the drag's controls (0 = the ideal fluid, the default)."""
-    drag = box(W.VBox, [
-        html("<b>Drag</b> <i>(beyond the paper)</i>"),
-        html("A linear drag on the hull, off at 0. The picture stays the ideal "
-             "fluid; the readout and the plot <i>with drag</i> show the speed over "
-             "each period from rest, the body angle held to the gait's.",
-             cls="saucer-drag-note"),
-        *(controls[n] for n in st.params_in("drag")),
-    ])
+    drag = box(
+        W.VBox,
+        [
+            html("<b>Drag</b> <i>(beyond the paper)</i>"),
+            html(
+                "A linear drag on the hull, off at 0. The picture stays the ideal "
+                "fluid; the readout and the plot <i>with drag</i> show the speed over "
+                "each period from rest, the body angle held to the gait's.",
+                cls="saucer-drag-note",
+            ),
+            *(controls[n] for n in st.params_in("drag")),
+        ],
+    )
     drag.add_class("saucer-drag")
     return drag
 
 
-def left_column(c: Choices, robot_box: W.Box, gait_box: W.Box, common: Sequence[W.Widget],
-                drag: W.Widget) -> W.VBox:
+def left_column(
+    c: Choices, robot_box: W.Box, gait_box: W.Box, common: Sequence[W.Widget], drag: W.Widget
+) -> W.VBox:
     """Robot and gait: their choices, their parameters' controls, the drag."""
     left = box(
         W.VBox,
-        [html("<b>Robot</b>"), c.robot_mode, robot_box, *common, html("<b>Gait</b>"),
-         c.gait_mode, gait_box, drag],
+        [
+            html("<b>Robot</b>"),
+            c.robot_mode,
+            robot_box,
+            *common,
+            html("<b>Gait</b>"),
+            c.gait_mode,
+            gait_box,
+            drag,
+        ],
         layout=W.Layout(width="350px"),
     )
     left.add_class("saucer-box")

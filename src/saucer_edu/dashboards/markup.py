@@ -34,8 +34,10 @@ def after(unit: str) -> str:
 
 def spoken(rows: list[Row]) -> str:
     """The readouts as one sentence for the view's live region (minus signs spoken)."""
-    return "; ".join(f"{label} {text}{after(unit)}" for _k, label, text, unit in rows).replace(
-        "-", "\u2212") + "."
+    return (
+        "; ".join(f"{label} {text}{after(unit)}" for _k, label, text, unit in rows).replace("-", "\u2212")
+        + "."
+    )
 
 
 def label(text: str) -> str:

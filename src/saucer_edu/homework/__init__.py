@@ -47,7 +47,7 @@ THROTTLE_SECONDS = 2.0
 UNNAMED = ("wrong", "close", "direction", "magnitude")
 
 _tries: dict[str, set[str]] = {}  # question -> fingerprints of the distinct wrong answers
-_seen: dict[str, set[str]] = {}   # question -> fingerprints of every distinct answer checked
+_seen: dict[str, set[str]] = {}  # question -> fingerprints of every distinct answer checked
 
 
 def reset(question: str | None = None) -> None:
@@ -61,8 +61,7 @@ def reset(question: str | None = None) -> None:
 
 def questions(homework: str | None = None) -> dict[str, str]:
     """Question ids and titles, optionally of one homework (``"hw2"``)."""
-    return {k: q.title for k, q in QUESTIONS.items()
-            if homework is None or k.split(".")[0] == homework}
+    return {k: q.title for k, q in QUESTIONS.items() if homework is None or k.split(".")[0] == homework}
 
 
 def _unanswered(answer: object) -> bool:
@@ -86,8 +85,7 @@ def _as_array(answer: object, q: Question) -> tuple[np.ndarray | None, str]:
     elif q.kind == "vector":
         a = a.ravel()
         if a.size != q.length:
-            return None, (f"Expected {q.length} numbers (for example a tuple (Vx, Vy)), "
-                          f"got {a.size}.")
+            return None, (f"Expected {q.length} numbers (for example a tuple (Vx, Vy)), got {a.size}.")
     if not np.all(np.isfinite(a)):
         return None, "Your answer is not finite (nan or inf): look for a division by zero."
     return a, ""
@@ -101,8 +99,7 @@ def _evaluate(f: object, q: Question) -> tuple[np.ndarray | None, str]:
     except Exception as exc:  # a student's function may fail in any way
         return None, f"Calling your function failed: {type(exc).__name__}: {exc}"
     if not np.all(np.isfinite(a)):
-        return None, ("Your function returned nan or inf for some inputs: look for a division by "
-                      "zero.")
+        return None, ("Your function returned nan or inf for some inputs: look for a division by zero.")
     return a, ""
 
 
@@ -118,8 +115,15 @@ def _judge(q: Question, answer: object) -> tuple[str, str, np.ndarray | None]:
     a, why = _evaluate(answer, q) if q.kind == "function" else _as_array(answer, q)
     if a is None:
         return "invalid", why, None
-    status, message = diagnose(_table.TABLE[q.id], _table.LEVELS[q.id], q.id,
-                               items_of(a, q.kind), q.rtol, q.slips, _table.SAME.get(q.id, ()))
+    status, message = diagnose(
+        _table.TABLE[q.id],
+        _table.LEVELS[q.id],
+        q.id,
+        items_of(a, q.kind),
+        q.rtol,
+        q.slips,
+        _table.SAME.get(q.id, ()),
+    )
     return status, message, a
 
 
@@ -141,13 +145,13 @@ def _check(question: str, answer: object, count: bool) -> Feedback:
         known = ", ".join(questions(hw)) or ", ".join(QUESTIONS)
         return Feedback(str(question), "invalid", f"Unknown question id. Known ids: {known}.")
     if _unanswered(answer):
-        return Feedback(question, "unanswered",
-                        "Not answered yet: replace None with your answer and run the cell again.")
+        return Feedback(
+            question, "unanswered", "Not answered yet: replace None with your answer and run the cell again."
+        )
     try:
         status, message, values = _judge(q, answer)
     except Exception as exc:  # never let a self-check crash a notebook
-        return Feedback(question, "invalid", f"Could not check this answer: {type(exc).__name__}: "
-                                             f"{exc}")
+        return Feedback(question, "invalid", f"Could not check this answer: {type(exc).__name__}: {exc}")
     if status in ("correct", "invalid"):
         return Feedback(question, status, message)
     fp = _fingerprint(answer, values) if q.kind != "design" else _fingerprint(repr(answer), None)
@@ -160,7 +164,7 @@ def _check(question: str, answer: object, count: bool) -> Feedback:
     tries = _tries.setdefault(question, set())
     tries.add(fp)
     if status not in UNNAMED:
-        return Feedback(question, status, message)      # a named slip: short, no ladder
+        return Feedback(question, status, message)  # a named slip: short, no ladder
     rungs = sum(len(tries) >= n for n in LADDER_AFTER)
     hints = q.ladder.upto(rungs)
     if hints:

@@ -30,8 +30,23 @@ import numpy as np
 
 #: Status of an answer. "correct" is the only passing one.
 STATUSES = (
-    "correct", "unanswered", "invalid", "trap", "misprint", "sign", "swapped", "factor", "units",
-    "bessel", "frame", "ambiguous", "close", "direction", "magnitude", "constraint", "wrong",
+    "correct",
+    "unanswered",
+    "invalid",
+    "trap",
+    "misprint",
+    "sign",
+    "swapped",
+    "factor",
+    "units",
+    "bessel",
+    "frame",
+    "ambiguous",
+    "close",
+    "direction",
+    "magnitude",
+    "constraint",
+    "wrong",
 )
 
 _ICONS = {"correct": "✅", "unanswered": "⏳", "close": "🟡", "invalid": "⚠️"}
@@ -168,8 +183,7 @@ def part_cell(item: np.ndarray, tol: float, part: str) -> tuple:
 
 
 def parts_near(item: np.ndarray, tol: float, part: str) -> list[tuple]:
-    out = {c if c == ("0",) else (part, c[0] if part == "mag" else c[1])
-           for c in cells_near(item, tol)}
+    out = {c if c == ("0",) else (part, c[0] if part == "mag" else c[1]) for c in cells_near(item, tol)}
     return sorted(out, key=repr)
 
 
@@ -179,8 +193,13 @@ def digest(question: str, tol: float, index: int, c: tuple) -> str:
     return hashlib.blake2b(key, key=_SALT, digest_size=6).hexdigest()
 
 
-def lookup(table: dict[str, Sequence[str]], question: str, tol: float, items: Sequence[np.ndarray],
-           part: str | None = None) -> set[str]:
+def lookup(
+    table: dict[str, Sequence[str]],
+    question: str,
+    tol: float,
+    items: Sequence[np.ndarray],
+    part: str | None = None,
+) -> set[str]:
     """Labels whose stored cells hold every item of the answer, at tolerance ``tol``."""
     found: set[str] | None = None
     for i, item in enumerate(items):
@@ -209,30 +228,50 @@ STANDARD: dict[str, Slip] = {
     "twice": Slip("factor", "Off by a factor of 2: your value is twice the expected one."),
     "half": Slip("factor", "Off by a factor of 2: your value is half the expected one."),
     "swapped": Slip("swapped", "Both components are right but in the wrong order."),
-    "2pi_big": Slip("units", "Off by a factor of 2π, too large: an angular frequency [rad/s] "
-                    "where a frequency [Hz] belongs, or the reverse?"),
-    "2pi_small": Slip("units", "Off by a factor of 2π, too small: a frequency [Hz] taken as an "
-                      "angular frequency [rad/s], or the reverse?"),
-    "deg": Slip("units", "This looks like an angle in degrees where radians belong (or the "
-                "reverse): numpy's trigonometric and Bessel functions take radians."),
+    "2pi_big": Slip(
+        "units",
+        "Off by a factor of 2π, too large: an angular frequency [rad/s] "
+        "where a frequency [Hz] belongs, or the reverse?",
+    ),
+    "2pi_small": Slip(
+        "units",
+        "Off by a factor of 2π, too small: a frequency [Hz] taken as an "
+        "angular frequency [rad/s], or the reverse?",
+    ),
+    "deg": Slip(
+        "units",
+        "This looks like an angle in degrees where radians belong (or the "
+        "reverse): numpy's trigonometric and Bessel functions take radians.",
+    ),
     "cm": Slip("units", "Off by a factor of 100: centimetres where metres are asked for?"),
     "kmh": Slip("units", "Off by the factor between km/h and m/s: km/h where m/s is asked for?"),
     "minutes": Slip("units", "Off by a factor of 60: minutes where seconds are asked for?"),
-    "per_minute": Slip("units", "Off by a factor of 60: per minute where per second (Hz) is "
-                       "asked for?"),
-    "percent": Slip("units", "This looks like a percentage: give the plain ratio (a fraction, "
-                    "not per cent)."),
-    "bessel_order": Slip("bessel", "A Bessel function of the wrong order: check which order n "
-                         "of Jₙ the term you need carries."),
-    "bessel_derivative": Slip("bessel", "J and J′ mixed up: a Bessel function where its "
-                              "derivative belongs, or the reverse."),
-    "abs_Lambda": Slip("sign", "The sign is wrong: Λ is negative for this robot; did you use |Λ| "
-                       "(or drop the sign) where Λ itself belongs?"),
-    "zeta": Slip("misprint", "ζ̃ and ζ̃_τ mixed up: the Fourier coefficients in the velocity "
-                 "formula are those of the actuator's velocity ζ̃_τ, not of its position ζ̃ "
-                 "(the paper's Example 2 writes ζ̃ for ζ̃_τ, erratum E8)."),
-    "omega": Slip("factor", "Your value fits a different ω: check that the frequency the question "
-                  "gives enters your answer (and with which power)."),
+    "per_minute": Slip("units", "Off by a factor of 60: per minute where per second (Hz) is asked for?"),
+    "percent": Slip(
+        "units", "This looks like a percentage: give the plain ratio (a fraction, not per cent)."
+    ),
+    "bessel_order": Slip(
+        "bessel", "A Bessel function of the wrong order: check which order n of Jₙ the term you need carries."
+    ),
+    "bessel_derivative": Slip(
+        "bessel", "J and J′ mixed up: a Bessel function where its derivative belongs, or the reverse."
+    ),
+    "abs_Lambda": Slip(
+        "sign",
+        "The sign is wrong: Λ is negative for this robot; did you use |Λ| "
+        "(or drop the sign) where Λ itself belongs?",
+    ),
+    "zeta": Slip(
+        "misprint",
+        "ζ̃ and ζ̃_τ mixed up: the Fourier coefficients in the velocity "
+        "formula are those of the actuator's velocity ζ̃_τ, not of its position ζ̃ "
+        "(the paper's Example 2 writes ζ̃ for ζ̃_τ, erratum E8).",
+    ),
+    "omega": Slip(
+        "factor",
+        "Your value fits a different ω: check that the frequency the question "
+        "gives enters your answer (and with which power).",
+    ),
 }
 
 
@@ -249,17 +288,23 @@ def slip_of(label: str, slips: dict[str, Slip]) -> Slip:
 
 #: What to look at again, by the kind of slip: a coincidence names these, never a correction.
 _TOPICS = {
-    "sign": "the signs", "factor": "the factors", "units": "the units", "bessel": "the Bessel "
-    "functions", "frame": "the axes", "misprint": "the paper's formulas against the errata",
-    "trap": "the definitions", "swapped": "the order of the components",
+    "sign": "the signs",
+    "factor": "the factors",
+    "units": "the units",
+    "bessel": "the Bessel functions",
+    "frame": "the axes",
+    "misprint": "the paper's formulas against the errata",
+    "trap": "the definitions",
+    "swapped": "the order of the components",
 }
 
 #: The longest message that names a slip (the hint ladder waits for the next try).
 MAX_SLIP_MESSAGE = 300
 
 
-def explain(labels: Iterable[str], slips: dict[str, Slip],
-            same: Sequence[Sequence[str]] = ()) -> tuple[str, str]:
+def explain(
+    labels: Iterable[str], slips: dict[str, Slip], same: Sequence[Sequence[str]] = ()
+) -> tuple[str, str]:
     """(status, message) of an answer that fits the modelled slips ``labels``.
 
     One slip: its words. Several slips that stand for one and the same wrong value (``same``
@@ -281,17 +326,25 @@ def explain(labels: Iterable[str], slips: dict[str, Slip],
         return status, f"Two typical slips give exactly this value: {body}"
     topics = list(dict.fromkeys(_TOPICS.get(s.status, "each step") for s in unique))
     where = ", ".join(topics[:-1]) + (" and " if len(topics) > 1 else "") + topics[-1]
-    return "ambiguous", ("This value arises from more than one typical mistake, so no single "
-                         f"correction is safe: check {where} in your working, step by step.")
+    return "ambiguous", (
+        "This value arises from more than one typical mistake, so no single "
+        f"correction is safe: check {where} in your working, step by step."
+    )
 
 
 def _pct(x: float) -> str:
     return f"{100 * x:g}%"
 
 
-def diagnose(table: dict[str, Sequence[str]], levels: Sequence[float], question: str,
-             items: Sequence[np.ndarray], rtol: float, slips: dict[str, Slip],
-             same: Sequence[Sequence[str]] = ()) -> tuple[str, str]:
+def diagnose(
+    table: dict[str, Sequence[str]],
+    levels: Sequence[float],
+    question: str,
+    items: Sequence[np.ndarray],
+    rtol: float,
+    slips: dict[str, Slip],
+    same: Sequence[Sequence[str]] = (),
+) -> tuple[str, str]:
     """Classify an answer from the hashed table; return ``(status, message)``.
 
     Order: pass; modelled slips (see :func:`explain`; ``same`` lists the groups of labels that
@@ -306,9 +359,11 @@ def diagnose(table: dict[str, Sequence[str]], levels: Sequence[float], question:
     if mistakes:
         return explain(mistakes, slips, same)
     if "close" in labels:
-        return "close", (f"Close (within {_pct(CLOSE_RTOL)}) but not within the {_pct(rtol)} "
-                         "tolerance. Rounded intermediate values, or an approximation? Give at "
-                         "least four significant digits.")
+        return "close", (
+            f"Close (within {_pct(CLOSE_RTOL)}) but not within the {_pct(rtol)} "
+            "tolerance. Rounded intermediate values, or an approximation? Give at "
+            "least four significant digits."
+        )
     if len(items) == 1 and items[0].shape == (2,):
         loose = max(rtol, DIAGNOSIS_RTOL)
         if "ref_loose" in lookup(table, question, loose, items, part="mag"):

@@ -41,10 +41,14 @@ def short_message(exc: BaseException | type | None) -> str:
     """The sentence a student sees for an unexpected error (no traceback, no detail)."""
     name = exc.__name__ if isinstance(exc, type) else type(exc).__name__ if exc is not None else "error"
     if name == "MemoryError":
-        return ("This session ran out of memory (each session on the server has a limit). "
-                "The last good values are kept; reload the page to start afresh.")
-    return (f"Something went wrong in the app ({name}). The last good values are kept; "
-            "if the app stops answering, reload the page.")
+        return (
+            "This session ran out of memory (each session on the server has a limit). "
+            "The last good values are kept; reload the page to start afresh."
+        )
+    return (
+        f"Something went wrong in the app ({name}). The last good values are kept; "
+        "if the app stops answering, reload the page."
+    )
 
 
 def report_callback_errors(on_error: Callable[[str], None]) -> None:
@@ -135,8 +139,9 @@ def _install(ip) -> None:
         if not _in_callback(ip):
             return original(exc_tuple, *args, **kwargs)
         etype, value, tb = exc_tuple or sys.exc_info()
-        _server_log("exception in a widget callback:\n"
-                    + "".join(traceback.format_exception(etype, value, tb)))
+        _server_log(
+            "exception in a widget callback:\n" + "".join(traceback.format_exception(etype, value, tb))
+        )
         _notify(value if value is not None else etype)
         return None
 
@@ -156,8 +161,11 @@ def _install(ip) -> None:
 
     def on_loop_error(loop, context) -> None:
         exc = context.get("exception")
-        detail = "".join(traceback.format_exception(type(exc), exc, exc.__traceback__)) if exc \
+        detail = (
+            "".join(traceback.format_exception(type(exc), exc, exc.__traceback__))
+            if exc
             else str(context.get("message", ""))
+        )
         _server_log("exception in a scheduled callback:\n" + detail)
         _notify(exc)
 
@@ -184,8 +192,10 @@ def page_query_string() -> str:
 def _query_url() -> str:
     env = os.environ.get
     base = env("VOILA_WS_BASE_URL", env("VOILA_SERVER_URL", "/"))
-    return (f"{env('VOILA_WS_PROTOCOL', 'ws')}://{env('VOILA_APP_IP', '127.0.0.1')}:"
-            f"{env('VOILA_APP_PORT', '8866')}{base}voila/query/{env('VOILA_KERNEL_ID', '')}")
+    return (
+        f"{env('VOILA_WS_PROTOCOL', 'ws')}://{env('VOILA_APP_IP', '127.0.0.1')}:"
+        f"{env('VOILA_APP_PORT', '8866')}{base}voila/query/{env('VOILA_KERNEL_ID', '')}"
+    )
 
 
 def _request_info(url: str) -> dict:

@@ -38,8 +38,9 @@ def free_port() -> int:
         return int(s.getsockname()[1])
 
 
-def voila_command(notebook: str | os.PathLike | None = None, port: int = DEFAULT_PORT,
-                  *extra: str, ip: str = DEFAULT_IP) -> list[str]:
+def voila_command(
+    notebook: str | os.PathLike | None = None, port: int = DEFAULT_PORT, *extra: str, ip: str = DEFAULT_IP
+) -> list[str]:
     """The command line that serves ``notebook`` (the packaged app by default) on ``ip:port``:
     the app's Voila (:mod:`saucer_edu.serving.voila_app`, Voila with the app's own handlers).
 
@@ -48,10 +49,18 @@ def voila_command(notebook: str | os.PathLike | None = None, port: int = DEFAULT
     options (``--pool_size=2``, ``--CappedKernelManager.max_kernels=10``, ...).
     """
     nb = app.notebook() if notebook is None else Path(notebook)
-    return [sys.executable, "-m", "saucer_edu.serving.voila_app", str(nb), "--no-browser",
-            f"--port={int(port)}",
-            "--Voila.port_retries=0", f"--Voila.ip={ip}",
-            f"--Voila.config_file_paths={app.config_dir()}", *extra]
+    return [
+        sys.executable,
+        "-m",
+        "saucer_edu.serving.voila_app",
+        str(nb),
+        "--no-browser",
+        f"--port={int(port)}",
+        "--Voila.port_retries=0",
+        f"--Voila.ip={ip}",
+        f"--Voila.config_file_paths={app.config_dir()}",
+        *extra,
+    ]
 
 
 def voila_env(base: dict[str, str] | None = None) -> dict[str, str]:
@@ -132,10 +141,15 @@ def stop(proc: subprocess.Popen, timeout: float = 15.0) -> None:
 
 
 @contextlib.contextmanager
-def voila_server(notebook: str | os.PathLike | None = None, *extra: str,
-                 cwd: str | os.PathLike | None = None, log: str | os.PathLike | None = None,
-                 env: dict[str, str] | None = None, timeout: float = 90.0,
-                 command: Sequence[str] | None = None) -> Iterator[str]:
+def voila_server(
+    notebook: str | os.PathLike | None = None,
+    *extra: str,
+    cwd: str | os.PathLike | None = None,
+    log: str | os.PathLike | None = None,
+    env: dict[str, str] | None = None,
+    timeout: float = 90.0,
+    command: Sequence[str] | None = None,
+) -> Iterator[str]:
     """Serve ``notebook`` (the packaged app by default; a relative path is relative to ``cwd``)
     on a free port of 127.0.0.1 and yield its base URL; stop the server and its kernels after.
 
@@ -147,9 +161,15 @@ def voila_server(notebook: str | os.PathLike | None = None, *extra: str,
     out = open(log, "w") if log else subprocess.DEVNULL  # noqa: SIM115 - closed below
     cmd = [*command, f"--port={port}", *extra] if command else voila_command(notebook, port, *extra)
     linux = sys.platform.startswith("linux")
-    proc = subprocess.Popen(cmd, cwd=cwd, env=env if command else voila_env(env), stdout=out,
-                            stderr=subprocess.STDOUT, start_new_session=True,
-                            preexec_fn=_die_with_parent if linux else None)
+    proc = subprocess.Popen(
+        cmd,
+        cwd=cwd,
+        env=env if command else voila_env(env),
+        stdout=out,
+        stderr=subprocess.STDOUT,
+        start_new_session=True,
+        preexec_fn=_die_with_parent if linux else None,
+    )
     url = f"http://127.0.0.1:{port}/"
     try:
         try:

@@ -79,8 +79,8 @@ def main() -> None:
     ``--ipykernel-patches`` and ``--memory-limit-mib=N``)."""
     for arg in [a for a in sys.argv if a.startswith(MEMORY_LIMIT)]:
         sys.argv.remove(arg)
-        if arg[len(MEMORY_LIMIT):].isdigit() and int(arg[len(MEMORY_LIMIT):]) > 0:
-            _limit_memory(int(arg[len(MEMORY_LIMIT):]))
+        if arg[len(MEMORY_LIMIT) :].isdigit() and int(arg[len(MEMORY_LIMIT) :]) > 0:
+            _limit_memory(int(arg[len(MEMORY_LIMIT) :]))
     _limit_malloc_arenas()
     ipk.disable_debugger()  # before ipykernel is imported
     patches = []

@@ -65,9 +65,18 @@ from voila.request_info_handler import RequestInfoSocketHandler
 
 from .lean_kernel import IPYKERNEL_PATCHES, MEMORY_LIMIT, NO_WIDGET_BUSY
 
-__all__ = ["CappedKernelManager", "GuardedWebsocketConnection", "LeanKernelManager",
-           "OncePerKernelRequestInfoHandler", "RepeatFilter", "SESSION_COOKIE",
-           "XsrfCookieIdentityProvider", "frame_is_sane", "lean_kernel_cmd", "session_token"]
+__all__ = [
+    "CappedKernelManager",
+    "GuardedWebsocketConnection",
+    "LeanKernelManager",
+    "OncePerKernelRequestInfoHandler",
+    "RepeatFilter",
+    "SESSION_COOKIE",
+    "XsrfCookieIdentityProvider",
+    "frame_is_sane",
+    "lean_kernel_cmd",
+    "session_token",
+]
 
 #: Environment variable naming a folder: the server process then traces its allocations
 #: (:mod:`tracemalloc`, 10 frames) and writes a snapshot there every
@@ -104,42 +113,69 @@ class LeanKernelManager(ServerKernelManager):
     saucer_edu.serving.lean_kernel`` (see that module); other kernels unchanged."""
 
     lean = Bool(True, config=True, help="Start Python kernels without debugger and history.")
-    widget_busy = Bool(True, config=True, help=(
-        "Publish the busy status before a widget message (JupyterLab then shows a busy kernel "
-        "while a widget's callback runs). The app's settings turn it off: an app page shows no "
-        "kernel status, and it is one message in four of a slider move."))
+    widget_busy = Bool(
+        True,
+        config=True,
+        help=(
+            "Publish the busy status before a widget message (JupyterLab then shows a busy kernel "
+            "while a widget's callback runs). The app's settings turn it off: an app page shows no "
+            "kernel status, and it is one message in four of a slider move."
+        ),
+    )
 
     memory_limit = Integer(
-        1024, config=True,
+        1024,
+        config=True,
         help="Address space of each kernel [MiB] (RLIMIT_AS); 0: no limit. The app needs about "
-             "500 MiB of address space (90 MiB resident), so 1024 leaves ~500 MiB to compute "
-             "with; beyond it an allocation fails with MemoryError and the app says the session "
-             "ran out of memory, instead of one page taking the server's memory.")
+        "500 MiB of address space (90 MiB resident), so 1024 leaves ~500 MiB to compute "
+        "with; beyond it an allocation fails with MemoryError and the app says the session "
+        "ran out of memory, instead of one page taking the server's memory.",
+    )
 
-    ipykernel_patches = Bool(False, config=True, help=(
-        "Opt in to two tunings of ipykernel's internals (saucer_edu.adapters.ipykernel): the "
-        "messages of one step of the kernel's loop wake its IOPub thread once or twice instead "
-        "of once each, and output streams with nothing to send are not flushed. They pay on a "
-        "class server, where many kernels share few cores (the app's settings turn them on); "
-        "a kernel whose ipykernel changed those internals runs without them and says so in the log."))
+    ipykernel_patches = Bool(
+        False,
+        config=True,
+        help=(
+            "Opt in to two tunings of ipykernel's internals (saucer_edu.adapters.ipykernel): the "
+            "messages of one step of the kernel's loop wake its IOPub thread once or twice instead "
+            "of once each, and output streams with nothing to send are not flushed. They pay on a "
+            "class server, where many kernels share few cores (the app's settings turn them on); "
+            "a kernel whose ipykernel changed those internals runs without them and says so in the log."
+        ),
+    )
 
     def format_kernel_cmd(self, extra_arguments: list[str] | None = None) -> list[str]:
         cmd = super().format_kernel_cmd(extra_arguments)
-        return lean_kernel_cmd(cmd, widget_busy=self.widget_busy, memory_limit=self.memory_limit,
-                               ipykernel_patches=self.ipykernel_patches) if self.lean else cmd
+        return (
+            lean_kernel_cmd(
+                cmd,
+                widget_busy=self.widget_busy,
+                memory_limit=self.memory_limit,
+                ipykernel_patches=self.ipykernel_patches,
+            )
+            if self.lean
+            else cmd
+        )
 
 
-def lean_kernel_cmd(cmd: list[str], widget_busy: bool = True, memory_limit: int = 0,
-                    ipykernel_patches: bool = False) -> list[str]:
+def lean_kernel_cmd(
+    cmd: list[str], widget_busy: bool = True, memory_limit: int = 0, ipykernel_patches: bool = False
+) -> list[str]:
     """The command line of a lean kernel for the command line ``cmd`` of a kernel spec
     (unchanged unless it is ``python -m ipykernel_launcher ...``); ``widget_busy=False``
     adds the lean kernel's ``--no-widget-busy``, ``memory_limit`` [MiB] its address-space
     limit, ``ipykernel_patches`` its ``--ipykernel-patches``."""
     if cmd[1:3] == ["-m", LAUNCHER]:
-        return [cmd[0], "-m", LEAN_LAUNCHER, *cmd[3:], "--HistoryManager.enabled=False",
-                *([] if widget_busy else [NO_WIDGET_BUSY]),
-                *([IPYKERNEL_PATCHES] if ipykernel_patches else []),
-                *([f"{MEMORY_LIMIT}{int(memory_limit)}"] if memory_limit > 0 else [])]
+        return [
+            cmd[0],
+            "-m",
+            LEAN_LAUNCHER,
+            *cmd[3:],
+            "--HistoryManager.enabled=False",
+            *([] if widget_busy else [NO_WIDGET_BUSY]),
+            *([IPYKERNEL_PATCHES] if ipykernel_patches else []),
+            *([f"{MEMORY_LIMIT}{int(memory_limit)}"] if memory_limit > 0 else []),
+        ]
     return list(cmd)
 
 
@@ -192,8 +228,14 @@ def ensure_session_cookie(handler: web.RequestHandler) -> str:
     token = session_token(handler)
     if token is None:
         token = secrets.token_urlsafe(32)
-        handler.set_cookie(SESSION_COOKIE, token, path=handler.settings.get("base_url", "/") or "/",
-                           httponly=True, samesite="Lax", secure=handler.request.protocol == "https")
+        handler.set_cookie(
+            SESSION_COOKIE,
+            token,
+            path=handler.settings.get("base_url", "/") or "/",
+            httponly=True,
+            samesite="Lax",
+            secure=handler.request.protocol == "https",
+        )
     return token
 
 
@@ -239,9 +281,15 @@ def install_log_filter(*loggers: logging.Logger) -> RepeatFilter:
     """Put the server's :class:`RepeatFilter` on the handlers of ``loggers`` and of the root,
     ``tornado`` and ``asyncio`` loggers (idempotent)."""
     seen = set()
-    for lg in (*loggers, logging.getLogger(), logging.getLogger("tornado"),
-               logging.getLogger("tornado.application"), logging.getLogger("tornado.general"),
-               logging.getLogger("tornado.access"), logging.getLogger("asyncio")):
+    for lg in (
+        *loggers,
+        logging.getLogger(),
+        logging.getLogger("tornado"),
+        logging.getLogger("tornado.application"),
+        logging.getLogger("tornado.general"),
+        logging.getLogger("tornado.access"),
+        logging.getLogger("asyncio"),
+    ):
         for h in lg.handlers:
             if id(h) not in seen and _log_filter not in h.filters:
                 h.addFilter(_log_filter)
@@ -270,8 +318,7 @@ class OncePerKernelRequestInfoHandler(RequestInfoSocketHandler):
     async def get(self, *args, **kwargs):
         kernel_id = kwargs.get("kernel_id") or (args[0] if args else "")
         allowed = getattr(self._manager(), "request_info_allowed", None)
-        if (allowed is None or not allowed(kernel_id)
-                or kernel_id in RequestInfoSocketHandler._waiters):
+        if allowed is None or not allowed(kernel_id) or kernel_id in RequestInfoSocketHandler._waiters:
             raise web.HTTPError(404)
         return await super().get(*args, **kwargs)
 
@@ -319,24 +366,31 @@ class CappedKernelManager(AsyncMappingKernelManager):
     """A kernel manager that runs at most ``max_kernels`` kernels and then answers 503."""
 
     max_kernels = Integer(
-        0, config=True,
+        0,
+        config=True,
         help="Most kernels (student sessions plus the preheated pool) this server runs at once; "
-             "0 means no cap. A page asked for beyond it gets the 'server full' page (HTTP 503).")
+        "0 means no cap. A page asked for beyond it gets the 'server full' page (HTTP 503).",
+    )
     full_wait = Float(
-        3.0, config=True,
+        3.0,
+        config=True,
         help="Seconds a page request waits for a free kernel slot before the 'server full' page "
-             "(covers a reload, whose old kernel is still shutting down).")
+        "(covers a reload, whose old kernel is still shutting down).",
+    )
     unconnected_timeout = Float(
-        120.0, config=True,
+        120.0,
+        config=True,
         help="Seconds a kernel given to a page may wait for the page's websocket before it is "
-             "shut down at the next culling pass (page loads without JavaScript -- scripts, link "
-             "previews, crawlers -- would otherwise hold a kernel until the idle culler); 0: never.")
+        "shut down at the next culling pass (page loads without JavaScript -- scripts, link "
+        "previews, crawlers -- would otherwise hold a kernel until the idle culler); 0: never.",
+    )
 
     tie_to_page = Bool(
         False,
         help="Tie each kernel to the session cookie of the page it was handed to: its websocket, "
-             "its REST model and its shutdown then need that cookie (set by the app's own Voila, "
-             ":class:`saucer_edu.serving.voila_app.SaucerVoila`; JupyterHub authenticates itself).")
+        "its REST model and its shutdown then need that cookie (set by the app's own Voila, "
+        ":class:`saucer_edu.serving.voila_app.SaucerVoila`; JupyterHub authenticates itself).",
+    )
 
     def __init__(self, **kwargs) -> None:
         super().__init__(**kwargs)
@@ -373,12 +427,13 @@ class CappedKernelManager(AsyncMappingKernelManager):
                 if time.monotonic() >= end:
                     if not pool_refill:
                         self.refused += 1
-                    self.log.warning("Server full: %d kernels running (max_kernels=%d); %s",
-                                     self.kernel_count(), self.max_kernels,
-                                     "pool not refilled" if pool_refill else "answered 503")
-                    raise web.HTTPError(
-                        503, "Try again in a minute.",
-                        reason="The app is full right now")
+                    self.log.warning(
+                        "Server full: %d kernels running (max_kernels=%d); %s",
+                        self.kernel_count(),
+                        self.max_kernels,
+                        "pool not refilled" if pool_refill else "answered 503",
+                    )
+                    raise web.HTTPError(503, "Try again in a minute.", reason="The app is full right now")
                 await asyncio.sleep(0.2)
         kid = kernel_id or self.new_kernel_id(**kwargs)
         self._reserved.add(kid)  # counted from now on, before the kernel process exists
@@ -451,8 +506,13 @@ class CappedKernelManager(AsyncMappingKernelManager):
         return len(ids & self._ready)
 
     def _log_pool(self, name: str) -> None:
-        size = self.kernel_pools_config.get(name, self.kernel_pools_config.get("default", {})) \
-            .get("pool_size", 0) if hasattr(self, "kernel_pools_config") else 0
+        size = (
+            self.kernel_pools_config.get(name, self.kernel_pools_config.get("default", {})).get(
+                "pool_size", 0
+            )
+            if hasattr(self, "kernel_pools_config")
+            else 0
+        )
         self.log.info("Kernel pool of %s ready: %d of %d", name, self.pool_ready(name), size)
 
     # ------------------------------------------------------------------ owners
@@ -496,16 +556,20 @@ class CappedKernelManager(AsyncMappingKernelManager):
     def _schedule_unconnected_check(self, kernel_id: str, delay: float) -> None:
         if self.unconnected_timeout > 0:
             asyncio.get_running_loop().call_later(
-                max(0.0, delay) + 0.1,
-                lambda: asyncio.ensure_future(self._shutdown_if_unconnected(kernel_id)))
+                max(0.0, delay) + 0.1, lambda: asyncio.ensure_future(self._shutdown_if_unconnected(kernel_id))
+            )
 
     def _unconnected_silence(self, kernel_id: str) -> float | None:
         """Seconds since the page of an unconnected kernel was delivered or its browser last
         asked for anything; ``None`` for a kernel a websocket has reached (or not yet handed
         over, or still being sent)."""
         started = self._started_at.get(kernel_id)
-        if (started is None or kernel_id not in self or kernel_id in self._connected_once
-                or kernel_id in self._rendering):
+        if (
+            started is None
+            or kernel_id not in self
+            or kernel_id in self._connected_once
+            or kernel_id in self._rendering
+        ):
             return None
         return time.monotonic() - max(started, self._seen.get(self._owner.get(kernel_id, ""), 0.0))
 
@@ -519,8 +583,11 @@ class CappedKernelManager(AsyncMappingKernelManager):
             self._schedule_unconnected_check(kernel_id, self.unconnected_timeout - silence)
             return False
         self._started_at.pop(kernel_id, None)  # once: not again at the next check
-        self.log.warning("Shutting down kernel %s: no page connected to it within %g s",
-                         kernel_id, self.unconnected_timeout)
+        self.log.warning(
+            "Shutting down kernel %s: no page connected to it within %g s",
+            kernel_id,
+            self.unconnected_timeout,
+        )
         await self.shutdown_kernel(kernel_id)
         return True
 
@@ -535,8 +602,7 @@ class CappedKernelManager(AsyncMappingKernelManager):
     def request_info_allowed(self, kernel_id: str) -> bool:
         """Whether ``kernel_id`` may wait at ``voila/query/<kernel_id>`` for its page's request
         info: a running kernel of the preheated pool whose info has not been delivered yet."""
-        return (kernel_id in self._preheated and kernel_id in self
-                and kernel_id not in self._request_info_sent)
+        return kernel_id in self._preheated and kernel_id in self and kernel_id not in self._request_info_sent
 
     def request_info_sent(self, kernel_id: str) -> None:
         self._request_info_sent.add(kernel_id)
@@ -626,13 +692,14 @@ def frame_is_sane(frame: bytes, v1: bool) -> bool:
     (n,) = struct.unpack(fmt, frame[:n_len])
     if not 1 <= n <= MAX_PARTS or len(frame) < n_len * (n + 1):
         return False
-    offsets = struct.unpack(("<" if v1 else "!") + ("Q" if v1 else "I") * n,
-                            frame[n_len:n_len * (n + 1)])
+    offsets = struct.unpack(("<" if v1 else "!") + ("Q" if v1 else "I") * n, frame[n_len : n_len * (n + 1)])
     if v1 and n < 3:
         return False
-    return all(a <= b for a, b in zip(offsets, offsets[1:], strict=False)) \
-        and offsets[-1] <= len(frame) \
+    return (
+        all(a <= b for a, b in zip(offsets, offsets[1:], strict=False))
+        and offsets[-1] <= len(frame)
         and offsets[0] >= n_len * (n + 1)
+    )
 
 
 #: ``comm_open`` targets a browser may open: ipywidgets' front end asks for every model's
@@ -658,15 +725,15 @@ def client_comm_message(frame: bytes | str, v1: bool) -> tuple[str, dict] | None
             n = struct.unpack("<Q", frame[:8])[0]
             if not 5 < n <= MAX_PARTS:
                 raise ValueError("not a message frame")
-            offs = struct.unpack("<" + "Q" * n, frame[8:8 * (n + 1)])
-            header = json.loads(frame[offs[1]:offs[2]])
-            content = json.loads(frame[offs[4]:offs[5]])
+            offs = struct.unpack("<" + "Q" * n, frame[8 : 8 * (n + 1)])
+            header = json.loads(frame[offs[1] : offs[2]])
+            content = json.loads(frame[offs[4] : offs[5]])
         else:
             n = struct.unpack("!I", frame[:4])[0]
             if not 0 < n <= MAX_PARTS:
                 raise ValueError("not a message frame")
-            offs = [*struct.unpack("!" + "I" * n, frame[4:4 * (n + 1)]), len(frame)]
-            msg = json.loads(frame[offs[0]:offs[1]])
+            offs = [*struct.unpack("!" + "I" * n, frame[4 : 4 * (n + 1)]), len(frame)]
+            msg = json.loads(frame[offs[0] : offs[1]])
             header, content = msg.get("header") or {}, msg.get("content") or {}
     except (ValueError, struct.error, IndexError, TypeError, AttributeError):
         return "comm_open", {}
@@ -681,10 +748,12 @@ class GuardedWebsocketConnection(ZMQChannelsWebsocketConnection):
     _live: weakref.WeakSet = weakref.WeakSet()
     _by_kernel: dict[str, list] = {}  #: kernel id -> its open connections, oldest first
     max_per_kernel = Integer(
-        2, config=True,
+        2,
+        config=True,
         help="Most websockets open to one kernel at once; a new one closes the oldest. Each holds "
-             "four ZMQ sockets: without a limit one page opening hundreds exhausts the server's "
-             "file descriptors and every new student's websocket fails.")
+        "four ZMQ sockets: without a limit one page opening hundreds exhausts the server's "
+        "file descriptors and every new student's websocket fails.",
+    )
 
     async def prepare(self):
         km = self.multi_kernel_manager
@@ -721,8 +790,9 @@ class GuardedWebsocketConnection(ZMQChannelsWebsocketConnection):
         mine.append(self)
         while self.max_per_kernel > 0 and len(mine) > self.max_per_kernel:
             oldest = mine.pop(0)
-            self.log.warning("Kernel %s: more than %d websockets, the oldest closed",
-                             self.kernel_id, self.max_per_kernel)
+            self.log.warning(
+                "Kernel %s: more than %d websockets, the oldest closed", self.kernel_id, self.max_per_kernel
+            )
             try:
                 oldest.websocket_handler.close(1008, "a newer connection to this session was opened")
             except Exception:  # noqa: BLE001 - closing already
@@ -750,8 +820,9 @@ class GuardedWebsocketConnection(ZMQChannelsWebsocketConnection):
     def handle_incoming_message(self, incoming_msg) -> None:
         v1 = self.subprotocol == V1
         if isinstance(incoming_msg, bytes) and not frame_is_sane(incoming_msg, v1):
-            self.log.warning("Dropped a malformed binary frame (%d bytes) for kernel %s",
-                             len(incoming_msg), self.kernel_id)
+            self.log.warning(
+                "Dropped a malformed binary frame (%d bytes) for kernel %s", len(incoming_msg), self.kernel_id
+            )
             return None
         comm = client_comm_message(incoming_msg, v1)
         if comm is not None:
@@ -760,15 +831,20 @@ class GuardedWebsocketConnection(ZMQChannelsWebsocketConnection):
             opened = self.__dict__.setdefault("_client_comms", set())
             if kind == "comm_open" and target in CLIENT_COMM_TARGETS and isinstance(comm_id, str):
                 if len(opened) >= 64:  # a page opens one; a loop opening more is refused
-                    self.log.warning("Dropped a comm_open from the browser for kernel %s: too many "
-                                     "open", self.kernel_id)
+                    self.log.warning(
+                        "Dropped a comm_open from the browser for kernel %s: too many open", self.kernel_id
+                    )
                     return None
                 opened.add(comm_id)
             elif kind == "comm_close" and comm_id in opened:
                 opened.discard(comm_id)
             else:  # a widget model, an unknown target, or a comm the browser did not open
-                self.log.warning("Dropped a %s from the browser (target %r) for kernel %s", kind,
-                                 str(target)[:80], self.kernel_id)
+                self.log.warning(
+                    "Dropped a %s from the browser (target %r) for kernel %s",
+                    kind,
+                    str(target)[:80],
+                    self.kernel_id,
+                )
                 return None
         return super().handle_incoming_message(incoming_msg)
 
@@ -787,8 +863,11 @@ class GuardedWebsocketConnection(ZMQChannelsWebsocketConnection):
                 if msg_type == "stream":
                     content = self.session.unpack(parts[4])
                     if content.get("name") == "stderr":
-                        self.log.info("kernel %s stderr (not sent to the browser): %s",
-                                      self.kernel_id, str(content.get("text", ""))[:4000].rstrip())
+                        self.log.info(
+                            "kernel %s stderr (not sent to the browser): %s",
+                            self.kernel_id,
+                            str(content.get("text", ""))[:4000].rstrip(),
+                        )
                         return None
             except Exception:  # noqa: BLE001 - let the parent class deal with odd messages
                 pass

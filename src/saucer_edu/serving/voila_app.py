@@ -54,8 +54,10 @@ __all__ = ["AppPageHandler", "SaucerVoila", "is_top_level_page_load", "main"]
 
 #: What a browser sends as ``Sec-Fetch-Dest`` for a page of its own (a tab, a same-site frame).
 PAGE_DESTS = frozenset({"document"})
-REFUSED_TEXT = ("This address is the saucer app: open it as a page of its own "
-                "(a link or the address bar), not inside another page.")
+REFUSED_TEXT = (
+    "This address is the saucer app: open it as a page of its own "
+    "(a link or the address bar), not inside another page."
+)
 
 
 def is_top_level_page_load(headers) -> bool:
@@ -167,9 +169,11 @@ class SaucerVoila(Voila):
     """Voila with the app's handlers and limits (see the module docstring)."""
 
     header_timeout = Float(
-        20.0, config=True,
+        20.0,
+        config=True,
         help="Seconds a connection may take to send a request's headers, and may stay idle "
-             "between requests, before it is closed (a slowloris client holds no connection longer).")
+        "between requests, before it is closed (a slowloris client holds no connection longer).",
+    )
 
     def initialize(self, argv=None):
         _raise_open_files_limit()
@@ -188,10 +192,12 @@ class SaucerVoila(Voila):
         return settings
 
     def init_handlers(self):
-        replace = {RequestInfoSocketHandler: OncePerKernelRequestInfoHandler,
-                   TornadoVoilaHandler: AppPageHandler,
-                   KernelHandler: OwnedKernelHandler,
-                   VoilaShutdownKernelHandler: OwnedShutdownHandler}
+        replace = {
+            RequestInfoSocketHandler: OncePerKernelRequestInfoHandler,
+            TornadoVoilaHandler: AppPageHandler,
+            KernelHandler: OwnedKernelHandler,
+            VoilaShutdownKernelHandler: OwnedShutdownHandler,
+        }
         out = []
         for spec in super().init_handlers():
             spec = tuple(spec)
@@ -215,6 +221,7 @@ class SaucerVoila(Voila):
         log_request = self.app.log_request
         active = getattr(self.kernel_manager, "session_active", None)
         if active is not None:
+
             def log_and_note(handler: web.RequestHandler) -> None:
                 active(session_token(handler))
                 log_request(handler)

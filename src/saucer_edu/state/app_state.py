@@ -39,20 +39,39 @@ class AppState:
     #: ``((name, value), ...)`` of the numbers that differ from their defaults, sorted.
     values: tuple[tuple[str, float], ...] = ()
 
-    def __init__(self, gait: str = "zigzag", robot: str = "lambdas", k: int = 3,
-                 units: str = "dimensionless", projector: bool = False, preset: str = "",
-                 values: Mapping[str, float] | tuple[tuple[str, float], ...] = ()) -> None:
+    def __init__(
+        self,
+        gait: str = "zigzag",
+        robot: str = "lambdas",
+        k: int = 3,
+        units: str = "dimensionless",
+        projector: bool = False,
+        preset: str = "",
+        values: Mapping[str, float] | tuple[tuple[str, float], ...] = (),
+    ) -> None:
         # no validation here (code that builds states goes through ``replace``)
         items = dict(values)
-        kept = tuple(sorted((n, float(x)) for n, x in items.items()
-                            if n not in PARAMS or float(x) != PARAMS[n].default))
-        for name, value in (("gait", gait), ("robot", robot), ("k", k), ("units", units),
-                            ("projector", projector), ("preset", preset), ("values", kept)):
+        kept = tuple(
+            sorted(
+                (n, float(x)) for n, x in items.items() if n not in PARAMS or float(x) != PARAMS[n].default
+            )
+        )
+        for name, value in (
+            ("gait", gait),
+            ("robot", robot),
+            ("k", k),
+            ("units", units),
+            ("projector", projector),
+            ("preset", preset),
+            ("values", kept),
+        ):
             object.__setattr__(self, name, value)
 
     if TYPE_CHECKING:  # every parameter of PARAMS is an attribute
+
         def __getattr__(self, name: str) -> float: ...
     else:
+
         def __getattr__(self, name: str) -> float:
             p = PARAMS.get(name)
             if p is None:
@@ -64,8 +83,10 @@ class AppState:
 
     def __repr__(self) -> str:
         nums = ", ".join(f"{n}={getattr(self, n)!r}" for n in PARAMS)
-        return (f"AppState(gait={self.gait!r}, robot={self.robot!r}, k={self.k!r}, "
-                f"units={self.units!r}, projector={self.projector!r}, {nums})")
+        return (
+            f"AppState(gait={self.gait!r}, robot={self.robot!r}, k={self.k!r}, "
+            f"units={self.units!r}, projector={self.projector!r}, {nums})"
+        )
 
     def __getitem__(self, name: str) -> object:
         """Any parameter or choice by name (``state["b3"]``)."""
@@ -112,8 +133,9 @@ class AppState:
             raise ValueError("the link is too long")
         q = query[1:] if query.startswith("?") else query
         by_key = {p.key: p.name for p in PARAMS.values()}
-        pairs = [(by_key.get(k, k) if k not in PARAMS else k, v)
-                 for k, v in parse_qsl(q, keep_blank_values=True)]
+        pairs = [
+            (by_key.get(k, k) if k not in PARAMS else k, v) for k, v in parse_qsl(q, keep_blank_values=True)
+        ]
         return cls.from_mapping(dict(pairs), base)
 
     def replace(self, **changes: object) -> AppState:
@@ -167,21 +189,23 @@ class AppState:
             if self.lambda1 + self.lambda2 < 1.0:
                 return core.Robot.from_lambdas(self.lambda1, self.lambda2), ""
             m = 0.5 * (max(self.lambda1, self.lambda2) + 1.0)
-            return (core.Robot.from_lambdas(self.lambda1, self.lambda2, actuator_mass=m),
-                    f"λ₁ + λ₂ ≥ 1: no neutrally buoyant ellipse has these λ; showing a "
-                    f"heavier body with actuator mass {m:.3g} of the total.")
+            return (
+                core.Robot.from_lambdas(self.lambda1, self.lambda2, actuator_mass=m),
+                f"λ₁ + λ₂ ≥ 1: no neutrally buoyant ellipse has these λ; showing a "
+                f"heavier body with actuator mass {m:.3g} of the total.",
+            )
         if self.robot == "ellipse":
             return core.Robot.from_ellipse(self.mass_ratio, self.aspect, alpha=self.alpha), ""
-        return core.Robot(M=self.M, m=self.m, mu1=self.mu1, mu2=self.mu2, J_body=self.J_body,
-                          J_fluid=self.J_fluid, j=self.j), ""
+        return core.Robot(
+            M=self.M, m=self.m, mu1=self.mu1, mu2=self.mu2, J_body=self.J_body, J_fluid=self.J_fluid, j=self.j
+        ), ""
 
     def build_gait(self) -> core.ExactGait:
         """The gait these parameters describe (``ValueError`` for an empty gait)."""
         if self.gait == "tumbling":
             return core.Tumbling(xi0=self.xi0, eta0=self.eta0)
         if self.gait == "smooth":
-            return core.SmoothStart(psi=self.psi, phi_hat=self.phi_hat, zeta_hat=self.zeta_hat,
-                                    k=self.k)
+            return core.SmoothStart(psi=self.psi, phi_hat=self.phi_hat, zeta_hat=self.zeta_hat, k=self.k)
         a = {n: c for n, c in enumerate(self.a, start=1) if c}
         b = {n: c for n, c in enumerate(self.b, start=1) if c}
         if not a and not b:
@@ -206,7 +230,6 @@ def _fmt(x: object) -> str:
     if isinstance(x, float):
         return f"{x:.6g}"
     return str(x)
-
 
 
 def preset_names() -> list[str]:
@@ -266,19 +289,27 @@ def preset_state(name: str) -> AppState:
     elif isinstance(g, core.SmoothStart):
         s.update(gait="smooth", psi=g.psi, phi_hat=g.phi_hat, zeta_hat=g.zeta_hat, k=g.k)
     elif isinstance(g, core.Zigzag):
-        s.update(gait="zigzag", psi=g.psi, phi_hat=g.phi_hat,
-                 a=tuple(g.a.get(n, 0.0) for n in range(1, HARMONICS + 1)),
-                 b=tuple(g.b.get(n, 0.0) for n in range(1, HARMONICS + 1)))
+        s.update(
+            gait="zigzag",
+            psi=g.psi,
+            phi_hat=g.phi_hat,
+            a=tuple(g.a.get(n, 0.0) for n in range(1, HARMONICS + 1)),
+            b=tuple(g.b.get(n, 0.0) for n in range(1, HARMONICS + 1)),
+        )
     else:
         raise TypeError(f"preset {name!r} has a gait the app cannot show: {type(g).__name__}")
     return dataclasses.replace(AppState().replace(**s), preset=name)
-
 
 
 def most_efficient_state(state: AppState) -> AppState:
     """``state`` with the zigzag of :meth:`core.Zigzag.most_efficient` for its ψ and φ̂
     (harmonics up to :data:`HARMONICS`, effort Σ(aₙ² + bₙ²) = 1); ``ValueError`` for φ̂ = 0."""
     g = core.Zigzag.most_efficient(state.psi, state.phi_hat, terms=HARMONICS)
-    return dataclasses.replace(state.replace(
-        gait="zigzag", a=tuple(g.a.get(n, 0.0) for n in range(1, HARMONICS + 1)),
-        b=tuple(g.b.get(n, 0.0) for n in range(1, HARMONICS + 1))), preset="")
+    return dataclasses.replace(
+        state.replace(
+            gait="zigzag",
+            a=tuple(g.a.get(n, 0.0) for n in range(1, HARMONICS + 1)),
+            b=tuple(g.b.get(n, 0.0) for n in range(1, HARMONICS + 1)),
+        ),
+        preset="",
+    )

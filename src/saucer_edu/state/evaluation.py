@@ -12,7 +12,6 @@ import numpy as np
 from .. import core
 from .app_state import AppState
 
-
 #: An angle closer than this to the X axis is on it [deg]: the round-off of a vector along the
 #: axis (a few 1e-15°) is not printed as a direction.
 AXIS_SNAP_DEG = 1e-9
@@ -79,7 +78,9 @@ class Summary:
         """Direction of the displacement, counter-clockwise from the lab X axis [deg]
         (0 when there is none)."""
         d = self.displacement + 0.0  # no "-0": a displacement along -X is at 180°
-        return axis_snapped(float(np.degrees(np.arctan2(d[1], d[0])))) if self.displacement_length > 0 else 0.0
+        return (
+            axis_snapped(float(np.degrees(np.arctan2(d[1], d[0])))) if self.displacement_length > 0 else 0.0
+        )
 
     @property
     def kinetic_energy_ratio(self) -> float:
@@ -89,8 +90,9 @@ class Summary:
     def over(self, periods: int, samples: int) -> core.Trajectory:
         """The exact trajectory of this state over ``periods`` periods, ``samples`` samples
         (:func:`core.exact_trajectory`; the exports)."""
-        return core.exact_trajectory(self.robot, self.gait, self.state.omega, periods=periods,
-                                     samples=samples)
+        return core.exact_trajectory(
+            self.robot, self.gait, self.state.omega, periods=periods, samples=samples
+        )
 
     @property
     def drawn_semi_axes(self) -> tuple[float, float]:
@@ -121,8 +123,10 @@ class Summary:
         except ValueError as e:
             why = str(e).removesuffix("; no flow is drawn")
             return {"text": f"No flow is drawn: {why}."}, None
-        return ({"semi_axes": list(hull.semi_axes), "text": f"The flow is round {hull.source}."},
-                core.flow.body_velocity(self.trajectory))
+        return (
+            {"semi_axes": list(hull.semi_axes), "text": f"The flow is round {hull.source}."},
+            core.flow.body_velocity(self.trajectory),
+        )
 
     @property
     def length_unit(self) -> str:
@@ -149,14 +153,14 @@ def _drag_of(state: AppState) -> core.LinearDrag | None:
     return core.LinearDrag(xi=state.drag_xi, eta=state.drag_eta)
 
 
-def _with_drag(robot: core.Robot, gait: core.ExactGait, omega: float,
-               drag: core.LinearDrag | None) -> tuple[np.ndarray | None, float | None]:
+def _with_drag(
+    robot: core.Robot, gait: core.ExactGait, omega: float, drag: core.LinearDrag | None
+) -> tuple[np.ndarray | None, float | None]:
     if drag is None:
         return None, None
     per = core.mean_velocity_per_period(robot, gait, omega, drag, DRAG_PERIODS)
     try:
-        steady: float | None = float(np.hypot(*core.steady_mean_velocity(robot, gait, omega,
-                                                                          drag)))
+        steady: float | None = float(np.hypot(*core.steady_mean_velocity(robot, gait, omega, drag)))
     except ValueError:  # the drag does not damp every direction along this gait
         steady = None
     return np.hypot(per[:, 0], per[:, 1]), steady
@@ -185,12 +189,20 @@ def evaluate(state: AppState, periods: int = 1, samples: int = 501) -> Summary:
         budget = None
     drag_speeds, drag_steady = _with_drag(robot, gait, w, _drag_of(state))
     return Summary(
-        state=state, robot=robot, gait=gait, trajectory=traj, mean_velocity=v, speed=speed,
+        state=state,
+        robot=robot,
+        gait=gait,
+        trajectory=traj,
+        mean_velocity=v,
+        speed=speed,
         direction_deg=axis_snapped(float(np.degrees(np.arctan2(v[1], v[0])))) if speed > 0 else 0.0,
-        energy_ratio=gait.energy_ratio(robot), simulated_mean_velocity=vs, agreement=agreement,
-        inertial_radius=float(np.max(np.hypot(traj.X0, traj.Y0))), note=note,
-        displacement=np.asarray(core.shape_space.displacement_per_period(robot, gait, w),
-                                dtype=float),
-        budget=budget, drag_speeds=drag_speeds, drag_steady=drag_steady,
+        energy_ratio=gait.energy_ratio(robot),
+        simulated_mean_velocity=vs,
+        agreement=agreement,
+        inertial_radius=float(np.max(np.hypot(traj.X0, traj.Y0))),
+        note=note,
+        displacement=np.asarray(core.shape_space.displacement_per_period(robot, gait, w), dtype=float),
+        budget=budget,
+        drag_speeds=drag_speeds,
+        drag_steady=drag_steady,
     )
-

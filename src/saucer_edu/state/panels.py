@@ -42,12 +42,22 @@ def shape_panel(summary: Summary) -> ShapePanel:
     s = summary
     disp = displacement_text(s)
     if not isinstance(s.gait, core.Zigzag):
-        return ShapePanel(None, None, 0.0, s.displacement, disp, s.length_unit, message=(
-            "Tumbling has no loop in shape space: the body angle φ = −τ winds by −2π every "
-            "period and the actuator circles instead of sliding on a rail."))
+        return ShapePanel(
+            None,
+            None,
+            0.0,
+            s.displacement,
+            disp,
+            s.length_unit,
+            message=(
+                "Tumbling has no loop in shape space: the body angle φ = −τ winds by −2π every "
+                "period and the actuator circles instead of sliding on a rail."
+            ),
+        )
     loop = core.shape_space.shape_loop(s.gait, SHAPE_SAMPLES)
-    region = core.shape_space.shape_space_field(s.robot, s.gait, n_phi=SHAPE_GRID,
-                                                n_zeta=SHAPE_GRID, samples=SHAPE_SAMPLES)
+    region = core.shape_space.shape_space_field(
+        s.robot, s.gait, n_phi=SHAPE_GRID, n_zeta=SHAPE_GRID, samples=SHAPE_SAMPLES
+    )
     return ShapePanel(loop, region, float(s.gait.psi), s.displacement, disp, s.length_unit)
 
 
@@ -101,59 +111,105 @@ def charts(summary: Summary, samples: int = 240) -> list[Chart]:
     if isinstance(g, core.Zigzag) and not isinstance(g, core.SmoothStart):
         ph = np.linspace(0.0, max(4.0, 1.25 * abs(g.phi_hat)), samples)
         V = core.zigzag_mean_velocity(s.robot.Lambda, s.state.omega, g.psi, ph, g.a, g.b)
-        out.append(Chart(
-            "speed", "mean speed vs φ̂ (eq. V-final)", "φ̂ [rad]",
-            "mean speed |V̄*|" + _unit(s.velocity_unit),
-            (Series("|V̄*| (Bessel series)", ph, np.hypot(V[0], V[1])),
-             Series("this gait", np.array([abs(g.phi_hat)]), np.array([s.speed]), "point",
-                    "vermillion"))))
+        out.append(
+            Chart(
+                "speed",
+                "mean speed vs φ̂ (eq. V-final)",
+                "φ̂ [rad]",
+                "mean speed |V̄*|" + _unit(s.velocity_unit),
+                (
+                    Series("|V̄*| (Bessel series)", ph, np.hypot(V[0], V[1])),
+                    Series(
+                        "this gait", np.array([abs(g.phi_hat)]), np.array([s.speed]), "point", "vermillion"
+                    ),
+                ),
+            )
+        )
     else:
-        path = core.exact_trajectory(s.robot, g, s.state.omega, periods=PATH_PERIODS,
-                                     samples=4 * samples + 1)
-        out.append(Chart(
-            "path", f"path of the centroid over {PATH_PERIODS} periods",
-            "X" + _unit(s.length_unit), "Y" + _unit(s.length_unit),
-            (Series("centroid path", path.X, path.Y, color="green"),
-             Series("start", path.X[:1], path.Y[:1], "point", "vermillion")), equal=True))
+        path = core.exact_trajectory(s.robot, g, s.state.omega, periods=PATH_PERIODS, samples=4 * samples + 1)
+        out.append(
+            Chart(
+                "path",
+                f"path of the centroid over {PATH_PERIODS} periods",
+                "X" + _unit(s.length_unit),
+                "Y" + _unit(s.length_unit),
+                (
+                    Series("centroid path", path.X, path.Y, color="green"),
+                    Series("start", path.X[:1], path.Y[:1], "point", "vermillion"),
+                ),
+                equal=True,
+            )
+        )
     tr = s.trajectory
     v = tr.mean_velocity()
     mean2 = float(v @ v)
     ratio = s.energy_ratio
-    osc2 = (mean2 * ratio if math.isfinite(ratio)
-            else float(np.mean(tr.U_star[:-1] ** 2 + tr.V_star[:-1] ** 2)))
+    osc2 = (
+        mean2 * ratio if math.isfinite(ratio) else float(np.mean(tr.U_star[:-1] ** 2 + tr.V_star[:-1] ** 2))
+    )
     vu = "m²/s²" if si else ""
-    out.append(Chart(
-        "energy-split", "active motion: mean and oscillating", "",
-        "|V*|² per unit mass" + _unit(vu),
-        (Series("", np.arange(2.0), np.array([mean2, osc2]), "bar", "green"),),
-        kind="bars", categories=("mean |V̄*|²", "oscillating ⟨|Ṽ*|²⟩"),
-        note=f"energy ratio {energy_text(s)}"))
+    out.append(
+        Chart(
+            "energy-split",
+            "active motion: mean and oscillating",
+            "",
+            "|V*|² per unit mass" + _unit(vu),
+            (Series("", np.arange(2.0), np.array([mean2, osc2]), "bar", "green"),),
+            kind="bars",
+            categories=("mean |V̄*|²", "oscillating ⟨|Ṽ*|²⟩"),
+            note=f"energy ratio {energy_text(s)}",
+        )
+    )
     tau = np.linspace(0.0, 2 * math.pi, samples)
-    out.append(Chart(
-        "sigma", "actuator spin σ(τ) the gait needs", "τ = ωt [rad]",
-        "σ" + (" [rad/s]" if si else " [rad per time unit]"),
-        (Series("σ(τ)", tau, np.asarray(g.sigma(s.robot, tau, s.state.omega), dtype=float),
-                color="vermillion"),), xticks=_TAU_TICKS))
+    out.append(
+        Chart(
+            "sigma",
+            "actuator spin σ(τ) the gait needs",
+            "τ = ωt [rad]",
+            "σ" + (" [rad/s]" if si else " [rad per time unit]"),
+            (
+                Series(
+                    "σ(τ)",
+                    tau,
+                    np.asarray(g.sigma(s.robot, tau, s.state.omega), dtype=float),
+                    color="vermillion",
+                ),
+            ),
+            xticks=_TAU_TICKS,
+        )
+    )
     if s.drag_speeds is not None:
         k = np.arange(1.0, s.drag_speeds.size + 1)
         ends = np.array([1.0, float(s.drag_speeds.size)])
-        lines = [Series("with drag", k, s.drag_speeds, color="vermillion"),
-                 Series("ideal fluid", ends, np.full(2, s.speed), color="blue")]
+        lines = [
+            Series("with drag", k, s.drag_speeds, color="vermillion"),
+            Series("ideal fluid", ends, np.full(2, s.speed), color="blue"),
+        ]
         if s.drag_steady is not None:
-            lines.append(Series("after long times", ends, np.full(2, s.drag_steady),
-                                color="green"))
-        out.append(Chart(
-            "drag", "with drag (beyond the paper): speed over each period from rest",
-            "period number [dimensionless]",
-            "speed over the period" + _unit(s.velocity_unit), tuple(lines),
-            note=f"c_ξ = {s.state.drag_xi:g}, c_η = {s.state.drag_eta:g}; body angle held"))
+            lines.append(Series("after long times", ends, np.full(2, s.drag_steady), color="green"))
+        out.append(
+            Chart(
+                "drag",
+                "with drag (beyond the paper): speed over each period from rest",
+                "period number [dimensionless]",
+                "speed over the period" + _unit(s.velocity_unit),
+                tuple(lines),
+                note=f"c_ξ = {s.state.drag_xi:g}, c_η = {s.state.drag_eta:g}; body angle held",
+            )
+        )
     if s.budget is not None:
         parts = s.budget.parts()
-        out.append(Chart(
-            "energy-budget", "whole energy budget: mean kinetic energy",
-            "mean kinetic energy" + _unit("J/m" if si else ""), "",
-            (Series("", np.arange(float(len(parts))), np.array(list(parts.values())), "bar",
-                    "blue"),),
-            kind="hbars", categories=tuple(core.energy.ENERGY_PARTS.values()), log=True,
-            note=f"kinetic-energy ratio ⟨T⟩/(½(M+m)|V̄|²) {ke_ratio_text(s)}"))
+        out.append(
+            Chart(
+                "energy-budget",
+                "whole energy budget: mean kinetic energy",
+                "mean kinetic energy" + _unit("J/m" if si else ""),
+                "",
+                (Series("", np.arange(float(len(parts))), np.array(list(parts.values())), "bar", "blue"),),
+                kind="hbars",
+                categories=tuple(core.energy.ENERGY_PARTS.values()),
+                log=True,
+                note=f"kinetic-energy ratio ⟨T⟩/(½(M+m)|V̄|²) {ke_ratio_text(s)}",
+            )
+        )
     return out

@@ -57,7 +57,8 @@ def drag_text(s: Summary) -> str:
         return ""
     n = v.size
     near = s.drag_steady is not None and abs(v[-1] - s.drag_steady) <= 1e-3 * max(
-        s.drag_steady, 1e-12 * float(v[0]))
+        s.drag_steady, 1e-12 * float(v[0])
+    )
     trend = "settled" if near else "decaying" if v[-1] < v[-2] else "growing"
     if s.drag_steady is None:
         steady = "none"
@@ -65,8 +66,7 @@ def drag_text(s: Summary) -> str:
         steady = "0"
     else:
         steady = f"{s.drag_steady:.4g}"
-    return (f"{v[0]:.4g} (period 1) → {v[9]:.4g} (10) → {v[-1]:.4g} ({n}), {trend}; "
-            f"after long times {steady}")
+    return f"{v[0]:.4g} (period 1) → {v[9]:.4g} (10) → {v[-1]:.4g} ({n}), {trend}; after long times {steady}"
 
 
 def velocity_text(s: Summary) -> str:
@@ -88,12 +88,21 @@ READOUTS: tuple[Readout, ...] = (
     Readout("lambda1-value", "λ₁", lambda s: f"{s.robot.lambda1:.6g}"),
     Readout("lambda2-value", "λ₂", lambda s: f"{s.robot.lambda2:.6g}"),
     Readout("Lambda", "Λ = λ₂ − λ₁", lambda s: f"{s.robot.Lambda:.6g}"),
-    Readout("agreement", "closed form vs simulation", lambda s: f"{s.agreement:.2e}",
-            lambda s: "relative"),
-    Readout("frequency", "frequency f = ω/2π", lambda s: f"{s.state.omega / (2 * math.pi):.5g}",
-            lambda s: "Hz", lambda s: s.state.units == "SI"),
-    Readout("drag-speed", "with drag: speed over each period", drag_text,
-            lambda s: s.velocity_unit, lambda s: s.drag_speeds is not None),
+    Readout("agreement", "closed form vs simulation", lambda s: f"{s.agreement:.2e}", lambda s: "relative"),
+    Readout(
+        "frequency",
+        "frequency f = ω/2π",
+        lambda s: f"{s.state.omega / (2 * math.pi):.5g}",
+        lambda s: "Hz",
+        lambda s: s.state.units == "SI",
+    ),
+    Readout(
+        "drag-speed",
+        "with drag: speed over each period",
+        drag_text,
+        lambda s: s.velocity_unit,
+        lambda s: s.drag_speeds is not None,
+    ),
 )
 
 
@@ -102,8 +111,11 @@ def readouts(summary: Summary) -> list[tuple[str, str, str, str]]:
     lines of :data:`READOUTS`, then the parameters registered with ``readout=True``."""
     rows = [(r.key, r.label, r.text(summary), r.unit(summary)) for r in READOUTS if r.when(summary)]
     si = summary.state.units == "SI"
-    rows += [(f"{p.name}-value", p.label, p.format(getattr(summary.state, p.name)),
-              p.unit if si else "") for p in PARAMS.values() if p.readout]
+    rows += [
+        (f"{p.name}-value", p.label, p.format(getattr(summary.state, p.name)), p.unit if si else "")
+        for p in PARAMS.values()
+        if p.readout
+    ]
     return rows
 
 

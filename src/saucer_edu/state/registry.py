@@ -110,36 +110,46 @@ class Param:
 _SUB = "₀₁₂₃₄₅₆₇₈₉"
 _BIG = (0.0, 1e4)
 #: Every numeric parameter, in the order of the controls and of links.
-PARAMS: dict[str, Param] = {p.name: p for p in (
-    Param("lambda1", "λ₁", 2 / 9, (0.01, 0.98), groups=("robot:lambdas",)),
-    Param("lambda2", "λ₂", 1 / 9, (0.01, 0.98), groups=("robot:lambdas",)),
-    Param("mass_ratio", "g = m/M", 0.5, (0.05, 5.0), groups=("robot:ellipse",)),
-    Param("aspect", "h = α/β", 2.0, (0.2, 5.0), groups=("robot:ellipse",)),
-    Param("alpha", "α [m]", 1.5, (0.1, 10.0), groups=("robot:ellipse",), unit="m"),
-    Param("M", "M", 1.0, (0.01, 1e4), groups=("robot:physical",), unit="kg", slider=(0.01, 10.0)),
-    Param("m", "m", 0.5, (0.01, 1e4), groups=("robot:physical",), unit="kg", slider=(0.01, 10.0)),
-    Param("mu1", "μ₁", 0.3, _BIG, groups=("robot:physical",), unit="kg", slider=(0.0, 10.0)),
-    Param("mu2", "μ₂", 1.2, _BIG, groups=("robot:physical",), unit="kg", slider=(0.0, 10.0)),
-    Param("J_body", "Jᵇ", 0.2, _BIG, groups=("robot:physical",), unit="kg m²", slider=(0.0, 10.0)),
-    Param("J_fluid", "Jᶠ", 0.1, _BIG, groups=("robot:physical",), unit="kg m²",
-          slider=(0.0, 10.0)),
-    Param("j", "j", 0.05, (1e-4, 1e4), groups=("robot:physical",), unit="kg m²",
-          slider=(1e-4, 10.0)),
-    Param("omega", "ω", 1.0, (0.1, 20.0), step=0.05, groups=("common",), unit="rad/s"),
-    Param("psi", "ψ", 0.3, (-math.pi, math.pi), groups=("gait:zigzag", "gait:smooth"), unit="rad"),
-    Param("phi_hat", "φ̂", 1.84, (-5.0, 5.0), groups=("gait:zigzag", "gait:smooth"), unit="rad"),
-    Param("xi0", "ξ₀", 0.4, (-2.0, 2.0), groups=("gait:tumbling",), unit="m"),
-    Param("eta0", "η₀", -0.25, (-2.0, 2.0), groups=("gait:tumbling",), unit="m"),
-    Param("zeta_hat", "ζ̂", 0.5, (-2.0, 2.0), groups=("gait:smooth",), unit="m"),
-    *(Param(f"{c}{n}", f"{c}{_SUB[n]}", 1.0 if (c, n) == ("b", 1) else 0.0, (-2.0, 2.0),
-            groups=("fourier",), unit="m")
-      for c in "ab" for n in range(1, HARMONICS + 1)),
-    # beyond the paper: a linear drag on the hull (0 = the ideal fluid, the default)
-    Param("drag_xi", "drag c_ξ", 0.0, (0.0, 100.0), groups=("drag",), unit="kg/(m s)",
-          slider=(0.0, 0.5)),
-    Param("drag_eta", "drag c_η", 0.0, (0.0, 100.0), groups=("drag",), unit="kg/(m s)",
-          slider=(0.0, 0.5)),
-)}
+PARAMS: dict[str, Param] = {
+    p.name: p
+    for p in (
+        Param("lambda1", "λ₁", 2 / 9, (0.01, 0.98), groups=("robot:lambdas",)),
+        Param("lambda2", "λ₂", 1 / 9, (0.01, 0.98), groups=("robot:lambdas",)),
+        Param("mass_ratio", "g = m/M", 0.5, (0.05, 5.0), groups=("robot:ellipse",)),
+        Param("aspect", "h = α/β", 2.0, (0.2, 5.0), groups=("robot:ellipse",)),
+        Param("alpha", "α [m]", 1.5, (0.1, 10.0), groups=("robot:ellipse",), unit="m"),
+        Param("M", "M", 1.0, (0.01, 1e4), groups=("robot:physical",), unit="kg", slider=(0.01, 10.0)),
+        Param("m", "m", 0.5, (0.01, 1e4), groups=("robot:physical",), unit="kg", slider=(0.01, 10.0)),
+        Param("mu1", "μ₁", 0.3, _BIG, groups=("robot:physical",), unit="kg", slider=(0.0, 10.0)),
+        Param("mu2", "μ₂", 1.2, _BIG, groups=("robot:physical",), unit="kg", slider=(0.0, 10.0)),
+        Param("J_body", "Jᵇ", 0.2, _BIG, groups=("robot:physical",), unit="kg m²", slider=(0.0, 10.0)),
+        Param("J_fluid", "Jᶠ", 0.1, _BIG, groups=("robot:physical",), unit="kg m²", slider=(0.0, 10.0)),
+        Param("j", "j", 0.05, (1e-4, 1e4), groups=("robot:physical",), unit="kg m²", slider=(1e-4, 10.0)),
+        Param("omega", "ω", 1.0, (0.1, 20.0), step=0.05, groups=("common",), unit="rad/s"),
+        Param("psi", "ψ", 0.3, (-math.pi, math.pi), groups=("gait:zigzag", "gait:smooth"), unit="rad"),
+        Param("phi_hat", "φ̂", 1.84, (-5.0, 5.0), groups=("gait:zigzag", "gait:smooth"), unit="rad"),
+        Param("xi0", "ξ₀", 0.4, (-2.0, 2.0), groups=("gait:tumbling",), unit="m"),
+        Param("eta0", "η₀", -0.25, (-2.0, 2.0), groups=("gait:tumbling",), unit="m"),
+        Param("zeta_hat", "ζ̂", 0.5, (-2.0, 2.0), groups=("gait:smooth",), unit="m"),
+        *(
+            Param(
+                f"{c}{n}",
+                f"{c}{_SUB[n]}",
+                1.0 if (c, n) == ("b", 1) else 0.0,
+                (-2.0, 2.0),
+                groups=("fourier",),
+                unit="m",
+            )
+            for c in "ab"
+            for n in range(1, HARMONICS + 1)
+        ),
+        # beyond the paper: a linear drag on the hull (0 = the ideal fluid, the default)
+        Param("drag_xi", "drag c_ξ", 0.0, (0.0, 100.0), groups=("drag",), unit="kg/(m s)", slider=(0.0, 0.5)),
+        Param(
+            "drag_eta", "drag c_η", 0.0, (0.0, 100.0), groups=("drag",), unit="kg/(m s)", slider=(0.0, 0.5)
+        ),
+    )
+}
 
 #: The choices (not numbers) of a state: name -> accepted values.
 CHOICES: dict[str, tuple] = {"gait": GAITS, "robot": ROBOT_MODES, "k": K_CHOICES, "units": UNITS}

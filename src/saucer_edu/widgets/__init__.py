@@ -21,9 +21,17 @@ import importlib
 from typing import Any
 
 _WHERE = {
-    "SaucerView": "view", "pack_frames": "view", "unpack_frames": "view", "pack_shape": "view",
-    "FIELDS": "view", "ChartsView": "charts", "pack_charts": "charts", "ParamSlider": "slider",
-    "BrowserGuard": "guard", "name_for_messages": "guard", "MissionView": "mission",
+    "SaucerView": "view",
+    "pack_frames": "view",
+    "unpack_frames": "view",
+    "pack_shape": "view",
+    "FIELDS": "view",
+    "ChartsView": "charts",
+    "pack_charts": "charts",
+    "ParamSlider": "slider",
+    "BrowserGuard": "guard",
+    "name_for_messages": "guard",
+    "MissionView": "mission",
     "pack_path": "mission",
 }
 

@@ -76,12 +76,22 @@ def pack_charts(charts: Sequence[ChartData]) -> tuple[bytes, list[dict]]:
         for s in c.series:
             if np.size(s.x) != np.size(s.y):
                 raise ValueError(f"series {s.name!r} of chart {c.key!r}: x and y differ in length")
-            series.append({"name": s.name, "style": s.style, "color": s.color,
-                           "x": put(s.x), "y": put(s.y)})
-        spec.append({"key": c.key, "title": c.title, "xlabel": c.xlabel, "ylabel": c.ylabel,
-                     "kind": c.kind, "categories": list(c.categories),
-                     "xticks": [[float(v), t] for v, t in c.xticks], "equal": c.equal,
-                     "log": c.log, "note": c.note, "series": series})
+            series.append({"name": s.name, "style": s.style, "color": s.color, "x": put(s.x), "y": put(s.y)})
+        spec.append(
+            {
+                "key": c.key,
+                "title": c.title,
+                "xlabel": c.xlabel,
+                "ylabel": c.ylabel,
+                "kind": c.kind,
+                "categories": list(c.categories),
+                "xticks": [[float(v), t] for v, t in c.xticks],
+                "equal": c.equal,
+                "log": c.log,
+                "note": c.note,
+                "series": series,
+            }
+        )
     data = np.concatenate(chunks).tobytes() if chunks else b""
     return data, spec
 
@@ -96,8 +106,9 @@ class ChartsView(anywidget.AnyWidget):
     _css = _STATIC / "charts.css"
 
     data = traitlets.Bytes(b"", help="float64 LE numbers of every series").tag(sync=True)
-    spec = traitlets.List(traitlets.Dict(), default_value=[],
-                          help="charts: what each slice of data is").tag(sync=True)
+    spec = traitlets.List(traitlets.Dict(), default_value=[], help="charts: what each slice of data is").tag(
+        sync=True
+    )
     projector = traitlets.Bool(False, help="large type and thick lines").tag(sync=True)
 
     def set_packed(self, data: bytes, spec: list[dict], **traits: object) -> None:
@@ -123,7 +134,13 @@ class ChartsView(anywidget.AnyWidget):
         out = {}
         for c in spec:
             c2 = dict(c)
-            c2["series"] = [{**s, "x": arr[s["x"][0]:s["x"][0] + s["x"][1]],
-                             "y": arr[s["y"][0]:s["y"][0] + s["y"][1]]} for s in c["series"]]
+            c2["series"] = [
+                {
+                    **s,
+                    "x": arr[s["x"][0] : s["x"][0] + s["x"][1]],
+                    "y": arr[s["y"][0] : s["y"][0] + s["y"][1]],
+                }
+                for s in c["series"]
+            ]
             out[c["key"]] = c2
         return out

@@ -68,8 +68,18 @@ def unpack_frames(data: bytes, fields: Sequence[str], n: int) -> dict[str, np.nd
     return {name: arr[i] for i, name in enumerate(fields)}
 
 
-def pack_shape(loop_phi, loop_zeta, grid_phi, grid_zeta, winding, field, displacement,
-               text: str = "", units: str = "", message: str = "") -> tuple[bytes, dict]:
+def pack_shape(
+    loop_phi,
+    loop_zeta,
+    grid_phi,
+    grid_zeta,
+    winding,
+    field,
+    displacement,
+    text: str = "",
+    units: str = "",
+    message: str = "",
+) -> tuple[bytes, dict]:
     """Pack the shape-space panel's data: ``(shape_frames, shape_info)``.
 
     ``shape_frames`` is float64 LE: the loop's ``phi`` and ``zeta`` (``n_loop`` each, uniform
@@ -94,11 +104,22 @@ def pack_shape(loop_phi, loop_zeta, grid_phi, grid_zeta, winding, field, displac
     extent: list[float] = []
     if gp.size >= 2 and gz.size >= 2:
         hx, hy = (gp[-1] - gp[0]) / (gp.size - 1), (gz[-1] - gz[0]) / (gz.size - 1)
-        extent = [float(gp[0] - hx / 2), float(gp[-1] + hx / 2),
-                  float(gz[0] - hy / 2), float(gz[-1] + hy / 2)]
-    info = {"n_loop": int(lp.size), "n_phi": int(gp.size), "n_zeta": int(gz.size),
-            "extent": extent, "displacement": [float(x) for x in np.ravel(displacement)[:2]],
-            "text": text, "units": units, "message": message}
+        extent = [
+            float(gp[0] - hx / 2),
+            float(gp[-1] + hx / 2),
+            float(gz[0] - hy / 2),
+            float(gz[-1] + hy / 2),
+        ]
+    info = {
+        "n_loop": int(lp.size),
+        "n_phi": int(gp.size),
+        "n_zeta": int(gz.size),
+        "extent": extent,
+        "displacement": [float(x) for x in np.ravel(displacement)[:2]],
+        "text": text,
+        "units": units,
+        "message": message,
+    }
     return np.concatenate(parts).astype("<f8").tobytes(), info
 
 
@@ -167,21 +188,24 @@ class SaucerView(anywidget.AnyWidget):
         "", help="readouts in words, read by screen readers once they settle (polite live region)"
     ).tag(sync=True)
     strip = traitlets.List(
-        traitlets.List(traitlets.Unicode(), minlen=2, maxlen=2), default_value=[],
+        traitlets.List(traitlets.Unicode(), minlen=2, maxlen=2),
+        default_value=[],
         help="[[label, value], ...]: a compact line of readouts over the picture (the app "
-             "shows it on narrow screens); [] = none",
+        "shows it on narrow screens); [] = none",
     ).tag(sync=True)
     height = traitlets.Int(420, help="canvas height in CSS pixels").tag(sync=True)
     # --- fluid layer (issue 21): with the rows FLOW_FIELDS, {"semi_axes": [a, b], "text":
     # which hull}; without them, {"text": why no flow is drawn}; {} = the layer is not offered
-    flow_hull = traitlets.Dict({}, help="the hull of the fluid layer's flow and a sentence "
-                               "saying which it is (or why there is no flow)").tag(sync=True)
+    flow_hull = traitlets.Dict(
+        {},
+        help="the hull of the fluid layer's flow and a sentence saying which it is (or why there is no flow)",
+    ).tag(sync=True)
 
     # --- shape-space panel (drawn beside the view, same clock; see pack_shape) ---------
-    shape_frames = traitlets.Bytes(b"", help="float64 LE arrays of the shape-space panel").tag(
-        sync=True)
+    shape_frames = traitlets.Bytes(b"", help="float64 LE arrays of the shape-space panel").tag(sync=True)
     shape_info = traitlets.Dict({}, help="sizes, extent, displacement, message ({} = no panel)").tag(
-        sync=True)
+        sync=True
+    )
 
     # --- validation ----------------------------------------------------------------------
     @traitlets.validate("speed")
