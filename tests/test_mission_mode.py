@@ -3,6 +3,8 @@ results compared with saucer_edu.core.missions called directly."""
 
 from __future__ import annotations
 
+import html
+
 import re
 import types
 
@@ -72,6 +74,8 @@ def test_a_route_typed_leg_by_leg_is_sailed_scored_and_judged_as_core_says():
     rows = np.frombuffer(m.view.path, "<f8").reshape(6, m.view.path_samples)
     assert rows[1, -1] == pytest.approx(want.trajectory.X[-1]) and rows[0, 0] == 0.0
     assert 'href="?mission=2/t90,n5,z0.54"' in m.link.value
+    # the lesson answers the task's question: it comes with the pass, not before
+    assert html.escape(ms.level(2).lesson, quote=True) in m.score.value
 
 
 def test_a_route_that_misses_says_so():
@@ -81,6 +85,9 @@ def test_a_route_that_misses_says_so():
     m.sail()
     assert not m.voyage.passed and "not yet" in m.score.value and "✗ Buoy 1 missed" in m.score.value
     assert m.view.status.startswith("Not yet.")
+    m.plan_button.click()  # the planner's pass does not give the student the lesson
+    assert m.planned.passed and "saucer-mission-lesson" not in m.score.value
+    assert "spinning" not in m.goal.value  # level 2's answer is not in its goal or task
 
 
 def test_plan_it_for_me_draws_the_planners_route_beside_the_students():

@@ -454,6 +454,12 @@ class MissionMode(W.VBox):
                 f"supplies and takes back; nothing is lost in the ideal fluid).</p>"
                 f"<ul>{checks}</ul>{legs}</div>"
             )
+        lvl = self._level
+        if lvl is not None and lvl.lesson and self._voyage is not None and self._voyage.passed:
+            # the lesson answers the task's question: said once the student's own route passed
+            rows.append(
+                f"<p class='saucer-mission-lesson'><b>What this level shows:</b> {html.escape(lvl.lesson)}</p>"
+            )
         self.score.value = "".join(rows)
 
     # ------------------------------------------------------------------ links and errors

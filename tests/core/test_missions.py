@@ -26,6 +26,9 @@ def test_five_levels_each_with_one_learning_goal_in_a_line():
         for text in (lvl.goal, lvl.task, lvl.title):
             assert text and "\n" not in text
         assert lvl.goal.endswith(".") and lvl.goal.count(". ") == 0, lvl.goal
+        # the goal names what to find out; the lesson (shown after a pass) is the answer
+        assert lvl.lesson and "\n" not in lvl.lesson and lvl.lesson.endswith(".")
+        assert lvl.goal.startswith("Find out") and lvl.lesson not in lvl.goal + lvl.task
     c = [lvl.course for lvl in ms.LEVELS]
     assert len(c[0].buoys) == 1 and len(c[1].buoys) == 1 and len(c[2].gates) == 2
     assert c[3].dock is not None and ms.LEVELS[4].least_energy

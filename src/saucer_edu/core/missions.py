@@ -353,12 +353,15 @@ class Level:
         1 to 5.
     title : str
     goal : str
-        The learning goal, in one line.
+        The learning goal, in one line; it names what is to be found out, never the answer.
     task : str
         What the student must do, in one line.
     course : Course
     least_energy : bool
         Level 5: the route must also reach the buoy with at most :attr:`energy_target`.
+    lesson : str
+        What the level shows, in one line: shown once the student's own route has passed
+        (it answers the task's question, so never before).
     """
 
     number: int
@@ -367,6 +370,7 @@ class Level:
     task: str
     course: Course
     least_energy: bool = False
+    lesson: str = ""
 
     @property
     def energy_target(self) -> float | None:
@@ -407,7 +411,15 @@ class Level:
         if self.least_energy:
             least_energy_gait(math.hypot(px, py))  # reachable within the periods allowed
         buoy = Buoy(px, py, c.buoys[0].radius)
-        return Level(self.number, self.title, self.goal, self.task, Course(buoys=(buoy,)), self.least_energy)
+        return Level(
+            self.number,
+            self.title,
+            self.goal,
+            self.task,
+            Course(buoys=(buoy,)),
+            self.least_energy,
+            self.lesson,
+        )
 
 
 def ahead() -> float:
@@ -435,43 +447,48 @@ def _levels() -> tuple[Level, ...]:
         Level(
             1,
             "Straight ahead",
-            "Each period of a smooth start moves the saucer by the same step, in proportion "
-            "to its amplitude ζ̂: the distance sets the periods and the amplitude.",
+            "Find out what sets how far the saucer goes in a leg of whole periods.",
             "Reach the buoy straight ahead.",
             Course(buoys=(Buoy(*_frame(1.0, 0.0)),)),
+            lesson="Each period of a smooth start moves the saucer by the same step, in proportion "
+            "to its amplitude ζ̂: the distance sets the periods and the amplitude.",
         ),
         Level(
             2,
             "A right angle",
-            "The direction of travel turns with the body's heading: to go at a right angle, "
-            "first turn the body at rest by spinning the actuator's disc.",
+            "Find out how a saucer whose stroke runs along one rail changes its direction of travel.",
             "Reach the buoy at 90° to your left. What must change in the gait?",
             Course(buoys=(Buoy(*_frame(0.0, 1.0)),)),
+            lesson="The direction of travel turns with the body's heading: to go at a right angle, "
+            "first turn the body at rest by spinning the actuator's disc.",
         ),
         Level(
             3,
             "Two gates",
-            "Legs joined at rest reach any point: plan where each leg must end.",
+            "Find out how to join legs so that a route passes points chosen in advance.",
             "Pass through gate 1, then gate 2, without touching a post.",
             Course(gates=(Gate(*g1, th), Gate(*g2, th + math.pi / 2))),
+            lesson="Legs joined at rest reach any point: plan where each leg must end.",
         ),
         Level(
             4,
             "Docking",
-            "Position and heading are set apart: a turn at rest changes the heading and "
-            "leaves the centroid where it is.",
+            "Find out whether the saucer can choose where it ends and which way it faces.",
             "End in the dock, facing the way its outline shows (within 10°).",
             Course(dock=Dock(*_frame(1.2, 0.8), heading=math.pi / 2)),
+            lesson="Position and heading are set apart: a turn at rest changes the heading and "
+            "leaves the centroid where it is.",
         ),
         Level(
             5,
             "Least energy",
-            "Every period costs energy to swing the body and a larger stroke costs more: "
-            "the cheapest route balances the gait's swing, its amplitude and the periods.",
+            "Find out what a route's energy depends on.",
             "Reach the buoy with as little energy as you can: within 10 % of the least any "
             "gait of the list needs.",
             Course(buoys=(Buoy(*_frame(1.2, 0.0)),)),
             least_energy=True,
+            lesson="Every period costs energy to swing the body and a larger stroke costs more: "
+            "the cheapest route balances the gait's swing, its amplitude and the periods.",
         ),
     )
 
