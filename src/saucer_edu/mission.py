@@ -458,7 +458,8 @@ class MissionMode(W.VBox):
         if lvl is not None and lvl.lesson and self._voyage is not None and self._voyage.passed:
             # the lesson answers the task's question: said once the student's own route passed
             rows.append(
-                f"<p class='saucer-mission-lesson'><b>What this level shows:</b> {html.escape(lvl.lesson)}</p>"
+                "<p class='saucer-mission-lesson'><b>What this level shows:</b> "
+                f"{html.escape(lvl.lesson)}</p>"
             )
         self.score.value = "".join(rows)
 
