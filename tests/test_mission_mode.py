@@ -4,7 +4,6 @@ results compared with saucer_edu.core.missions called directly."""
 from __future__ import annotations
 
 import html
-
 import re
 import types
 
