@@ -114,4 +114,4 @@ def test_pure_modules_use_no_dom():
         for word in ("document", "window", "requestAnimationFrame", "canvas.", "ctx."):
             assert word not in text, f"js/{name}.js uses {word!r}: keep DOM code out of it"
         for imp in re.findall(r'from "([^"]+)"', text):
-            assert imp.endswith((".js",)) and "dom" not in imp and "controls" not in imp, (name, imp)
+            assert imp.endswith((".js",)) and "dom" not in imp and "toolbar" not in imp, (name, imp)

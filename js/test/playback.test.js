@@ -1,8 +1,8 @@
 import assert from "node:assert/strict";
 import { test } from "node:test";
 import { decimalsFor, fmt, fmtSig, niceStep } from "../shared/format.js";
-import { KEYS, keyAction } from "../view/controls.js";
 import { clampSpeed, nearestSpeed, Playback, SPEEDS, simPerWallSecond, timeText } from "../view/playback.js";
+import { KEYS, keyAction } from "../view/toolbar.js";
 import { buildTrajectory } from "../view/trajectory.js";
 import { data, scene, swimFns } from "./helpers.js";
 

@@ -4,7 +4,7 @@
 
 import { el } from "../shared/dom.js";
 import { FINE, PAGE } from "../slider/keys.js";
-import { KEYS } from "./controls.js";
+import { KEYS } from "./toolbar.js";
 
 /** Wait after the last change before announcing [ms]: a slider drag is announced once. */
 export const SETTLE_MS = 900;

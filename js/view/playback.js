@@ -1,5 +1,5 @@
 // Playback maths of the saucer view (pure, no DOM): speeds, the simulated-time rate and
-// the time readout. The buttons that drive it are in controls.js.
+// the time readout. The buttons that drive it are in toolbar.js.
 
 import { fmt } from "../shared/format.js";
 

@@ -9,14 +9,13 @@
 // This file wires the parts: the state of playback (simulated time s, playing, speed,
 // follow, legend), the frame loop and the model's listeners. The maths is in
 // trajectory.js, looping.js, camera.js and playback.js (no DOM), the picture in draw.js
-// and overlays.js, the buttons in controls.js.
+// and overlays.js, the buttons in toolbar.js.
 
 import { phaseFraction } from "../shape/model.js";
 import { createShapePanel } from "../shape/panel.js";
 import { el, fitCanvas } from "../shared/dom.js";
 import { createHelpDialog, createLiveRegion } from "./a11y.js";
 import { Camera } from "./camera.js";
-import { createControls, keyAction } from "./controls.js";
 import { describe } from "./describe.js";
 import { drawFrame } from "./draw.js";
 import { FLOW_FRAMES, flowInfo, flowNote, fluidWords, Tracers } from "./fluid.js";
@@ -24,6 +23,7 @@ import { locate, stateAt, stepTime } from "./looping.js";
 import { Playback, timeText } from "./playback.js";
 import { DATA_TRAITS, GEOMETRY_TRAITS, PICTURE_TRAITS, readData, readScene } from "./scene.js";
 import { createStrip } from "./strip.js";
+import { createControls, keyAction } from "./toolbar.js";
 import { buildTrajectory } from "./trajectory.js";
 
 const CANVAS_LABEL = "Animation of the saucer swimming.";

@@ -32,7 +32,7 @@ def test_defaults(dash):
     ],
 )
 def test_slider_changes_readouts(dash, name, value):
-    dash.controls[name].slider.value = value
+    dash.param_controls[name].slider.value = value
     assert (
         getattr(dash.state, name[0])[int(name[1]) - 1] == value
         if len(name) == 2
@@ -42,9 +42,9 @@ def test_slider_changes_readouts(dash, name, value):
 
 
 def test_all_zero_fourier_coefficients_message(dash):
-    dash.controls["b1"].slider.value = 0.0
+    dash.param_controls["b1"].slider.value = 0.0
     assert "do" in dash.message.value and "not move" in dash.message.value
-    dash.controls["b2"].slider.value = 0.5
+    dash.param_controls["b2"].slider.value = 0.5
     assert dash.message.value == ""
     check_against_core(dash)
 
@@ -155,7 +155,7 @@ def test_forged_choices_are_refused(dash, widget, msg):
     from_browser(w, msg)
     assert "not allowed" in dash.message.value
     assert dash.state == before
-    dash.controls["phi_hat"].slider.value = 1.3  # keeps working
+    dash.param_controls["phi_hat"].slider.value = 1.3  # keeps working
     assert dash.state.phi_hat == 1.3
 
 
@@ -167,7 +167,7 @@ def test_updates_are_synchronous_outside_a_kernel_even_with_a_running_loop():
 
     async def main():
         d = Dashboard(plots=False)
-        d.controls["phi_hat"].slider.value = 1.2
+        d.param_controls["phi_hat"].slider.value = 1.2
         assert d.state.phi_hat == 1.2
         check_against_core(d)
 
@@ -289,13 +289,13 @@ def test_readouts_are_sent_to_the_live_region_and_the_strip(dash):
 
 def test_drag_control_is_off_by_default_and_shows_the_speed_per_period(dash):
     """Beyond the paper: the drag sliders (0 = ideal fluid) and the readout they bring."""
-    assert dash.controls["drag_xi"].slider.value == 0.0 and dash.controls["drag_eta"].value == 0.0
+    assert dash.param_controls["drag_xi"].slider.value == 0.0 and dash.param_controls["drag_eta"].value == 0.0
     assert "saucer-drag-speed" not in dash.readouts.value
     left = next(w for w in dash.children[2].children if "saucer-left" in w._dom_classes)
     drag_box = next(w for w in left.children if "saucer-drag" in w._dom_classes)
-    assert dash.controls["drag_xi"] in drag_box.children and dash.controls["drag_eta"] in drag_box.children
-    dash.controls["drag_xi"].slider.value = 0.05
-    dash.controls["drag_eta"].slider.value = 0.2
+    assert dash.param_controls["drag_xi"] in drag_box.children and dash.param_controls["drag_eta"] in drag_box.children
+    dash.param_controls["drag_xi"].slider.value = 0.05
+    dash.param_controls["drag_eta"].slider.value = 0.2
     assert (dash.state.drag_xi, dash.state.drag_eta) == (0.05, 0.2)
     check_against_core(dash)  # the ideal-fluid readouts are unchanged
     s = dash.state
@@ -308,7 +308,7 @@ def test_drag_control_is_off_by_default_and_shows_the_speed_per_period(dash):
     assert "drag_xi=0.05" in dash.readouts.value and "drag_eta=0.2" in dash.readouts.value  # link
     dash.charts_toggle.value = True
     assert "drag" in dash.charts_view.charts()
-    typed(dash.controls["drag_eta"], "-1")  # refused with a message, app still working
+    typed(dash.param_controls["drag_eta"], "-1")  # refused with a message, app still working
     assert "drag c_η" in dash.message.value and dash.state.drag_eta == 0.2
     dash.set(drag_xi=0.0, drag_eta=0.0)
     assert "saucer-drag-speed" not in dash.readouts.value

@@ -70,7 +70,7 @@ def test_a_gif_is_bounded_in_time(dash, monkeypatch):
     click(dash.gif_button)
     assert dash.exporter.wait(60)
     assert "took too long" in dash.message.value and dash.exporter.made == 0
-    dash.controls["phi_hat"].slider.value = 1.2  # the app goes on
+    dash.param_controls["phi_hat"].slider.value = 1.2  # the app goes on
     assert dash.message.value == "" and dash.state.phi_hat == 1.2
 
 

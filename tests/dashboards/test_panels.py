@@ -210,7 +210,7 @@ def test_every_picture_of_a_change_travels_in_one_message_of_its_widget(monkeypa
         "_send",
         lambda self, msg, buffers=None: (sent.append((self, msg)), orig(self, msg, buffers))[1],
     )
-    from_browser(d.controls["phi_hat"].slider, {"value": 1.3})
+    from_browser(d.param_controls["phi_hat"].slider, {"value": 1.3})
     assert d.state.phi_hat == 1.3
 
     def traits(m: dict) -> set[str]:  # binary traits travel as the message's buffers
@@ -226,6 +226,6 @@ def test_every_picture_of_a_change_travels_in_one_message_of_its_widget(monkeypa
     np.testing.assert_array_equal(c["sigma"]["series"][0]["y"], expected[2].series[0].y)
     d.charts_toggle.value = False  # closed: the charts are not sent
     sent.clear()
-    from_browser(d.controls["phi_hat"].slider, {"value": 1.4})
+    from_browser(d.param_controls["phi_hat"].slider, {"value": 1.4})
     assert [m for w, m in sent if w is d.view]
     assert not [m for w, m in sent if w is d.charts_view]

@@ -12,10 +12,10 @@ from widget_support import from_browser
 
 
 def test_text_entry(dash):
-    typed(dash.controls["phi_hat"], "0.75")
+    typed(dash.param_controls["phi_hat"], "0.75")
     assert dash.state.phi_hat == 0.75
-    assert dash.controls["phi_hat"].slider.value == 0.75
-    assert dash.controls["phi_hat"].text == "0.75"
+    assert dash.param_controls["phi_hat"].slider.value == 0.75
+    assert dash.param_controls["phi_hat"].text == "0.75"
     check_against_core(dash)
 
 
@@ -27,7 +27,7 @@ def test_a_slider_move_costs_no_message_for_its_box_and_typing_is_answered(dash,
     box."""
     import ipywidgets as W
 
-    c = dash.controls["phi_hat"]
+    c = dash.param_controls["phi_hat"]
     sent: list[dict] = []
     orig = W.Widget._send
     monkeypatch.setattr(
@@ -66,7 +66,7 @@ def test_a_slider_move_costs_no_message_for_its_box_and_typing_is_answered(dash,
     assert "not text" in dash.message.value
     # a value beyond the slider's range: the thumb at the end, the box shows the value
     d = Dashboard(query="robot=physical")
-    m = d.controls["M"]
+    m = d.param_controls["M"]
     typed(m, "100")
     assert d.state.M == 100 and m.slider.value == m.slider.max < 100 and m.text == "100"
 
@@ -83,11 +83,11 @@ def test_a_slider_move_costs_no_message_for_its_box_and_typing_is_answered(dash,
 )
 def test_bad_text_shows_message_and_keeps_state(dash, text, needle):
     before = dash.state
-    typed(dash.controls["phi_hat"], text)
+    typed(dash.param_controls["phi_hat"], text)
     assert needle in dash.message.value
     assert dash.state == before
-    assert dash.controls["phi_hat"].text == f"{before.phi_hat:.6g}"
-    dash.controls["phi_hat"].slider.value = 1.0  # keeps working
+    assert dash.param_controls["phi_hat"].text == f"{before.phi_hat:.6g}"
+    dash.param_controls["phi_hat"].slider.value = 1.0  # keeps working
     assert dash.message.value == "" and dash.state.phi_hat == 1.0
     check_against_core(dash)
 
@@ -95,19 +95,19 @@ def test_bad_text_shows_message_and_keeps_state(dash, text, needle):
 def test_forged_out_of_range_slider_value_is_rejected(dash):
     """The widget protocol lets a client set any value; the kernel checks it."""
     before = dash.state
-    from_browser(dash.controls["lambda1"].slider, {"value": 5.0})
+    from_browser(dash.param_controls["lambda1"].slider, {"value": 5.0})
     assert dash.state.lambda1 == before.lambda1
     assert "between" in dash.message.value
-    assert dash.controls["lambda1"].slider.value == pytest.approx(before.lambda1)
+    assert dash.param_controls["lambda1"].slider.value == pytest.approx(before.lambda1)
     for bad in (float("nan"), None, "abc", [1, 2]):
-        from_browser(dash.controls["phi_hat"].slider, {"value": bad})
+        from_browser(dash.param_controls["phi_hat"].slider, {"value": bad})
         assert dash.state.phi_hat == before.phi_hat
-    dash.controls["phi_hat"].slider.value = 1.5  # still works
+    dash.param_controls["phi_hat"].slider.value = 1.5  # still works
     assert dash.state.phi_hat == 1.5 and dash.message.value == ""
 
 
 def test_huge_text_is_refused(dash):
-    typed(dash.controls["psi"], "9" * 1_000_000)
+    typed(dash.param_controls["psi"], "9" * 1_000_000)
     assert "too long" in dash.message.value
     check_against_core(dash)
 
@@ -115,6 +115,6 @@ def test_huge_text_is_refused(dash):
 def test_a_move_whose_box_text_is_not_its_value_is_put_right(dash):
     """A client that sends a move with some other text (the same value, a megabyte of text)
     does not leave that text as the box's: the box shows the value."""
-    c = dash.controls["phi_hat"]
+    c = dash.param_controls["phi_hat"]
     from_browser(c.slider, {"value": c.slider.value, "text": "x" * 100_000})
     assert c.text == f"{dash.state.phi_hat:.6g}"

@@ -78,7 +78,7 @@ def test_a_registered_parameter_is_validated_linked_controlled_and_read_out(new_
     assert st.AppState.from_query("th=-0.125").tilt == -0.125
     # a control in its group, with its label, range and step; the readouts show its value
     d = Dashboard(query="th=0.5")
-    c = d.controls["tilt"]
+    c = d.param_controls["tilt"]
     assert c in d.gait_box.children and "saucer-tilt" in c.slider._dom_classes
     assert (c.slider.min, c.slider.max, c.slider.step) == (-1.0, 1.0, 0.05)
     assert c.children[0].value == "θ_test" and c.text == "0.5"

@@ -153,7 +153,7 @@ def test_every_model_of_the_app_is_guarded(dash):
                 todo.extend(v if isinstance(v, list | tuple) else [v])
     assert {w.model_id for w in reachable} <= ours
     assert len(ours) > 100  # all of the app, not a sample
-    for c in dash.controls.values():  # built but maybe not on screen: guarded too
+    for c in dash.param_controls.values():  # built but maybe not on screen: guarded too
         assert c.slider.model_id in ours
 
 
@@ -264,7 +264,7 @@ def test_a_widget_class_can_opt_in_with_its_own_allow_list():
 
 def test_an_error_in_a_callback_is_reported_as_ipywidgets_reports_it(dash, caplog):
     """Outside IPython a warning with the traceback (as ipywidgets does); the app keeps working."""
-    c = dash.controls["phi_hat"]
+    c = dash.param_controls["phi_hat"]
 
     def explode(change):
         raise RuntimeError("bug in an observer")

@@ -102,14 +102,14 @@ class Dashboard(W.VBox):
     # ------------------------------------------------------------------ widgets
     def _build_widgets(self) -> None:
         s = self._state
-        self.controls = _LazyControls(self)
+        self.param_controls = _LazyControls(self)
         for name in (
             *st.params_in(f"robot:{s.robot}"),
             *st.params_in("common"),
             *st.params_in(f"gait:{s.gait}"),
             *st.params_in("drag"),
         ):
-            self.controls[name]  # noqa: B018 - create what is on screen at start
+            self.param_controls[name]  # noqa: B018 - create what is on screen at start
         c = layout.choices(s)
         self.robot_mode, self.gait_mode, self.k = c.robot_mode, c.gait_mode, c.k
         self.units, self.projector = c.units, c.projector
@@ -139,8 +139,8 @@ class Dashboard(W.VBox):
             c,
             self.robot_box,
             self.gait_box,
-            [self.controls[n] for n in st.params_in("common")],
-            layout.drag_box(self.controls),
+            [self.param_controls[n] for n in st.params_in("common")],
+            layout.drag_box(self.param_controls),
         )
         right = layout.right_column(c, self.readouts, buttons, self.exports)
         #: mission mode (saucer_edu.mission): its toggle under the app, its screens once opened
@@ -179,13 +179,13 @@ class Dashboard(W.VBox):
         controls of a tab when it is first selected)."""
         if self._fourier_box is None:
             with self.guard.owning():
-                self._fourier_box = layout.fourier_tabs(self.controls)
+                self._fourier_box = layout.fourier_tabs(self.param_controls)
         return self._fourier_box
 
     def _relayout(self) -> None:
-        self.robot_box.children = [self.controls[n] for n in st.params_in(f"robot:{self.robot_mode.value}")]
+        self.robot_box.children = [self.param_controls[n] for n in st.params_in(f"robot:{self.robot_mode.value}")]
         g = self.gait_mode.value
-        kids: list[W.Widget] = [self.controls[n] for n in st.params_in(f"gait:{g}")]
+        kids: list[W.Widget] = [self.param_controls[n] for n in st.params_in(f"gait:{g}")]
         if g == "zigzag" and st.params_in("fourier"):
             kids += [self._fourier_title, self.fourier_box, self.best_button]
         elif g == "smooth":
@@ -205,7 +205,7 @@ class Dashboard(W.VBox):
 
     def read_widgets(self) -> st.AppState:
         """Collect the widget values into a validated state (``ValueError`` if bad)."""
-        vals: dict[str, object] = {n: c.value for n, c in self.controls.items()}  # built ones
+        vals: dict[str, object] = {n: c.value for n, c in self.param_controls.items()}  # built ones
         vals.update(
             gait=self.gait_mode.value,
             robot=self.robot_mode.value,
@@ -218,7 +218,7 @@ class Dashboard(W.VBox):
     def _load_state(self, s: st.AppState) -> None:
         self._mute = True
         try:
-            for name, c in self.controls.items():
+            for name, c in self.param_controls.items():
                 c.set(getattr(s, name))
             self.robot_mode.value = s.robot
             self.gait_mode.value = s.gait

@@ -546,7 +546,7 @@ var Playback = class {
   }
 };
 
-// js/view/controls.js
+// js/view/toolbar.js
 var ICONS = {
   play: '<svg viewBox="0 0 16 16" aria-hidden="true"><path d="M4 2.5v11l9-5.5z"/></svg>',
   pause: '<svg viewBox="0 0 16 16" aria-hidden="true"><path d="M3.5 2.5h3v11h-3zM9.5 2.5h3v11h-3z"/></svg>',
