@@ -18,6 +18,7 @@ import atexit
 import contextlib
 import importlib.util
 import os
+import re
 import sys
 import time
 from pathlib import Path
@@ -32,6 +33,8 @@ from saucer_edu.serving import launch  # noqa: E402
 OUTPUT_DIR = Path(__file__).resolve().parent / "output"
 STARTUP_TIMEOUT_S = 90.0
 LOCAL_PREFIXES = ("http://127.0.0.1:", "ws://127.0.0.1:", "data:", "blob:", "about:")
+# every URL that does not start with one of LOCAL_PREFIXES (matched in the browser)
+EXTERNAL = re.compile("^(?!" + "|".join(re.escape(p) for p in LOCAL_PREFIXES) + ")")
 
 
 @pytest.fixture(scope="session")
@@ -110,7 +113,11 @@ def page_factory(browser):
             ctype = "text/css" if route.request.resource_type == "stylesheet" else "text/plain"
             route.fulfill(status=200, content_type=ctype, body="")
 
-        context.route(lambda url: not url.startswith(LOCAL_PREFIXES), stub_external)
+        # a pattern, not a Python predicate: a predicate makes Playwright intercept *every*
+        # request and ask this process about it, and a request held that way when its page
+        # closes is lost (the page's unload beacon, which gives its kernel back: after some
+        # forty pages the server was full and a page never started)
+        context.route(EXTERNAL, stub_external)
         pg = context.new_page()
         errors: list[str] = []
         sent: list[tuple[float, str, int]] = []
@@ -137,6 +144,14 @@ def page_factory(browser):
 
     yield make
     for context in contexts:
+        # each tab closes as a student's does: its unload handlers run, and Voila's beacon
+        # gives its kernel back (closing the context alone runs none: the kernels of a whole
+        # suite's pages filled the shared server, 40 of max_kernels=40, and a page never started)
+        for pg in context.pages:
+            if pg.is_closed():
+                continue
+            with contextlib.suppress(Exception), pg.expect_event("close", timeout=30_000):
+                pg.close(run_before_unload=True)
         context.close()
 
 
