@@ -293,7 +293,10 @@ def test_drag_control_is_off_by_default_and_shows_the_speed_per_period(dash):
     assert "saucer-drag-speed" not in dash.readouts.value
     left = next(w for w in dash.children[2].children if "saucer-left" in w._dom_classes)
     drag_box = next(w for w in left.children if "saucer-drag" in w._dom_classes)
-    assert dash.param_controls["drag_xi"] in drag_box.children and dash.param_controls["drag_eta"] in drag_box.children
+    assert (
+        dash.param_controls["drag_xi"] in drag_box.children
+        and dash.param_controls["drag_eta"] in drag_box.children
+    )
     dash.param_controls["drag_xi"].slider.value = 0.05
     dash.param_controls["drag_eta"].slider.value = 0.2
     assert (dash.state.drag_xi, dash.state.drag_eta) == (0.05, 0.2)

@@ -183,7 +183,9 @@ class Dashboard(W.VBox):
         return self._fourier_box
 
     def _relayout(self) -> None:
-        self.robot_box.children = [self.param_controls[n] for n in st.params_in(f"robot:{self.robot_mode.value}")]
+        self.robot_box.children = [
+            self.param_controls[n] for n in st.params_in(f"robot:{self.robot_mode.value}")
+        ]
         g = self.gait_mode.value
         kids: list[W.Widget] = [self.param_controls[n] for n in st.params_in(f"gait:{g}")]
         if g == "zigzag" and st.params_in("fourier"):
