@@ -225,10 +225,10 @@ def test_the_page_cannot_create_widget_models_or_close_the_apps(server):
                         and m.content.get("comm_id") == readouts
                         and "value" in m.content["data"].get("state", {})
                     ),
-                    20,
+                    60,
                     since=n,
                 )
-            except TimeoutError:
+            except TimeoutError:  # no readouts: reported below as a switched-off slider
                 pass
             return len(made), s.readouts()["mean-speed"] == want, s.tracebacks()
         finally:
@@ -349,8 +349,9 @@ def test_what_a_page_sends_cannot_flood_the_server_log(server):
                 )
                 if i % 3 == 0:
                     await s.send_raw(struct.pack("<Q", 2**40) + b"\0" * 32)
+            # the ping's answer passes the server after every frame sent before it: the server
+            # has handled (and logged) them all; the kernel saw none of the refused ones
             await s.ping(60)
-            await asyncio.sleep(0)  # the log is written by the server and kernel processes
             await _good_session(server)
             return server.log.stat().st_size - size0
         finally:

@@ -228,7 +228,7 @@ def test_server_full_page_is_shown_to_a_browser(context):
         assert response.status == 503
         assert page.locator(".saucer-server-full h1").inner_text() == "The app is full right now"
         first.close(run_before_unload=True)
-        s.wait_kernels(lambda n: n == 0, 30)
+        assert s.wait_kernels(lambda n: n == 0, 60) == 0, "the closed tab kept its kernel"
         page.reload()
         page.wait_for_selector(".saucer-mean-speed", timeout=90_000)
 

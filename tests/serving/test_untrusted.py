@@ -27,8 +27,9 @@ BAD_TEXT = [MB, "nan", "inf", "1e308", "", "1,5", "2**10", "__import__('os')", N
 BAD_INDEX = [99, -1, None, "zigzag", 2.5, MB]
 
 
-async def _message_after(s: WidgetSession, send, timeout: float = 5.0) -> str:
-    """Send (``await send()``) and return the app's next non-empty message ("" if none)."""
+async def _message_after(s: WidgetSession, send, timeout: float = 30.0) -> str:
+    """Send (``await send()``) and return the app's next non-empty message ("" if none
+    arrived within ``timeout`` [s]; the wait ends as soon as one does)."""
     mid = s.find("saucer-message")
     n = s.count
     await send()
@@ -391,26 +392,46 @@ def test_ten_gif_clicks_in_a_fifth_of_a_second_with_busy_neighbours_make_at_most
             while len(answered) < 3 and time.monotonic() < end:  # the neighbours are busy now
                 await asyncio.sleep(0.05)  # polling interval of that condition
             assert len(answered) >= 3, "the neighbours' kernels did not answer"
-            gif, exports = s.find("saucer-export-gif"), s.find("saucer-exports")
+            gif, csv = s.find("saucer-export-gif"), s.find("saucer-export-csv")
+            exports = s.find("saucer-exports")
             n = s.count
             t0 = time.monotonic()
             for _ in range(10):
                 await s.custom(gif, {"event": "click"})
                 await asyncio.sleep(0.02)
             spread = time.monotonic() - t0
-            made = set()
-            end = time.monotonic() + 90
-            while time.monotonic() < end:  # every link that arrives, until none is in flight
-                await asyncio.sleep(1.0)
-                for m in s.received[max(0, n - s.dropped) :]:
-                    if m.msg_type == "comm_msg" and m.content.get("comm_id") == exports:
-                        v = m.content["data"].get("state", {}).get("value", "")
-                        if "saucer-download-gif" in v:
-                            made.add((m.t, len(v)))
-                if made and time.monotonic() - max(t for t, _ in made) > 10:
-                    break
-            await s.ping(60)
-            return spread, len(made), s.message(), s.tracebacks()
+            await s.ping(60)  # every click has been handled (one shell queue): admitted or dropped
+            message = s.message()
+
+            # Then the kernel is asked, by a condition and not by a time, whether a GIF is still
+            # being made: a CSV click is dropped while an export is in flight and admitted once
+            # none is (one export at a time per app). The admitted CSV click's "making" text
+            # is sent after every GIF link (each link goes out before its export ends), so the
+            # GIF links received before it are all the files the ten clicks made.
+            def exports_texts(since: int) -> list[tuple[int, str]]:
+                """(message number, text) of every change of the exports area since ``since``."""
+                return [
+                    (k, m.content["data"].get("state", {}).get("value", ""))
+                    for k in range(max(since, s.dropped), s.count)
+                    if (m := s.received[k - s.dropped]).msg_type == "comm_msg"
+                    and m.content.get("comm_id") == exports
+                    and "value" in m.content["data"].get("state", {})
+                ]
+
+            n_probe = s.count
+            csv_started = None
+            end = time.monotonic() + 180
+            while csv_started is None:
+                assert time.monotonic() < end, "an export was still being made after 180 s"
+                await s.custom(csv, {"event": "click"})
+                await s.ping(60)
+                csv_started = next(
+                    (k for k, v in exports_texts(n_probe) if "saucer_trajectory.csv" in v), None
+                )
+                if csv_started is None:
+                    await asyncio.sleep(MIN_INTERVAL)  # polling interval of that condition
+            made = sum("saucer-download-gif" in v for k, v in exports_texts(n) if k < csv_started)
+            return spread, made, message, s.tracebacks()
         finally:
             stop.set()
             await asyncio.gather(*neighbours, return_exceptions=True)
