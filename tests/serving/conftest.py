@@ -117,14 +117,17 @@ def _process_on_port(port: int) -> psutil.Process:
 
 
 @contextlib.contextmanager
-def serve(notebook: str = "apps/saucer.ipynb", *args: str, name: str = "voila", pool: bool = True):
+def serve(
+    notebook: str = "apps/saucer.ipynb", *args: str, name: str = "voila", pool: bool = True, preexec_fn=None
+):
     """Serve ``notebook`` with the project settings (plus ``args``) and yield a :class:`Server`.
 
-    With ``pool`` it waits until the preheated kernel is ready.
+    With ``pool`` it waits until the preheated kernel is ready; ``preexec_fn`` runs in the
+    server's process before it starts (e.g. a lower limit of open files).
     """
     OUTPUT.mkdir(exist_ok=True)
     log = OUTPUT / f"{name}.log"
-    with voila_server(notebook, *args, cwd=ROOT, log=log) as url:
+    with voila_server(notebook, *args, cwd=ROOT, log=log, preexec_fn=preexec_fn) as url:
         server = Server(url, _process_on_port(int(url.rstrip("/").rsplit(":", 1)[1])), log)
         if pool:
             server.wait_pool(lambda n: n >= 1, 120)

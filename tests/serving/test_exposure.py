@@ -180,6 +180,59 @@ def test_many_websockets_to_ones_own_kernel_close_the_oldest(server):
     run(_good_session(server), 120)
 
 
+#: soft and hard limit of open files of the server in the descriptor-exhaustion test
+FD_LIMIT = 256
+
+
+def _low_fd_limit() -> None:  # runs in the server's process before it starts
+    import resource
+
+    resource.setrlimit(resource.RLIMIT_NOFILE, (FD_LIMIT, FD_LIMIT))
+
+
+def _cpu(p: psutil.Process) -> float:
+    t = p.cpu_times()
+    return t.user + t.system
+
+
+def test_a_server_out_of_file_descriptors_neither_spins_nor_floods_its_log_and_recovers():
+    """Out of file descriptors, Tornado's accept handler failed on every turn of the event loop
+    while a connection waited: 60 s of CPU in 62 s and the same traceback millions of times.
+    Here the server has 256 descriptors and is run out of them by idle connections (the header
+    timeout is long enough to keep them); while more wait to be accepted, its CPU time over a
+    measurement window stays a small part of the wall time, its log grows by a few lines, and
+    once the connections close a new student's page gets a kernel."""
+    with serve(
+        "apps/saucer.ipynb",
+        "--SaucerVoila.header_timeout=600",
+        name="emfile",
+        preexec_fn=_low_fd_limit,
+    ) as server:
+        socks: list[socket.socket] = []
+        try:
+            end = time.monotonic() + 120
+            while server.proc.num_fds() < FD_LIMIT:  # every descriptor taken by a connection
+                assert time.monotonic() < end, f"the server holds {server.proc.num_fds()} descriptors"
+                want = min(FD_LIMIT, server.proc.num_fds() + 8)
+                socks += [socket.create_connection(("127.0.0.1", server.port), 30) for _ in range(8)]
+                _wait(lambda w=want: server.proc.num_fds() >= w, 30, "the server accepted no connection")
+            # more connections than it can accept now wait in its backlog
+            socks += [socket.create_connection(("127.0.0.1", server.port), 30) for _ in range(16)]
+            _wait(lambda: "Too many open files" in server.log_text(), 60, "no failed accept in the log")
+            lines0, cpu0, t0 = server.log_text().count("\n"), _cpu(server.proc), time.monotonic()
+            time.sleep(5.0)  # the measurement window (the server's CPU time over it is the figure)
+            cpu1, t1, lines1 = _cpu(server.proc), time.monotonic(), server.log_text().count("\n")
+        finally:
+            for sk in socks:
+                sk.close()
+        ratio = (cpu1 - cpu0) / (t1 - t0)
+        print(f"\nout of descriptors: CPU {cpu1 - cpu0:.2f} s in {t1 - t0:.2f} s (ratio {ratio:.2f}), "
+              f"log +{lines1 - lines0} lines")
+        assert ratio < 0.1, f"the server spun: {cpu1 - cpu0:.1f} s of CPU in {t1 - t0:.1f} s"
+        assert lines1 - lines0 <= 5, f"the log grew by {lines1 - lines0} lines in {t1 - t0:.0f} s"
+        run(_good_session(server), 180)
+
+
 # ------------------------------------------------------------------ 3. comm_open from the page
 WIDGET_STATE = {
     "_model_name": "IntSliderModel",

@@ -21,7 +21,7 @@ import sys
 import time
 import urllib.error
 import urllib.request
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 
 from .. import app
@@ -149,18 +149,27 @@ def voila_server(
     env: dict[str, str] | None = None,
     timeout: float = 90.0,
     command: Sequence[str] | None = None,
+    preexec_fn: Callable[[], None] | None = None,
 ) -> Iterator[str]:
     """Serve ``notebook`` (the packaged app by default; a relative path is relative to ``cwd``)
     on a free port of 127.0.0.1 and yield its base URL; stop the server and its kernels after.
 
     ``command`` replaces the whole command line (e.g. the ``saucer-edu app`` of another
     environment, or a plain ``voila NOTEBOOK``); ``--port=N`` and ``extra`` are appended to it
-    and ``env`` is used as it is (default: this process's environment).
+    and ``env`` is used as it is (default: this process's environment). ``preexec_fn`` runs
+    in the server's process before it starts (POSIX; e.g. to lower a resource limit).
     """
     port = free_port()
     out = open(log, "w") if log else subprocess.DEVNULL  # noqa: SIM115 - closed below
     cmd = [*command, f"--port={port}", *extra] if command else voila_command(notebook, port, *extra)
     linux = sys.platform.startswith("linux")
+
+    def before_exec() -> None:
+        if linux:
+            _die_with_parent()
+        if preexec_fn is not None:
+            preexec_fn()
+
     proc = subprocess.Popen(
         cmd,
         cwd=cwd,
@@ -168,7 +177,7 @@ def voila_server(
         stdout=out,
         stderr=subprocess.STDOUT,
         start_new_session=True,
-        preexec_fn=_die_with_parent if linux else None,
+        preexec_fn=before_exec if linux or preexec_fn is not None else None,
     )
     url = f"http://127.0.0.1:{port}/"
     try:

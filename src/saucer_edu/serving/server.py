@@ -281,6 +281,10 @@ def install_log_filter(*loggers: logging.Logger) -> RepeatFilter:
     """Put the server's :class:`RepeatFilter` on the handlers of ``loggers`` and of the root,
     ``tornado`` and ``asyncio`` loggers (idempotent)."""
     seen = set()
+    if logging.lastResort is not None and _log_filter not in logging.lastResort.filters:
+        # records of a logger without handlers anywhere (asyncio's "Exception in callback"
+        # when nothing configured the root logger) go to this one
+        logging.lastResort.addFilter(_log_filter)
     for lg in (
         *loggers,
         logging.getLogger(),

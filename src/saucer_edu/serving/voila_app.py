@@ -25,17 +25,26 @@ still loading its scripts keeps its kernel past the unconnected timeout).
 And on the process: every request's headers must arrive within :attr:`SaucerVoila.header_timeout`
 seconds (a slowloris connection is closed), the soft limit of open files is raised to the
 hard limit and ZMQ's socket limit with it, and no log line can repeat without bound
-(:class:`~saucer_edu.serving.server.RepeatFilter`).
+(:class:`~saucer_edu.serving.server.RepeatFilter`). When the process is out of file
+descriptors anyway, the server stops accepting connections for a moment
+(:func:`add_guarded_accept_handler`) instead of failing on every turn of its event loop.
 """
 
 from __future__ import annotations
 
+import errno
 import inspect
+import logging
 import resource
+import socket
+import time
+from collections.abc import Callable
 
 from jupyter_server.base.handlers import JupyterHandler
 from jupyter_server.services.kernels.handlers import KernelHandler
-from tornado import web
+from tornado import netutil, web
+from tornado.httpserver import HTTPServer
+from tornado.ioloop import IOLoop
 from traitlets import Float
 from voila.app import Voila
 from voila.request_info_handler import RequestInfoSocketHandler
@@ -50,7 +59,14 @@ from .server import (
     session_token,
 )
 
-__all__ = ["AppPageHandler", "SaucerVoila", "is_top_level_page_load", "main"]
+__all__ = [
+    "AcceptGuardedHTTPServer",
+    "AppPageHandler",
+    "SaucerVoila",
+    "add_guarded_accept_handler",
+    "is_top_level_page_load",
+    "main",
+]
 
 #: What a browser sends as ``Sec-Fetch-Dest`` for a page of its own (a tab, a same-site frame).
 PAGE_DESTS = frozenset({"document"})
@@ -165,6 +181,89 @@ class LogoutRedirectHandler(JupyterHandler):
         self.redirect(self.base_url or "/")
 
 
+#: ``accept()`` errors that mean "no descriptor or buffer for a new connection now"
+RESOURCE_ERRNOS = frozenset({errno.EMFILE, errno.ENFILE, errno.ENOBUFS, errno.ENOMEM})
+
+
+def add_guarded_accept_handler(
+    sock: socket.socket,
+    callback: Callable[[socket.socket, object], None],
+    pause: float = 1.0,
+    log: logging.Logger | None = None,
+    log_every: float = 60.0,
+) -> Callable[[], None]:
+    """Tornado's :func:`tornado.netutil.add_accept_handler`, surviving a process out of file
+    descriptors: returns the function that removes the handler, as Tornado's does.
+
+    Tornado's handler lets the ``EMFILE`` of ``accept()`` escape; the connection stays in the
+    listening socket's queue, the socket stays readable and the event loop calls the handler
+    again at once: the server spun at 100 % CPU and logged the same traceback on every turn.
+    Here such an error stops accepting for ``pause`` [s] (the waiting connections stay queued
+    and are accepted once descriptors are free again) and is logged at most once per
+    ``log_every`` [s], with the number of pauses since the last line.
+    """
+    io_loop = IOLoop.current()
+    log = log or logging.getLogger("tornado.general")
+    state = {"removed": False, "paused": False, "pauses": 0, "logged": -float("inf")}
+
+    def resume() -> None:
+        if state["removed"] or not state["paused"]:
+            return
+        state["paused"] = False
+        io_loop.add_handler(sock, accept_handler, IOLoop.READ)
+
+    def accept_handler(fd: socket.socket, events: int) -> None:
+        for _ in range(netutil._DEFAULT_BACKLOG):  # as many per turn as Tornado's own handler
+            if state["removed"] or state["paused"]:
+                return
+            try:
+                connection, address = sock.accept()
+            except BlockingIOError:
+                return
+            except ConnectionAbortedError:
+                continue
+            except OSError as e:
+                if e.errno not in RESOURCE_ERRNOS:
+                    raise
+                state["paused"] = True
+                state["pauses"] += 1
+                io_loop.remove_handler(sock)
+                io_loop.call_later(pause, resume)
+                now = time.monotonic()
+                if now - state["logged"] >= log_every:
+                    log.warning(
+                        "Cannot accept connections: %s; not accepting for %g s (%d pauses "
+                        "like this since the last such line)",
+                        e.strerror or e,
+                        pause,
+                        state["pauses"],
+                    )
+                    state["logged"], state["pauses"] = now, 0
+                return
+            callback(connection, address)
+
+    def remove_handler() -> None:
+        if not state["paused"]:
+            io_loop.remove_handler(sock)
+        state["removed"] = True
+
+    io_loop.add_handler(sock, accept_handler, IOLoop.READ)
+    return remove_handler
+
+
+class AcceptGuardedHTTPServer(HTTPServer):
+    """Tornado's HTTP server with :func:`add_guarded_accept_handler` on its listening sockets."""
+
+    accept_pause = 1.0  #: [s] without accepting after an out-of-descriptors error
+
+    def add_sockets(self, sockets) -> None:
+        for sock in sockets:
+            self._sockets[sock.fileno()] = sock
+            self._handlers[sock.fileno()] = add_guarded_accept_handler(
+                sock, self._handle_connection, pause=self.accept_pause
+            )
+
+
 class SaucerVoila(Voila):
     """Voila with the app's handlers and limits (see the module docstring)."""
 
@@ -208,12 +307,31 @@ class SaucerVoila(Voila):
         return out
 
     def listen(self):
-        listen = self.app.listen
+        app = self.app
         timeout = self.header_timeout
 
-        def with_timeouts(port, address="", **kwargs):
+        def with_timeouts(
+            port,
+            address=None,
+            *,
+            family=socket.AF_UNSPEC,
+            backlog=None,
+            flags=None,
+            reuse_port=False,
+            **kwargs,
+        ):
+            # what tornado.web.Application.listen does, with the guarded accept handler
             kwargs.setdefault("idle_connection_timeout", timeout)
-            return listen(port, address, **kwargs)
+            server = AcceptGuardedHTTPServer(app, **kwargs)
+            server.listen(
+                port,
+                address=address,
+                family=family,
+                backlog=netutil._DEFAULT_BACKLOG if backlog is None else backlog,
+                flags=flags,
+                reuse_port=reuse_port,
+            )
+            return server
 
         self.app.listen = with_timeouts
         # every finished request of a page's browser tells the kernel manager that the page
