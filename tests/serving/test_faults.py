@@ -12,8 +12,11 @@
 
 from __future__ import annotations
 
+import asyncio
+import concurrent.futures
 import re
 import signal
+import threading
 import time
 import urllib.request
 
@@ -173,6 +176,55 @@ def test_a_session_that_asks_for_too_much_memory_is_told_so_and_nobody_else_noti
     assert running and not tracebacks
     assert grown < 64 * 2**20, f"the kernel grew by {grown / 2**20:.0f} MiB"
     assert "MemoryError" in faulty_server.log_text()  # the lecturer sees what happened
+
+
+@pytest.mark.browser
+def test_a_session_beyond_its_resident_memory_limit_is_stopped_its_page_says_so_others_go_on(context):
+    """A kernel whose resident memory grows beyond ``LeanKernelManager.memory_resident_limit``
+    (256 MiB here, 512 shipped; the faulty app's "grow" button keeps 400 MiB, within the
+    address-space limit) is shut down, and its page says that the session ran out of memory;
+    another student's session on the same server goes on computing, in the same process."""
+    with serve(
+        "tests/serving/faulty_app.ipynb", "--LeanKernelManager.memory_resident_limit=256", name="resident"
+    ) as server:
+        opened, stopped = threading.Event(), threading.Event()
+
+        async def other_student():
+            s = await WidgetSession.open(server.url)
+            try:
+                pid = server.kernels()[s.kernel_id].pid
+
+                async def computes(value: float) -> None:
+                    want = expected_readouts(phi_hat=value)["mean-speed"]
+                    await s.update(s.find("saucer-phi_hat"), {"value": value})
+                    await s.wait_for(lambda m: s.readouts().get("mean-speed") == want, 60)
+
+                await computes(1.3)
+                opened.set()
+                while not stopped.is_set():  # the page's kernel grows and is stopped meanwhile
+                    await asyncio.sleep(0.05)  # polling interval of that condition
+                await computes(0.7)
+                same = server.kernels()[s.kernel_id].pid == pid
+                return same, s.closed, s.tracebacks()
+            finally:
+                await s.close()
+
+        with concurrent.futures.ThreadPoolExecutor(1) as pool:
+            other = pool.submit(run, other_student(), 300)
+            page = _open_app(context, server.url)
+            kid = page.evaluate(KERNEL_ID_JS)
+            assert opened.wait(240), "the other student's session did not start"
+            page.locator(".saucer-test-grow").first.click()
+            banner = page.locator(".saucer-connection-lost")
+            banner.wait_for(state="visible", timeout=60_000)
+            text = banner.inner_text()
+            gone = server.wait_kernels(lambda n: kid not in server.kernels(), 60)
+            stopped.set()
+            same_process, other_closed, tracebacks = other.result(330)
+        assert text.startswith("This session ran out of memory (each session on the server has a limit)")
+        assert kid not in server.kernels(), f"the kernel beyond the limit still runs ({gone} kernels)"
+        assert same_process and not other_closed and not tracebacks
+        assert "beyond memory_resident_limit=256 MiB" in server.log_text()  # for the lecturer
 
 
 def test_a_failing_cell_shows_no_traceback_in_the_page():

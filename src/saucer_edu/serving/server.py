@@ -54,11 +54,14 @@ import tracemalloc
 import weakref
 from functools import partial
 
+from jupyter_client.jsonutil import json_default
 from jupyter_server._tz import utcnow
 from jupyter_server.auth.identity import PasswordIdentityProvider, User
+from jupyter_server.services.kernels.connection.base import serialize_msg_to_ws_v1
 from jupyter_server.services.kernels.connection.channels import ZMQChannelsWebsocketConnection
 from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager, ServerKernelManager
 from tornado import web
+from tornado.ioloop import PeriodicCallback
 from tornado.websocket import WebSocketHandler
 from traitlets import Bool, Float, Integer
 from voila.request_info_handler import RequestInfoSocketHandler
@@ -69,12 +72,14 @@ __all__ = [
     "CappedKernelManager",
     "GuardedWebsocketConnection",
     "LeanKernelManager",
+    "OUT_OF_MEMORY",
     "OncePerKernelRequestInfoHandler",
     "RepeatFilter",
     "SESSION_COOKIE",
     "XsrfCookieIdentityProvider",
     "frame_is_sane",
     "lean_kernel_cmd",
+    "resident_bytes",
     "session_token",
 ]
 
@@ -104,6 +109,27 @@ def _start_tracemalloc(folder: str, every: float) -> None:
 if os.environ.get(TRACEMALLOC_ENV) and not tracemalloc.is_tracing():
     _start_tracemalloc(os.environ[TRACEMALLOC_ENV], float(os.environ.get("SAUCER_TRACEMALLOC_EVERY", "300")))
 
+#: The reason in the ``dead`` status a page gets when its kernel was stopped for its memory
+#: (``LeanKernelManager.memory_resident_limit``); the page then says the session ran out of memory.
+OUT_OF_MEMORY = "out-of-memory"
+
+
+def resident_bytes(pid: int) -> int | None:
+    """Resident memory of process ``pid`` [B] (``/proc/<pid>/statm``; psutil elsewhere), or
+    ``None`` when it cannot be read (the process has ended)."""
+    try:
+        with open(f"/proc/{int(pid)}/statm", "rb") as f:
+            return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+    except (OSError, ValueError, IndexError):
+        pass
+    try:
+        import psutil
+
+        return int(psutil.Process(pid).memory_info().rss)
+    except Exception:  # noqa: BLE001 - gone, or no psutil
+        return None
+
+
 LAUNCHER = "ipykernel_launcher"
 LEAN_LAUNCHER = "saucer_edu.serving.lean_kernel"
 
@@ -132,6 +158,18 @@ class LeanKernelManager(ServerKernelManager):
         "ran out of memory, instead of one page taking the server's memory.",
     )
 
+    memory_resident_limit = Integer(
+        512,
+        config=True,
+        help="Resident memory of each kernel [MiB], checked every memory_check_interval seconds: "
+        "a kernel beyond it is shut down and its page says the session ran out of memory (its "
+        "address space, memory_limit, must stay larger: the app needs ~500 MiB of address space "
+        "but only ~90 MiB resident); 0: no limit.",
+    )
+    memory_check_interval = Float(
+        1.0, config=True, help="Seconds between two checks of a kernel's resident memory."
+    )
+
     ipykernel_patches = Bool(
         False,
         config=True,
@@ -143,6 +181,50 @@ class LeanKernelManager(ServerKernelManager):
             "a kernel whose ipykernel changed those internals runs without them and says so in the log."
         ),
     )
+
+    _memory_watch: PeriodicCallback | None = None
+
+    # the kernel's memory is watched while its restarter (the watch for a dead process) runs:
+    # from its start to its shutdown
+    def start_restarter(self) -> None:
+        super().start_restarter()
+        if self.memory_resident_limit > 0 and self._memory_watch is None and self.has_kernel:
+            self._memory_watch = PeriodicCallback(self._check_memory, 1000 * self.memory_check_interval)
+            self._memory_watch.start()
+
+    def stop_restarter(self) -> None:
+        if self._memory_watch is not None:
+            self._memory_watch.stop()
+            self._memory_watch = None
+        super().stop_restarter()
+
+    def _kernel_pid(self) -> int | None:
+        prov = self.provisioner
+        pid = getattr(prov, "pid", None) or getattr(getattr(prov, "process", None), "pid", None)
+        return int(pid) if pid else None
+
+    def _check_memory(self) -> None:
+        """Shut the kernel down if its resident memory is beyond :attr:`memory_resident_limit`."""
+        pid = self._kernel_pid()
+        rss = resident_bytes(pid) if pid else None
+        if rss is None or rss <= self.memory_resident_limit * 2**20:
+            return
+        self.stop_restarter()  # once
+        kernel_id = self.kernel_id
+        self.log.warning(
+            "Kernel %s: %.0f MiB resident, beyond memory_resident_limit=%d MiB: shut down",
+            kernel_id,
+            rss / 2**20,
+            self.memory_resident_limit,
+        )
+        GuardedWebsocketConnection.end_reasons[kernel_id] = OUT_OF_MEMORY
+        GuardedWebsocketConnection.kernel_ended(kernel_id)  # its page says why, at once
+        mkm = self.parent
+        if mkm is not None and hasattr(mkm, "shutdown_kernel") and kernel_id in mkm:
+            task = asyncio.ensure_future(mkm.shutdown_kernel(kernel_id, now=True))
+        else:
+            task = asyncio.ensure_future(self.shutdown_kernel(now=True))
+        task.add_done_callback(lambda _: GuardedWebsocketConnection.end_reasons.pop(kernel_id, None))
 
     def format_kernel_cmd(self, extra_arguments: list[str] | None = None) -> list[str]:
         cmd = super().format_kernel_cmd(extra_arguments)
@@ -751,6 +833,8 @@ class GuardedWebsocketConnection(ZMQChannelsWebsocketConnection):
 
     _live: weakref.WeakSet = weakref.WeakSet()
     _by_kernel: dict[str, list] = {}  #: kernel id -> its open connections, oldest first
+    #: kernel id -> why it is being stopped (:data:`OUT_OF_MEMORY`), sent with its ``dead`` status
+    end_reasons: dict[str, str] = {}
     max_per_kernel = Integer(
         2,
         config=True,
@@ -778,6 +862,22 @@ class GuardedWebsocketConnection(ZMQChannelsWebsocketConnection):
                     conn._send_status_message("dead")
                 except Exception:  # noqa: BLE001 - the socket may be closing already
                     pass
+
+    def _send_status_message(self, status):
+        reason = GuardedWebsocketConnection.end_reasons.get(self.kernel_id) if status == "dead" else None
+        if reason is None:
+            return super()._send_status_message(status)
+        # Jupyter Server's status message, with the reason (a page ignores what it does not know)
+        iopub = self.channels.get("iopub", None)
+        if iopub and not iopub.closed():
+            iopub.flush()
+        msg = self.session.msg("status", {"execution_state": status, "reason": reason})
+        if self.subprotocol == V1:
+            self.write_message(serialize_msg_to_ws_v1(msg, "iopub", self.session.pack), binary=True)
+        else:
+            msg["channel"] = "iopub"
+            self.write_message(json.dumps(msg, default=json_default))
+        return None
 
     @property
     def write_message(self):
