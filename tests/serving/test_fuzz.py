@@ -184,7 +184,7 @@ JSON = hs.recursive(
     lambda inner: hs.lists(inner, max_size=5) | hs.dictionaries(hs.text(max_size=12), inner, max_size=5),
     max_leaves=12,
 )
-VALUES = JSON | hs.builds(Big, hs.sampled_from(BIG_KINDS), hs.sampled_from([1000, 100_000, 2**20]))
+VALUES = JSON | hs.builds(Big, hs.sampled_from(BIG_KINDS), hs.sampled_from([1000, 60_000, 100_000, 2**20]))
 
 
 def _is_number(x: object) -> bool:

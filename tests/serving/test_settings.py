@@ -55,6 +55,12 @@ def test_voila_json_holds_the_hardened_settings():
     assert km["cull_idle_timeout"] > 0 and km["cull_interval"] > 0 and km["cull_connected"] is True
     assert cfg["CappedKernelManager"]["max_kernels"] > 0
     assert cfg["KernelRestarter"]["restart_limit"] == 0
+    # memory: an address-space limit the app starts under (it needs 513 MiB of address space)
+    # and a resident limit below it; frames: what the page sends (420 B) with a margin
+    lean = cfg["LeanKernelManager"]
+    assert lean["memory_limit"] == 1024 and lean["memory_resident_limit"] == 512
+    assert LeanKernelManager.memory_resident_limit.default_value == 512
+    assert cfg["Voila"]["tornado_settings"]["websocket_max_message_size"] == 64 * 2**10
     # the classes named there import (the server would not start otherwise)
     from traitlets.utils.importstring import import_item
 

@@ -10,21 +10,27 @@ never send a traceback. Every wait is bounded.
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import json
 import struct
 import time
 import urllib.request
 from pathlib import Path
 
-from widget_client import WidgetSession, expected_readouts
+from widget_client import WidgetSession, _encode_v1, expected_readouts
 
 from conftest import run
+from saucer_edu import app as st_app
 from saucer_edu.dashboards.exports import MIN_INTERVAL
 
-MB = "x" * 2**20
-BAD_SLIDER = [99.0, -1e9, None, "NaN", "inf", "-Infinity", "1e400", [1, 2], {"a": 1}, True, MB]
-BAD_TEXT = [MB, "nan", "inf", "1e308", "", "1,5", "2**10", "__import__('os')", None, 12]
-BAD_INDEX = [99, -1, None, "zigzag", 2.5, MB]
+#: the largest frame the server takes from a browser (``websocket_max_message_size`` of the
+#: shipped settings); a larger one closes the websocket with 1009 before the kernel sees it
+MAX_MESSAGE = st_app.settings()["Voila"]["tornado_settings"]["websocket_max_message_size"]
+#: the longest string that fits in an update frame with room to spare (~60 KB)
+BIG = "x" * (MAX_MESSAGE - 4096)
+BAD_SLIDER = [99.0, -1e9, None, "NaN", "inf", "-Infinity", "1e400", [1, 2], {"a": 1}, True, BIG]
+BAD_TEXT = [BIG, "nan", "inf", "1e308", "", "1,5", "2**10", "__import__('os')", None, 12]
+BAD_INDEX = [99, -1, None, "zigzag", 2.5, BIG]
 
 
 async def _message_after(s: WidgetSession, send, timeout: float = 30.0) -> str:
@@ -86,8 +92,8 @@ def test_bad_values_are_refused_with_a_message_and_the_last_good_state_kept(app_
             cases += [("text", slider, {"text": v}) for v in BAD_TEXT]  # typed into the box
             cases += [("gait", s.find("saucer-gait"), {"index": v}) for v in BAD_INDEX]
             cases += [("k", s.find("saucer-k"), {"index": v}) for v in BAD_INDEX]
-            cases += [("Fourier tabs", tabs, {"selected_index": v}) for v in (7, -3, "b", MB)]
-            cases += [("Fourier b1", s.find("saucer-b1"), {"text": v}) for v in ("1e9", "nan", MB)]
+            cases += [("Fourier tabs", tabs, {"selected_index": v}) for v in (7, -3, "b", BIG)]
+            cases += [("Fourier b1", s.find("saucer-b1"), {"text": v}) for v in ("1e9", "nan", BIG)]
             cases += [("box", slider, {"box_class": "x"}), ("box", slider, {"box_label": "x"})]
             cases += [("state not a dict", slider, "value"), ("state a list", slider, [1, 2])]
             cases += [
@@ -151,6 +157,59 @@ def test_a_flood_of_updates_leaves_a_working_kernel_with_the_final_state(app_ser
             await s.close()
 
     run(go(), 180)
+
+
+def _update_frame_size(s: WidgetSession, model: str, state: dict) -> int:
+    """Size [B] of the frame :meth:`WidgetSession.update` sends for ``state`` (the ids in it
+    are of fixed length, so a later frame of the same state has the same size)."""
+    data = {"method": "update", "state": state, "buffer_paths": []}
+    msg = s._msg("comm_msg", {"comm_id": model, "data": data})
+    return len(_encode_v1(msg) if s.v1 else json.dumps(msg).encode("utf8"))
+
+
+def test_a_frame_just_over_the_size_limit_closes_the_websocket_one_just_under_is_refused_by_the_app(
+    app_server,
+):
+    """``websocket_max_message_size`` is what the app needs with a margin (the page sends at
+    most 420 B; the limit is 64 KiB): a text typed into the φ̂ box whose frame is 64 B under the
+    limit reaches the kernel, which refuses it with a message; one 64 B over closes the
+    websocket with 1009 (message too big) before the kernel sees it, and the session goes on
+    over a new websocket with its state as before."""
+
+    async def go():
+        s = await WidgetSession.open(app_server.url)
+        try:
+            slider = s.find("saucer-phi_hat")
+            before = await _good(s, 1.4)
+            out = {}
+            for name, target in (("under", MAX_MESSAGE - 64), ("over", MAX_MESSAGE + 64)):
+                pad = target - _update_frame_size(s, slider, {"text": ""})
+                state = {"text": "1" * pad}
+                assert _update_frame_size(s, slider, state) == target
+                if name == "under":
+                    out[name] = await _message_after(s, lambda st=state: s.update(slider, st))
+                    out["open after under"] = not s.closed
+                    continue
+                await s.update(slider, state)
+                assert s.last_frame_size == target
+                with contextlib.suppress(ConnectionError):  # the close: no message matches
+                    await s.wait_for(lambda m: False, 60)
+                out[name] = s.ws.close_code
+            await s.connect()  # as the page's reconnection does
+            await s.request_states()
+            out["readouts kept"] = s.readouts() == before
+            out["slider kept"] = float(s.value("saucer-phi_hat")) == 1.4
+            await _good(s, 1.6)
+            out["tracebacks"] = s.tracebacks()
+            return out
+        finally:
+            await s.close()
+
+    out = run(go(), 240)
+    assert MAX_MESSAGE == 64 * 2**10
+    assert out["under"].startswith("⚠") and out["open after under"], out
+    assert out["over"] == 1009, out
+    assert out["readouts kept"] and out["slider kept"] and not out["tracebacks"], out
 
 
 def _server_answers(url: str, timeout: float = 5.0) -> bool:
@@ -287,7 +346,7 @@ def test_the_seven_findings_of_issue_13_are_refused_in_the_served_app(app_server
             before = await _good(s, 1.1)
             kept = _comparable({m: s.models[m] for m in (slider, view, readouts)})
             cases = [
-                ("1 numeric string", slider, {"value": "0." + "1" * 2**20}),
+                ("1 numeric string", slider, {"value": "0." + "1" * (MAX_MESSAGE - 4096)}),
                 ("2 view _esm", view, {"_esm": "export default {render(){alert(1)}}"}),
                 ("3 readouts", readouts, {"value": "<img src=x onerror=alert(1)>"}),
                 ("4 view data", view, {"n_samples": 3, "fields": ["t"]}),
