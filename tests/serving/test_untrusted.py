@@ -316,8 +316,8 @@ def _forged(value: object) -> object:
         return not value
     if isinstance(value, int | float):
         return 1e6
-    if isinstance(value, str):
-        return value + "<img src=x onerror=alert(1)>"
+    if isinstance(value, str):  # (a long one, the view's code, cut: the frame must fit the limit)
+        return value[:1000] + "<img src=x onerror=alert(1)>"
     if isinstance(value, list):
         return ["forged"]
     return "forged"
