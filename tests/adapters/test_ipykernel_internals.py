@@ -185,6 +185,57 @@ def test_a_patched_kernel_delivers_every_message_in_order_and_without_holding_it
     assert "".join(printed).strip() == "held []", f"{VERSION}: a message was held back: {printed}"
 
 
+@pytest.mark.slow  # a kernel or a subprocess
+def test_messages_of_a_held_block_leave_with_one_wakeup_at_its_end():
+    """Inside ``held_wakeups()`` the main thread's messages are only queued (no wake-up of the
+    IOPub thread); the block's end wakes it once; every message arrives, in order. The
+    wake-ups are counted, not timed."""
+    km, kc = _start_kernel()
+    try:
+        code = textwrap.dedent("""\
+            import sys
+            from IPython.display import display
+            from saucer_edu.adapters import ipykernel as ipk
+            calls, inside = [], []
+            real = ipk._wake
+            ipk._wake = lambda t: (calls.append(1), real(t))
+            try:
+                with ipk.held_wakeups():
+                    with ipk.held_wakeups():  # nested: only the outermost wakes
+                        for i in range(3): display(f'held {i}')
+                    inside.append(len(calls))
+                    display('held 3')
+                    inside.append(len(calls))
+                at_end = len(calls)
+            finally:
+                ipk._wake = real
+            print('wakeups', inside, at_end)""")
+        shown: list[str] = []
+        printed: list[str] = []
+
+        def hook(m):
+            if m["msg_type"] == "display_data":
+                shown.append(m["content"]["data"]["text/plain"])
+            elif m["msg_type"] == "stream":
+                printed.append(m["content"]["text"])
+
+        reply = kc.execute_interactive(code, timeout=120, output_hook=hook)
+        assert reply["content"]["status"] == "ok"
+    finally:
+        kc.stop_channels()
+        km.shutdown_kernel(now=True)
+    assert shown == [f"'held {i}'" for i in range(4)], f"{VERSION}: messages lost or reordered"
+    assert "".join(printed).strip() == "wakeups [0, 0] 1", f"{VERSION}: {printed}"
+
+
+def test_a_held_block_outside_a_patched_kernel_changes_nothing():
+    from saucer_edu.adapters import ipykernel as ipk
+
+    with ipk.held_wakeups() as h:
+        assert ipk._hold_depth == (1 if "batch_iopub_wakeups" in ipk._applied else 0)
+    assert ipk._hold_depth == 0 and h is not None
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("widget_busy", [False, True])
 def test_a_widget_message_gets_idle_but_no_busy_with_the_apps_settings(widget_busy):

@@ -19,6 +19,9 @@ Patches (process-wide; applied by the lean kernel before ipykernel starts):
     step of the main thread's event loop sends are handed over with at most two wake-ups.
 :func:`no_busy_for_widget_messages`
     ``Kernel._publish_status``: no ``busy`` status before a ``comm_msg`` (``idle`` is still sent).
+:class:`held_wakeups`
+    a block whose messages are handed to the IOPub thread with one wake-up when it ends (the
+    app's view, charts and readouts of one change leave together); nothing without the patch.
 
 Reads:
 
@@ -50,6 +53,7 @@ __all__ = [
     "apply",
     "batch_iopub_wakeups",
     "disable_debugger",
+    "held_wakeups",
     "installed_version",
     "missing",
     "no_busy_for_widget_messages",
@@ -96,6 +100,11 @@ INSTANCE_ATTRIBUTES = {
 MAX_HOLD_S = 0.01
 
 _applied: set[str] = set()
+
+# held_wakeups(): while > 0, the main thread's messages are queued without waking the IOPub
+# thread; the IOPub thread that queued them is woken once when the outermost hold ends
+_hold_depth = 0
+_held_thread: object | None = None
 
 
 def installed_version() -> str:
@@ -220,14 +229,10 @@ def batch_iopub_wakeups(max_hold: float = MAX_HOLD_S) -> bool:
             self.io_loop.call_later(max_hold, check, self)
 
     # --- the main thread
-    def wake(self: IOPubThread) -> None:
-        if self.thread.is_alive():
-            self._event_pipe.send(b"")
-
     def end_of_step(self: IOPubThread) -> None:
         self._lean_step_end = False
         if self._events:
-            wake(self)
+            _wake(self)
 
     def lean_send_multipart(self: IOPubThread, *args, **kwargs) -> None:
         events, thread = getattr(self, "_events", None), getattr(self, "thread", None)
@@ -243,9 +248,12 @@ def batch_iopub_wakeups(max_hold: float = MAX_HOLD_S) -> bool:
         except RuntimeError:  # not inside the event loop: as ipykernel does
             return send_multipart(self, *args, **kwargs)
         events.append(lambda: self._really_send(*args, **kwargs))
+        global _held_thread
+        if _hold_depth:
+            _held_thread = self  # woken once, when the hold ends
         # read after queueing: a check that is still due will find this message
-        if time.monotonic() >= getattr(self, "_lean_check_due", 0.0):
-            wake(self)
+        elif time.monotonic() >= getattr(self, "_lean_check_due", 0.0):
+            _wake(self)
         if not getattr(self, "_lean_step_end", False):
             self._lean_step_end = True
             loop.call_soon(end_of_step, self)
@@ -255,6 +263,45 @@ def batch_iopub_wakeups(max_hold: float = MAX_HOLD_S) -> bool:
     IOPubThread.send_multipart = lean_send_multipart  # type: ignore[method-assign]
     _applied.add("batch_iopub_wakeups")
     return True
+
+
+def _wake(thread) -> None:
+    """Wake ``thread`` (an ``IOPubThread``) from the main thread: it sends what is queued."""
+    if thread.thread.is_alive():
+        thread._event_pipe.send(b"")
+
+
+class held_wakeups:  # noqa: N801 - used as a context manager, like contextlib's
+    """Hand the messages sent inside to the IOPub thread in one wake-up, when the block ends.
+
+    With :func:`batch_iopub_wakeups` applied, a message of the main thread wakes the IOPub
+    thread at once, and the messages queued right after it wait for a second wake-up (the end
+    of the loop step, or the thread's next look at its queue). On a busy machine each wake-up
+    waits for a core: the second message of a change (the charts after the view) then reached
+    the browser tens of milliseconds after the first, a frame or more later. Inside this block
+    the messages are only queued; at its end the IOPub thread is woken once and sends them
+    back to back. Without the patch (stock ipykernel) the block changes nothing. Main thread
+    only; blocks may nest (the outermost one wakes).
+    """
+
+    def __enter__(self) -> held_wakeups:
+        global _hold_depth
+        if threading.current_thread() is threading.main_thread() and "batch_iopub_wakeups" in _applied:
+            _hold_depth += 1
+            self._held = True
+        else:
+            self._held = False
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        global _hold_depth, _held_thread
+        if not self._held:
+            return
+        _hold_depth -= 1
+        if _hold_depth == 0 and _held_thread is not None:
+            thread, _held_thread = _held_thread, None
+            if getattr(thread, "_events", None):
+                _wake(thread)
 
 
 def no_busy_for_widget_messages() -> bool:

@@ -27,6 +27,7 @@ import ipywidgets as W
 import numpy as np
 
 from .. import state as st
+from ..adapters.ipykernel import held_wakeups
 from ..mission import MissionMode, split_query
 from ..widgets.charts import pack_charts
 from ..widgets.guard import BrowserGuard
@@ -305,10 +306,13 @@ class Dashboard(W.VBox):
         # everything is computed first, then sent: the view with the shape-space panel (one
         # message), the charts (their widget's one message), then the texts
         charts = self._charts_data(summary) if self._show_charts else None
-        self._push_view(summary, rows)
-        if charts is not None:
-            self.charts_view.set_packed(*charts, projector=summary.state.projector)
-        self._push_readouts(summary, rows)
+        # one hand-over to the kernel's sending thread for all of them: the charts' message
+        # leaves with the view's, and the browser paints both in one frame
+        with held_wakeups():
+            self._push_view(summary, rows)
+            if charts is not None:
+                self.charts_view.set_packed(*charts, projector=summary.state.projector)
+            self._push_readouts(summary, rows)
 
     def show_error(self, text: str) -> None:
         """Show one plain sentence in the app's message area (e.g. from
