@@ -11,6 +11,9 @@ engine_batch.mjs``, JSON in and out) and compares:
 * every number behind them, the trajectory the view animates, the shape-space loop, grid and
   field, and every chart series: equal to ``RTOL = 1e-9`` relative;
 * the winding numbers of the shape-space region: the same integers;
+* the fluid layer (``Summary.flow_layer``): which hull and its sentence (or why no flow is
+  drawn), the same characters; its semi-axes and the body's velocity rows ``Ub, Vb, Omega`` the
+  view draws the flow from, equal to ``RTOL``;
 * the most efficient gait of every rail state: the same coefficients;
 * states the app rejects: the engine rejects them with the same message.
 
@@ -53,6 +56,7 @@ import pytest
 
 from saucer_edu import core
 from saucer_edu import state as st
+from saucer_edu.widgets.view import FLOW_FIELDS
 
 pytestmark = pytest.mark.slow  # Node.js in a subprocess; 2,000 states in both implementations
 
@@ -446,6 +450,22 @@ def compare(query: str, ref: dict, eng: dict, step: int) -> list[str]:
         for eq, q in zip(ec["series"], c.series, strict=False):
             m.check(f"chart {c.key} {q.name!r} x", eq["x"], sub(q.x, step), xs)
             m.check(f"chart {c.key} {q.name!r} y", eq["y"], sub(q.y, step), ys)
+    # the fluid layer (Summary.flow_layer): which hull, its text, the body's velocity
+    flow_hull, body_velocity = s.flow_layer
+    f = eng["flow"]
+    m.same("flow hull text", f["hull"].get("text"), flow_hull["text"])
+    m.same("flow hull keys", sorted(f["hull"]), sorted(flow_hull))
+    if "semi_axes" in flow_hull:
+        m.check("flow hull semi axes", f["hull"].get("semi_axes", []), flow_hull["semi_axes"])
+    if body_velocity is None:
+        m.same("flow rows", (f["fields"], f["Ub"], f["Vb"], f["Omega"]), ([], None, None, None))
+    else:
+        m.same("flow rows", f["fields"], list(FLOW_FIELDS))
+        Ub, Vb, Om = body_velocity
+        uv = max(float(np.max(np.abs(Ub))), float(np.max(np.abs(Vb))), uscale)
+        m.check("flow Ub", f["Ub"], sub(Ub, step), uv)
+        m.check("flow Vb", f["Vb"], sub(Vb, step), uv)
+        m.check("flow Omega", f["Omega"], sub(Om, step), w * abs(getattr(s.gait, "phi_hat", 1.0)))
     # the most efficient gait of rail states
     if "most_efficient" in eng:
         me = eng["most_efficient"]
@@ -524,3 +544,29 @@ def test_engine_rejects_what_the_app_rejects(node):
             failures.append(f"?{q[:80]}: engine {eng.get('error')!r} != app {ref['error']!r}")
     assert not failures, "\n".join(failures)
     assert rejected >= 0.9 * len(queries)
+
+
+def test_engine_flow_layer_every_hull_message(node):
+    """Every way a robot given by its masses can have or lack a hull (``core.flow.hull_of``):
+    the engine's fluid layer says the same, character for character, for each."""
+    base = "robot=physical&gait=smooth&M=1&m=0.5"
+    queries = [
+        f"{base}&mu1=0&mu2=1.2&J_fluid=0.1",  # a flat plate
+        f"{base}&mu1=0.3&mu2=0&J_fluid=0.1",
+        f"{base}&mu1=0.7&mu2=0.7&J_fluid=0",  # a circle of unknown radius
+        f"{base}&mu1=0.7&mu2=0.7&J_fluid=0.2",  # a circle that moves fluid when it turns
+        f"{base}&mu1=0.3&mu2=1.2&J_fluid=0",  # not a circle, yet J_fluid = 0
+        f"{base}&mu1=0.3&mu2=1.2&J_fluid=0.1",  # the ellipse of these added masses
+        "robot=physical&gait=tumbling&mu1=2&mu2=0.5&J_fluid=3",
+        "robot=ellipse&gait=zigzag&aspect=3.5&units=SI",
+        "preset=ex6-engineering",
+    ]
+    results = run_engine(node, [{"query": q, "full": True, "step": 1} for q in queries])
+    texts = set()
+    for q, eng in zip(queries, results, strict=True):
+        ref = reference(q)
+        assert "error" not in ref, (q, ref)
+        bad = compare(q, ref, eng, 1)
+        assert not bad, f"?{q}\n" + "\n".join(bad)
+        texts.add(re.sub(r"[\d.]+", "#", ref["summary"].flow_layer[0]["text"]))
+    assert len(texts) == 6, texts  # four reasons for no flow, two hulls: each branch was taken

@@ -3,6 +3,7 @@
 
 import { besselJs } from "./bessel.js";
 import { ENERGY_PARTS, energyBudget } from "./energy.js";
+import { flowLayer } from "./flow_layer.js";
 import { zigzag } from "./gaits.js";
 import { exactTrajectory, linspace, simulate, trajectoryMeanVelocity } from "./motion.js";
 import { mostEfficientCoefficients } from "./optimal.js";
@@ -49,6 +50,7 @@ export function evaluate(state) {
   const displacement = displacementPerPeriod(robot, gait, w);
   const si = state.units === "SI";
   const dlen = Math.hypot(displacement[0], displacement[1]);
+  const [flowHull, bodyVelocity] = flowLayer(robot, gait, traj); // fluid layer (issue 21)
   return {
     state,
     robot,
@@ -70,6 +72,8 @@ export function evaluate(state) {
     kinetic_energy_ratio: budget ? budget.kinetic_energy_ratio : Number.NaN,
     length_unit: si ? "m" : "",
     velocity_unit: si ? "m/s" : "",
+    flow_hull: flowHull,
+    body_velocity: bodyVelocity,
   };
 }
 
@@ -383,14 +387,21 @@ export function viewAxes(s) {
 }
 
 export const FIELDS = ["t", "X", "Y", "phi", "xi", "eta", "spin", "X0x", "X0y", "Vsx", "Vsy"];
+/** The fluid layer's rows after FIELDS (saucer_edu.widgets.view.FLOW_FIELDS). */
+export const FLOW_FIELDS = ["Ub", "Vb", "Omega"];
 const STRIP_KEYS = ["mean-speed", "mean-direction", "energy-ratio"];
 
 /** The traits the dashboard sets on the view for a summary (Dashboard._push_view). */
 export function viewTraits(s, rows) {
   const tr = s.trajectory;
   const n = tr.t.length;
-  const frames = new Float64Array(FIELDS.length * n);
   const src = [tr.t, tr.X, tr.Y, tr.phi, tr.xi, tr.eta, tr.spin, tr.X0, tr.Y0, tr.U_star, tr.V_star];
+  const fields = [...FIELDS];
+  if (s.body_velocity) {
+    src.push(...s.body_velocity);
+    fields.push(...FLOW_FIELDS);
+  }
+  const frames = new Float64Array(src.length * n);
   src.forEach((a, r) => {
     frames.set(a, r * n);
   });
@@ -398,7 +409,7 @@ export function viewTraits(s, rows) {
   const shape = shapeTraits(s);
   return {
     frames,
-    fields: [...FIELDS],
+    fields,
     n_samples: n,
     period: (2 * Math.PI) / s.state.values.omega,
     semi_axes: axes,
@@ -413,5 +424,6 @@ export function viewTraits(s, rows) {
     strip: rows.filter(([k]) => STRIP_KEYS.includes(k)).map(([, l, t, u]) => [l, `${t}${after(u)}`]),
     shape_frames: shape.shape_frames,
     shape_info: shape.shape_info,
+    flow_hull: s.flow_hull,
   };
 }

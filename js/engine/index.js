@@ -5,6 +5,7 @@
 export * from "./bessel.js";
 export * from "./energy.js";
 export * from "./evaluate.js";
+export * from "./flow_layer.js";
 export * from "./gaits.js";
 export * from "./kinematics.js";
 export * from "./motion.js";
@@ -14,4 +15,4 @@ export * from "./quadrature.js";
 export * from "./robot.js";
 export * from "./shape.js";
 export * from "./state.js";
-// the flow round the hull: ./flow.js (written separately)
+// the flow round the hull: ./flow.js (imported by the view)

@@ -137,6 +137,7 @@ export function start(root, search = "") {
     height: 440,
     shape_frames: new Float64Array(0),
     shape_info: {},
+    flow_hull: {}, // the fluid layer's hull (issue 21): set with each state, as the kernel does
   });
   // the charts own their data (ChartsView: traits data and spec, one message a change)
   const chartsModel = new LocalModel({ data: new Float64Array(0), spec: [], projector: false });

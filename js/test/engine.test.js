@@ -114,11 +114,16 @@ test("the most efficient gait has unit effort and the least energy ratio of its 
 });
 
 test("the view's traits and the charts are complete and finite", () => {
-  for (const q of ["", "preset=tumbling", "preset=ex3-smooth&units=SI"]) {
+  for (const q of ["", "preset=tumbling", "preset=ex3-smooth&units=SI", "robot=physical&mu1=0"]) {
     const s = E.evaluate(E.fromQuery(q));
     const rows = E.readouts(s);
     const v = E.viewTraits(s, rows);
-    assert.equal(v.frames.length, 11 * v.n_samples);
+    // the fluid layer's rows Ub, Vb, Omega follow when there is a hull (flow_hull.semi_axes)
+    const flow = q !== "robot=physical&mu1=0";
+    assert.deepEqual(v.fields, flow ? [...E.FIELDS, ...E.FLOW_FIELDS] : E.FIELDS);
+    assert.equal(Array.isArray(v.flow_hull.semi_axes), flow);
+    assert.ok(v.flow_hull.text.startsWith(flow ? "The flow is round " : "No flow is drawn: "));
+    assert.equal(v.frames.length, v.fields.length * v.n_samples);
     assert.ok(v.frames.every(Number.isFinite));
     const [data, spec] = E.packCharts(E.charts(s));
     assert.ok(spec.length >= 3);

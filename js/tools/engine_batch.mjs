@@ -2,7 +2,7 @@
 // for the whole batch; tests/test_engine.py compares the answers with saucer_edu.core).
 //
 //   input:  [{query: "gait=zigzag&psi=0.3", full: false, step: 25}, ...]
-//   output: [{error: "message"} | {readouts, numbers, arrays, ...}, ...]
+//   output: [{error: "message"} | {readouts, numbers, arrays, ..., flow}, ...]
 //
 // `step` subsamples every long array (every step-th value and the last); `full` sends them
 // whole. Integer arrays (the winding numbers) are sent whole as a compact string.
@@ -95,6 +95,13 @@ function one(item) {
       winding: shape.region ? Array.from(shape.region.winding).join(",") : "",
     },
     charts,
+    flow: {
+      hull: s.flow_hull,
+      fields: view.fields.slice(E.FIELDS.length),
+      Ub: s.body_velocity ? sub(s.body_velocity[0], step) : null,
+      Vb: s.body_velocity ? sub(s.body_velocity[1], step) : null,
+      Omega: s.body_velocity ? sub(s.body_velocity[2], step) : null,
+    },
   };
   if (item.most_efficient) {
     try {

@@ -340,3 +340,125 @@ def test_csv_export_is_the_apps_file(open_static, tmp_path):
     scale = np.max(np.abs(want), axis=0)
     assert np.all(np.abs(got - want) <= 1e-9 * scale), np.max(np.abs(got - want) / scale, axis=0)
     assert pg.errors == []
+
+
+# ---- the fluid layer (issue 21): the view's own toggle, the engine's hull and body velocity ----
+FLOW = "(on) => document.querySelector('.saucer-view').dataset.flow === on"
+SEGMENTS = "() => Number(document.querySelector('.saucer-view').dataset.flowSegments || 0)"
+#: how many canvas pixels differ from those remembered by REMEMBER (tests/browser/test_flow_layer.py)
+CHANGED = """() => { const c = document.querySelector('canvas.saucer-canvas');
+  const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+  const ref = window.__refPixels; let changed = 0;
+  for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - ref[i]) + Math.abs(d[i + 1] - ref[i + 1])
+      + Math.abs(d[i + 2] - ref[i + 2]) > 30) changed++;
+  return {changed, total: d.length / 4}; }"""
+REMEMBER = """() => { const c = document.querySelector('canvas.saucer-canvas');
+  window.__refPixels = c.getContext('2d').getImageData(0, 0, c.width, c.height).data; }"""
+DRAWS = "() => Number(document.querySelector('.saucer-view').dataset.draws)"
+
+
+def _drawn_after(pg, d0: int) -> None:
+    pg.wait_for_function("(d) => Number(document.querySelector('.saucer-view').dataset.draws) > d", arg=d0)
+    pg.wait_for_function(
+        """() => { const v = document.querySelector('.saucer-view'); return v.dataset.animating === 'false'
+        && (v.dataset.drawnVersion || '0') === (v.dataset.dataVersion || '0'); }"""
+    )
+
+
+def test_fluid_layer_as_in_the_voila_app(open_static, output_dir):
+    """The view's toggle ``saucer-flow-toggle`` (off by default): streamlines round the hull the
+    core names, the canvas description says what the fluid does, the key w turns it off, and
+    playing with it on asks nothing of any server."""
+    q = "preset=ex6-engineering"
+    s = st.AppState.from_query(q)
+    hull_text = st.evaluate(s).flow_layer[0]["text"]
+    pg = open_static(q)
+    wait_shown(pg, s)
+    toggle = pg.locator(".saucer-flow-toggle")
+    assert toggle.evaluate("(b) => b.tagName") == "BUTTON" and "Fluid" in toggle.inner_text()
+    assert toggle.get_attribute("aria-pressed") == "false"
+    assert pg.get_attribute(".saucer-view", "data-flow") == "off"
+    assert "Fluid layer" not in pg.get_attribute(".saucer-canvas", "aria-label")
+    pg.evaluate(REMEMBER)
+    d0 = pg.evaluate(DRAWS)
+    toggle.focus()
+    pg.keyboard.press("Enter")  # by keyboard, as a student would
+    pg.wait_for_function(FLOW, arg="on")
+    _drawn_after(pg, d0)
+    assert toggle.get_attribute("aria-pressed") == "true"
+    assert pg.get_attribute(".saucer-view", "data-flow-available") == "true"
+    px = pg.evaluate(CHANGED)
+    assert px["changed"] > 0.03 * px["total"], px  # streamlines and tracers drawn
+    assert pg.evaluate(SEGMENTS) > 100
+    pg.locator(".saucer-view").screenshot(path=str(output_dir / "static_flow_lab.png"))
+    assert hull_text in pg.inner_text(".saucer-flow-note")  # which hull: the core's sentence
+    label = pg.get_attribute(".saucer-canvas", "aria-label")
+    assert "Fluid layer on. Streamlines seen from the lab" in label
+    assert "Dots are fluid particles carried by the flow" in label
+    assert hull_text in label
+    # seen from the body: another picture
+    d0 = pg.evaluate(DRAWS)
+    pg.select_option(".saucer-flow-frame", "body")
+    pg.wait_for_function("() => document.querySelector('.saucer-view').dataset.flowFrame === 'body'")
+    _drawn_after(pg, d0)
+    assert "Streamlines seen from the body" in pg.get_attribute(".saucer-canvas", "aria-label")
+    # playing with the fluid on: the tracers move, nothing is requested
+    n_requests = len(pg.requests)
+    pg.click(".saucer-play")
+    d0 = pg.evaluate(DRAWS)
+    pg.wait_for_function(
+        "(d) => Number(document.querySelector('.saucer-view').dataset.draws) >= d", arg=d0 + 60
+    )
+    pg.click(".saucer-play")
+    assert pg.evaluate("() => document.querySelector('.saucer-view').saucerTracers().steps") > 0
+    assert pg.requests[n_requests:] == [] and pg.outside == []
+    # the canvas key w turns the layer off, and on again
+    pg.focus(".saucer-canvas")
+    pg.keyboard.press("w")
+    pg.wait_for_function(FLOW, arg="off")
+    assert toggle.get_attribute("aria-pressed") == "false"
+    pg.keyboard.press("w")
+    pg.wait_for_function(FLOW, arg="on")
+    assert pg.errors == []
+    # axe-core with the layer on (axe's own reads of the style sheet are refused on file://)
+    pg.add_script_tag(content=AXE_JS.read_text(encoding="utf8"))
+    found = pg.evaluate(
+        """async (tags) => (await axe.run(document, {runOnly: {type: 'tag', values: tags},
+        resultTypes: ['violations']})).violations.map((v) => v.id)""",
+        WCAG,
+    )
+    assert found == [], found
+
+
+def test_fluid_layer_says_why_there_is_no_flow(open_static):
+    """A robot given by masses that no ellipse has: the core's message, no streamlines; a
+    robot by masses with an ellipse: the flow round that ellipse."""
+    q = "robot=physical&mu1=0.7&mu2=0.7&J_fluid=0.2"
+    s = st.AppState.from_query(q)
+    why = st.evaluate(s).flow_layer[0]["text"]
+    assert why.startswith("No flow is drawn: ")
+    pg = open_static(q)
+    wait_shown(pg, s)
+    pg.click(".saucer-flow-toggle")
+    pg.wait_for_function(FLOW, arg="on")
+    assert pg.get_attribute(".saucer-view", "data-flow-available") == "false"
+    pg.wait_for_function(
+        "(t) => document.querySelector('.saucer-flow-note').textContent.includes(t)", arg=why
+    )
+    assert pg.evaluate(SEGMENTS) == 0
+    # the app keeps working: masses that an ellipse has
+    q2 = "robot=physical"
+    s2 = st.AppState.from_query(q2)
+    pg.click(".saucer-robot button[data-value=lambdas]")
+    pg.click(".saucer-robot button[data-value=physical]")
+    pg.locator(".saucer-J_fluid-text input").fill("0.1")
+    pg.locator(".saucer-J_fluid-text input").press("Enter")
+    pg.locator(".saucer-mu1-text input").fill("0.3")
+    pg.locator(".saucer-mu1-text input").press("Enter")
+    pg.locator(".saucer-mu2-text input").fill("1.2")
+    pg.locator(".saucer-mu2-text input").press("Enter")
+    wait_shown(pg, s2)
+    pg.wait_for_function("() => document.querySelector('.saucer-view').dataset.flowAvailable === 'true'")
+    assert st.evaluate(s2).flow_layer[0]["text"] in pg.inner_text(".saucer-flow-note")
+    pg.wait_for_function(f"() => ({SEGMENTS})() > 100")
+    assert pg.errors == []
