@@ -17,6 +17,7 @@ const CSS = [
   join(STATIC, "view.css"),
   join(STATIC, "slider.css"),
   join(STATIC, "charts.css"),
+  join(STATIC, "mission.css"),
   join(ROOT, "js", "static", "static.css"),
 ];
 

@@ -7,8 +7,10 @@
 import robotSvg from "../../src/saucer_edu/static/robot.svg";
 import chartsWidget from "../charts/widget.js";
 import * as E from "../engine/index.js";
+import { splitQuery } from "../engine/missions.js";
 import sliderWidget from "../slider/widget.js";
 import viewWidget from "../view/widget.js";
+import { missionMode } from "./mission.js";
 import { LocalModel, makeHost } from "./model.js";
 
 /** The robot's drawing in words (the Voila app's "What the picture shows"). */
@@ -505,6 +507,8 @@ export function start(root, search = "") {
     exportsBox,
   );
   const centre = h("div", { class: "saucer-centre" }, viewHost, message);
+  // mission mode (saucer_edu.mission): its toggle under the app, its screens once opened
+  const mission = missionMode(() => state);
   const app = h(
     "main",
     { class: "saucer-app saucer-static" },
@@ -521,6 +525,7 @@ export function start(root, search = "") {
       h("div", { class: "saucer-drawing-box" }, drawingToggle, drawing),
     ),
     h("div", { class: "saucer-body" }, left, centre, right),
+    mission.el,
     h("div", { class: "saucer-plots-box" }, plotsToggle, plotsHost),
     h("footer", {
       class: "saucer-static-note",
@@ -532,7 +537,8 @@ export function start(root, search = "") {
   selectTab(0);
 
   // start: the link's state, else the default ("Link not applied: " for a bad link)
-  const q = search.startsWith("?") ? search.slice(1) : search;
+  const [q, missionText] = splitQuery(search.startsWith("?") ? search.slice(1) : search);
+  if (missionText !== null) mission.applyLink(missionText); // a challenge: opens mission mode
   let linkError = "";
   if (q) {
     try {
@@ -559,6 +565,7 @@ export function start(root, search = "") {
     },
     viewModel,
     chartsModel,
+    mission,
   };
 }
 

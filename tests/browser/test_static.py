@@ -462,3 +462,162 @@ def test_fluid_layer_says_why_there_is_no_flow(open_static):
     assert st.evaluate(s2).flow_layer[0]["text"] in pg.inner_text(".saucer-flow-note")
     pg.wait_for_function(f"() => ({SEGMENTS})() > 100")
     assert pg.errors == []
+
+
+# ---- mission mode (issue 25): the Voila app's panel with js/engine/missions.js behind it --------
+MISSION_VIEW_DONE = """(n) => { const v = document.querySelector('.saucer-mission-view');
+  return !!v && Number(v.dataset.pathSamples) > 0 && Number(v.dataset.planSamples) >= n
+    && v.dataset.drawnVersion === v.dataset.dataVersion && Number(v.dataset.draws) > 0; }"""
+
+
+def _type(pg, cls: str, text: str) -> None:
+    box = pg.locator(f".{cls} input")
+    box.focus()
+    box.press("Control+A")
+    pg.keyboard.type(text)
+    box.press("Enter")
+
+
+def _press(pg, selector: str, key: str = "Enter") -> None:
+    pg.focus(selector)
+    pg.keyboard.press(key)
+
+
+def _axe(pg) -> list:
+    if not pg.evaluate("() => typeof axe !== 'undefined'"):
+        pg.add_script_tag(content=AXE_JS.read_text(encoding="utf8"))
+    return pg.evaluate(
+        """async (tags) => (await axe.run(document, {runOnly: {type: 'tag', values: tags},
+        resultTypes: ['violations']})).violations.map((v) => ({id: v.id,
+          nodes: v.nodes.slice(0, 3).map((n) => n.target.join(' '))}))""",
+        WCAG,
+    )
+
+
+def test_mission_mode_by_keyboard_with_the_cores_verdicts(open_static):
+    from saucer_edu.core import missions as ms
+
+    pg = open_static()
+    wait_shown(pg, st.AppState())
+    assert pg.locator("button.saucer-mission").count() == 1
+    _press(pg, "button.saucer-mission", "Space")
+    pg.wait_for_selector(".saucer-mission-select")
+    for lvl in ms.LEVELS:  # the select screen says every level's goal
+        assert lvl.goal in pg.inner_text(".saucer-mission-select")
+    _press(pg, "button.saucer-mission-level-2")
+    pg.wait_for_selector(".saucer-mission-goal h2:has-text('Level 2')")
+    _type(pg, "saucer-mission-zeta", "0.54")
+    _type(pg, "saucer-mission-periods", "5")
+    _type(pg, "saucer-mission-turn", "90")
+    _press(pg, "button.saucer-mission-add")
+    pg.wait_for_selector(".saucer-mission-legs li")
+    assert "turn +90.0°, then 5 periods at ζ̂ = 0.54 m" in pg.inner_text(".saucer-mission-legs")
+    # the planner first: its route is shown, the lesson is not (the student's own route has not passed)
+    _press(pg, "button.saucer-mission-plan")
+    pg.wait_for_selector(".saucer-mission-result[data-passed='true']")
+    assert "Planner's route: passed." in pg.inner_text(".saucer-mission-score")
+    assert pg.locator(".saucer-mission-lesson").count() == 0
+    _press(pg, "button.saucer-mission-sail")
+    pg.wait_for_function("() => document.querySelectorAll('.saucer-mission-result').length === 2")
+    want = ms.sail(ms.level(2), [ms.MissionLeg(turn=90, periods=5, zeta_hat=0.54)])
+    assert want.passed
+    text = pg.inner_text(".saucer-mission-score")
+    mine = f"Your route: passed. Time {want.score.time:.1f} s, energy {want.score.energy / 1e3:.1f} kJ/m"
+    assert mine in text
+    for c in want.checks:
+        assert c.text in text
+    route = ms.planner_route(ms.level(2))
+    planned = ms.sail_route(ms.level(2), ms.planned_legs(route), route.controls, route.periods)
+    assert f"Planner's route: passed. Time {planned.score.time:.1f} s" in text
+    assert f"energy {planned.score.energy / 1e3:.1f} kJ/m" in text
+    assert ms.level(2).lesson in pg.inner_text(".saucer-mission-lesson")  # now, after its own route
+    pg.wait_for_function(MISSION_VIEW_DONE, arg=2)
+    pg.wait_for_function(
+        "() => (document.querySelector('.saucer-mission-live')?.textContent || '').startsWith('Passed.')"
+    )
+    label = pg.get_attribute(".saucer-mission-canvas", "aria-label")
+    assert "buoy 1 at" in label and "Your route takes 38 s" in label
+    _press(pg, ".saucer-mission-canvas", "End")
+    pg.wait_for_function("() => document.querySelector('.saucer-mission-view').dataset.progress === '1'")
+    # the share link is the Voila app's
+    assert pg.get_attribute("a.saucer-mission-share", "href") == "?mission=2/t90,n5,z0.54"
+    _press(pg, "button.saucer-mission-remove")
+    pg.wait_for_selector(".saucer-mission-empty")
+    # bad input: the core's message, the panel keeps working
+    _type(pg, "saucer-mission-zeta", "0.9")
+    _press(pg, "button.saucer-mission-add")
+    pg.wait_for_selector(".saucer-mission-message [role=alert]:has-text('outside the hull')")
+    assert pg.outside == [] and pg.errors == [], (pg.outside, pg.errors)
+    assert {u.split("?")[0].rsplit("/", 1)[1] for u in pg.requests} == set(FILES)
+
+
+def test_a_mission_link_made_by_the_voila_app_opens_the_same(open_static):
+    from urllib.parse import urlencode
+
+    from saucer_edu.core import missions as ms
+    from saucer_edu.mission import split_query
+
+    legs = ms.planned_legs(ms.planner_route(ms.level(4)))
+    for text in (ms.to_link(4, legs), ms.to_link(5, [ms.MissionLeg(periods=9, zeta_hat=0.4)], (1.5, -1.2))):
+        query = "preset=ex3-smooth&" + urlencode({"mission": text}, safe="/,")
+        _, mission = split_query(query)  # what the Voila app reads of it
+        link = ms.parse_link(mission)
+        v = ms.sail(link.level, link.legs)
+        pg = open_static(query)
+        wait_shown(pg, st.preset_state("ex3-smooth"))  # the rest of the link: the app's state
+        pg.wait_for_selector(f".saucer-mission-goal h2:has-text('Level {link.level.number}')")
+        pg.wait_for_selector(f".saucer-mission-result[data-passed='{str(v.passed).lower()}']")
+        assert len(pg.query_selector_all(".saucer-mission-legs li")) == len(link.legs)
+        text_shown = pg.inner_text(".saucer-mission-score")
+        assert f"Time {v.score.time:.1f} s, energy {v.score.energy / 1e3:.1f} kJ/m" in text_shown
+        for c in v.checks:
+            assert c.text in text_shown
+        pg.wait_for_function(MISSION_VIEW_DONE, arg=0)
+        assert pg.get_attribute("a.saucer-mission-share", "href") == "?mission=" + text
+        assert pg.errors == [] and pg.outside == []
+        pg.context.close()
+
+
+@pytest.mark.parametrize("text", ["9", "1/n5,znan", "1,x0.2,y0", "2/t90,n5,z0.5,q1", "3/n400,z0.5"])
+def test_a_forged_mission_link_gives_a_visible_message(open_static, text):
+    from saucer_edu.core import missions as ms
+
+    with pytest.raises(ValueError) as e:
+        ms.parse_link(text)
+    pg = open_static("mission=" + text.replace("/", "%2F"))
+    wait_shown(pg, st.AppState())  # the app itself is drawn and working
+    want = f"⚠ Mission link not applied: {e.value}"
+    pg.wait_for_function(
+        "(t) => (document.querySelector('.saucer-mission-message')?.textContent || '') === t", arg=want
+    )
+    assert pg.is_visible(".saucer-mission-message")
+    pg.click("button.saucer-mission-level-1")  # and the panel keeps working
+    pg.wait_for_selector(".saucer-mission-goal h2:has-text('Level 1')")
+    assert pg.errors == []
+
+
+def test_mission_mode_on_a_phone_and_axe(open_static, output_dir):
+    pg = open_static(
+        "mission=3/n12,z0.54",
+        viewport={"width": 390, "height": 844},
+        has_touch=True,
+        is_mobile=True,
+        device_scale_factor=2,
+    )
+    pg.wait_for_selector(".saucer-mission-result")
+    pg.wait_for_function(MISSION_VIEW_DONE, arg=0)
+    sw = pg.evaluate("() => [document.documentElement.scrollWidth, window.innerWidth]")
+    assert sw[0] <= sw[1] + 1, f"sideways scrolling on a phone: {sw}"
+    box = pg.locator(".saucer-mission-canvas").bounding_box()
+    assert box["x"] >= 0 and box["x"] + box["width"] <= 391
+    for cls in ("saucer-mission-add", "saucer-mission-sail", "saucer-mission-plan"):
+        b = pg.locator(f"button.{cls}").bounding_box()
+        assert b["x"] + b["width"] <= 391 and b["height"] >= 24, (cls, b)
+    pg.screenshot(path=str(output_dir / "static_mission_phone.png"), full_page=True)
+    assert pg.errors == []
+    assert _axe(pg) == []
+    pg.click("button.saucer-mission-plan")
+    pg.wait_for_function(MISSION_VIEW_DONE, arg=2)
+    pg.click("button.saucer-mission-levels")
+    pg.wait_for_selector(".saucer-mission-select")
+    assert _axe(pg) == [], "the level select on a phone"
