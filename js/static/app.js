@@ -10,7 +10,7 @@ import * as E from "../engine/index.js";
 import { splitQuery } from "../engine/missions.js";
 import sliderWidget from "../slider/widget.js";
 import viewWidget from "../view/widget.js";
-import { missionMode } from "./mission.js";
+import { missionMode, missionQuery } from "./mission.js";
 import { LocalModel, makeHost } from "./model.js";
 
 /** The robot's drawing in words (the Voila app's "What the picture shows"). */
@@ -472,9 +472,12 @@ export function start(root, search = "") {
   }
 
   let urlTimer = 0;
+  let missionLink = null; // the ?mission= value of the link the page was opened with
   function writeUrl() {
     urlTimer = 0;
-    const q = `?${E.toQuery(state)}`;
+    // a challenge the page was opened with stays in the address (as in the Voila app, whose
+    // address does not change): a reload opens it again
+    const q = `?${E.toQuery(state)}${missionLink ? `&${missionQuery(missionLink)}` : ""}`;
     try {
       if (window.location.search !== q) history.replaceState(null, "", q);
     } catch (_e) {
@@ -539,6 +542,7 @@ export function start(root, search = "") {
   // start: the link's state, else the default ("Link not applied: " for a bad link)
   const [q, missionText] = splitQuery(search.startsWith("?") ? search.slice(1) : search);
   if (missionText !== null) mission.applyLink(missionText); // a challenge: opens mission mode
+  missionLink = missionText;
   let linkError = "";
   if (q) {
     try {

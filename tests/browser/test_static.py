@@ -574,6 +574,11 @@ def test_a_mission_link_made_by_the_voila_app_opens_the_same(open_static):
             assert c.text in text_shown
         pg.wait_for_function(MISSION_VIEW_DONE, arg=0)
         assert pg.get_attribute("a.saucer-mission-share", "href") == "?mission=" + text
+        # the address keeps the challenge: a reload opens it again
+        want_url = f"?{st.preset_state('ex3-smooth').to_query()}&" + urlencode({"mission": text}, safe="/,")
+        pg.wait_for_function("(q) => document.querySelector('.saucer-app').dataset.url === q", arg=want_url)
+        pg.reload()
+        pg.wait_for_selector(f".saucer-mission-result[data-passed='{str(v.passed).lower()}']")
         assert pg.errors == [] and pg.outside == []
         pg.context.close()
 
