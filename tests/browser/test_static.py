@@ -626,3 +626,24 @@ def test_mission_mode_on_a_phone_and_axe(open_static, output_dir):
     pg.click("button.saucer-mission-levels")
     pg.wait_for_selector(".saucer-mission-select")
     assert _axe(pg) == [], "the level select on a phone"
+
+
+def test_a_leg_may_use_the_apps_own_smooth_start(open_static):
+    """The gait list offers the app's current gait: a smooth start becomes a leg with its φ̂ and
+    k; a zigzag gets the Voila app's message (it does not start from rest)."""
+    pg = open_static("gait=smooth&phi_hat=0.9&k=5")
+    wait_shown(pg, st.AppState.from_query("gait=smooth&phi_hat=0.9&k=5"))
+    pg.click("button.saucer-mission")
+    pg.click("button.saucer-mission-level-1")
+    pg.wait_for_selector(".saucer-mission-goal h2:has-text('Level 1')")
+    pg.select_option(".saucer-mission-gait select", label="the app's current gait (a smooth start)")
+    _type(pg, "saucer-mission-zeta", "0.4")
+    pg.click("button.saucer-mission-add")
+    pg.wait_for_selector(".saucer-mission-legs li")
+    assert "5 periods at ζ̂ = 0.4 m (φ̂ = 0.9 rad, k = 5)" in pg.inner_text(".saucer-mission-legs")
+    pg.click(".saucer-gait button[data-value=zigzag]")
+    wait_shown(pg, st.AppState.from_query("gait=zigzag&phi_hat=0.9&k=5"))
+    pg.click("button.saucer-mission-add")
+    pg.wait_for_selector(".saucer-mission-message [role=alert]:has-text(\"the app's gait is 'zigzag'\")")
+    assert len(pg.query_selector_all(".saucer-mission-legs li")) == 1
+    assert pg.errors == []
