@@ -15,4 +15,4 @@ export * from "./quadrature.js";
 export * from "./robot.js";
 export * from "./shape.js";
 export * from "./state.js";
-// the flow round the hull: ./flow.js (imported by the view)
+// the flow round the hull: ./flow.js (written separately)
