@@ -145,6 +145,12 @@ def routes(rng: random.Random) -> list[dict]:
                 ]
             out.append(item)
     # routes that pass: the planner's legs as a student's, and the worked answers
+    for number in range(1, 6):
+        planned = ms.planned_legs(ms.planner_route(ms.level(number)))
+        fields = ("turn", "periods", "zeta_hat", "phi_hat", "k")
+        out.append(
+            {"kind": "sail", "level": number, "legs": [{f: getattr(x, f) for f in fields} for x in planned]}
+        )
     out += [
         {"kind": "sail", "level": 2, "legs": [{"turn": 90.0, "periods": 5, "zeta_hat": 0.5}]},
         {"kind": "sail", "level": 1, "legs": [{"periods": 5, "zeta_hat": 0.5}]},
@@ -338,7 +344,7 @@ def test_sailed_routes_equal_the_core(node):
         if e["link"] != ref["link"]:
             failures.append(f"{where} link: engine {e['link']!r} != core {ref['link']!r}")
     assert not failures, f"{len(failures)} differences:\n" + "\n".join(failures[:20])
-    assert sailed >= 0.8 * len(items) and passed >= 2, (sailed, passed)
+    assert sailed >= 0.8 * len(items) and passed >= 7, (sailed, passed)  # the planner's legs pass
 
 
 def test_the_planner_equals_the_core(node):
