@@ -100,6 +100,12 @@ class LectureWidget(W.VBox):
         ``draw(result, fig)``: draws ``result`` on a new matplotlib figure.
     readout : callable
         ``readout(result) -> str``: plain text, one or two lines.
+    figsize : (float, float)
+        Size of the matplotlib figure [inch].
+    key : str, optional
+        The widget's name in :data:`BY_NAME` (``"bessel"``, ...): the snapshot carries it, with
+        the sliders, so that the course site can run the same widget on the browser engine
+        (``js/engine/lectures.js``, ``js/lecture/``).
     """
 
     def __init__(
@@ -110,8 +116,10 @@ class LectureWidget(W.VBox):
         draw: Callable[[dict, Figure], None],
         readout: Callable[[dict], str],
         figsize: tuple[float, float] = (6.4, 3.6),
+        key: str | None = None,
     ) -> None:
         self._compute, self._draw, self._readout, self._figsize = compute, draw, readout, figsize
+        self.key, self._title, self._spec = key, title, list(sliders)
         self.message = W.HTML(value="")
         self.message.add_class("saucer-lw-message")
         # every model of this widget is guarded: the browser may only move a slider, to a JSON
@@ -220,16 +228,37 @@ class LectureWidget(W.VBox):
     def snapshot_html(self) -> str:
         """The widget's current state as static HTML: title, slider values, picture, readout.
 
-        Offered beside the live widget view, so that a page without a kernel (the course
-        site, a notebook viewer) still shows what the widget starts with.
+        Offered beside the live widget view, so that a page without a kernel (a notebook
+        viewer) still shows what the widget starts with. The outer element carries the widget's
+        name and sliders (``data-saucer-lecture``, JSON): on the course site a script replaces
+        the snapshot by the same widget computed in the browser (``js/lecture/site.js``).
         """
         import base64
+        import json
 
         values = ", ".join(f"{html.escape(w.description)} = {w.value:g}" for w in self.sliders.values())
         img = base64.b64encode(self.image.value).decode("ascii")
+        spec = {
+            "key": self.key,
+            "title": self._title,
+            "sliders": [
+                {"name": s.name, "label": s.label, "min": s.min, "max": s.max, "step": s.step}
+                | {"value": float(self.sliders[s.name].value)}
+                for s in self._spec
+            ],
+        }
+        note = (
+            "(static snapshot: run the notebook to move the sliders)"
+            if self.key in BROWSER_ENGINE
+            else "(static snapshot: run the notebook to move the sliders; this widget needs the "
+            "Python core, the browser engine of the course site does not compute it)"
+        )
+        data = html.escape(json.dumps(spec, ensure_ascii=False), quote=True)
         return (
-            f"<div class='saucer-lecture-widget-static'>{self.children[0].value}"
-            f"<div><i>{values}</i> (static snapshot: run the notebook to move the sliders)</div>"
+            f"<div class='saucer-lecture-widget-static' data-saucer-lecture=\"{data}\">"
+            f"{self.children[0].value}"
+            f"<div class='saucer-lw-snapshot-note'><i>{values}</i> "
+            f"{note}</div>"
             f"<img src='data:image/png;base64,{img}' alt='{html.escape(self.readout)}' "
             f"style='max-width:100%;height:auto'><div>{self.text.value}</div></div>"
         )
@@ -243,6 +272,14 @@ class LectureWidget(W.VBox):
     def readout(self) -> str:
         """The readout as plain text (what the student reads under the picture)."""
         return self._readout(self.result)
+
+
+#: The widgets the browser engine also computes (``js/engine/lectures.js``, tested equal to the
+#: ``compute_*`` functions here by tests/test_engine_lectures.py): on the course site they run in
+#: the page. The drag widget is not among them: its integration with drag is the core's.
+BROWSER_ENGINE = frozenset(
+    {"flow", "added_mass", "tumbling", "rail", "bessel", "epsilon", "engineering", "smooth_start_k"}
+)
 
 
 # ---------------------------------------------------------------------------------------
@@ -470,6 +507,7 @@ def flow(U: float = 1.0, V: float = 0.0, Omega: float = 0.0, aspect: float = 2.0
         draw,
         readout,
         figsize=(10.0, 4.0),
+        key="flow",
     )
 
 
@@ -533,6 +571,7 @@ def added_mass(mu1: float = 0.5, mu2: float = 2.0) -> LectureWidget:
         draw,
         readout,
         figsize=(7.0, 3.8),
+        key="added_mass",
     )
 
 
@@ -565,6 +604,7 @@ def tumbling(xi0: float = 0.4, eta0: float = -0.25) -> LectureWidget:
         compute_tumbling,
         draw,
         readout,
+        key="tumbling",
     )
 
 
@@ -608,6 +648,7 @@ def rail(psi_deg: float = 30.0) -> LectureWidget:
         draw,
         readout,
         figsize=(4.6, 4.0),
+        key="rail",
     )
 
 
@@ -660,6 +701,7 @@ def bessel(phi_hat: float = 1.0) -> LectureWidget:
         compute_bessel,
         draw,
         readout,
+        key="bessel",
     )
 
 
@@ -690,6 +732,7 @@ def epsilon(log10_eps: float = -1.0) -> LectureWidget:
         compute_epsilon,
         draw,
         readout,
+        key="epsilon",
     )
 
 
@@ -731,6 +774,7 @@ def engineering(frequency_hz: float = 1.0, amplitude_cm: float = 10.0) -> Lectur
         draw,
         readout,
         figsize=(5.2, 3.6),
+        key="engineering",
     )
 
 
@@ -763,6 +807,7 @@ def smooth_start_k(k: float = 3) -> LectureWidget:
         draw,
         readout,
         figsize=(5.2, 3.4),
+        key="smooth_start_k",
     )
 
 
@@ -796,8 +841,22 @@ def drag(c_xi: float = 0.0, c_eta: float = 0.0) -> LectureWidget:
         compute_drag,
         draw,
         readout,
+        key="drag",
     )
 
+
+#: Every lecture widget, by name (the ``key`` its snapshot carries).
+BY_NAME: Mapping[str, Callable[..., LectureWidget]] = {
+    "flow": flow,
+    "added_mass": added_mass,
+    "tumbling": tumbling,
+    "rail": rail,
+    "bessel": bessel,
+    "epsilon": epsilon,
+    "engineering": engineering,
+    "smooth_start_k": smooth_start_k,
+    "drag": drag,
+}
 
 #: The widget of each lecture notebook, by notebook number.
 BY_LECTURE: Mapping[int, Callable[..., LectureWidget]] = {
