@@ -86,6 +86,20 @@ class Slider:
     value: float
 
 
+def out_of_range(slider: Slider, x: float) -> str | None:
+    """The message for a value ``x`` the slider refuses (not finite or out of its range), or
+    ``None`` for a value it takes (the browser edition, ``js/lecture/site.js``, writes the same)."""
+    if math.isfinite(x) and slider.min <= x <= slider.max:
+        return None
+    return f"{slider.label} must be between {slider.min:g} and {slider.max:g}; got {x!r}"
+
+
+def _snap(x: float, scale: float) -> float:
+    """``x``, or 0.0 where it is round-off (at most 1e-12 of ``scale``): a readout then prints
+    ``+0.00000``, not a sign or digits of the round-off (``-0.00000``, ``-2.3e-14``)."""
+    return 0.0 if abs(x) <= 1e-12 * scale else float(x)
+
+
 class LectureWidget(W.VBox):
     """Sliders, a picture and a readout, wired to one ``compute`` function.
 
@@ -203,10 +217,10 @@ class LectureWidget(W.VBox):
         from the browser is untrusted); a refused value puts the sliders back.
         """
         values = self.values()
-        for k, x in values.items():
-            w = self.sliders[k]
-            if not (math.isfinite(x) and w.min <= x <= w.max):
-                self._reject(f"{w.description} must be between {w.min:g} and {w.max:g}; got {x!r}")
+        for s in self._spec:
+            refused = out_of_range(s, values[s.name])
+            if refused:
+                self._reject(refused)
                 self._restore()
                 return
         try:
@@ -478,7 +492,8 @@ def flow(U: float = 1.0, V: float = 0.0, Omega: float = 0.0, aspect: float = 2.0
 
     def readout(res):
         r, f = res["robot"], res["flow"]
-        imp = res["impulse"]
+        big = math.hypot(*res["impulse"])
+        imp = (_snap(res["impulse"][0], big), _snap(res["impulse"][1], big))
         speed = math.hypot(f.U, f.V)
         lines = [
             f"fluid kinetic energy T = {res['energy'] + 0.0:.4g} J/m (from the flow on the hull); "
@@ -635,7 +650,9 @@ def rail(psi_deg: float = 30.0) -> LectureWidget:
         ax.legend(fontsize=8, loc="lower left")
 
     def readout(res):
-        V, Vs = res["V"], res["V_sim"]
+        scale = math.hypot(*res["V"])
+        V = [_snap(x, scale) for x in res["V"]]
+        Vs = [_snap(x, scale) for x in res["V_sim"]]
         return (
             f"ψ = {math.degrees(res['gait'].psi):.0f}°: V̄* = ({V[0]:+.5f}, {V[1]:+.5f}), heading "
             f"{math.degrees(math.atan2(V[1], V[0])):.1f}°; simulated ({Vs[0]:+.5f}, {Vs[1]:+.5f})"
@@ -794,9 +811,10 @@ def smooth_start_k(k: float = 3) -> LectureWidget:
         # the simulation agrees with the corrected form to ~1e-16; 1e-12 separates right from wrong
         miss = res["printed"] - res["simulated"]
         ok = abs(miss) <= 1e-12
+        off = "off by less than 1e-12" if ok else f"off by {miss:+.1e}"
         return (
             f"k = {res['k']}: simulated {res['simulated']:+.6f}, corrected {res['corrected']:+.6f}, "
-            f"printed {res['printed']:+.6f} (off by {miss:+.1e}) — the print is "
+            f"printed {res['printed']:+.6f} ({off}) — the print is "
             f"{'right' if ok else 'wrong'} for this k"
         )
 
