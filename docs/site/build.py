@@ -3,7 +3,8 @@
     python docs/site/build.py [OUTDIR]      # default build/site/html
 
 Stages ``docs/site/*.md``, ``docs/site/conf.py``, the lecture notebooks, ``docs/img`` and the
-static edition of the app (``app/``, built by ``js/build_static.mjs``) into ``build/site/src``
+static edition of the app (``app/``, built by ``js/build_static.mjs``) and the live lecture
+widgets (``_static/lecture-widgets.js``, built by ``js/build_lectures.mjs``) into ``build/site/src``
 and builds HTML there with MyST-NB executing the notebooks. Execution is cached in
 ``build/site/jupyter_cache-<hash of the library's code>`` by notebook content, so a rebuild
 after a text change to one lecture re-runs only that lecture, and a change to the library
@@ -53,6 +54,14 @@ def stage() -> Path:
 
     subprocess.run(
         [node, str(ROOT / "js" / "build_static.mjs"), "--outdir", str(src / "_app" / "app")],
+        check=True,
+        cwd=ROOT,
+        capture_output=True,
+    )
+    # the lecture widgets, live in the pages (js/build_lectures.mjs): every page loads the
+    # script, which replaces each widget's snapshot by the widget computed in the browser
+    subprocess.run(
+        [node, str(ROOT / "js" / "build_lectures.mjs"), "--outdir", str(src / "_lecture")],
         check=True,
         cwd=ROOT,
         capture_output=True,

@@ -24,10 +24,14 @@ copyright = "saucer_edu developers, BSD-3-Clause"
 extensions = ["myst_nb"]
 html_theme = "furo"
 html_title = "Flying/swimming saucers: the lectures"
-html_static_path = ["_mathjax"]  # staged by build.py: MathJax 3, no CDN
+html_static_path = ["_mathjax", "_lecture"]  # staged by build.py: MathJax 3 (no CDN), the live widgets
+# the lecture widgets computed in the page (js/lecture/site.js, bundled by js/build_lectures.mjs):
+# a classic script, so that the pages work from file:// too
+html_js_files = ["lecture-widgets.js"]
+html_css_files = ["lecture-widgets.css"]
 html_extra_path = ["_app"]  # staged by build.py: the static edition, as app/
 html_show_sourcelink = False
-exclude_patterns = ["_build", "**.ipynb_checkpoints", "jupyter_execute", "_mathjax", "_app"]
+exclude_patterns = ["_build", "**.ipynb_checkpoints", "jupyter_execute", "_mathjax", "_app", "_lecture"]
 myst_enable_extensions = ["dollarmath", "amsmath"]
 suppress_warnings = ["mystnb.unknown_mime_type"]
 # MathJax 3 pinned in package-lock.json (npm ci; build.py stages it), so that math renders
@@ -44,7 +48,9 @@ nb_kernel_rgx_aliases = {".*": "python3"}
 nb_output_stderr = "remove-warn"
 
 # --- widgets: a static site has no kernel. No widget JavaScript from a CDN; a widget shows the
-# static snapshot it also offers as HTML (the lecture widgets: picture and readout). ---
+# static snapshot it also offers as HTML (the lecture widgets: picture and readout), and
+# lecture-widgets.js replaces each lecture widget's snapshot by the same widget computed in the
+# browser (js/engine/lectures.js; all but the drag widget, whose snapshot says so). ---
 nb_ipywidgets_js: dict = {}
 nb_mime_priority_overrides = [
     ("html", "application/vnd.jupyter.widget-view+json", None),
