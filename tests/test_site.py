@@ -207,3 +207,175 @@ def test_readable_on_a_phone(site, browser, stem):
         assert wide_images == 0
     finally:
         ctx.close()
+
+
+# ---- the lecture widgets, live in the page ------------------------------------------------
+def _lecture_keys(stem: str) -> list[str]:
+    """The lecture widgets a notebook shows (``lecture_widgets.<name>()`` in its code cells)."""
+    nb = json.loads((ROOT / "notebooks" / f"{stem}.ipynb").read_text(encoding="utf-8"))
+    code = "\n".join("".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "code")
+    return re.findall(r"lecture_widgets\.(\w+)\(\)", code)
+
+
+def _python_readout(key: str, values: dict[str, float]) -> str:
+    from saucer_edu import lecture_widgets as lw
+
+    w = lw.BY_NAME[key]()
+    w.set(**values)
+    return w.readout
+
+
+def _live_values(widget) -> dict[str, float]:
+    return widget.evaluate(
+        "w => Object.fromEntries([...w.querySelectorAll('input[type=range]')].map("
+        "i => [i.className.replace('saucer-lw-', ''), Number(i.value)]))"
+    )
+
+
+def _page_error(m) -> bool:
+    """A console error of the page (not the browser's own look for /favicon.ico, which the
+    site does not have: over HTTP that is a 404 the page never asked for)."""
+    return m.type == "error" and not m.location.get("url", "").endswith("/favicon.ico")
+
+
+WIDGET_PAGES = [s for s in LECTURES if _lecture_keys(s)]
+UNIT = re.compile(r"\[[^\]]+\]|dimensionless")
+
+
+@pytest.mark.parametrize("stem", WIDGET_PAGES)
+def test_lecture_widgets_run_in_the_page(site, browser, stem):
+    """Each lecture widget the engine computes is live: its readout is the Python widget's, a
+    slider moved with the keyboard changes the readout to the Python widget's for the new value,
+    a refused value gets the kernel widget's message; the drag widget keeps its snapshot and
+    says that it needs the notebook. No console error, no request leaves the site."""
+    from saucer_edu import lecture_widgets as lw
+
+    ctx = browser.new_context(viewport={"width": 1200, "height": 900})
+    page = ctx.new_page()
+    errors: list[str] = []
+    page.on("console", lambda m: errors.append(m.text) if _page_error(m) else None)
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    outside: list[str] = []
+    page.on(
+        "request",
+        lambda r: outside.append(r.url) if not r.url.startswith((site, "data:")) else None,
+    )
+    try:
+        page.goto(site + f"{stem}.html", wait_until="load")
+        keys = _lecture_keys(stem)
+        live = [k for k in keys if k in lw.BROWSER_ENGINE]
+        page.wait_for_function(
+            "n => document.querySelectorAll('.saucer-lw-live').length === n", arg=len(live)
+        )
+        # a widget the engine does not compute keeps its snapshot, and says why
+        static = page.locator(".saucer-lecture-widget-static")
+        assert static.count() == len(keys) - len(live)
+        for i in range(static.count()):
+            assert "needs the Python core" in static.nth(i).inner_text()
+        for key in live:
+            w = page.locator(f"[data-saucer-live={key}]")
+            start = _live_values(w)
+            assert w.get_attribute("data-readout") == _python_readout(key, start), key
+            assert w.locator(".saucer-lw-readout").inner_text().replace("\n", " ") == _python_readout(
+                key, start
+            ).replace("\n", " ")
+            # every axis of the picture that shows numbers carries its unit
+            for xlabel, ylabel in json.loads(w.locator("canvas").get_attribute("data-axes")):
+                assert UNIT.search(ylabel), (key, ylabel)
+                assert xlabel == "" or UNIT.search(xlabel), (key, xlabel)
+            assert w.locator("canvas").get_attribute("aria-label").startswith("Picture:")
+            # move the first slider one step with the keyboard (as a student does)
+            rng = w.locator("input[type=range]").first
+            before = w.get_attribute("data-readout")
+            rng.focus()
+            at_max = rng.evaluate("i => Number(i.value) >= Number(i.max)")
+            rng.press("ArrowLeft" if at_max else "ArrowRight")
+            page.wait_for_function(
+                "([k, b]) => document.querySelector(`[data-saucer-live=${k}]`).dataset.readout !== b",
+                arg=[key, before],
+            )
+            moved = _live_values(w)
+            assert moved != start
+            assert w.get_attribute("data-readout") == _python_readout(key, moved), (key, moved)
+            # a value out of range, typed into the number box: the kernel widget's message, the
+            # widget keeps its state
+            s = lw.BY_NAME[key]()._spec[0]
+            bad = float(s.max + 10 * s.step)
+            box = w.locator(f".saucer-lw-{s.name}-value")
+            box.fill(repr(bad))
+            box.press("Enter")
+            msg = w.locator(".saucer-lw-message")
+            expected = lw.out_of_range(s, bad)
+            page.wait_for_function(
+                "([k, m]) => document.querySelector(`[data-saucer-live=${k}] .saucer-lw-message`)"
+                ".textContent === m",
+                arg=[key, expected],
+            )
+            assert msg.is_visible()
+            assert _live_values(w) == moved and w.get_attribute("data-readout") == _python_readout(key, moved)
+            # and a good value clears the message
+            box.fill(repr(float(s.value)))
+            box.press("Enter")
+            page.wait_for_function(
+                "k => document.querySelector(`[data-saucer-live=${k}] .saucer-lw-message`)"
+                ".textContent === ''",
+                arg=key,
+            )
+        assert not errors, errors
+        assert not outside, outside
+    finally:
+        ctx.close()
+
+
+def test_lecture_widgets_run_from_file_urls(site, browser):
+    """Opened from a folder (file://), the widgets run too, and nothing is fetched from elsewhere."""
+    page = browser.new_page(viewport={"width": 1200, "height": 900})
+    errors: list[str] = []
+    page.on("console", lambda m: errors.append(m.text) if _page_error(m) else None)
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    outside: list[str] = []
+    page.on(
+        "request", lambda r: outside.append(r.url) if not r.url.startswith(("file://", "data:")) else None
+    )
+    try:
+        page.goto((OUT / "04_examples_1_to_3.html").as_uri(), wait_until="load")
+        w = page.locator("[data-saucer-live=bessel]")
+        w.wait_for()
+        box = w.locator(".saucer-lw-phi_hat-value")
+        box.fill("4.5")
+        box.press("Enter")
+        page.wait_for_function(
+            "() => document.querySelector('[data-saucer-live=bessel]').dataset.readout.includes('4.500 rad')"
+        )
+        assert w.get_attribute("data-readout") == _python_readout("bessel", {"phi_hat": 4.5})
+        assert "reversed" in w.get_attribute("data-readout")
+        assert not errors, errors
+        assert not outside, outside
+    finally:
+        page.close()
+
+
+WCAG = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa"]
+
+
+@pytest.mark.parametrize("stem", ["00_added_mass_and_the_fluid", "05_small_amplitudes"])
+def test_axe_finds_no_violation_on_a_page_with_live_widgets(site, browser, stem):
+    axe = ROOT / "node_modules" / "axe-core" / "axe.min.js"
+    if not axe.is_file():
+        pytest.fail("axe-core is missing: run `npm ci` in the repository root")
+    page = browser.new_page(viewport={"width": 1200, "height": 900})
+    try:
+        page.goto(site + f"{stem}.html", wait_until="load")
+        page.wait_for_selector(".saucer-lw-live canvas[aria-label]")
+        _wait_for_math(page)
+        page.add_script_tag(content=axe.read_text(encoding="utf8"))
+        result = page.evaluate(
+            """async (tags) => { const r = await axe.run(document, {runOnly: {type: 'tag',
+            values: tags}, resultTypes: ['violations']});
+            return r.violations.map(v => ({id: v.id, help: v.help,
+              nodes: v.nodes.slice(0, 5).map(n => n.target.join(' '))})); }""",
+            WCAG,
+        )
+        assert result == [], json.dumps(result, ensure_ascii=False)
+    finally:
+        page.close()

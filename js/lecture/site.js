@@ -6,6 +6,7 @@
 // snapshot, which says that it needs the notebook.
 
 import { LECTURE_WIDGETS, lectureUpdate } from "../engine/lectures.js";
+import { repairPage } from "./a11y.js";
 import { PICTURES } from "./pictures.js";
 import { drawPicture } from "./plot.js";
 
@@ -162,7 +163,13 @@ export function mountAll(doc = document) {
   return [...doc.querySelectorAll("[data-saucer-lecture]")].map(mount);
 }
 
+function start() {
+  mountAll();
+  repairPage();
+  window.addEventListener("resize", () => repairPage());
+}
+
 if (typeof document !== "undefined") {
-  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", () => mountAll());
-  else mountAll();
+  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);
+  else start();
 }
