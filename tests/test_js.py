@@ -107,6 +107,7 @@ def test_pure_modules_use_no_dom():
         "slider/keys",
         "static/model",
         "mission/course",
+        "lecture/pictures",
         *sorted(f"engine/{p.stem}" for p in (ROOT / "js" / "engine").glob("*.js")),
     ]
     for name in pure:

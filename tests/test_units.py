@@ -134,3 +134,53 @@ def test_every_app_chart_axis_has_a_unit(query):
         for name in numeric:
             label = c.xlabel if name == "x" else c.ylabel
             assert UNIT.search(label), (query, c.key, name, label)
+
+
+#: the engine's lecture pictures (js/lecture/pictures.js) at the same settings: which axes show
+#: numbers (no categorical ticks) and their labels
+JS_PICTURES = r"""
+import { lectureUpdate } from "./js/engine/lectures.js";
+import { PICTURES } from "./js/lecture/pictures.js";
+const cases = JSON.parse(process.argv[1]);
+const out = {};
+for (const [key, sliders, values] of cases) {
+  const r = lectureUpdate(key, sliders, values);
+  if (r.error) throw new Error(`${key}: ${r.error}`);
+  out[key] = PICTURES[key].draw(r.result).panels.map((p) => ({
+    x: p.xticks ? null : p.xlabel || "",
+    y: p.yticks ? null : p.ylabel || "",
+  }));
+}
+process.stdout.write(JSON.stringify(out));
+"""
+
+
+def test_every_axis_of_the_lecture_pictures_drawn_in_the_browser_has_a_unit():
+    """The course site draws the lecture widgets in the browser (js/lecture/pictures.js): every
+    axis that shows numbers there carries a unit too (the browser test reads them off the page)."""
+    import shutil
+    import subprocess
+
+    node = shutil.which("node")
+    if node is None:
+        pytest.skip("Node.js is not installed: the course site's pictures are drawn by JavaScript")
+    cases = []
+    for name in sorted(lw.BROWSER_ENGINE):
+        w = getattr(lw, name)()
+        w.set(**WIDGETS.get(name, {}))  # the others at their start values
+        sliders = [{"name": s.name, "label": s.label, "min": s.min, "max": s.max} for s in w._spec]
+        cases.append([name, sliders, w.values()])
+    r = subprocess.run(
+        [node, "--input-type=module", "-e", JS_PICTURES, json.dumps(cases)],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=300,
+    )
+    assert r.returncode == 0, r.stderr[-3000:]
+    pictures = json.loads(r.stdout)
+    assert set(pictures) == set(lw.BROWSER_ENGINE)
+    for name, panels in pictures.items():
+        labels = [lab for p in panels for lab in (p["x"], p["y"]) if lab is not None]
+        assert labels, name
+        assert [lab for lab in labels if not UNIT.search(lab)] == [], name
