@@ -14,11 +14,14 @@ const PALETTE = {
 const arrowItem = (to, color) => ({ t: "arrow", from: [0, 0], to, color, width: 2.5 });
 const sample = (n, lo, hi) => Array.from({ length: n }, (_, i) => lo + ((hi - lo) * i) / (n - 1));
 
-/** Percentile of the finite values (linear interpolation, as numpy's default). */
-function percentile(values, q) {
-  const v = Array.from(values)
-    .filter(Number.isFinite)
-    .sort((a, b) => a - b);
+/** The finite values, sorted (for percentiles). */
+function sortedFinite(values) {
+  const v = Float64Array.from(values).filter(Number.isFinite);
+  return v.sort();
+}
+
+/** Percentile q of sorted values (linear interpolation, as numpy's default). */
+function percentile(v, q) {
   if (!v.length) return Number.NaN;
   const pos = (q / 100) * (v.length - 1);
   const i = Math.floor(pos);
@@ -42,13 +45,14 @@ function flowPanel(res, frame, n = 61) {
     }
   }
   const grid = { x0: -L, x1: L, y0: -L, y1: L, nx: n, ny: n };
-  const top = percentile(speed, 98);
+  const top = percentile(sortedFinite(speed), 98);
   const items = [{ t: "raster", ...grid, values: speed, vmax: Math.max(top, 1e-300) }];
-  const finite = Array.from(psi).filter(Number.isFinite);
-  const ptp = finite.length ? Math.max(...finite) - Math.min(...finite) : 0;
-  if (finite.length && ptp > 1e-14 * (1 + Math.max(...finite.map(Math.abs)))) {
-    const lo = percentile(psi, 1);
-    const hi = percentile(psi, 99);
+  const finite = sortedFinite(psi);
+  const n1 = finite.length;
+  const ptp = n1 ? finite[n1 - 1] - finite[0] : 0;
+  if (n1 && ptp > 1e-14 * (1 + Math.max(Math.abs(finite[0]), Math.abs(finite[n1 - 1])))) {
+    const lo = percentile(finite, 1);
+    const hi = percentile(finite, 99);
     const levels = sample(25, lo, hi);
     if (frame === "body") levels.push(f.stream(a, 0, "body"));
     items.push({ t: "contours", ...grid, values: psi, levels, color: "rgba(255,255,255,0.9)", width: 0.8 });

@@ -203,23 +203,38 @@ function drawItem(ctx, it, tr, box) {
   ctx.restore();
 }
 
-/** A grid {x0, x1, y0, y1, nx, ny, values} (row j at y0 + j dy) painted by colour. */
+/** A grid {x0, x1, y0, y1, nx, ny, values} (row j at y0 + j dy) painted by colour: one pixel a
+ * grid point on a small canvas, scaled into place (NaN stays transparent). */
 function raster(ctx, g, tr) {
   const dx = (g.x1 - g.x0) / (g.nx - 1);
   const dy = (g.y1 - g.y0) / (g.ny - 1);
+  const doc = ctx.canvas?.ownerDocument;
+  if (!doc) return; // a context without a page (node --test): nothing to paint on
+  const small = doc.createElement("canvas");
+  small.width = g.nx;
+  small.height = g.ny;
+  const sctx = small.getContext("2d");
+  const img = sctx.createImageData(g.nx, g.ny);
   for (let j = 0; j < g.ny; j++) {
-    const ya = tr.sy(g.y0 + (j - 0.5) * dy);
-    const yb = tr.sy(g.y0 + (j + 0.5) * dy);
+    const row = g.ny - 1 - j; // image rows run downwards, y upwards
     for (let i = 0; i < g.nx; i++) {
       const v = g.values[j * g.nx + i];
+      const o = 4 * (row * g.nx + i);
       if (!Number.isFinite(v)) continue;
       const [r, gg, b] = viridis(v / g.vmax);
-      ctx.fillStyle = `rgb(${r},${gg},${b})`;
-      const xa = tr.sx(g.x0 + (i - 0.5) * dx);
-      const xb = tr.sx(g.x0 + (i + 0.5) * dx);
-      ctx.fillRect(Math.floor(xa), Math.floor(yb), Math.ceil(xb - xa) + 1, Math.ceil(ya - yb) + 1);
+      img.data[o] = r;
+      img.data[o + 1] = gg;
+      img.data[o + 2] = b;
+      img.data[o + 3] = 255;
     }
   }
+  sctx.putImageData(img, 0, 0);
+  const xa = tr.sx(g.x0 - 0.5 * dx);
+  const xb = tr.sx(g.x1 + 0.5 * dx);
+  const ya = tr.sy(g.y1 + 0.5 * dy);
+  const yb = tr.sy(g.y0 - 0.5 * dy);
+  ctx.imageSmoothingEnabled = true;
+  ctx.drawImage(small, xa, ya, xb - xa, yb - ya);
 }
 
 /** Level line `level` of a grid by marching squares (segments added to the current path). */
