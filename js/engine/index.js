@@ -5,6 +5,7 @@
 export * from "./bessel.js";
 export * from "./energy.js";
 export * from "./evaluate.js";
+export * from "./flow_layer.js";
 export * from "./gaits.js";
 export * from "./kinematics.js";
 export * from "./motion.js";

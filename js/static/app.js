@@ -7,8 +7,10 @@
 import robotSvg from "../../src/saucer_edu/static/robot.svg";
 import chartsWidget from "../charts/widget.js";
 import * as E from "../engine/index.js";
+import { splitQuery } from "../engine/missions.js";
 import sliderWidget from "../slider/widget.js";
 import viewWidget from "../view/widget.js";
+import { missionMode, missionQuery } from "./mission.js";
 import { LocalModel, makeHost } from "./model.js";
 
 /** The robot's drawing in words (the Voila app's "What the picture shows"). */
@@ -137,6 +139,7 @@ export function start(root, search = "") {
     height: 440,
     shape_frames: new Float64Array(0),
     shape_info: {},
+    flow_hull: {}, // the fluid layer's hull (issue 21): set with each state, as the kernel does
   });
   // the charts own their data (ChartsView: traits data and spec, one message a change)
   const chartsModel = new LocalModel({ data: new Float64Array(0), spec: [], projector: false });
@@ -469,9 +472,12 @@ export function start(root, search = "") {
   }
 
   let urlTimer = 0;
+  let missionLink = null; // the ?mission= value of the link the page was opened with
   function writeUrl() {
     urlTimer = 0;
-    const q = `?${E.toQuery(state)}`;
+    // a challenge the page was opened with stays in the address (as in the Voila app, whose
+    // address does not change): a reload opens it again
+    const q = `?${E.toQuery(state)}${missionLink ? `&${missionQuery(missionLink)}` : ""}`;
     try {
       if (window.location.search !== q) history.replaceState(null, "", q);
     } catch (_e) {
@@ -504,6 +510,8 @@ export function start(root, search = "") {
     exportsBox,
   );
   const centre = h("div", { class: "saucer-centre" }, viewHost, message);
+  // mission mode (saucer_edu.mission): its toggle under the app, its screens once opened
+  const mission = missionMode(() => state);
   const app = h(
     "main",
     { class: "saucer-app saucer-static" },
@@ -520,6 +528,7 @@ export function start(root, search = "") {
       h("div", { class: "saucer-drawing-box" }, drawingToggle, drawing),
     ),
     h("div", { class: "saucer-body" }, left, centre, right),
+    mission.el,
     h("div", { class: "saucer-plots-box" }, plotsToggle, plotsHost),
     h("footer", {
       class: "saucer-static-note",
@@ -531,7 +540,9 @@ export function start(root, search = "") {
   selectTab(0);
 
   // start: the link's state, else the default ("Link not applied: " for a bad link)
-  const q = search.startsWith("?") ? search.slice(1) : search;
+  const [q, missionText] = splitQuery(search.startsWith("?") ? search.slice(1) : search);
+  if (missionText !== null) mission.applyLink(missionText); // a challenge: opens mission mode
+  missionLink = missionText;
   let linkError = "";
   if (q) {
     try {
@@ -558,6 +569,7 @@ export function start(root, search = "") {
     },
     viewModel,
     chartsModel,
+    mission,
   };
 }
 

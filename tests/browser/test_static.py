@@ -340,3 +340,310 @@ def test_csv_export_is_the_apps_file(open_static, tmp_path):
     scale = np.max(np.abs(want), axis=0)
     assert np.all(np.abs(got - want) <= 1e-9 * scale), np.max(np.abs(got - want) / scale, axis=0)
     assert pg.errors == []
+
+
+# ---- the fluid layer (issue 21): the view's own toggle, the engine's hull and body velocity ----
+FLOW = "(on) => document.querySelector('.saucer-view').dataset.flow === on"
+SEGMENTS = "() => Number(document.querySelector('.saucer-view').dataset.flowSegments || 0)"
+#: how many canvas pixels differ from those remembered by REMEMBER (tests/browser/test_flow_layer.py)
+CHANGED = """() => { const c = document.querySelector('canvas.saucer-canvas');
+  const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+  const ref = window.__refPixels; let changed = 0;
+  for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - ref[i]) + Math.abs(d[i + 1] - ref[i + 1])
+      + Math.abs(d[i + 2] - ref[i + 2]) > 30) changed++;
+  return {changed, total: d.length / 4}; }"""
+REMEMBER = """() => { const c = document.querySelector('canvas.saucer-canvas');
+  window.__refPixels = c.getContext('2d').getImageData(0, 0, c.width, c.height).data; }"""
+DRAWS = "() => Number(document.querySelector('.saucer-view').dataset.draws)"
+
+
+def _drawn_after(pg, d0: int) -> None:
+    pg.wait_for_function("(d) => Number(document.querySelector('.saucer-view').dataset.draws) > d", arg=d0)
+    pg.wait_for_function(
+        """() => { const v = document.querySelector('.saucer-view'); return v.dataset.animating === 'false'
+        && (v.dataset.drawnVersion || '0') === (v.dataset.dataVersion || '0'); }"""
+    )
+
+
+def test_fluid_layer_as_in_the_voila_app(open_static, output_dir):
+    """The view's toggle ``saucer-flow-toggle`` (off by default): streamlines round the hull the
+    core names, the canvas description says what the fluid does, the key w turns it off, and
+    playing with it on asks nothing of any server."""
+    q = "preset=ex6-engineering"
+    s = st.AppState.from_query(q)
+    hull_text = st.evaluate(s).flow_layer[0]["text"]
+    pg = open_static(q)
+    wait_shown(pg, s)
+    toggle = pg.locator(".saucer-flow-toggle")
+    assert toggle.evaluate("(b) => b.tagName") == "BUTTON" and "Fluid" in toggle.inner_text()
+    assert toggle.get_attribute("aria-pressed") == "false"
+    assert pg.get_attribute(".saucer-view", "data-flow") == "off"
+    assert "Fluid layer" not in pg.get_attribute(".saucer-canvas", "aria-label")
+    pg.evaluate(REMEMBER)
+    d0 = pg.evaluate(DRAWS)
+    toggle.focus()
+    pg.keyboard.press("Enter")  # by keyboard, as a student would
+    pg.wait_for_function(FLOW, arg="on")
+    _drawn_after(pg, d0)
+    assert toggle.get_attribute("aria-pressed") == "true"
+    assert pg.get_attribute(".saucer-view", "data-flow-available") == "true"
+    px = pg.evaluate(CHANGED)
+    assert px["changed"] > 0.03 * px["total"], px  # streamlines and tracers drawn
+    assert pg.evaluate(SEGMENTS) > 100
+    pg.locator(".saucer-view").screenshot(path=str(output_dir / "static_flow_lab.png"))
+    assert hull_text in pg.inner_text(".saucer-flow-note")  # which hull: the core's sentence
+    label = pg.get_attribute(".saucer-canvas", "aria-label")
+    assert "Fluid layer on. Streamlines seen from the lab" in label
+    assert "Dots are fluid particles carried by the flow" in label
+    assert hull_text in label
+    # seen from the body: another picture
+    d0 = pg.evaluate(DRAWS)
+    pg.select_option(".saucer-flow-frame", "body")
+    pg.wait_for_function("() => document.querySelector('.saucer-view').dataset.flowFrame === 'body'")
+    _drawn_after(pg, d0)
+    assert "Streamlines seen from the body" in pg.get_attribute(".saucer-canvas", "aria-label")
+    # playing with the fluid on: the tracers move, nothing is requested
+    n_requests = len(pg.requests)
+    pg.click(".saucer-play")
+    d0 = pg.evaluate(DRAWS)
+    pg.wait_for_function(
+        "(d) => Number(document.querySelector('.saucer-view').dataset.draws) >= d", arg=d0 + 60
+    )
+    pg.click(".saucer-play")
+    assert pg.evaluate("() => document.querySelector('.saucer-view').saucerTracers().steps") > 0
+    assert pg.requests[n_requests:] == [] and pg.outside == []
+    # the canvas key w turns the layer off, and on again
+    pg.focus(".saucer-canvas")
+    pg.keyboard.press("w")
+    pg.wait_for_function(FLOW, arg="off")
+    assert toggle.get_attribute("aria-pressed") == "false"
+    pg.keyboard.press("w")
+    pg.wait_for_function(FLOW, arg="on")
+    assert pg.errors == []
+    # axe-core with the layer on (axe's own reads of the style sheet are refused on file://)
+    pg.add_script_tag(content=AXE_JS.read_text(encoding="utf8"))
+    found = pg.evaluate(
+        """async (tags) => (await axe.run(document, {runOnly: {type: 'tag', values: tags},
+        resultTypes: ['violations']})).violations.map((v) => v.id)""",
+        WCAG,
+    )
+    assert found == [], found
+
+
+def test_fluid_layer_says_why_there_is_no_flow(open_static):
+    """A robot given by masses that no ellipse has: the core's message, no streamlines; a
+    robot by masses with an ellipse: the flow round that ellipse."""
+    q = "robot=physical&mu1=0.7&mu2=0.7&J_fluid=0.2"
+    s = st.AppState.from_query(q)
+    why = st.evaluate(s).flow_layer[0]["text"]
+    assert why.startswith("No flow is drawn: ")
+    pg = open_static(q)
+    wait_shown(pg, s)
+    pg.click(".saucer-flow-toggle")
+    pg.wait_for_function(FLOW, arg="on")
+    assert pg.get_attribute(".saucer-view", "data-flow-available") == "false"
+    pg.wait_for_function(
+        "(t) => document.querySelector('.saucer-flow-note').textContent.includes(t)", arg=why
+    )
+    assert pg.evaluate(SEGMENTS) == 0
+    # the app keeps working: masses that an ellipse has
+    q2 = "robot=physical"
+    s2 = st.AppState.from_query(q2)
+    pg.click(".saucer-robot button[data-value=lambdas]")
+    pg.click(".saucer-robot button[data-value=physical]")
+    pg.locator(".saucer-J_fluid-text input").fill("0.1")
+    pg.locator(".saucer-J_fluid-text input").press("Enter")
+    pg.locator(".saucer-mu1-text input").fill("0.3")
+    pg.locator(".saucer-mu1-text input").press("Enter")
+    pg.locator(".saucer-mu2-text input").fill("1.2")
+    pg.locator(".saucer-mu2-text input").press("Enter")
+    wait_shown(pg, s2)
+    pg.wait_for_function("() => document.querySelector('.saucer-view').dataset.flowAvailable === 'true'")
+    assert st.evaluate(s2).flow_layer[0]["text"] in pg.inner_text(".saucer-flow-note")
+    pg.wait_for_function(f"() => ({SEGMENTS})() > 100")
+    assert pg.errors == []
+
+
+# ---- mission mode (issue 25): the Voila app's panel with js/engine/missions.js behind it --------
+MISSION_VIEW_DONE = """(n) => { const v = document.querySelector('.saucer-mission-view');
+  return !!v && Number(v.dataset.pathSamples) > 0 && Number(v.dataset.planSamples) >= n
+    && v.dataset.drawnVersion === v.dataset.dataVersion && Number(v.dataset.draws) > 0; }"""
+
+
+def _type(pg, cls: str, text: str) -> None:
+    box = pg.locator(f".{cls} input")
+    box.focus()
+    box.press("Control+A")
+    pg.keyboard.type(text)
+    box.press("Enter")
+
+
+def _press(pg, selector: str, key: str = "Enter") -> None:
+    pg.focus(selector)
+    pg.keyboard.press(key)
+
+
+def _axe(pg) -> list:
+    if not pg.evaluate("() => typeof axe !== 'undefined'"):
+        pg.add_script_tag(content=AXE_JS.read_text(encoding="utf8"))
+    return pg.evaluate(
+        """async (tags) => (await axe.run(document, {runOnly: {type: 'tag', values: tags},
+        resultTypes: ['violations']})).violations.map((v) => ({id: v.id,
+          nodes: v.nodes.slice(0, 3).map((n) => n.target.join(' '))}))""",
+        WCAG,
+    )
+
+
+def test_mission_mode_by_keyboard_with_the_cores_verdicts(open_static):
+    from saucer_edu.core import missions as ms
+
+    pg = open_static()
+    wait_shown(pg, st.AppState())
+    assert pg.locator("button.saucer-mission").count() == 1
+    _press(pg, "button.saucer-mission", "Space")
+    pg.wait_for_selector(".saucer-mission-select")
+    for lvl in ms.LEVELS:  # the select screen says every level's goal
+        assert lvl.goal in pg.inner_text(".saucer-mission-select")
+    _press(pg, "button.saucer-mission-level-2")
+    pg.wait_for_selector(".saucer-mission-goal h2:has-text('Level 2')")
+    _type(pg, "saucer-mission-zeta", "0.54")
+    _type(pg, "saucer-mission-periods", "5")
+    _type(pg, "saucer-mission-turn", "90")
+    _press(pg, "button.saucer-mission-add")
+    pg.wait_for_selector(".saucer-mission-legs li")
+    assert "turn +90.0°, then 5 periods at ζ̂ = 0.54 m" in pg.inner_text(".saucer-mission-legs")
+    # the planner first: its route is shown, the lesson is not (the student's own route has not passed)
+    _press(pg, "button.saucer-mission-plan")
+    pg.wait_for_selector(".saucer-mission-result[data-passed='true']")
+    assert "Planner's route: passed." in pg.inner_text(".saucer-mission-score")
+    assert pg.locator(".saucer-mission-lesson").count() == 0
+    _press(pg, "button.saucer-mission-sail")
+    pg.wait_for_function("() => document.querySelectorAll('.saucer-mission-result').length === 2")
+    want = ms.sail(ms.level(2), [ms.MissionLeg(turn=90, periods=5, zeta_hat=0.54)])
+    assert want.passed
+    text = pg.inner_text(".saucer-mission-score")
+    mine = f"Your route: passed. Time {want.score.time:.1f} s, energy {want.score.energy / 1e3:.1f} kJ/m"
+    assert mine in text
+    for c in want.checks:
+        assert c.text in text
+    route = ms.planner_route(ms.level(2))
+    planned = ms.sail_route(ms.level(2), ms.planned_legs(route), route.controls, route.periods)
+    assert f"Planner's route: passed. Time {planned.score.time:.1f} s" in text
+    assert f"energy {planned.score.energy / 1e3:.1f} kJ/m" in text
+    assert ms.level(2).lesson in pg.inner_text(".saucer-mission-lesson")  # now, after its own route
+    pg.wait_for_function(MISSION_VIEW_DONE, arg=2)
+    pg.wait_for_function(
+        "() => (document.querySelector('.saucer-mission-live')?.textContent || '').startsWith('Passed.')"
+    )
+    label = pg.get_attribute(".saucer-mission-canvas", "aria-label")
+    assert "buoy 1 at" in label and "Your route takes 38 s" in label
+    _press(pg, ".saucer-mission-canvas", "End")
+    pg.wait_for_function("() => document.querySelector('.saucer-mission-view').dataset.progress === '1'")
+    # the share link is the Voila app's
+    assert pg.get_attribute("a.saucer-mission-share", "href") == "?mission=2/t90,n5,z0.54"
+    _press(pg, "button.saucer-mission-remove")
+    pg.wait_for_selector(".saucer-mission-empty")
+    # bad input: the core's message, the panel keeps working
+    _type(pg, "saucer-mission-zeta", "0.9")
+    _press(pg, "button.saucer-mission-add")
+    pg.wait_for_selector(".saucer-mission-message [role=alert]:has-text('outside the hull')")
+    assert pg.outside == [] and pg.errors == [], (pg.outside, pg.errors)
+    assert {u.split("?")[0].rsplit("/", 1)[1] for u in pg.requests} == set(FILES)
+
+
+def test_a_mission_link_made_by_the_voila_app_opens_the_same(open_static):
+    from urllib.parse import urlencode
+
+    from saucer_edu.core import missions as ms
+    from saucer_edu.mission import split_query
+
+    legs = ms.planned_legs(ms.planner_route(ms.level(4)))
+    for text in (ms.to_link(4, legs), ms.to_link(5, [ms.MissionLeg(periods=9, zeta_hat=0.4)], (1.5, -1.2))):
+        query = "preset=ex3-smooth&" + urlencode({"mission": text}, safe="/,")
+        _, mission = split_query(query)  # what the Voila app reads of it
+        link = ms.parse_link(mission)
+        v = ms.sail(link.level, link.legs)
+        pg = open_static(query)
+        wait_shown(pg, st.preset_state("ex3-smooth"))  # the rest of the link: the app's state
+        pg.wait_for_selector(f".saucer-mission-goal h2:has-text('Level {link.level.number}')")
+        pg.wait_for_selector(f".saucer-mission-result[data-passed='{str(v.passed).lower()}']")
+        assert len(pg.query_selector_all(".saucer-mission-legs li")) == len(link.legs)
+        text_shown = pg.inner_text(".saucer-mission-score")
+        assert f"Time {v.score.time:.1f} s, energy {v.score.energy / 1e3:.1f} kJ/m" in text_shown
+        for c in v.checks:
+            assert c.text in text_shown
+        pg.wait_for_function(MISSION_VIEW_DONE, arg=0)
+        assert pg.get_attribute("a.saucer-mission-share", "href") == "?mission=" + text
+        # the address keeps the challenge: a reload opens it again
+        want_url = f"?{st.preset_state('ex3-smooth').to_query()}&" + urlencode({"mission": text}, safe="/,")
+        pg.wait_for_function("(q) => document.querySelector('.saucer-app').dataset.url === q", arg=want_url)
+        pg.reload()
+        pg.wait_for_selector(f".saucer-mission-result[data-passed='{str(v.passed).lower()}']")
+        assert pg.errors == [] and pg.outside == []
+        pg.context.close()
+
+
+@pytest.mark.parametrize("text", ["9", "1/n5,znan", "1,x0.2,y0", "2/t90,n5,z0.5,q1", "3/n400,z0.5"])
+def test_a_forged_mission_link_gives_a_visible_message(open_static, text):
+    from saucer_edu.core import missions as ms
+
+    with pytest.raises(ValueError) as e:
+        ms.parse_link(text)
+    pg = open_static("mission=" + text.replace("/", "%2F"))
+    wait_shown(pg, st.AppState())  # the app itself is drawn and working
+    want = f"⚠ Mission link not applied: {e.value}"
+    pg.wait_for_function(
+        "(t) => (document.querySelector('.saucer-mission-message')?.textContent || '') === t", arg=want
+    )
+    assert pg.is_visible(".saucer-mission-message")
+    pg.click("button.saucer-mission-level-1")  # and the panel keeps working
+    pg.wait_for_selector(".saucer-mission-goal h2:has-text('Level 1')")
+    assert pg.errors == []
+
+
+def test_mission_mode_on_a_phone_and_axe(open_static, output_dir):
+    pg = open_static(
+        "mission=3/n12,z0.54",
+        viewport={"width": 390, "height": 844},
+        has_touch=True,
+        is_mobile=True,
+        device_scale_factor=2,
+    )
+    pg.wait_for_selector(".saucer-mission-result")
+    pg.wait_for_function(MISSION_VIEW_DONE, arg=0)
+    sw = pg.evaluate("() => [document.documentElement.scrollWidth, window.innerWidth]")
+    assert sw[0] <= sw[1] + 1, f"sideways scrolling on a phone: {sw}"
+    box = pg.locator(".saucer-mission-canvas").bounding_box()
+    assert box["x"] >= 0 and box["x"] + box["width"] <= 391
+    for cls in ("saucer-mission-add", "saucer-mission-sail", "saucer-mission-plan"):
+        b = pg.locator(f"button.{cls}").bounding_box()
+        assert b["x"] + b["width"] <= 391 and b["height"] >= 24, (cls, b)
+    pg.screenshot(path=str(output_dir / "static_mission_phone.png"), full_page=True)
+    assert pg.errors == []
+    assert _axe(pg) == []
+    pg.click("button.saucer-mission-plan")
+    pg.wait_for_function(MISSION_VIEW_DONE, arg=2)
+    pg.click("button.saucer-mission-levels")
+    pg.wait_for_selector(".saucer-mission-select")
+    assert _axe(pg) == [], "the level select on a phone"
+
+
+def test_a_leg_may_use_the_apps_own_smooth_start(open_static):
+    """The gait list offers the app's current gait: a smooth start becomes a leg with its φ̂ and
+    k; a zigzag gets the Voila app's message (it does not start from rest)."""
+    pg = open_static("gait=smooth&phi_hat=0.9&k=5")
+    wait_shown(pg, st.AppState.from_query("gait=smooth&phi_hat=0.9&k=5"))
+    pg.click("button.saucer-mission")
+    pg.click("button.saucer-mission-level-1")
+    pg.wait_for_selector(".saucer-mission-goal h2:has-text('Level 1')")
+    pg.select_option(".saucer-mission-gait select", label="the app's current gait (a smooth start)")
+    _type(pg, "saucer-mission-zeta", "0.4")
+    pg.click("button.saucer-mission-add")
+    pg.wait_for_selector(".saucer-mission-legs li")
+    assert "5 periods at ζ̂ = 0.4 m (φ̂ = 0.9 rad, k = 5)" in pg.inner_text(".saucer-mission-legs")
+    pg.click(".saucer-gait button[data-value=zigzag]")
+    wait_shown(pg, st.AppState.from_query("gait=zigzag&phi_hat=0.9&k=5"))
+    pg.click("button.saucer-mission-add")
+    pg.wait_for_selector(".saucer-mission-message [role=alert]:has-text(\"the app's gait is 'zigzag'\")")
+    assert len(pg.query_selector_all(".saucer-mission-legs li")) == 1
+    assert pg.errors == []
