@@ -226,8 +226,10 @@ def test_a_server_out_of_file_descriptors_neither_spins_nor_floods_its_log_and_r
             for sk in socks:
                 sk.close()
         ratio = (cpu1 - cpu0) / (t1 - t0)
-        print(f"\nout of descriptors: CPU {cpu1 - cpu0:.2f} s in {t1 - t0:.2f} s (ratio {ratio:.2f}), "
-              f"log +{lines1 - lines0} lines")
+        print(
+            f"\nout of descriptors: CPU {cpu1 - cpu0:.2f} s in {t1 - t0:.2f} s (ratio {ratio:.2f}), "
+            f"log +{lines1 - lines0} lines"
+        )
         assert ratio < 0.1, f"the server spun: {cpu1 - cpu0:.1f} s of CPU in {t1 - t0:.1f} s"
         assert lines1 - lines0 <= 5, f"the log grew by {lines1 - lines0} lines in {t1 - t0:.0f} s"
         run(_good_session(server), 180)
