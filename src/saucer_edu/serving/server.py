@@ -54,7 +54,6 @@ import tracemalloc
 import weakref
 from functools import partial
 
-from jupyter_client.jsonutil import json_default
 from jupyter_server._tz import utcnow
 from jupyter_server.auth.identity import PasswordIdentityProvider, User
 from jupyter_server.services.kernels.connection.base import serialize_msg_to_ws_v1
@@ -876,7 +875,7 @@ class GuardedWebsocketConnection(ZMQChannelsWebsocketConnection):
             self.write_message(serialize_msg_to_ws_v1(msg, "iopub", self.session.pack), binary=True)
         else:
             msg["channel"] = "iopub"
-            self.write_message(json.dumps(msg, default=json_default))
+            self.write_message(self.session.pack(msg).decode("utf-8"))  # the session's JSON
         return None
 
     @property
