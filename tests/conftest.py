@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import os
 import re
+import shutil
 from pathlib import Path
 
 import pytest
@@ -25,6 +26,16 @@ def pytest_ignore_collect(collection_path: Path, config: pytest.Config) -> bool 
     head = collection_path.read_text(encoding="utf8")
     m = re.search(r"^pytestmark = (\[[^\]]*\]|.*)$", head, re.M)
     return True if m and "pytest.mark.slow" in m.group(1) else None
+
+
+@pytest.fixture(scope="session")
+def node() -> str:
+    """Path of ``node``: the browser engine's comparisons with the core run in it (a test
+    module that needs more, such as test_js's pinned tools, defines its own)."""
+    exe = shutil.which("node")
+    if exe is None:
+        pytest.skip("Node.js is not installed (Debian package 'nodejs'): the engine runs in it")
+    return exe
 
 
 @pytest.fixture(params=list(ROBOTS), ids=list(ROBOTS))

@@ -47,7 +47,6 @@ import json
 import math
 import random
 import re
-import shutil
 import subprocess
 from pathlib import Path
 
@@ -67,14 +66,6 @@ N_STATES = 2000
 FULL_EVERY = 20  #: every 20th state sends its arrays whole, the others every 25th sample
 STEP = 25
 SEED = 20261220
-
-
-@pytest.fixture(scope="module")
-def node() -> str:
-    exe = shutil.which("node")
-    if exe is None:
-        pytest.skip("Node.js is not installed (Debian package 'nodejs'): the engine runs in it")
-    return exe
 
 
 def run_engine(node: str, items: list[dict]) -> list[dict]:

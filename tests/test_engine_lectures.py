@@ -21,7 +21,6 @@ import functools
 import json
 import math
 import random
-import shutil
 import subprocess
 from pathlib import Path
 
@@ -127,14 +126,6 @@ def _scale(key: str, name: str, py: dict, values: dict[str, float]) -> float:
     if key == "smooth_start_k":
         size = max(abs(py["corrected"]), abs(py["printed"]))
     return size
-
-
-@pytest.fixture(scope="module")
-def node() -> str:
-    exe = shutil.which("node")
-    if exe is None:
-        pytest.skip("Node.js is not installed (Debian package 'nodejs'): the engine runs in it")
-    return exe
 
 
 def run_engine(node: str, items: list[dict]) -> list[dict]:

@@ -45,14 +45,6 @@ SEED = 20261225
 ROUTES_PER_LEVEL = 24
 
 
-@pytest.fixture(scope="module")
-def node() -> str:
-    exe = shutil.which("node")
-    if exe is None:
-        pytest.skip("Node.js is not installed (Debian package 'nodejs'): the engine runs in it")
-    return exe
-
-
 def _json(x):
     """JSON has no NaN or infinity: a leg's non-finite field goes as "nan", "inf", "-inf"."""
     if isinstance(x, float) and not math.isfinite(x):
