@@ -10,6 +10,7 @@ import * as E from "../engine/index.js";
 import { splitQuery } from "../engine/missions.js";
 import sliderWidget from "../slider/widget.js";
 import viewWidget from "../view/widget.js";
+import { escapeHtml, h } from "./dom.js";
 import { missionMode, missionQuery } from "./mission.js";
 import { LocalModel, makeHost } from "./model.js";
 
@@ -31,25 +32,6 @@ const UNIT_OPTIONS = [
   ["dimensionless", "dimensionless"],
   ["SI", "SI"],
 ];
-
-function h(tag, attrs = {}, ...children) {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (v === null || v === undefined || v === false) continue;
-    if (k === "text") e.textContent = v;
-    else if (k === "html") e.innerHTML = v;
-    else e.setAttribute(k, v === true ? "" : String(v));
-  }
-  for (const c of children) if (c) e.append(c);
-  return e;
-}
-
-function escapeHtml(s) {
-  return String(s).replace(
-    /[&<>"']/g,
-    (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;", "'": "&#x27;" })[c],
-  );
-}
 
 /** A readout label that wraps between its words but never inside its formula (app._label_html). */
 export function labelHtml(label) {

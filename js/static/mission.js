@@ -7,29 +7,11 @@
 import * as M from "../engine/missions.js";
 import { formatF, formatG, parseFloatPy, reprStr } from "../engine/pyformat.js";
 import missionWidget from "../mission/widget.js";
+import { escapeHtml, h } from "./dom.js";
 import { LocalModel } from "./model.js";
 
 /** Most samples of a path sent to the drawing (saucer_edu.widgets.mission.MAX_SENT). */
 export const MAX_SENT = 4000;
-
-function h(tag, attrs = {}, ...children) {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (v === null || v === undefined || v === false) continue;
-    if (k === "text") e.textContent = v;
-    else if (k === "html") e.innerHTML = v;
-    else e.setAttribute(k, v === true ? "" : String(v));
-  }
-  for (const c of children) if (c) e.append(c);
-  return e;
-}
-
-function escapeHtml(s) {
-  return String(s).replace(
-    /[&<>"']/g,
-    (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;", "'": "&#x27;" })[c],
-  );
-}
 
 function valueError(message) {
   const e = new Error(message);
