@@ -27,6 +27,12 @@ c.MappingKernelManager.cull_idle_timeout = 1800
 c.MappingKernelManager.cull_interval = 60
 c.MappingKernelManager.cull_connected = True
 c.KernelRestarter.restart_limit = 0  # a killed kernel is reported dead: the page offers a reload
+# the server's watcher of each kernel keeps this many message signatures against replays
+# (jupyter_client's default, 65 536, is ~6 MiB per busy kernel; docs/performance.md)
+c.Session.digest_history_size = 4096
+# websocket_max_message_size stays Tornado's default here (the app's voila.json lowers it to
+# 64 KiB): a student's own server also runs JupyterLab, whose cells travel in those frames,
+# and one pod per student means a large frame costs nobody else anything
 
 c.VoilaConfiguration.template = "saucer"
 c.VoilaConfiguration.show_tracebacks = False

@@ -270,3 +270,47 @@ def test_a_widget_message_gets_idle_but_no_busy_with_the_apps_settings(widget_bu
     finally:
         kc.stop_channels()
         km.shutdown_kernel(now=True)
+
+
+@pytest.mark.slow
+def test_only_a_widget_messages_empty_flush_is_skipped():
+    """The patched flush skips its two IOPub hand-offs only while the kernel handles a
+    ``comm_msg`` (no reply follows it). While it runs code the flush hands off as ipykernel's
+    does: that wait puts the request's outputs on IOPub before the ``execute_reply`` leaves;
+    without it a page of the app's Voila with ``interact`` hung in one load of four
+    (``tests/serving/test_faults.py`` serves one). Hand-offs are counted, not timed."""
+    km, kc = _start_kernel()
+    probe = textwrap.dedent("""\
+        def _handoffs():
+            import sys
+            pt = sys.stdout.pub_thread
+            calls, real = [], pt.schedule
+            pt.schedule = lambda f: (calls.append(1), real(f))[1]
+            try:
+                sys.stdout.flush()
+            finally:
+                del pt.schedule
+            return len(calls)
+        """)
+    try:
+        got = _output(kc, probe + "print('execute_request', _handoffs())")
+        assert got == "execute_request 2", f"{VERSION}: {got!r}"
+        _output(
+            kc,
+            "def _target(comm, msg):\n"
+            "    comm.on_msg(lambda m: comm.send({'handoffs': _handoffs()}))\n"
+            "get_ipython().kernel.comm_manager.register_target('saucer-probe', _target)\n",
+        )
+        kc.shell_channel.send(
+            kc.session.msg("comm_open", {"comm_id": "p1", "target_name": "saucer-probe", "data": {}})
+        )
+        msg = kc.session.msg("comm_msg", {"comm_id": "p1", "data": {}})
+        kc.shell_channel.send(msg)
+        while True:  # the probe's answer to that comm_msg
+            m = kc.get_iopub_msg(timeout=60)
+            if m["msg_type"] == "comm_msg" and m["parent_header"].get("msg_id") == msg["header"]["msg_id"]:
+                break
+        assert m["content"]["data"] == {"handoffs": 0}, f"{VERSION}: {m['content']}"
+    finally:
+        kc.stop_channels()
+        km.shutdown_kernel(now=True)

@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import os
 import struct
+import time
 
 import pytest
 
@@ -225,3 +226,65 @@ def test_comm_messages_are_recognised_in_both_protocols(v1):
     assert client_comm_message(frame("comm_msg", {"comm_id": "a", "data": {"text": "comm_open"}}), v1) is None
     assert client_comm_message(frame("comm_msg", {"comm_id": "a"}), v1) is None
     assert client_comm_message(b"comm_open" + b"\0" * 9, True) == ("comm_open", {})  # unparsable: refused
+
+
+def test_the_activity_watchers_replay_history_is_bounded_by_the_settings(monkeypatch):
+    """jupyter_server reads every IOPub message of a kernel with a ``Session`` of its own (its
+    activity watcher), which keeps each message's signature against replays: 65 536 by
+    default, the one growing site of the server's heap in the two-hour soak
+    (docs/performance.md). ``voila.json`` bounds it; checked on the watcher's own session of a
+    kernel started by the app's kernel manager with the shipped settings, after more messages
+    than the bound."""
+    import asyncio
+
+    from jupyter_client.session import Session
+    from jupyter_server.services.kernels import kernelmanager as jkm
+    from traitlets.config import Config
+
+    cfg = Config(app.settings())
+    size = cfg.Session.digest_history_size
+    assert 0 < size <= 4096, size
+    assert Session.digest_history_size.default_value > size  # the setting changes something
+    watchers: list[Session] = []
+
+    class Recorded(Session):  # the class jupyter_server's watcher makes its session of
+        def __init__(self, **kwargs):
+            super().__init__(**kwargs)
+            self.read = 0  # messages the watcher has read
+            watchers.append(self)
+
+        def feed_identities(self, msg_list, copy=True):
+            self.read += 1  # once per IOPub message (record_activity)
+            return super().feed_identities(msg_list, copy)
+
+    monkeypatch.setattr(jkm, "Session", Recorded)
+    n = 2 * size + 100  # stream messages, one per flushed print
+
+    async def run() -> None:
+        km = CappedKernelManager(config=cfg)
+        kid = await km.start_kernel(kernel_name="python3")
+        try:
+            assert len(watchers) == 1, watchers
+            kc = km.get_kernel(kid).client()
+            kc.start_channels()
+            try:
+                await kc.wait_for_ready(timeout=60)
+                reply = await kc.execute_interactive(
+                    f"for i in range({n}): print(i, flush=True)", timeout=120, output_hook=lambda m: None
+                )
+                assert reply["content"]["status"] == "ok", reply
+            finally:
+                kc.stop_channels()
+            # the watcher reads the same IOPub messages on the server's loop: wait until it
+            # has read the n prints at least
+            deadline = time.monotonic() + 60
+            while watchers[0].read < n and time.monotonic() < deadline:
+                await asyncio.sleep(0.05)
+            assert watchers[0].read >= n, (watchers[0].read, n)
+        finally:
+            await km.shutdown_kernel(kid, now=True)
+
+    asyncio.run(run())
+    watcher = watchers[0]
+    assert watcher.digest_history_size == size
+    assert 0 < len(watcher.digest_history) <= size, (len(watcher.digest_history), size)

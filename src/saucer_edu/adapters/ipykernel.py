@@ -13,7 +13,8 @@ Patches (process-wide; applied by the lean kernel before ipykernel starts):
 
 :func:`skip_empty_flushes`
     ``OutStream.flush`` waits for the IOPub thread twice after every request, also when
-    nothing was written; skipped when no output is pending.
+    nothing was written; skipped after a widget message (``comm_msg``, no reply) when no output
+    is pending.
 :func:`batch_iopub_wakeups`
     ``IOPubThread.send_multipart`` wakes the IOPub thread for every message; the messages one
     step of the main thread's event loop sends are handed over with at most two wake-ups.
@@ -66,7 +67,7 @@ __all__ = [
 #: ``"name(a, b)"`` must take these parameters (after ``self``) in this order.
 NEEDS: dict[str, dict[str, tuple[str, ...]]] = {
     "skip_empty_flushes": {
-        "ipykernel.iostream.OutStream": ("flush()", "_flush()", "__init__"),
+        "ipykernel.iostream.OutStream": ("flush()", "_flush()", "__init__", "parent_header"),
     },
     "batch_iopub_wakeups": {
         "ipykernel.iostream.IOPubThread": (
@@ -173,7 +174,15 @@ def _patchable(patch: str) -> bool:
 def skip_empty_flushes() -> bool:
     """After every request ipykernel flushes stdout and stderr, and each flush waits for the
     IOPub thread twice, also when nothing was written. Skip the wait when no output is
-    pending: a widget change then costs two thread hand-offs fewer. Returns whether applied."""
+    pending and the request is a widget message (``comm_msg``): a widget change then costs
+    two thread hand-offs fewer.
+
+    Only for ``comm_msg``, which has no reply. For a request with a reply (``execute_request``,
+    ...) the wait is what puts the request's IOPub messages on their socket before the reply
+    leaves on the shell socket. Without it the reply could overtake them, and a page of the
+    app's Voila with ``interact`` hung in one load of four: Voila's nbclient, which answers
+    each output captured by an ``Output`` widget with a ``comm_msg`` on the socket it awaits
+    the reply on, never read the reply the kernel had sent. Returns whether applied."""
     if "skip_empty_flushes" in _applied:
         return True
     if not _patchable("skip_empty_flushes"):
@@ -188,12 +197,22 @@ def skip_empty_flushes() -> bool:
             getattr(self, "_flush_pending", True)
             or getattr(self, "_subprocess_flush_pending", True)
             or getattr(self, "echo", True) is not None
+            or _parent_type(self) != "comm_msg"
         ):
             flush(self)
 
     OutStream.flush = lean_flush  # type: ignore[method-assign]
     _applied.add("skip_empty_flushes")
     return True
+
+
+def _parent_type(stream: object) -> str:
+    """The ``msg_type`` of the request an ``OutStream`` writes for ("" if unknown)."""
+    try:
+        header = getattr(stream, "parent_header", None)
+    except Exception:  # noqa: BLE001 - a changed internal: treated as unknown (ipykernel's flush runs)
+        return ""
+    return str(header.get("msg_type", "")) if isinstance(header, dict) else ""
 
 
 def batch_iopub_wakeups(max_hold: float = MAX_HOLD_S) -> bool:
