@@ -179,6 +179,10 @@ IPYWIDGETS_INTERNALS = re.compile(
 )
 
 
+#: Private parts of Tornado the app's server needs (adapters/tornado.py wraps them).
+TORNADO_INTERNALS = re.compile(r"_DEFAULT_BACKLOG|\._handle_connection\b|\._sockets\b|\._handlers\[")
+
+
 def test_framework_internals_only_in_the_adapters():
     found = []
     for path in sorted(SRC.rglob("*.py")):
@@ -186,9 +190,10 @@ def test_framework_internals_only_in_the_adapters():
         if rel.parts[0] == "adapters":
             continue
         for i, line in enumerate(path.read_text(encoding="utf8").splitlines(), start=1):
-            if IPYWIDGETS_INTERNALS.search(line):
-                found.append(f"{rel}:{i}: {line.strip()}")
-    assert not found, "use saucer_edu.adapters.ipywidgets instead:\n" + "\n".join(found)
+            for pattern, adapter in ((IPYWIDGETS_INTERNALS, "ipywidgets"), (TORNADO_INTERNALS, "tornado")):
+                if pattern.search(line):
+                    found.append(f"{rel}:{i}: {line.strip()} (use saucer_edu.adapters.{adapter})")
+    assert not found, "framework internals outside the adapters:\n" + "\n".join(found)
 
 
 def test_the_internals_check_finds_them():
@@ -200,3 +205,6 @@ def test_the_internals_check_finds_them():
     ):
         assert IPYWIDGETS_INTERNALS.search(line), line
     assert not IPYWIDGETS_INTERNALS.search("self._really_send(*args)")
+    for line in ("netutil._DEFAULT_BACKLOG", "self._handle_connection", "self._sockets[fd] = sock"):
+        assert TORNADO_INTERNALS.search(line), line
+    assert not TORNADO_INTERNALS.search("self._socket_count = 0")

@@ -42,7 +42,7 @@ from collections.abc import Callable
 
 from jupyter_server.base.handlers import JupyterHandler
 from jupyter_server.services.kernels.handlers import KernelHandler
-from tornado import netutil, web
+from tornado import web
 from tornado.httpserver import HTTPServer
 from tornado.ioloop import IOLoop
 from traitlets import Float
@@ -51,6 +51,7 @@ from voila.request_info_handler import RequestInfoSocketHandler
 from voila.shutdown_kernel_handler import VoilaShutdownKernelHandler
 from voila.tornado.handler import TornadoVoilaHandler
 
+from ..adapters import tornado as tornado_internals
 from .server import (
     SESSION_COOKIE,
     OncePerKernelRequestInfoHandler,
@@ -204,6 +205,7 @@ def add_guarded_accept_handler(
     """
     io_loop = IOLoop.current()
     log = log or logging.getLogger("tornado.general")
+    per_turn = tornado_internals.default_backlog()
     state = {"removed": False, "paused": False, "pauses": 0, "logged": -float("inf")}
 
     def resume() -> None:
@@ -213,7 +215,7 @@ def add_guarded_accept_handler(
         io_loop.add_handler(sock, accept_handler, IOLoop.READ)
 
     def accept_handler(fd: socket.socket, events: int) -> None:
-        for _ in range(netutil._DEFAULT_BACKLOG):  # as many per turn as Tornado's own handler
+        for _ in range(per_turn):  # as many per turn as Tornado's own handler
             if state["removed"] or state["paused"]:
                 return
             try:
@@ -252,16 +254,24 @@ def add_guarded_accept_handler(
 
 
 class AcceptGuardedHTTPServer(HTTPServer):
-    """Tornado's HTTP server with :func:`add_guarded_accept_handler` on its listening sockets."""
+    """Tornado's HTTP server with :func:`add_guarded_accept_handler` on its listening sockets
+    (Tornado's own handler, and a log line saying why, if the installed Tornado lacks the
+    internals :mod:`saucer_edu.adapters.tornado` needs)."""
 
     accept_pause = 1.0  #: [s] without accepting after an out-of-descriptors error
 
     def add_sockets(self, sockets) -> None:
-        for sock in sockets:
-            self._sockets[sock.fileno()] = sock
-            self._handlers[sock.fileno()] = add_guarded_accept_handler(
-                sock, self._handle_connection, pause=self.accept_pause
+        problems = tornado_internals.missing(self)
+        if problems:
+            logging.getLogger("tornado.general").warning(
+                "Tornado %s: accept guard not used (%s)", tornado_internals.version(), "; ".join(problems)
             )
+            super().add_sockets(sockets)
+            return
+        handle = tornado_internals.connection_handler(self)
+        for sock in sockets:
+            remove = add_guarded_accept_handler(sock, handle, pause=self.accept_pause)
+            tornado_internals.register_listening_socket(self, sock, remove)
 
 
 class SaucerVoila(Voila):
@@ -327,7 +337,7 @@ class SaucerVoila(Voila):
                 port,
                 address=address,
                 family=family,
-                backlog=netutil._DEFAULT_BACKLOG if backlog is None else backlog,
+                backlog=tornado_internals.default_backlog() if backlog is None else backlog,
                 flags=flags,
                 reuse_port=reuse_port,
             )
