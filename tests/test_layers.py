@@ -181,6 +181,9 @@ IPYWIDGETS_INTERNALS = re.compile(
 
 #: Private parts of Tornado the app's server needs (adapters/tornado.py wraps them).
 TORNADO_INTERNALS = re.compile(r"_DEFAULT_BACKLOG|\._handle_connection\b|\._sockets\b|\._handlers\[")
+#: ... of Voila (adapters/voila.py) and of Jupyter Server / jupyter_client (adapters/jupyter_server.py)
+VOILA_INTERNALS = re.compile(r"RequestInfoSocketHandler\._|\._pools\b|[\"']_pools[\"']|[\"']_initialize[\"']")
+SERVER_INTERNALS = re.compile(r"_pending_kernels|\._kernels\b|jupyter_server\._tz")
 
 
 def test_framework_internals_only_in_the_adapters():
@@ -190,7 +193,12 @@ def test_framework_internals_only_in_the_adapters():
         if rel.parts[0] == "adapters":
             continue
         for i, line in enumerate(path.read_text(encoding="utf8").splitlines(), start=1):
-            for pattern, adapter in ((IPYWIDGETS_INTERNALS, "ipywidgets"), (TORNADO_INTERNALS, "tornado")):
+            for pattern, adapter in (
+                (IPYWIDGETS_INTERNALS, "ipywidgets"),
+                (TORNADO_INTERNALS, "tornado"),
+                (VOILA_INTERNALS, "voila"),
+                (SERVER_INTERNALS, "jupyter_server"),
+            ):
                 if pattern.search(line):
                     found.append(f"{rel}:{i}: {line.strip()} (use saucer_edu.adapters.{adapter})")
     assert not found, "framework internals outside the adapters:\n" + "\n".join(found)
@@ -208,3 +216,8 @@ def test_the_internals_check_finds_them():
     for line in ("netutil._DEFAULT_BACKLOG", "self._handle_connection", "self._sockets[fd] = sock"):
         assert TORNADO_INTERNALS.search(line), line
     assert not TORNADO_INTERNALS.search("self._socket_count = 0")
+    for line in ("RequestInfoSocketHandler._waiters[k] = self", 'getattr(self, "_pools", {})', "self._pools"):
+        assert VOILA_INTERNALS.search(line), line
+    for line in ("set(self._kernels) | set(self._pending_kernels)", "from jupyter_server._tz import utcnow"):
+        assert SERVER_INTERNALS.search(line), line
+    assert not SERVER_INTERNALS.search("self._kernels_seen = 0")

@@ -277,8 +277,9 @@ def test_only_a_widget_messages_empty_flush_is_skipped():
     """The patched flush skips its two IOPub hand-offs only while the kernel handles a
     ``comm_msg`` (no reply follows it). While it runs code the flush hands off as ipykernel's
     does: that wait puts the request's outputs on IOPub before the ``execute_reply`` leaves;
-    without it a page of the app's Voila with ``interact`` hung in one load of four
-    (``tests/serving/test_faults.py`` serves one). Hand-offs are counted, not timed."""
+    without it a page of the app's Voila with ``interact`` hung in one load of four (with
+    stock ipykernel: one in twenty on a loaded machine, docs/deploy.md). Hand-offs are
+    counted, not timed."""
     km, kc = _start_kernel()
     probe = textwrap.dedent("""\
         def _handoffs():

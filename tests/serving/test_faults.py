@@ -236,36 +236,6 @@ def test_a_failing_cell_shows_no_traceback_in_the_page():
     assert "There was an error when executing cell" in page
 
 
-def test_pages_whose_outputs_go_to_an_output_widget_all_load():
-    """``interact`` prints into an ``Output`` widget. Rendering such a page, Voila's nbclient
-    answers each captured output with a ``comm_msg`` to the kernel, on the shell socket it
-    awaits the cell's ``execute_reply`` on. When the lean kernel skipped the flush before the
-    reply (so the reply could overtake the cell's outputs), a page load sometimes hung for
-    ever: the kernel idle, its log showing the reply sent, nbclient still waiting for it
-    (one load in four of an ``interact`` with a plot; with this page less often: none of 12
-    loads in one run, the first load in the next).
-    ``LOADS`` loads, without the preheated pool (each load renders), each within 60 s."""
-    LOADS = 20  # noqa: N806
-    with serve(
-        "tests/serving/interact_page.ipynb", "--preheat_kernel=False", name="interact", pool=False
-    ) as server:
-        pool = concurrent.futures.ThreadPoolExecutor(1)
-
-        def load() -> str:
-            with urllib.request.urlopen(server.url, timeout=60) as r:
-                return r.read().decode("utf8", "replace")
-
-        try:
-            for i in range(LOADS):
-                try:
-                    page = pool.submit(load).result(timeout=60)
-                except concurrent.futures.TimeoutError:
-                    pytest.fail(f"page load {i + 1} of {LOADS} did not finish within 60 s (the render hung)")
-                assert page.rstrip().endswith("</html>") and "There was an error" not in page, page[-400:]
-        finally:
-            pool.shutdown(wait=False, cancel_futures=True)
-
-
 # --------------------------------------------------------------------------- cap
 def test_a_full_server_answers_with_a_server_full_page_and_frees_places():
     with serve(

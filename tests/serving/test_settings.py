@@ -288,3 +288,24 @@ def test_the_activity_watchers_replay_history_is_bounded_by_the_settings(monkeyp
     watcher = watchers[0]
     assert watcher.digest_history_size == size
     assert 0 < len(watcher.digest_history) <= size, (len(watcher.digest_history), size)
+
+
+def test_the_app_page_prints_into_no_output_widget():
+    """Voila's notebook client can miss a cell's reply while it forwards outputs captured by an
+    ``Output`` widget (``interact``, ``with out:``), leaving the page on "Executing ..." for good
+    (docs/deploy.md). The app's notebook and the code it runs create no ``Output`` widget and
+    run no ``interact``."""
+    import re
+
+    pattern = re.compile(r"\bOutput\(|\binteract(ive)?\b|\binteract_manual\b")
+    files = [ROOT / "apps" / "saucer.ipynb"]
+    for part in ("dashboards", "widgets", "mission", "serving", "state"):
+        base = ROOT / "src" / "saucer_edu" / part
+        files += sorted(base.rglob("*.py")) if base.is_dir() else sorted(base.parent.glob(f"{part}.py"))
+    found = [
+        f"{f.relative_to(ROOT)}: {line.strip()}"
+        for f in files
+        for line in f.read_text(encoding="utf8").splitlines()
+        if pattern.search(line)
+    ]
+    assert len(files) > 20 and not found, found

@@ -52,9 +52,9 @@ import threading
 import time
 import tracemalloc
 import weakref
+from datetime import datetime, timezone
 from functools import partial
 
-from jupyter_server._tz import utcnow
 from jupyter_server.auth.identity import PasswordIdentityProvider, User
 from jupyter_server.services.kernels.connection.base import serialize_msg_to_ws_v1
 from jupyter_server.services.kernels.connection.channels import ZMQChannelsWebsocketConnection
@@ -65,6 +65,8 @@ from tornado.websocket import WebSocketHandler
 from traitlets import Bool, Float, Integer
 from voila.request_info_handler import RequestInfoSocketHandler
 
+from ..adapters import jupyter_server as server_internals
+from ..adapters import voila as voila_internals
 from .lean_kernel import IPYKERNEL_PATCHES, MEMORY_LIMIT, NO_WIDGET_BUSY
 
 __all__ = [
@@ -403,17 +405,17 @@ class OncePerKernelRequestInfoHandler(RequestInfoSocketHandler):
     async def get(self, *args, **kwargs):
         kernel_id = kwargs.get("kernel_id") or (args[0] if args else "")
         allowed = getattr(self._manager(), "request_info_allowed", None)
-        if allowed is None or not allowed(kernel_id) or kernel_id in RequestInfoSocketHandler._waiters:
+        if allowed is None or not allowed(kernel_id) or kernel_id in voila_internals.request_info_waiters():
             raise web.HTTPError(404)
         return await super().get(*args, **kwargs)
 
     def open(self, kernel_id: str) -> None:
         self._kernel_id = kernel_id
-        if kernel_id in RequestInfoSocketHandler._waiters:  # raced in after the check in get()
+        if kernel_id in voila_internals.request_info_waiters():  # raced in after the check in get()
             self.close(1008, "one waiter per kernel")
             return
-        RequestInfoSocketHandler._waiters[kernel_id] = self
-        payload = RequestInfoSocketHandler._cache.pop(kernel_id, None)
+        voila_internals.request_info_waiters()[kernel_id] = self
+        payload = voila_internals.request_info_cache().pop(kernel_id, None)
         if payload is not None:
             self.write_message(payload)
             return
@@ -432,14 +434,14 @@ class OncePerKernelRequestInfoHandler(RequestInfoSocketHandler):
 
     def on_close(self) -> None:
         kernel_id = getattr(self, "_kernel_id", None)
-        if kernel_id is not None and RequestInfoSocketHandler._waiters.get(kernel_id) is self:
-            del RequestInfoSocketHandler._waiters[kernel_id]
+        if kernel_id is not None and voila_internals.request_info_waiters().get(kernel_id) is self:
+            del voila_internals.request_info_waiters()[kernel_id]
 
     @classmethod
     def kernel_gone(cls, kernel_id: str) -> None:
         """Forget the waiter and the undelivered info of a kernel that ended."""
-        RequestInfoSocketHandler._cache.pop(kernel_id, None)
-        waiter = RequestInfoSocketHandler._waiters.pop(kernel_id, None)
+        voila_internals.request_info_cache().pop(kernel_id, None)
+        waiter = voila_internals.request_info_waiters().pop(kernel_id, None)
         if waiter is not None:
             try:
                 waiter.close()
@@ -492,7 +494,7 @@ class CappedKernelManager(AsyncMappingKernelManager):
         self._ready: set[str] = set()  #: pool kernels that have run the notebook
         self._pool_of: dict[str, str] = {}  #: pool kernel id -> its notebook
         self.refused = 0  #: page requests answered with the "server full" page
-        if hasattr(self, "_initialize") and "fill_if_needed" not in self.__dict__:
+        if voila_internals.is_preheating(self) and "fill_if_needed" not in self.__dict__:
             # Voila's preheating subclass: watch each pool entry until its kernel is ready
             fill = self.fill_if_needed
             self.fill_if_needed = lambda *a, **kw: self._watch_pools(fill(*a, **kw))
@@ -500,7 +502,7 @@ class CappedKernelManager(AsyncMappingKernelManager):
     # ------------------------------------------------------------------ counting
     def kernel_count(self) -> int:
         """Kernels running or starting (the preheated pool included)."""
-        return len(set(self._kernels) | set(self._pending_kernels) | self._reserved)
+        return len(set(self.list_kernel_ids()) | server_internals.starting_kernel_ids(self) | self._reserved)
 
     async def start_kernel(self, *args, kernel_id: str | None = None, **kwargs):
         if kernel_id is not None and kernel_id in self:
@@ -543,7 +545,7 @@ class CappedKernelManager(AsyncMappingKernelManager):
         what a test or an operator waits for before the next page gets a preheated kernel at
         once. (Voila's own "is filled" line comes when the kernels have started, before they
         run the notebook, and also when a refill failed.)"""
-        for name, pool in getattr(self, "_pools", {}).items():
+        for name, pool in voila_internals.preheat_pools(self).items():
             for task in pool:
                 if not getattr(task, "_saucer_watched", False):
                     task._saucer_watched = True
@@ -585,7 +587,7 @@ class CappedKernelManager(AsyncMappingKernelManager):
     def pool_ready(self, name: str) -> int:
         """Kernels of the pool of notebook ``name`` that have run the notebook and wait for a page."""
         ids = set()
-        for task in getattr(self, "_pools", {}).get(name, ()):
+        for task in voila_internals.preheat_pools(self).get(name, ()):
             if task.done() and not task.cancelled() and task.exception() is None:
                 ids.add(task.result().get("kernel_id"))
         return len(ids & self._ready)
@@ -611,10 +613,9 @@ class CappedKernelManager(AsyncMappingKernelManager):
         self._ready.discard(kernel_id)
         # idle from now on: a preheated kernel may have waited in the pool for longer than the
         # idle timeout, and the culler would take it from the student who just got it
-        kernel = self._kernels.get(kernel_id)
-        if kernel is not None:
-            kernel.last_activity = utcnow()
-        for name in getattr(self, "_pools", {}):
+        if kernel_id in self:
+            self.get_kernel(kernel_id).last_activity = datetime.now(timezone.utc)
+        for name in voila_internals.preheat_pools(self):
             self._log_pool(name)
 
     def page_delivered(self, kernel_id: str) -> None:
@@ -744,7 +745,7 @@ class CappedKernelManager(AsyncMappingKernelManager):
         """Drop pool entries that failed at the cap or whose kernel is gone, then refill
         Voila's preheated pool (a no-op without preheating)."""
         self._refill_scheduled = False
-        pools = getattr(self, "_pools", None)
+        pools = voila_internals.preheat_pools(self)
         if self._stopping:
             return
         if not pools or not hasattr(self, "fill_if_needed"):
@@ -862,6 +863,7 @@ class GuardedWebsocketConnection(ZMQChannelsWebsocketConnection):
                 except Exception:  # noqa: BLE001 - the socket may be closing already
                     pass
 
+    # Jupyter Server's private method, overridden (adapters.jupyter_server checks that it is there)
     def _send_status_message(self, status):
         reason = GuardedWebsocketConnection.end_reasons.get(self.kernel_id) if status == "dead" else None
         if reason is None:
