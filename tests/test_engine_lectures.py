@@ -11,8 +11,11 @@ engine on the same values in one Node.js process (``js/tools/lectures_batch.mjs`
 * every number behind the readout and the picture (mean velocities, simulated ones, energies,
   impulses, the tumbling path, the Bessel curve, ...): equal to ``RTOL = 1e-9`` relative to the
   size of the quantity (a component against the largest of its vector or series);
-* refused values (out of range, not finite, an even ``k``): the same message as the kernel's
-  widget shows.
+* refused values (out of range, not finite, an even ``k``, a drag too small to damp the
+  momentum): the same message as the kernel's widget shows.
+
+The drag widget (beyond the paper) gets ``DRAG_CASES`` random states: its period maps are a
+second implementation of ``core.drag.period_maps`` (``js/engine/drag.js``).
 """
 
 from __future__ import annotations
@@ -35,6 +38,7 @@ ROOT = Path(__file__).resolve().parents[1]
 BATCH = ROOT / "js" / "tools" / "lectures_batch.mjs"
 RTOL = 1e-9
 PER_WIDGET = 60
+DRAG_CASES = 220  # random (c_xi, c_eta) of the drag widget, besides its edges
 SEED = 20261224
 
 COMPUTE = {
@@ -46,6 +50,7 @@ COMPUTE = {
     "epsilon": lw.compute_epsilon,
     "engineering": lw.compute_engineering,
     "smooth_start_k": lw.compute_smooth_start_k,
+    "drag": lw.compute_drag,
 }
 
 
@@ -104,6 +109,13 @@ def python_numbers(key: str, r: dict) -> dict:
         }
     if key == "smooth_start_k":
         return {k: r[k] for k in ("k", "corrected", "printed", "simulated")}
+    if key == "drag":
+        return {
+            "speeds": [float(x) for x in r["speeds"]],
+            "steady": r["steady"],
+            "ideal": r["ideal"],
+            "drag": [r["drag"].xi, r["drag"].eta],
+        }
     raise KeyError(key)
 
 
@@ -125,6 +137,10 @@ def _scale(key: str, name: str, py: dict, values: dict[str, float]) -> float:
         size = max(size, float(np.max(np.abs(py["X"] + py["Y"]))))
     if key == "smooth_start_k":
         size = max(abs(py["corrected"]), abs(py["printed"]))
+    if key == "drag" and name in ("speeds", "steady"):
+        # with c_xi = c_eta the steady speed (and the speed after many periods) is zero: the
+        # round-off of either implementation is measured against the widget's speeds
+        size = max(size, py["ideal"], max(py["speeds"]))
     return size
 
 
@@ -183,10 +199,19 @@ def cases() -> list[tuple[str, dict[str, float]]]:
     out = []
     for key in sorted(lw.BROWSER_ENGINE):
         sl = slider_specs(key)
-        n = 5 if key == "smooth_start_k" else PER_WIDGET  # k: 3, 5, 7, 9, 11 (and the edges)
+        n = {"smooth_start_k": 5, "drag": DRAG_CASES}.get(key, PER_WIDGET)
         vals = random_values(rng, sl, n) if key != "smooth_start_k" else [{"k": k} for k in (3, 5, 7, 9, 11)]
         if key == "smooth_start_k":  # values the slider's range takes but the physics refuses
             vals += [{"k": 4.0}, {"k": 6.5}, {"k": 3.0000001}]
+        if key == "drag":  # the same drag along both axes, one axis only, drags near zero
+            # (below c ~ 1e-4 the steady state, (I - Phi)^-1 p with I - Phi ~ c, magnifies the
+            # round-off of either implementation past 1e-9: 2e-9 apart at c_xi = 1e-6)
+            vals += [{"c_xi": c, "c_eta": c} for c in (0.01, 0.05, 0.2, 0.37, 0.5)]
+            vals += [{"c_xi": 0.0, "c_eta": c} for c in (1e-4, 1e-3, 0.01, 0.5)]
+            vals += [{"c_xi": c, "c_eta": 0.0} for c in (1e-4, 1e-3, 0.01, 0.5)]
+            vals += [{"c_xi": 1e-4, "c_eta": 4e-4}, {"c_xi": 0.5, "c_eta": 0.49}]
+            # too small to damp the momentum within the core's tolerance: refused by both
+            vals += [{"c_xi": 1e-12, "c_eta": 0.0}, {"c_xi": 3e-13, "c_eta": 2e-13}]
         out += [(key, v) for v in vals + bad_values(sl)]
     return out
 
@@ -209,7 +234,7 @@ def test_the_engine_computes_every_widget_the_python_module_lists(node):
     text = (ROOT / "js" / "engine" / "lectures.js").read_text(encoding="utf-8")
     block = text[text.index("export const LECTURE_WIDGETS") :].split("};", 1)[0]
     assert set(lw.BROWSER_ENGINE) == set(re_keys(block))
-    assert "drag" not in lw.BROWSER_ENGINE  # the drag integration is the core's only
+    assert set(lw.BROWSER_ENGINE) == set(lw.BY_NAME)  # every lecture widget runs in the page
 
 
 def re_keys(block: str) -> list[str]:
@@ -255,4 +280,5 @@ def test_engine_equals_python_on_random_slider_values(node, cases):
         counts[key] = counts.get(key, 0) + 1
     assert set(counts) == set(lw.BROWSER_ENGINE)
     assert min(counts.values()) >= 5 and sum(counts.values()) >= 7 * PER_WIDGET
+    assert counts["drag"] >= DRAG_CASES
     assert refused >= 4 * len(lw.BROWSER_ENGINE)

@@ -5,9 +5,10 @@
 // widgets the engine can compute, so that the course site runs them in the page. The Python
 // functions stay the reference: tests/test_engine_lectures.py draws many random slider values
 // (with the range edges) and compares every number to 1e-9 relative and every readout character
-// for character. The drag widget is not here: its integration with drag is the core's.
+// for character.
 
 import { besselJs } from "./bessel.js";
+import { linearDrag, meanVelocityPerPeriod, periodMaps, steadyMeanVelocity } from "./drag.js";
 import { hullFlow } from "./flow.js";
 import { smoothStart, tumbling, zigzag } from "./gaits.js";
 import { exactTrajectory, linspace, simulate, trajectoryMeanVelocity } from "./motion.js";
@@ -310,6 +311,38 @@ function readoutSmoothStartK(res) {
   );
 }
 
+/** Periods the drag widget follows from rest (lecture_widgets.DRAG_PERIODS). */
+export const DRAG_PERIODS = 60;
+
+function computeDrag({ c_xi, c_eta, periods = DRAG_PERIODS }) {
+  // Example 2's fastest simplest zigzag, the body angle held to the gait's (steer="angle")
+  const robot = defaultRobot();
+  const gait = simplestZigzag(0.3, simplestOptimum(), 1.0);
+  const drag = linearDrag(c_xi, c_eta);
+  const maps = periodMaps(robot, gait, 1.0, drag);
+  const per = meanVelocityPerPeriod(maps, 1.0, periods);
+  const steady = c_xi + c_eta > 0 ? Math.hypot(...steadyMeanVelocity(maps, 1.0, drag)) : null;
+  return {
+    robot,
+    gait,
+    drag,
+    speeds: Float64Array.from(per, ([x, y]) => Math.hypot(x, y)),
+    steady,
+    ideal: Math.hypot(...gait.meanVelocity(robot, 1.0)),
+  };
+}
+
+function readoutDrag(res) {
+  const s = res.speeds;
+  if (res.steady === null) return `no drag: the ideal speed ${formatF(res.ideal, 4)} in every period`;
+  const last = snap(s[s.length - 1], Math.max(...s));
+  return (
+    `c_ξ = ${formatG(res.drag.xi)}, c_η = ${formatG(res.drag.eta)}: speed ${formatF(s[0], 4)} in period 1, ` +
+    `${formatG(last, 3)} in period ${s.length}\nafter long times ${formatF(res.steady, 4)} ` +
+    `(ideal fluid ${formatF(res.ideal, 4)})`
+  );
+}
+
 /** The widgets the engine computes, by the name their snapshot carries. */
 export const LECTURE_WIDGETS = {
   flow: { compute: computeFlow, readout: readoutFlow },
@@ -320,6 +353,7 @@ export const LECTURE_WIDGETS = {
   epsilon: { compute: computeEpsilon, readout: readoutEpsilon },
   engineering: { compute: computeEngineering, readout: readoutEngineering },
   smooth_start_k: { compute: computeSmoothStartK, readout: readoutSmoothStartK },
+  drag: { compute: computeDrag, readout: readoutDrag },
 };
 
 /**

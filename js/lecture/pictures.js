@@ -302,6 +302,38 @@ function smoothStartPicture(res) {
   };
 }
 
+function dragPicture(res) {
+  const k = Array.from(res.speeds, (_, i) => i + 1);
+  const speeds = Array.from(res.speeds);
+  const top = Math.max(res.ideal, res.steady ?? 0, ...speeds);
+  const items = [
+    { t: "line", x: k, y: speeds, color: PALETTE.actuator, width: 1.5 },
+    { t: "dots", x: k, y: speeds, color: PALETTE.actuator, r: 2 },
+    { t: "hline", y: res.ideal, color: PALETTE.body, width: 1.5, dash: [6, 4] },
+  ];
+  const legend = [
+    { label: "speed over each period", color: PALETTE.actuator },
+    { label: "ideal fluid", color: PALETTE.body, dash: [6, 4] },
+  ];
+  if (res.steady !== null) {
+    items.push({ t: "hline", y: res.steady, color: "#555555", width: 1.5, dash: [2, 3] });
+    legend.push({ label: "after long times", color: "#555555", dash: [2, 3] });
+  }
+  return {
+    panels: [
+      {
+        xlabel: "period number [dimensionless]",
+        ylabel: "speed [dimensionless]",
+        xlim: [1 - 0.05 * (k.length - 1), k.length + 0.05 * (k.length - 1)],
+        ylim: [0, 1.4 * (top > 0 ? top : 1)], // room above for the legend
+        items,
+        legend,
+        legendPos: "ur",
+      },
+    ],
+  };
+}
+
 /** The picture of each widget the engine computes, with its size [CSS px]. */
 export const PICTURES = {
   flow: { draw: flowPicture, size: [880, 380] },
@@ -312,4 +344,5 @@ export const PICTURES = {
   epsilon: { draw: epsilonPicture, size: [600, 360] },
   engineering: { draw: engineeringPicture, size: [520, 360] },
   smooth_start_k: { draw: smoothStartPicture, size: [520, 340] },
+  drag: { draw: dragPicture, size: [600, 360] },
 };

@@ -55,6 +55,13 @@ function numbers(key, r) {
       };
     case "smooth_start_k":
       return { k: r.k, corrected: r.corrected, printed: r.printed, simulated: r.simulated };
+    case "drag":
+      return {
+        speeds: Array.from(r.speeds),
+        steady: r.steady,
+        ideal: r.ideal,
+        drag: [r.drag.xi, r.drag.eta],
+      };
     default:
       throw new RangeError(`no numbers for ${key}`);
   }

@@ -261,12 +261,7 @@ class LectureWidget(W.VBox):
                 for s in self._spec
             ],
         }
-        note = (
-            "(static snapshot: run the notebook to move the sliders)"
-            if self.key in BROWSER_ENGINE
-            else "(static snapshot: run the notebook to move the sliders; this widget needs the "
-            "Python core, the browser engine of the course site does not compute it)"
-        )
+        note = "(static snapshot: run the notebook to move the sliders)"
         data = html.escape(json.dumps(spec, ensure_ascii=False), quote=True)
         return (
             f"<div class='saucer-lecture-widget-static' data-saucer-lecture=\"{data}\">"
@@ -290,9 +285,9 @@ class LectureWidget(W.VBox):
 
 #: The widgets the browser engine also computes (``js/engine/lectures.js``, tested equal to the
 #: ``compute_*`` functions here by tests/test_engine_lectures.py): on the course site they run in
-#: the page. The drag widget is not among them: its integration with drag is the core's.
+#: the page. That is every widget (the drag widget's period maps are ``js/engine/drag.js``).
 BROWSER_ENGINE = frozenset(
-    {"flow", "added_mass", "tumbling", "rail", "bessel", "epsilon", "engineering", "smooth_start_k"}
+    {"flow", "added_mass", "tumbling", "rail", "bessel", "epsilon", "engineering", "smooth_start_k", "drag"}
 )
 
 
@@ -847,9 +842,11 @@ def drag(c_xi: float = 0.0, c_eta: float = 0.0) -> LectureWidget:
         s = res["speeds"]
         if res["steady"] is None:
             return f"no drag: the ideal speed {res['ideal']:.4f} in every period"
+        # with c_ξ = c_η the speed decays to round-off (~1e-17): print 0, not its digits
+        last = _snap(s[-1], float(np.max(s)))
         return (
             f"c_ξ = {res['drag'].xi:g}, c_η = {res['drag'].eta:g}: speed {s[0]:.4f} in period 1, "
-            f"{s[-1]:.3g} in period {s.size}\nafter long times {res['steady']:.4f} "
+            f"{last:.3g} in period {s.size}\nafter long times {res['steady']:.4f} "
             f"(ideal fluid {res['ideal']:.4f})"
         )
 
