@@ -244,10 +244,10 @@ UNIT = re.compile(r"\[[^\]]+\]|dimensionless")
 
 @pytest.mark.parametrize("stem", WIDGET_PAGES)
 def test_lecture_widgets_run_in_the_page(site, browser, stem):
-    """Each lecture widget the engine computes is live: its readout is the Python widget's, a
+    """Every lecture widget is live (the drag widget too): its readout is the Python widget's, a
     slider moved with the keyboard changes the readout to the Python widget's for the new value,
-    a refused value gets the kernel widget's message; the drag widget keeps its snapshot and
-    says that it needs the notebook. No console error, no request leaves the site."""
+    a refused value gets the kernel widget's message; no snapshot is left on the page. No
+    console error, no request leaves the site."""
     from saucer_edu import lecture_widgets as lw
 
     ctx = browser.new_context(viewport={"width": 1200, "height": 900})
@@ -263,16 +263,12 @@ def test_lecture_widgets_run_in_the_page(site, browser, stem):
     try:
         page.goto(site + f"{stem}.html", wait_until="load")
         keys = _lecture_keys(stem)
-        live = [k for k in keys if k in lw.BROWSER_ENGINE]
+        assert set(keys) <= lw.BROWSER_ENGINE
         page.wait_for_function(
-            "n => document.querySelectorAll('.saucer-lw-live').length === n", arg=len(live)
+            "n => document.querySelectorAll('.saucer-lw-live').length === n", arg=len(keys)
         )
-        # a widget the engine does not compute keeps its snapshot, and says why
-        static = page.locator(".saucer-lecture-widget-static")
-        assert static.count() == len(keys) - len(live)
-        for i in range(static.count()):
-            assert "needs the Python core" in static.nth(i).inner_text()
-        for key in live:
+        assert page.locator(".saucer-lecture-widget-static").count() == 0
+        for key in keys:
             w = page.locator(f"[data-saucer-live={key}]")
             start = _live_values(w)
             assert w.get_attribute("data-readout") == _python_readout(key, start), key

@@ -50,7 +50,7 @@ nb_output_stderr = "remove-warn"
 # --- widgets: a static site has no kernel. No widget JavaScript from a CDN; a widget shows the
 # static snapshot it also offers as HTML (the lecture widgets: picture and readout), and
 # lecture-widgets.js replaces each lecture widget's snapshot by the same widget computed in the
-# browser (js/engine/lectures.js; all but the drag widget, whose snapshot says so). ---
+# browser (js/engine/lectures.js; every lecture widget, the drag widget's too). ---
 nb_ipywidgets_js: dict = {}
 nb_mime_priority_overrides = [
     ("html", "application/vnd.jupyter.widget-view+json", None),

@@ -10,8 +10,11 @@
 //   H = A K^-1 A^T,  B = A D K^-1 A^T,  g = -A K^-1 m x_rel,  f = A D K^-1 m x_rel,
 //
 // linear with 2 pi / omega periodic coefficients. One period is an affine map
-// P_{k+1} = Phi P_k + p, X_{k+1} - X_k = G P_k + q; it is computed once per drag (Chebyshev
-// collocation on Lobatto panels, as core.drag.period_maps: 32 panels of degree 24) and iterated.
+// P_{k+1} = Phi P_k + p, X_{k+1} - X_k = G P_k + q; it is computed once per drag and iterated.
+// The method is core.drag.period_maps' (Chebyshev collocation on Lobatto panels, spectrally
+// accurate for these smooth coefficients) with 8 panels of degree 16 instead of the core's 32
+// of degree 24: a slider change then costs about 1 ms, not about 10, and the maps differ from
+// the core's (and from its DOP853 cross-check at rtol 1e-13) by about 2e-15 of their size.
 
 import { repr } from "./pyformat.js";
 
@@ -140,7 +143,8 @@ const apply2 = (a, v) => [a[0][0] * v[0] + a[0][1] * v[1], a[1][0] * v[0] + a[1]
 
 /**
  * One period of the heading-held experiment as affine maps (core.drag.period_maps):
- * P_{k+1} = Phi P_k + p, X_{k+1} - X_k = G P_k + q.
+ * P_{k+1} = Phi P_k + p, X_{k+1} - X_k = G P_k + q, by collocation on `panels` Lobatto panels
+ * of degree `degree` per period.
  *
  * @param {object} robot  js/engine/robot.js
  * @param {object} gait  a gait that prescribes the body angle (zigzag, smooth start, tumbling)
@@ -148,7 +152,7 @@ const apply2 = (a, v) => [a[0][0] * v[0] + a[0][1] * v[1], a[1][0] * v[0] + a[1]
  * @param {{xi: number, eta: number}} drag  c_xi, c_eta [kg/(m s)]
  * @returns {{Phi: number[][], p: number[], G: number[][], q: number[]}}
  */
-export function periodMaps(robot, gait, omega, drag, panels = 32, degree = 24) {
+export function periodMaps(robot, gait, omega, drag, panels = 8, degree = 16) {
   if (!(Number.isFinite(omega) && omega > 0)) throw valueError(`omega must be positive, got ${repr(omega)}`);
   const { x, Q } = lobatto(degree);
   const n = degree + 1;

@@ -2,8 +2,7 @@
 // (saucer_edu.lecture_widgets, `data-saucer-lecture`: its name and sliders) is replaced by the
 // same widget computed in the browser by the engine (js/engine/lectures.js, tested equal to the
 // Python compute functions) and drawn by pictures.js. No kernel, no request: the page works
-// offline and from file://. A widget the engine does not compute (the drag widget) keeps its
-// snapshot, which says that it needs the notebook.
+// offline and from file://. A snapshot the engine has no widget for (an older page) stays.
 
 import { LECTURE_WIDGETS, lectureUpdate } from "../engine/lectures.js";
 import { repairPage } from "./a11y.js";
