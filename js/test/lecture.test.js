@@ -30,6 +30,7 @@ const START = {
   epsilon: { log10_eps: -1 },
   engineering: { frequency_hz: 1, amplitude_cm: 10 },
   smooth_start_k: { k: 3 },
+  drag: { c_xi: 0.05, c_eta: 0.2 },
 };
 
 test("every widget of the engine has a picture, drawn with its axis labels", () => {
