@@ -7,15 +7,16 @@ One "change" is what the course site computes when a student moves a slider of t
 collocation, 8 panels of degree 16: 8 linear solves of size 34), 60 periods from rest, the
 steady state and the readout. The values walk the slider's grid (0 to 0.5, step 0.01) as a
 dragged slider sends them; the first 50 changes warm the JIT up and are not counted. Prints
-the median, the 90th percentile and the largest time per change [ms], and the Python core's
-``compute_drag`` on the same values for comparison. Nothing is asserted (the target is well
-under one frame, 16.7 ms).
+the median, the 90th percentile and the largest time per change [ms], the Python core's
+``compute_drag`` on the same values for comparison, and the load average (the machine may be
+shared). Nothing is asserted (the target is well under one frame, 16.7 ms).
 """
 
 from __future__ import annotations
 
 import json
 import math
+import os
 import shutil
 import statistics
 import subprocess
@@ -81,6 +82,7 @@ def main(argv: list[str]) -> int:
         lw.compute_drag(value(k), value(k + 11))
         py.append(1e3 * (time.perf_counter() - t0))
     print(f"python core compute_drag: median {statistics.median(py):.2f} ms ({len(py)} changes)")
+    print("load average (1, 5, 15 min): " + ", ".join(f"{x:.2f}" for x in os.getloadavg()))
     return 0
 
 
