@@ -33,7 +33,10 @@ def value(k: int) -> float:
 
 
 SCRIPT = """
-import { lectureUpdate } from "./js/engine/lectures.js";
+import { linearDrag, periodMaps } from "./js/engine/drag.js";
+import { defaultRobot, lectureUpdate } from "./js/engine/lectures.js";
+import { zigzag } from "./js/engine/gaits.js";
+import { simplestOptimum } from "./js/engine/optimal.js";
 const n = Number(process.argv[1]);
 const sliders = [
   { name: "c_xi", label: "c_ξ", min: 0, max: 0.5 },
@@ -49,7 +52,21 @@ for (let k = 0; k < n + 50; k++) {
   if (out.error) throw new Error(out.error);
   if (k >= 50) times.push(t);
 }
-process.stdout.write(JSON.stringify(times));
+// the period maps alone, on the engine's 8 panels of degree 16 and on the core's 32 of degree 24
+const robot = defaultRobot();
+const gait = zigzag(0.3, simplestOptimum(), {}, { 1: 1.0 });
+const maps = {};
+for (const [panels, degree] of [[8, 16], [32, 24]]) {
+  const t = [];
+  for (let k = 0; k < 60; k++) {
+    const drag = linearDrag(value(k), value(k + 11));
+    const t0 = performance.now();
+    periodMaps(robot, gait, 1.0, drag, panels, degree);
+    if (k >= 10) t.push(performance.now() - t0);
+  }
+  maps[`${panels} x ${degree}`] = t;
+}
+process.stdout.write(JSON.stringify({ times, maps }));
 """
 
 
@@ -66,13 +83,16 @@ def main(argv: list[str]) -> int:
         text=True,
         check=True,
     )
-    times = sorted(json.loads(r.stdout))
+    out = json.loads(r.stdout)
+    times = sorted(out["times"])
     q90 = times[int(0.9 * (len(times) - 1))]
     print(
         f"engine (node {subprocess.run([node, '--version'], capture_output=True, text=True).stdout.strip()}):"
     )
     print(f"  drag widget, one slider change: median {statistics.median(times):.2f} ms, 90% {q90:.2f} ms,")
     print(f"  max {times[-1]:.2f} ms ({len(times)} changes)")
+    for name, t in out["maps"].items():
+        print(f"  period maps alone, {name} (panels x degree): median {statistics.median(t):.2f} ms")
 
     from saucer_edu import lecture_widgets as lw
 
