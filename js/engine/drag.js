@@ -14,8 +14,8 @@
 // The method is core.drag.period_maps' (Chebyshev collocation on Lobatto panels, spectrally
 // accurate for these smooth coefficients) with 8 panels of degree 16 instead of the core's 32
 // of degree 24: the maps then take about 0.6 ms in Node.js, not about 6
-// (benchmarks/bench_engine_drag.py), and the maps differ from the core's by less than 1e-13 of their size
-// (tests/test_engine_drag.py; from its DOP853 cross-check at rtol 1e-13 by less than 1e-11).
+// (benchmarks/bench_engine_drag.py), and differ from the core's by less than 1e-13 of their
+// size (tests/test_engine_drag.py; from its DOP853 cross-check at rtol 1e-13 by less than 1e-11).
 
 import { repr } from "./pyformat.js";
 
