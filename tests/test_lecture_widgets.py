@@ -188,6 +188,9 @@ def test_drag_widget_shows_the_library_and_says_what_happens():
     assert np.allclose(w.result["speeds"], ideal, rtol=1e-8)
     w.set(c_xi=0.05, c_eta=0.05)  # isotropic: it stops
     assert w.result["speeds"][-1] < 1e-4 * ideal and w.result["steady"] == pytest.approx(0, abs=1e-12)
+    w.set(c_xi=0.3, c_eta=0.3)  # stopped to round-off after 60 periods: the readout says 0
+    assert w.result["speeds"][-1] < 1e-12 * w.result["speeds"].max()
+    assert ", 0 in period 60\n" in w.readout
     w.set(c_xi=0.05, c_eta=0.2)  # anisotropic: it drifts
     steady = np.hypot(*se.steady_mean_velocity(robot, gait, 1.0, se.LinearDrag(0.05, 0.2)))
     assert w.result["steady"] == pytest.approx(steady, rel=1e-12)
