@@ -5,9 +5,17 @@ versions and the internal that changed: adapt that one module."""
 from __future__ import annotations
 
 import asyncio
+import concurrent.futures
 
 from saucer_edu.adapters import jupyter_server as internals
 from saucer_edu.serving.server import CappedKernelManager
+
+
+def _run(coro):
+    """``asyncio.run`` in a thread of its own (the tests' thread may run an event loop)."""
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:
+        return pool.submit(asyncio.run, asyncio.wait_for(coro, 120)).result(150)
+
 
 VERSION = internals.version()
 
@@ -33,6 +41,6 @@ def test_a_starting_kernel_is_counted_before_it_runs():
         await km.shutdown_kernel(kid, now=True)
         return starting, after, count, kid
 
-    starting, after, count, kid = asyncio.run(run())
+    starting, after, count, kid = _run(run())
     assert starting == {kid}, f"{VERSION}: the starting kernel was not seen: {starting}"
     assert after == set() and count == 1, f"{VERSION}: {after}, {count}"

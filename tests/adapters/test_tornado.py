@@ -7,6 +7,7 @@ file descriptors)."""
 from __future__ import annotations
 
 import asyncio
+import concurrent.futures
 import socket
 
 from tornado.httpserver import HTTPServer
@@ -14,6 +15,13 @@ from tornado.web import Application
 
 from saucer_edu.adapters import tornado as internals
 from saucer_edu.serving.voila_app import AcceptGuardedHTTPServer
+
+
+def _run(coro):
+    """``asyncio.run`` in a thread of its own (the tests' thread may run an event loop)."""
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:
+        return pool.submit(asyncio.run, asyncio.wait_for(coro, 120)).result(150)
+
 
 VERSION = f"Tornado {internals.version()}"
 
@@ -44,7 +52,7 @@ def test_the_guarded_server_accepts_and_stop_closes_its_sockets_as_tornados_does
         server.stop()
         return status, sock.fileno()
 
-    status, fd = asyncio.run(run())
+    status, fd = _run(run())
     assert status.startswith(b"HTTP/1.1 404"), f"{VERSION}: {status!r}"
     assert fd == -1, f"{VERSION}: stop() left the listening socket open"
 
@@ -69,5 +77,5 @@ def test_a_server_without_the_internals_keeps_tornados_accept_handler(monkeypatc
         return status
 
     with caplog.at_level("WARNING", logger="tornado.general"):
-        assert asyncio.run(run()).startswith(b"HTTP/1.1 404")
+        assert _run(run()).startswith(b"HTTP/1.1 404")
     assert "accept guard not used (TCPServer._handle_connection is gone)" in caplog.text

@@ -10,7 +10,7 @@ import time
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, run
 from saucer_edu import app
 from saucer_edu.serving import launch
 from saucer_edu.serving.server import (
@@ -260,7 +260,7 @@ def test_the_activity_watchers_replay_history_is_bounded_by_the_settings(monkeyp
     monkeypatch.setattr(jkm, "Session", Recorded)
     n = 2 * size + 100  # stream messages, one per flushed print
 
-    async def run() -> None:
+    async def scenario() -> None:
         km = CappedKernelManager(config=cfg)
         kid = await km.start_kernel(kernel_name="python3")
         try:
@@ -284,7 +284,7 @@ def test_the_activity_watchers_replay_history_is_bounded_by_the_settings(monkeyp
         finally:
             await km.shutdown_kernel(kid, now=True)
 
-    asyncio.run(run())
+    run(scenario(), 300)  # in a thread of its own: the tests' thread may run an event loop
     watcher = watchers[0]
     assert watcher.digest_history_size == size
     assert 0 < len(watcher.digest_history) <= size, (len(watcher.digest_history), size)
