@@ -34,7 +34,10 @@ def node() -> str:
     module that needs more, such as test_js's pinned tools, defines its own)."""
     exe = shutil.which("node")
     if exe is None:
-        pytest.skip("Node.js is not installed (Debian package 'nodejs'): the engine runs in it")
+        reason = "Node.js is not installed (Debian package 'nodejs'): the engine runs in it"
+        if os.environ.get("CI"):
+            pytest.fail(f"{reason}, and CI must run these checks", pytrace=False)
+        pytest.skip(reason)
     return exe
 
 

@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import json
+import subprocess
+from pathlib import Path
+
 import numpy as np
 from scipy.interpolate import make_interp_spline
 
@@ -38,3 +42,19 @@ def scale_of(robot: se.Robot, gait: se.Gait) -> float:
 def derivative_of_samples(t: np.ndarray, y: np.ndarray) -> np.ndarray:
     """Derivative of sampled data by a degree-9 interpolating spline (no physics used)."""
     return make_interp_spline(t, y, k=9).derivative()(t)
+
+
+def run_node(node: str, script: str, *argv: str, stdin: str | None = None, timeout: float = 300):
+    """Run the ES-module ``script`` in ``node`` from the repository root (``argv`` after it,
+    ``stdin`` as its input) and return what it wrote to stdout, parsed as JSON; a failing
+    script fails the test with the end of its stderr."""
+    r = subprocess.run(
+        [node, "--input-type=module", "-e", script, *argv],
+        input=stdin,
+        capture_output=True,
+        text=True,
+        cwd=Path(__file__).resolve().parents[1],
+        timeout=timeout,
+    )
+    assert r.returncode == 0, r.stderr[-3000:]
+    return json.loads(r.stdout)

@@ -12,7 +12,6 @@ readout.)
 from __future__ import annotations
 
 import json
-import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -20,6 +19,7 @@ import pytest
 
 from saucer_edu import core
 from saucer_edu.core import drag as core_drag
+from support import run_node
 
 pytestmark = pytest.mark.slow  # Node.js in a subprocess; DOP853 at rtol 1e-13
 
@@ -47,15 +47,7 @@ def _flat(maps) -> np.ndarray:
 
 
 def test_engine_period_maps_equal_the_cores_spectral_and_dop853(node):
-    r = subprocess.run(
-        [node, "--input-type=module", "-e", SCRIPT, json.dumps(DRAGS)],
-        capture_output=True,
-        text=True,
-        cwd=ROOT,
-        timeout=600,
-    )
-    assert r.returncode == 0, r.stderr[-3000:]
-    engine = [np.array(m) for m in json.loads(r.stdout)]
+    engine = [np.array(m) for m in run_node(node, SCRIPT, json.dumps(DRAGS), timeout=600)]
     robot = core.examples.default_robot()
     gait = core.examples.simplest_zigzag(0.3, core.examples.simplest_optimum().phi_hat, 1.0)
     for (a, b), got in zip(DRAGS, engine, strict=True):

@@ -9,16 +9,14 @@ hull in both. Skipped, with the reason, where ``node`` is missing (CI has it).
 from __future__ import annotations
 
 import json
-import os
 import re
-import shutil
-import subprocess
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 import saucer_edu as se
+from support import run_node
 
 ROOT = Path(__file__).resolve().parents[1]
 MODULE = ROOT / "js" / "engine" / "flow.js"
@@ -49,31 +47,11 @@ process.stdout.write(JSON.stringify(out));
 """
 
 
-@pytest.fixture(scope="module")
-def node() -> str:
-    exe = shutil.which("node")
-    if exe is None:
-        reason = "Node.js is not installed (Debian package 'nodejs'): the js/ checks need it"
-        if os.environ.get("CI"):
-            pytest.fail(f"{reason}, and CI must run them", pytrace=False)
-        pytest.skip(reason)
-    return exe
-
-
 def run_js(node: str, cases: list[dict]) -> list[dict]:
     script = SCRIPT.replace("MODULE", json.dumps(MODULE.as_uri()))
-    r = subprocess.run(
-        [node, "--input-type=module", "-e", script],
-        input=json.dumps({"cases": cases}),
-        capture_output=True,
-        text=True,
-        timeout=300,
-        cwd=ROOT,
-    )
-    assert r.returncode == 0, r.stderr
     return [
         {k: np.array([np.nan if x is None else x for x in v], dtype=float) for k, v in c.items()}
-        for c in json.loads(r.stdout)
+        for c in run_node(node, script, stdin=json.dumps({"cases": cases}))
     ]
 
 
@@ -195,11 +173,7 @@ def test_bad_input_is_a_range_error_naming_it(node):
         "try { hullFlow(1, 1, 0, 0, 0).stream(2, 0, 'wind'); } catch (e) { msgs.push(e.message); }\n"
         "console.log(JSON.stringify(msgs));"
     )
-    r = subprocess.run(
-        [node, "--input-type=module", "-e", script], capture_output=True, text=True, timeout=60, cwd=ROOT
-    )
-    assert r.returncode == 0, r.stderr
-    msgs = json.loads(r.stdout)
+    msgs = run_node(node, script, timeout=60)
     assert msgs[0].startswith("RangeError: semi-axes")
     assert msgs[1].startswith("RangeError: U must be finite")
     assert msgs[2].startswith("RangeError: Omega must be finite")

@@ -27,6 +27,7 @@ import saucer_edu as se  # noqa: E402
 from saucer_edu import lecture_widgets as lw  # noqa: E402
 from saucer_edu import plots  # noqa: E402
 from saucer_edu import state as st  # noqa: E402
+from support import run_node  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 LECTURES = sorted((ROOT / "notebooks").glob("*.ipynb"))
@@ -155,30 +156,16 @@ process.stdout.write(JSON.stringify(out));
 """
 
 
-def test_every_axis_of_the_lecture_pictures_drawn_in_the_browser_has_a_unit():
+def test_every_axis_of_the_lecture_pictures_drawn_in_the_browser_has_a_unit(node):
     """The course site draws the lecture widgets in the browser (js/lecture/pictures.js): every
     axis that shows numbers there carries a unit too (the browser test reads them off the page)."""
-    import shutil
-    import subprocess
-
-    node = shutil.which("node")
-    if node is None:
-        pytest.skip("Node.js is not installed: the course site's pictures are drawn by JavaScript")
     cases = []
     for name in sorted(lw.BROWSER_ENGINE):
         w = getattr(lw, name)()
         w.set(**WIDGETS.get(name, {}))  # the others at their start values
         sliders = [{"name": s.name, "label": s.label, "min": s.min, "max": s.max} for s in w._spec]
         cases.append([name, sliders, w.values()])
-    r = subprocess.run(
-        [node, "--input-type=module", "-e", JS_PICTURES, json.dumps(cases)],
-        capture_output=True,
-        text=True,
-        cwd=ROOT,
-        timeout=300,
-    )
-    assert r.returncode == 0, r.stderr[-3000:]
-    pictures = json.loads(r.stdout)
+    pictures = run_node(node, JS_PICTURES, json.dumps(cases))
     assert set(pictures) == set(lw.BROWSER_ENGINE)
     for name, panels in pictures.items():
         labels = [lab for p in panels for lab in (p["x"], p["y"]) if lab is not None]
